@@ -108,8 +108,10 @@ void print_figures() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // The figures first, on a machine not yet warmed by seconds of benchmark
+  // loops (this one's clock then slows by a quarter), then the usual table.
+  print_figures();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  print_figures();
   return 0;
 }

@@ -4,8 +4,8 @@ import { readFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 
 const generated = new URL('../web/src/generated/', import.meta.url);
-const warmups = 5;
-const runs = Number(process.argv[2] ?? 30);
+const warmups = 10;
+const runs = Number(process.argv[2] ?? 100);
 
 const { default: createAscent } = await import(new URL('ascent.mjs', generated).href);
 const ascent = await createAscent({ wasmBinary: await readFile(new URL('ascent.wasm', generated)) });

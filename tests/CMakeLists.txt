@@ -23,6 +23,7 @@ ascent_add_test(sun_test core/sun_test.cpp)
 ascent_add_test(heat_transfer_test core/heat_transfer_test.cpp)
 ascent_add_test(drag_test core/drag_test.cpp)
 ascent_add_test(venting_test core/venting_test.cpp)
+ascent_add_test(integrator_test core/integrator_test.cpp)
 ascent_add_test(deck_io_test core/deck_io_test.cpp)
 ascent_add_test(scenario_json_test core/scenario_json_test.cpp)
 

@@ -124,6 +124,20 @@ double Atmosphere::log_pressure_in_layer(int i, double h) const {
   return log_pressure_[static_cast<std::size_t>(i)] - hydrostatic_constant_K_per_m * dh / base.temperature_K;
 }
 
+// d(ln P)/dX of log_pressure_in_layer: -CC/T in either kind of layer.
+double Atmosphere::log_pressure_slope_in_layer(int i, double h) const {
+  const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
+  if (static_cast<std::size_t>(i) + 1 < levels_.size()) {
+    const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
+    const double dT = top.temperature_K - base.temperature_K;
+    if (std::abs(dT) >= isothermal_threshold_K) {
+      const double lapse = dT / (top.geopotential_altitude_m - base.geopotential_altitude_m);
+      return -hydrostatic_constant_K_per_m / (base.temperature_K + lapse * (h - base.geopotential_altitude_m));
+    }
+  }
+  return -hydrostatic_constant_K_per_m / base.temperature_K;
+}
+
 double Atmosphere::temperature_at_geopotential(double h) const {
   const int i = layer_index(h);
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
@@ -147,6 +161,9 @@ AirState Atmosphere::at(double z) const {
   a.pressure_Pa = std::exp(log_pressure_in_layer(i, a.geopotential_altitude_m));
   a.temperature_K = temperature_at_geopotential(a.geopotential_altitude_m);
   a.density_kgpm3 = a.pressure_Pa / (air_gas_constant_JpkgK * a.temperature_K);
+  // dP/dZ = P*d(ln P)/dX*dX/dZ with dX/dZ = (R/(R+Z))^2.
+  const double r = earth_radius_m / (earth_radius_m + z);
+  a.pressure_gradient_Pa_per_m = a.pressure_Pa * log_pressure_slope_in_layer(i, a.geopotential_altitude_m) * r * r;
   a.viscosity_Pa_s = air_viscosity_Pa_s(a.temperature_K);
   a.conductivity_WpmK = air_conductivity_WpmK(a.temperature_K);
   // VIRON: TI = TIR1, or TIRO + DTI*(X - E(1,1)) below the tropopause.

@@ -147,7 +147,7 @@ StateVector FlightModel::initial_state() const {
   y[kGasMass] = v0 * air.pressure_Pa / (gas.gas_constant_JpkgK * air.temperature_K);
   y[kGasTemperature] = air.temperature_K;
   y[kVolume] = v0;
-  y[kGasPressure] = air.pressure_Pa;
+  y[kOverpressure] = 0.0;  // Pg = Pa
   y[kVentedGas] = 0.0;
   return y;
 }
@@ -183,9 +183,12 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   const double tg = y[kGasTemperature];
   const double volume = y[kVolume];
 
-  const AirState air = atmosphere_.at(z);
+  if (!(air_cache_.altitude_m == z)) air_cache_ = {z, atmosphere_.at(z)};
+  const AirState& air = air_cache_.air;
   const double vt = max_volume_m3(y[kSuspendedMass]);
-  const EnvelopeState env = envelope_.state(volume, vt);
+  if (!(envelope_cache_.volume_m3 == volume && envelope_cache_.max_volume_m3 == vt))
+    envelope_cache_ = {volume, vt, envelope_.state(volume, vt)};
+  const EnvelopeState& env = envelope_cache_.state;
   const BubbleGeometry& bubble = env.bubble;
   const double gas_density = wg / volume;
 
@@ -199,7 +202,13 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   // PG = DH*BE, the differential pressure at the apex.
   const double apex_differential = bubble.bubble_height_m * specific_lift * g0;
 
-  const double qa = clock_.cos_zenith(t);
+  if (!(sun_cache_.time_s == t && sun_cache_.altitude_m == z)) {
+    const double cos_zenith = clock_.cos_zenith(t);
+    sun_cache_ = {t, z, cos_zenith,
+                  solar_environment(cos_zenith, z, air.pressure_Pa, launch_pressure_Pa_, albedo_, atmosphere_,
+                                    solar_options_)};
+  }
+  const double qa = sun_cache_.cos_zenith;
   PerturbationContext ctx{t,  z,   v,     air.density_kgpm3, wg, volume, env.fractional_volume, 0.0, 0.0, qa,
                           mode.launched, mode.full};
   double air_w = 0.0;
@@ -227,8 +236,7 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   // Eq. (3): D[Z] = v.
   dy[kAltitude] = mode.launched ? v : 0.0;
 
-  const SolarEnvironment sun =
-      solar_environment(qa, z, air.pressure_Pa, launch_pressure_Pa_, albedo_, atmosphere_, solar_options_);
+  const SolarEnvironment& sun = sun_cache_.sun;
   const HeatInputs heat_in{tg,
                            tf,
                            gas_density,
@@ -275,11 +283,11 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
     // Eq. (7): D[V] = V*{D[Wg]/Wg + D[Tg]/Tg + v/(RA*Ta)}.
     dy[kVolume] = volume * (dy[kGasMass] / wg + dy[kGasTemperature] / tg +
                             g_hydro * dy[kAltitude] / (r_air * air.temperature_K));
-    // Eq. (8): D[Pg] = -SW*v.
-    dy[kGasPressure] = -air.density_kgpm3 * g_hydro * dy[kAltitude];
+    // Eq. (8): D[Pg] = -SW*v, less the air's D[Pa] = dPa/dZ*v.
+    dy[kOverpressure] = -air.density_kgpm3 * g_hydro * dy[kAltitude] - air.pressure_gradient_Pa_per_m * dy[kAltitude];
   } else {
-    const double pg = y[kGasPressure];
-    duct_flow = duct_flow_m3ps(scenario_.balloon.duct_area_m2, pg - air.pressure_Pa, gas_density);
+    const double pg = air.pressure_Pa + y[kOverpressure];
+    duct_flow = duct_flow_m3ps(scenario_.balloon.duct_area_m2, y[kOverpressure], gas_density);
     // Eq. (5a): D[Wg] = -(VV + VD)*SWG.
     dy[kGasMass] = -(valve_flow + duct_flow) * gas_density - gas_loss;
     // Eq. (6a): D[Tg] = (-Q1 - Q7 + Q8 + Q9 - Q10 + Q11 - Pg*D[Wg]/SWG)/(Wg*CV); FROUDE uses PE for Pg.
@@ -288,8 +296,9 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
     dy[kGasTemperature] = (gas_heat + flow_work) / (wg * gas.cv_JpkgK);
     // Eq. (7a): D[V] = 0.
     dy[kVolume] = 0.0;
-    // Eq. (8a): D[Pg] = Pg*(D[Wg]/Wg + D[Tg]/Tg).
-    dy[kGasPressure] = pg * (dy[kGasMass] / wg + dy[kGasTemperature] / tg);
+    // Eq. (8a): D[Pg] = Pg*(D[Wg]/Wg + D[Tg]/Tg), less the air's D[Pa] = dPa/dZ*v.
+    dy[kOverpressure] = pg * (dy[kGasMass] / wg + dy[kGasTemperature] / tg) -
+                        air.pressure_gradient_Pa_per_m * dy[kAltitude];
   }
   dy[kVentedGas] = -dy[kGasMass];
 

@@ -25,10 +25,10 @@ const char* event_name(FlightEvent::Kind kind) {
   return "event";
 }
 
-IntegratorOptions<kStateSize> integrator_options(const FlightModel& model) {
+FlightIntegratorOptions integrator_options(const FlightModel& model) {
   const Scenario& s = model.scenario();
   const StateVector y0 = model.initial_state();
-  IntegratorOptions<kStateSize> o;
+  FlightIntegratorOptions o;
   o.relative_tolerance = s.integration.relative_tolerance;
   // Error scales: the altitude the balloon reaches hinges on the gas
   // temperature (1 K is about 0.5 % of the lift), so temperatures, speed and
@@ -42,16 +42,19 @@ IntegratorOptions<kStateSize> integrator_options(const FlightModel& model) {
   scale[kGasMass] = y0[kGasMass];
   scale[kGasTemperature] = 1.0;
   scale[kVolume] = y0[kVolume];
-  scale[kGasPressure] = 1e3;
+  // Pa, the apex differential pressure at float: the ducts vent on hundredths
+  // of a pascal, which an error scale of the gas pressure (1000 Pa) would drown.
+  scale[kOverpressure] = 10.0;
   scale[kVentedGas] = y0[kGasMass];
   weight[kVelocity] = weight[kAltitude] = weight[kFilmTemperature] = weight[kGasTemperature] = 0.0;
+  weight[kOverpressure] = 0.0;
   o.relative_weight = weight;
   o.absolute_tolerance = o.relative_tolerance * scale;
-  // The stiff couplings: drag on the velocity, duct flow on the gas pressure.
   // The Jacobian columns that matter: the stiff drag on the velocity, the
   // buoyancy loop through altitude and volume, the gas-film heat exchange and
-  // the duct flow on the gas pressure.
-  o.jacobian_columns = {kVelocity, kAltitude, kFilmTemperature, kGasTemperature, kVolume, kGasPressure};
+  // the duct flow on the overpressure. The masses change only with ballast,
+  // the valve or leaks, whose couplings are slow.
+  o.jacobian_columns = {kVelocity, kAltitude, kFilmTemperature, kGasTemperature, kVolume, kOverpressure};
   return o;
 }
 
@@ -60,7 +63,6 @@ namespace {
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr double ascent_window_start_s = 120.0;
 
-// A condition on the state that starts something when it becomes true.
 // A condition on the state that starts something when it becomes true:
 // g(t, y) of kind `id` (TriggerId below), with a parameter.
 struct Trigger {
@@ -68,6 +70,23 @@ struct Trigger {
   bool rising;   // fires when g > 0 (rising) or g < 0 (falling)
   double param;
   bool on(double value) const { return rising ? value > 0.0 : value < 0.0; }
+};
+
+// Trigger values g at one time, so that the next step need not recompute them.
+struct TriggerValues {
+  struct Value {
+    int id;
+    double param;
+    double g;
+  };
+  long restarts = -1;
+  double t = 0.0;
+  std::vector<Value> values;
+  const double* find(const Trigger& tr) const {
+    for (const Value& v : values)
+      if (v.id == tr.id && v.param == tr.param) return &v.g;
+    return nullptr;
+  }
 };
 
 // The integrated system: the model's derivatives in the current mode.
@@ -127,7 +146,7 @@ class FlightRun::Impl {
     summary_.initial_gas_mass_kg = y[kGasMass];
     summary_.max_altitude_m = y[kAltitude];
     build_samples(t);
-    integrator_.reset(t, y);
+    restart(t, y);
     emit_samples_through(t, /*from_dense=*/false);
     if (mode_.launched) on_release(t);
   }
@@ -149,10 +168,18 @@ class FlightRun::Impl {
       double t_event = std::numeric_limits<double>::infinity();
       int which = -1;
       const std::vector<Trigger>& triggers = armed_triggers(t_start);
+      // The values at the step's start are those at the last step's end unless
+      // the flight was restarted (a mode change or a jump of the state) since.
+      const bool reuse = previous_.restarts == integrator_.restarts() && previous_.t == t_start;
+      current_.restarts = integrator_.restarts();
+      current_.t = t_end;
+      current_.values.clear();
       for (std::size_t k = 0; k < triggers.size(); ++k) {
         const Trigger& tr = triggers[k];
         const double g_end = evaluate(tr, t_end, integrator_.y());
-        const double g_start = evaluate(tr, t_start, integrator_.dense(t_start));
+        current_.values.push_back({tr.id, tr.param, g_end});
+        const double* cached = reuse ? previous_.find(tr) : nullptr;
+        const double g_start = cached ? *cached : evaluate(tr, t_start, integrator_.dense(t_start));
         double te;
         if (tr.on(g_start)) te = t_start;
         else if (tr.on(g_end)) {
@@ -166,6 +193,7 @@ class FlightRun::Impl {
           which = static_cast<int>(k);
         }
       }
+      std::swap(previous_, current_);
       if (which < 0) {
         // Rows exactly at a time event (release, a command) show the state after it.
         emit_samples_before(t_end);
@@ -178,7 +206,7 @@ class FlightRun::Impl {
       StateVector ye = integrator_.dense(t_event);
       track(t_event, ye);
       const bool stop = fire(triggers[static_cast<std::size_t>(which)].id, t_event, ye);
-      integrator_.reset(t_event, ye);
+      restart(t_event, ye);
       if (stop) finished_ = true;
     }
   }
@@ -236,7 +264,7 @@ class FlightRun::Impl {
     window_started_ = p.window_started;
     finished_ = p.finished;
     termination_ = p.termination;
-    integrator_.reset(p.t, p.y);
+    restart(p.t, p.y);
     integrator_.set_step_size(p.step_size);
   }
 
@@ -248,6 +276,23 @@ class FlightRun::Impl {
 
  private:
   enum class TriggerId { full, slack, convection, ballast_end, stop_altitude, landed, ceiling, control_base };
+
+  // Restarts the integrator at (t, y) after a mode change or a jump of the
+  // state. The slack balloon's smooth flight suits Rodas4, whose steps in the
+  // ascent are minutes long. The full balloon oscillates at float while its
+  // ducts vent: there Rodas4, which needs a fresh Jacobian each step, costs
+  // more than ROS34PW2, whose W-method order holds with a lagged one. (On the
+  // default flight, Rodas4 throughout takes twice as long; ROS34PW2 throughout
+  // leaves the ascent a hundred times less accurate at the same tolerance.)
+  void restart(double t, const StateVector& y) {
+    integrator_.set_method(mode_.full ? RosenbrockMethod::ros34pw2 : RosenbrockMethod::rodas4);
+    // Nothing depends on the overpressure of a slack balloon (Eq. 8), and the
+    // volume of a full one does not change (Eq. 7a): those columns vanish.
+    std::array<bool, kStateSize> zero{};
+    zero[mode_.full ? kVolume : kOverpressure] = true;
+    integrator_.set_zero_columns(zero);
+    integrator_.reset(t, y);
+  }
 
   void build_samples(double t0) {
     if (!options_.record) return;
@@ -291,9 +336,9 @@ class FlightRun::Impl {
       Diagnostics d{};
       StateVector dy;
       model_.derivatives(t, y, mode_, dy, &d);
-      trajectory_.append(t, y, mode_, &d, payload_);
+      trajectory_.append(t, y, mode_, &d, payload_, d.air.pressure_Pa);
     } else {
-      trajectory_.append(t, y, mode_, nullptr, payload_);
+      trajectory_.append(t, y, mode_, nullptr, payload_, model_.ambient_pressure_Pa(y[kAltitude]));
     }
     track(t, y);
   }
@@ -317,7 +362,7 @@ class FlightRun::Impl {
       mode_.valve_open = false;
       valve_close_at_ = -1.0;
       record_event(FlightEvent::Kind::valve_close, t, integrator_.y());
-      integrator_.reset(t, integrator_.y());
+      restart(t, integrator_.y());
     }
     if (t >= stop_time_) {
       finish_with("stop_time", FlightEvent::Kind::stop_time, t, integrator_.y());
@@ -337,7 +382,7 @@ class FlightRun::Impl {
     mode_.free_convection = model_.convection_switch(t, integrator_.y(), true) < 0.0;
     released_ = true;
     record_event(FlightEvent::Kind::release, t, integrator_.y());
-    integrator_.reset(t, integrator_.y());
+    restart(t, integrator_.y());
     integrator_.set_step_size(0.5);
   }
 
@@ -357,7 +402,7 @@ class FlightRun::Impl {
       valve_close_at_ = std::max(valve_close_at_, t + c.duration_s);
       record_event(FlightEvent::Kind::valve_open, t, y, "for " + format_number(c.duration_s) + " s");
     }
-    integrator_.reset(t, y);
+    restart(t, y);
   }
 
   // The triggers that can fire in a step starting at t_start.
@@ -390,12 +435,16 @@ class FlightRun::Impl {
         // Venting ends when the gas pressure falls below ambient (oracle README
         // F1) and a slack bubble would shrink: at the ceiling, where both
         // vanish together, this keeps the balloon from flickering in and out.
+        // While the gas is above ambient only the sign matters (g > 0) and the
+        // slack derivatives are not needed; the roots stay those of the max.
+        const double pa = model_.ambient_pressure_Pa(y[kAltitude]);
+        const double overpressure = y[kOverpressure] / pa;
+        if (overpressure > 0.0) return overpressure;
         FlightMode slack = mode_;
         slack.full = false;
         StateVector dy;
         model_.derivatives(t, y, slack, dy);
-        const double pa = model_.ambient_pressure_Pa(y[kAltitude]);
-        return std::max((y[kGasPressure] - pa) / pa, dy[kVolume] / y[kVolume]);
+        return std::max(overpressure, dy[kVolume] / y[kVolume]);
       }
       case TriggerId::ballast_end: return y[kSuspendedMass] - tr.param - 1e-9;
       case TriggerId::stop_altitude: return y[kAltitude] - tr.param;
@@ -417,7 +466,7 @@ class FlightRun::Impl {
         // The volume is pinned at VT and the gas pressure, which in the slack
         // state only follows the air, starts from ambient (oracle README F2).
         y[kVolume] = model_.max_volume_m3(y[kSuspendedMass]);
-        y[kGasPressure] = model_.ambient_pressure_Pa(y[kAltitude]);
+        y[kOverpressure] = 0.0;
         armed_after_ = t + hysteresis_s;
         record_event(FlightEvent::Kind::full, t, y);
         if (!summary_.time_to_float_s) set_float(t, y);
@@ -449,7 +498,7 @@ class FlightRun::Impl {
       case TriggerId::control_base: break;
     }
     PendingControl& pc = controls_[static_cast<std::size_t>(id - static_cast<int>(TriggerId::control_base))];
-    integrator_.reset(t, y);
+    restart(t, y);
     start_control(pc, t);
     y = integrator_.y();
     return false;
@@ -492,8 +541,9 @@ class FlightRun::Impl {
   SimulationOptions options_;
   Trajectory trajectory_;
   FlightMode mode_;
-  RosenbrockW<kStateSize, FlightSystem> integrator_;
+  Rosenbrock<kStateSize, kJacobianColumns, FlightSystem> integrator_;
   std::vector<Trigger> armed_;
+  TriggerValues previous_, current_;  // trigger values at the end of the last step, and of this one
   std::vector<double> samples_;
   std::size_t next_sample_ = 0;
   std::vector<PendingControl> controls_;

@@ -92,7 +92,7 @@ const std::vector<double>& Trajectory::column(std::string_view id) const {
 }
 
 void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, const Diagnostics* d,
-                        double payload_mass_kg) {
+                        double payload_mass_kg, double air_pressure_Pa) {
   auto put = [this](Channel c, double v) { columns_[static_cast<int>(c)].push_back(v); };
   put(Channel::time_s, t);
   put(Channel::phase, mode.launched ? 1.0 : 0.0);
@@ -106,7 +106,7 @@ void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, 
   put(Channel::ballast_kg, y[kSuspendedMass] - payload_mass_kg);
   put(Channel::venting, mode.full ? 1.0 : 0.0);
   put(Channel::valve_open, mode.valve_open ? 1.0 : 0.0);
-  put(Channel::gas_pressure_Pa, y[kGasPressure]);
+  put(Channel::gas_pressure_Pa, air_pressure_Pa + y[kOverpressure]);
   if (!diagnostics_ || d == nullptr) return;
   put(Channel::air_temperature_K, d->air.temperature_K);
   put(Channel::superheat_K, y[kGasTemperature] - d->air.temperature_K);
@@ -117,7 +117,7 @@ void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, 
   put(Channel::froude_number, d->froude_number);
   for (int i = 0; i < 11; ++i) columns_[static_cast<int>(Channel::q1_W) + i].push_back(d->heat.q[static_cast<std::size_t>(i)]);
   put(Channel::air_pressure_Pa, d->air.pressure_Pa);
-  put(Channel::overpressure_Pa, y[kGasPressure] - d->air.pressure_Pa);
+  put(Channel::overpressure_Pa, y[kOverpressure]);
   put(Channel::air_density_kgpm3, d->air.density_kgpm3);
   put(Channel::gas_density_kgpm3, d->gas_density_kgpm3);
   put(Channel::diameter_m, d->envelope.bubble.diameter_m);

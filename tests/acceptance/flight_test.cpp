@@ -91,7 +91,7 @@ TEST(Integration, HeatTermsCloseTheFilmAndGasEnergyEquations) {
     y[kGasMass] = tr.column(Channel::gas_mass_kg)[i];
     y[kGasTemperature] = tr.column(Channel::gas_temperature_K)[i];
     y[kVolume] = tr.column(Channel::volume_m3)[i];
-    y[kGasPressure] = tr.column(Channel::gas_pressure_Pa)[i];
+    y[kOverpressure] = tr.column(Channel::overpressure_Pa)[i];
     y[kVentedGas] = tr.column(Channel::vented_gas_kg)[i];
     FlightMode mode;
     mode.launched = true;

@@ -82,6 +82,23 @@ TEST(Atmosphere, IsothermalLayerIsExponential) {
               1e-6);
 }
 
+TEST(Atmosphere, PressureGradientIsTheSlopeOfThePressure) {
+  // dP/dZ in geometric altitude, in lapse-rate layers, an isothermal one
+  // (11-20 km) and above the last level, against a central difference.
+  const Atmosphere a = Atmosphere::us_standard_1962();
+  for (double z : {500.0, 8000.0, 15000.0, 25000.0, 32500.0, 45000.0, 95000.0}) {
+    const double dz = 0.5;
+    const double numeric = (a.pressure_Pa(z + dz) - a.pressure_Pa(z - dz)) / (2.0 * dz);
+    EXPECT_NEAR(a.at(z).pressure_gradient_Pa_per_m, numeric, 1e-7 * std::abs(numeric)) << "z = " << z << " m";
+  }
+  // Hydrostatic balance: dP/dZ = -rho*g(Z), g falling as (R/(R+Z))^2, to the
+  // 7e-7 by which VIRON's CC = 34.163195 K/km differs from g0/R.
+  const AirState air = a.at(30000.0);
+  const double r = earth_radius_m / (earth_radius_m + 30000.0);
+  EXPECT_NEAR(air.pressure_gradient_Pa_per_m, -air.density_kgpm3 * 9.80665 * r * r,
+              1e-6 * std::abs(air.pressure_gradient_Pa_per_m));
+}
+
 TEST(Atmosphere, ReferencePressureCanBePinnedAtTheLaunchSite) {
   const Atmosphere standard = Atmosphere::us_standard_1962();
   const double h = 1250.0;

@@ -14,30 +14,21 @@ const oracle = (name) => readFileSync(join(repository, 'tests/fixtures/oracle', 
 // Both builds run the same C++ on IEEE doubles, but with different C
 // libraries (glibc natively, musl in wasm) whose exp/pow/sin differ in the
 // last bit now and then. Each value must satisfy
-//   |a - b| <= tolerance * max(|a|, |b|, S)
-// where the floor S is the largest magnitude of the column in the native run,
-// so that values passing through zero (ascent rate at float, heat flows,
-// drag, overpressure) are held to a fraction of their column's scale rather
-// than of themselves. A difference of two large terms is held to the scale of
-// its terms: overpressure (gas - air pressure) to the gas pressure's,
-// superheat (gas - air temperature) to the gas temperature's.
-// The tolerance is 1e-9 up to float (the first fill; measured worst 3e-11,
-// the Froude number). Afterwards the envelope switches between full and slack
-// again and again, with venting; there a last-bit difference sooner or later
-// flips one discrete decision of the adaptive integrator (a step accepted or
-// rejected, an event bracketed one step earlier), and from then on the two
-// runs are two solutions of the same equations, each within the integration
-// tolerance (relative_tolerance 1e-6) of the truth. Their states then differ
-// by about that much (measured: vented gas 4.9e-6, velocity 1.1e-5 of its
-// column's scale), and the heat terms, which are powers of small temperature
-// differences, by a few times more (Q1 3.3e-5), so after float every column
-// is held to 1e-4 of its scale. The duct and valve flows are not held there:
-// each is the square root of an overpressure of a few pascals, so they
-// amplify a state difference a thousandfold (measured 2.2e-4 of the column);
-// their integral, the vented gas, is.
-const ascentTolerance = 1e-9;
-const floatTolerance = 1e-4;
-const afterFloatUnchecked = new Set(['duct_flow_m3ps', 'valve_flow_m3ps']);
+//   |a - b| <= 1e-9 * max(|a|, |b|, S)
+// over the whole 3 hours, where the floor S is the largest magnitude of the
+// column in the native run, so that values passing through zero (ascent rate
+// at float, heat flows, drag) are held to a fraction of their column's scale
+// rather than of themselves. Two columns take another column's scale:
+// superheat (gas less air temperature) the gas temperature's, and the
+// overpressure the gas pressure's: the ducts' flow balance settles at a few
+// hundredths of a pascal, and a last-bit difference in the heat terms moves
+// it by about 1e-9 of its own range (measured 1.3e-9).
+// The last bits cannot change a step: the step sizes are rounded to 32 values
+// per octave and the Jacobian is formed with differences of 1e-6 of each
+// component, so that its rounding noise (1e-10 relative) stays far below the
+// integrator's decisions. Measured worst, over float and the full/slack
+// cycles: 2.3e-10 (the Froude number, 380 s after release).
+const tolerance = 1e-9;
 const scaleColumn = { overpressure_Pa: 'gas_pressure_Pa', superheat_K: 'gas_temperature_K' };
 
 function parseCsv(text) {
@@ -50,16 +41,12 @@ function parseCsv(text) {
 
 const largestMagnitude = (values) => values.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
 
-// The row where a column departs most from the native one, as a multiple of
-// the tolerance at that time.
-function worstMismatch(id, native, wasm, floatTime_s) {
+// The row where a column departs most from the native one, as a multiple of the tolerance.
+function worstMismatch(id, native, wasm) {
   const floor = largestMagnitude(native[scaleColumn[id] ?? id]);
   let worst = { id, row: -1, ratio: 0 };
   native[id].forEach((a, row) => {
     const b = wasm[id][row];
-    const beforeFloat = native.time_s[row] <= floatTime_s;
-    if (!beforeFloat && afterFloatUnchecked.has(id)) return;
-    const tolerance = beforeFloat ? ascentTolerance : floatTolerance;
     const scale = Math.max(Math.abs(a), Math.abs(b), floor);
     const ratio = scale === 0 ? 0 : Math.abs(a - b) / scale / tolerance;
     if (!(ratio <= worst.ratio)) worst = { id, row, time_s: native.time_s[row], native: a, wasm: b, ratio };
@@ -97,21 +84,22 @@ describe('the default flight', () => {
       expect(common.length).toBe(Object.keys(native).length);
       expect(result.columns.time_s.length).toBe(native.time_s.length);
       const mismatches = common
-        .map((id) => worstMismatch(id, native, result.columns, nativeSummary.time_to_float_s ?? Infinity))
+        .map((id) => worstMismatch(id, native, result.columns))
         .filter((m) => m.ratio > 1);
       expect(mismatches).toEqual([]);
 
       expect(result.summary.termination).toBe(nativeSummary.termination);
       expect(result.summary.events.map((e) => e.kind)).toEqual(nativeSummary.events.map((e) => e.kind));
-      for (const [key, tolerance] of [
-        ['time_to_float_s', ascentTolerance],
-        ['float_altitude_m', ascentTolerance],
-        ['max_altitude_m', floatTolerance],
-        ['final_altitude_m', floatTolerance],
-      ])
+      for (const key of ['time_to_float_s', 'float_altitude_m', 'max_altitude_m', 'final_altitude_m', 'gas_vented_kg'])
         expect(Math.abs(result.summary[key] - nativeSummary[key]), key).toBeLessThanOrEqual(
           tolerance * Math.abs(nativeSummary[key]),
         );
+      // The events happen at the same times.
+      result.summary.events.forEach((e, i) =>
+        expect(Math.abs(e.time_s - nativeSummary.events[i].time_s), e.kind).toBeLessThanOrEqual(
+          tolerance * Math.max(1, Math.abs(nativeSummary.events[i].time_s)),
+        ),
+      );
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

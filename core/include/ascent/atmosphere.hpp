@@ -38,6 +38,7 @@ struct AirState {
   double temperature_K;
   double pressure_Pa;
   double density_kgpm3;
+  double pressure_gradient_Pa_per_m;  // dP/dZ in geometric altitude, the slope of VIRON's pressure
   double viscosity_Pa_s;
   double conductivity_WpmK;
   double ir_temperature_K;  // VIRON's TI: equilibrium radiation temperature
@@ -74,6 +75,7 @@ class Atmosphere {
  private:
   int layer_index(double geopotential_m) const;
   double log_pressure_in_layer(int i, double geopotential_m) const;
+  double log_pressure_slope_in_layer(int i, double geopotential_m) const;
 
   std::vector<SoundingLevel> levels_;
   std::vector<double> log_pressure_;  // ln(Pa) at each level

@@ -4,6 +4,7 @@
 // integration: validated, with its atmosphere, envelope and sun built.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -18,7 +19,10 @@
 
 namespace ascent {
 
-// The seed's Y(1..8) plus the vented-gas tally.
+// The seed's Y(1..8) plus the vented-gas tally. The gas pressure Pg is carried
+// as its excess over the air's pressure at the balloon, Pg - Pa(Z): at float
+// the ducts vent on a few hundredths of a pascal out of a thousand, which an
+// absolute Pg would hold only to its relative tolerance.
 enum StateIndex : int {
   kVelocity = 0,       // v, m/s (Eq. 1)
   kSuspendedMass,      // W, payload + ballast, kg (Eq. 2)
@@ -27,7 +31,7 @@ enum StateIndex : int {
   kGasMass,            // Wg, kg (Eqs. 5, 5a)
   kGasTemperature,     // Tg, K (Eqs. 6, 6a)
   kVolume,             // V, m^3 (Eqs. 7, 7a)
-  kGasPressure,        // Pg, Pa (Eqs. 8, 8a)
+  kOverpressure,       // Pg - Pa(Z), Pa: Eqs. (8, 8a) less the air's change (see below)
   kVentedGas,          // gas that has left through ducts, valve or leaks, kg
   kStateSize
 };
@@ -101,9 +105,29 @@ class FlightModel {
   double albedo_;
   double launch_pressure_Pa_;   // PO, pressure at the launch site
   std::vector<std::shared_ptr<const Perturbation>> perturbations_;
-  // One-entry cache of VT (a FlightModel is used by one thread at a time).
+  // One-entry caches (a FlightModel is used by one thread at a time): VT, and
+  // what the last evaluation computed from the altitude, the volume and the
+  // time, which the integrator's Jacobian columns perturb one at a time.
   mutable double cached_suspended_kg_ = -1.0;
   mutable double cached_max_volume_m3_ = 0.0;
+  struct AirCache {
+    double altitude_m = std::numeric_limits<double>::quiet_NaN();
+    AirState air;
+  };
+  struct EnvelopeCache {
+    double volume_m3 = std::numeric_limits<double>::quiet_NaN();
+    double max_volume_m3 = std::numeric_limits<double>::quiet_NaN();
+    EnvelopeState state;
+  };
+  struct SunCache {
+    double time_s = std::numeric_limits<double>::quiet_NaN();
+    double altitude_m = std::numeric_limits<double>::quiet_NaN();
+    double cos_zenith = 0.0;
+    SolarEnvironment sun;
+  };
+  mutable AirCache air_cache_;
+  mutable EnvelopeCache envelope_cache_;
+  mutable SunCache sun_cache_;
 };
 
 // The atmosphere a scenario describes, pinned to the launch-site pressure when one is given.

@@ -1,12 +1,19 @@
-// Adaptive, error-controlled integration of the flight equations: the
-// Rosenbrock-W method ROS34PW2 (Rang and Angermann 2005; 4 stages, order 3,
-// embedded order 2, L-stable), which stays stable on the stiff velocity
-// equation with a Jacobian approximated only in its stiff columns, plus a
-// cubic Hermite dense output for sampling and event location.
+// Adaptive, error-controlled integration of the flight equations by one of two
+// linearly implicit (Rosenbrock) methods, which stay stable on the stiff film,
+// velocity and duct-flow equations with a Jacobian formed only in its stiff
+// columns, plus a cubic Hermite dense output for sampling and event location:
+// - Rodas4 (Hairer and Wanner 1996, Section IV.7; 6 stages, order 4, embedded
+//   order 3, stiffly accurate), with the Jacobian and df/dt formed every step:
+//   on a smooth solution it takes steps of minutes;
+// - ROS34PW2 (Rang and Angermann 2005; 4 stages, order 3, embedded order 2,
+//   L-stable), a W-method that keeps its order with a lagged Jacobian: where
+//   the Jacobian changes faster than a step (a duct law near zero flow) it
+//   costs a third of Rodas4's evaluations per step.
 #pragma once
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,7 +22,10 @@
 
 namespace ascent {
 
-template <int N>
+// N state components, of which the F in jacobian_columns have their Jacobian
+// columns formed. The others are taken as zero, which a W-method allows;
+// Rodas4 then keeps its order only while those components do not change.
+template <int N, int F = N>
 struct IntegratorOptions {
   using Vec = Eigen::Matrix<double, N, 1>;
   double relative_tolerance = 1e-6;
@@ -25,9 +35,11 @@ struct IntegratorOptions {
   double initial_step_s = 0.5;
   double max_step_s = 300.0;
   double min_step_s = 1e-7;
-  std::vector<int> jacobian_columns;  // state components whose Jacobian columns are formed
+  std::array<int, F> jacobian_columns{};  // distinct state components whose Jacobian columns are formed
   int jacobian_reuse_steps = 8;       // a W-method tolerates a lagged Jacobian
 };
+
+enum class RosenbrockMethod { rodas4, ros34pw2 };
 
 struct IntegratorStats {
   long accepted = 0;
@@ -52,7 +64,26 @@ struct Ros34pw2 {
                                                   5.0000000000000000e-01, 2.1793326075422950e-01};
 };
 
-// Rounds a step size down to 16 values per octave, so that the step sequence
+// Rodas4 coefficients, Hairer and Wanner (1996), in the form of their RODAS
+// code: W = I/(h*gamma) - J, stages k_i = W^-1 (f(y + sum a_ij k_j) +
+// sum c_ij k_j / h + d_i h df/dt), y1 = y + k1..k6 summed through the last two
+// stages (stiffly accurate), error estimate k6.
+struct Rodas4Tableau {
+  static constexpr double gamma = 0.25;
+  static constexpr double a21 = 1.544000000000000, a31 = 0.9466785280815826, a32 = 0.2557011698983284,
+                          a41 = 3.314825187068521, a42 = 2.896124015972201, a43 = 0.9986419139977817,
+                          a51 = 1.221224509226641, a52 = 6.019134481288629, a53 = 12.53708332932087,
+                          a54 = -0.6878860361058950;
+  static constexpr double c21 = -5.668800000000000, c31 = -2.430093356833875, c32 = -0.2063599157091915,
+                          c41 = -0.1073529058151375, c42 = -9.594562251023355, c43 = -20.47028614809616,
+                          c51 = 7.496443313967647, c52 = -10.24680431464352, c53 = -33.99990352819905,
+                          c54 = 11.70890893206160, c61 = 8.083246795921522, c62 = -7.981132988064893,
+                          c63 = -31.52159432874371, c64 = 16.31930543123136, c65 = -6.058818238834054;
+  static constexpr double t2 = 0.386, t3 = 0.21, t4 = 0.63;  // stage times (the c_i of the tableau)
+  static constexpr double d1 = 0.25, d2 = -0.1043, d3 = 0.1035, d4 = -0.0362;
+};
+
+// Rounds a step size down to 32 values per octave, so that the step sequence
 // does not change with the last bits of the arithmetic (native and WASM agree).
 inline double quantize_step(double h) {
   int exponent = 0;
@@ -60,62 +91,94 @@ inline double quantize_step(double h) {
   return std::ldexp(std::floor(mantissa * 32.0) / 32.0, exponent);
 }
 
-// LU factorisation with partial pivoting of a small fixed-size matrix;
-// Eigen's general kernels cost more than the arithmetic at this size.
-template <int N>
-class SmallLu {
+// The inverse of the iteration matrix M = I - c*J for a Jacobian J that is
+// nonzero only in the F columns `formed`. In the order (formed, rest)
+// M = [A, 0; -c*J_rf, I] with A = I - c*J_ff, so only A is factorised (LU with
+// partial pivoting) and M^-1 = [A^-1, 0; c*J_rf*A^-1, I]: each stage of a step
+// then costs one matrix-vector product. Sizes are fixed at compile time, so
+// the loops unroll; Eigen's general kernels cost more at this size.
+template <int N, int F>
+class IterationInverse {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  explicit SmallLu(const Mat& m) : a_(m) {
-    for (int k = 0; k < N; ++k) {
+  IterationInverse(const Mat& jac, double c, const std::array<int, F>& formed, const std::array<int, N - F>& rest) {
+    double a[F][F];
+    int perm[F];
+    for (int i = 0; i < F; ++i)
+      for (int j = 0; j < F; ++j) a[i][j] = (i == j ? 1.0 : 0.0) - c * jac(formed[i], formed[j]);
+    for (int k = 0; k < F; ++k) {
       int p = k;
-      for (int i = k + 1; i < N; ++i)
-        if (std::abs(a_(i, k)) > std::abs(a_(p, k))) p = i;
-      perm_[k] = p;
-      if (p != k) a_.row(k).swap(a_.row(p));
-      const double pivot = a_(k, k);
-      if (pivot == 0.0) continue;
-      for (int i = k + 1; i < N; ++i) {
-        const double f = a_(i, k) / pivot;
-        a_(i, k) = f;
-        if (f != 0.0)
-          for (int j = k + 1; j < N; ++j) a_(i, j) -= f * a_(k, j);
+      for (int i = k + 1; i < F; ++i)
+        if (std::abs(a[i][k]) > std::abs(a[p][k])) p = i;
+      perm[k] = p;
+      if (p != k)
+        for (int j = 0; j < F; ++j) std::swap(a[k][j], a[p][j]);
+      const double pivot = a[k][k];
+      for (int i = k + 1; i < F; ++i) {
+        const double f = pivot != 0.0 ? a[i][k] / pivot : 0.0;
+        a[i][k] = f;
+        for (int j = k + 1; j < F; ++j) a[i][j] -= f * a[k][j];
       }
     }
+    // A^-1 column by column from the factors.
+    double x[F][F];
+    for (int i = 0; i < F; ++i)
+      for (int col = 0; col < F; ++col) x[i][col] = i == col ? 1.0 : 0.0;
+    for (int k = 0; k < F; ++k)
+      if (perm[k] != k)
+        for (int col = 0; col < F; ++col) std::swap(x[k][col], x[perm[k]][col]);
+    for (int i = 1; i < F; ++i)
+      for (int j = 0; j < i; ++j)
+        for (int col = 0; col < F; ++col) x[i][col] -= a[i][j] * x[j][col];
+    for (int i = F - 1; i >= 0; --i) {
+      for (int j = i + 1; j < F; ++j)
+        for (int col = 0; col < F; ++col) x[i][col] -= a[i][j] * x[j][col];
+      const double d = 1.0 / a[i][i];
+      for (int col = 0; col < F; ++col) x[i][col] *= d;
+    }
+    inverse_.setIdentity();
+    for (int i = 0; i < F; ++i)
+      for (int col = 0; col < F; ++col) inverse_(formed[i], formed[col]) = x[i][col];
+    for (int r = 0; r < N - F; ++r)
+      for (int col = 0; col < F; ++col) {
+        double sum = 0.0;
+        for (int i = 0; i < F; ++i) sum += jac(rest[r], formed[i]) * x[i][col];
+        inverse_(rest[r], formed[col]) = c * sum;
+      }
   }
 
-  Vec solve(const Vec& b) const {
-    Vec x = b;
-    for (int k = 0; k < N; ++k) std::swap(x[k], x[perm_[k]]);
-    for (int i = 1; i < N; ++i)
-      for (int j = 0; j < i; ++j) x[i] -= a_(i, j) * x[j];
-    for (int i = N - 1; i >= 0; --i) {
-      for (int j = i + 1; j < N; ++j) x[i] -= a_(i, j) * x[j];
-      x[i] /= a_(i, i);
-    }
-    return x;
-  }
+  // x = M^-1 b.
+  Vec solve(const Vec& b) const { return inverse_.lazyProduct(b); }
 
  private:
-  Mat a_;
-  std::array<int, N> perm_{};
+  Mat inverse_;
 };
 
 // System: callable as sys(t, y, dy) with Eigen vectors of size N.
-template <int N, class System>
-class RosenbrockW {
+template <int N, int F, class System>
+class Rosenbrock {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  RosenbrockW(System system, const IntegratorOptions<N>& options) : sys_(std::move(system)), o_(options) {
+  Rosenbrock(System system, const IntegratorOptions<N, F>& options) : sys_(std::move(system)), o_(options) {
     h_ = o_.initial_step_s;
+    std::array<bool, N> is_formed{};
+    for (int j : o_.jacobian_columns) {
+      if (j < 0 || j >= N || is_formed[j])
+        throw std::invalid_argument("jacobian_columns must be distinct state components");
+      is_formed[j] = true;
+    }
+    int rest = 0;
+    for (int j = 0; j < N; ++j)
+      if (!is_formed[j]) rest_[rest++] = j;
   }
 
   // Starts (or restarts after a discontinuity) at (t, y).
   void reset(double t, const Vec& y) {
+    ++restarts_;
     t_ = t;
     y_ = y;
     evaluate(t_, y_, f_);
@@ -125,13 +188,21 @@ class RosenbrockW {
     f_prev_ = f_;
   }
 
+  // The method of the following steps; a restart (reset) should follow a change.
+  void set_method(RosenbrockMethod method) { method_ = method; }
+  // Formed columns known to be zero until further notice (a component nothing
+  // depends on, or one that cannot change): they are not evaluated.
+  void set_zero_columns(const std::array<bool, N>& zero) { zero_columns_ = zero; }
+  RosenbrockMethod method() const { return method_; }
+
   // One accepted step, not beyond t_limit. Dense output then covers [t_prev(), t()].
   void step(double t_limit) {
-    using C = Ros34pw2;
-    if (!jacobian_valid_ || jacobian_age_ >= o_.jacobian_reuse_steps) form_jacobian();
+    const bool rodas = method_ == RosenbrockMethod::rodas4;
+    // Rodas4 needs the Jacobian at the step's start; ROS34PW2 may lag it.
+    if (!jacobian_valid_ || jacobian_age_ >= (rodas ? 1 : o_.jacobian_reuse_steps)) form_jacobian();
     for (int attempt = 0;; ++attempt) {
-      // A lagged Jacobian that keeps failing is refreshed at the current state.
-      if (attempt == 2 && jacobian_age_ > 0) form_jacobian();
+      // A lagged Jacobian that failed once is refreshed at the current state.
+      if (attempt == 1 && jacobian_age_ > 0) form_jacobian();
       double h = std::min(h_, o_.max_step_s);
       bool clipped = false;
       if (t_ + h >= t_limit) {
@@ -141,21 +212,9 @@ class RosenbrockW {
       if (!(h > o_.min_step_s) && !clipped)
         throw ModelError("the integrator's step fell below " + format_number(o_.min_step_s) + " s at t = " +
                          format_number(t_) + " s (the model has no smooth solution here)");
-      const Mat m = Mat::Identity() - (h * C::gamma) * jac_;
-      const SmallLu<N> lu(m);
-      Vec k1, k2, k3, k4, fs;
-      k1 = lu.solve(h * f_);
-      evaluate(t_ + C::c2 * h, y_ + C::a21 * k1, fs);
-      k2 = lu.solve(h * fs + h * jacobian_times(C::g21 * k1));
-      evaluate(t_ + C::c3 * h, y_ + C::a31 * k1 + C::a32 * k2, fs);
-      k3 = lu.solve(h * fs + h * jacobian_times(C::g31 * k1 + C::g32 * k2));
-      evaluate(t_ + C::c4 * h, y_ + C::a41 * k1 + C::a42 * k2 + C::a43 * k3, fs);
-      k4 = lu.solve(h * fs + h * jacobian_times(C::g41 * k1 + C::g42 * k2 + C::g43 * k3));
-      const Vec y1 = y_ + C::b[0] * k1 + C::b[1] * k2 + C::b[2] * k3 + C::b[3] * k4;
-      // The embedded estimate, filtered through (I - h*gamma*J)^-1 so that the
-      // stiff, well-damped velocity mode does not masquerade as error (Shampine).
-      const Vec e = lu.solve(Vec((C::b[0] - C::b_hat[0]) * k1 + (C::b[1] - C::b_hat[1]) * k2 +
-                                 (C::b[2] - C::b_hat[2]) * k3 + (C::b[3] - C::b_hat[3]) * k4));
+      Vec y1, e;
+      if (rodas) rodas4_stages(h, y1, e);
+      else ros34pw2_stages(h, y1, e);
       double sum = 0.0;
       for (int i = 0; i < N; ++i) {
         const double scale = o_.absolute_tolerance[i] +
@@ -169,7 +228,8 @@ class RosenbrockW {
         h_ = quantize_step(h * 0.25);
         continue;
       }
-      const double factor = err > 0.0 ? 0.9 * std::pow(err, -1.0 / 3.0) : 5.0;
+      // The local error of the embedded solution grows as h^(q+1), q = 3 or 2.
+      const double factor = err > 0.0 ? 0.9 * std::pow(err, rodas ? -0.25 : -1.0 / 3.0) : 5.0;
       if (err <= 1.0) {
         Vec f1;
         evaluate(t_ + h, y1, f1);
@@ -214,9 +274,58 @@ class RosenbrockW {
   double step_size() const { return h_; }
   void set_step_size(double h) { h_ = quantize_step(h); }
   const IntegratorStats& stats() const { return stats_; }
+  long restarts() const { return restarts_; }  // counts reset(): the state may have jumped
   System& system() { return sys_; }
 
  private:
+  // ROS34PW2 from (t_, y_) over h: the solution y1 and its error estimate e.
+  void ros34pw2_stages(double h, Vec& y1, Vec& e) {
+    using C = Ros34pw2;
+    const IterationInverse<N, F> lu(jac_, h * C::gamma, o_.jacobian_columns, rest_);
+    Vec k1, k2, k3, k4, fs;
+    k1 = lu.solve(h * f_);
+    evaluate(t_ + C::c2 * h, y_ + C::a21 * k1, fs);
+    k2 = lu.solve(h * fs + h * jacobian_times(C::g21 * k1));
+    evaluate(t_ + C::c3 * h, y_ + C::a31 * k1 + C::a32 * k2, fs);
+    k3 = lu.solve(h * fs + h * jacobian_times(C::g31 * k1 + C::g32 * k2));
+    evaluate(t_ + C::c4 * h, y_ + C::a41 * k1 + C::a42 * k2 + C::a43 * k3, fs);
+    k4 = lu.solve(h * fs + h * jacobian_times(C::g41 * k1 + C::g42 * k2 + C::g43 * k3));
+    y1 = y_ + C::b[0] * k1 + C::b[1] * k2 + C::b[2] * k3 + C::b[3] * k4;
+    // The embedded estimate, filtered through (I - h*gamma*J)^-1 so that the
+    // stiff, well-damped velocity mode does not masquerade as error (Shampine).
+    e = lu.solve(Vec((C::b[0] - C::b_hat[0]) * k1 + (C::b[1] - C::b_hat[1]) * k2 + (C::b[2] - C::b_hat[2]) * k3 +
+                     (C::b[3] - C::b_hat[3]) * k4));
+  }
+
+  // Rodas4 from (t_, y_) over h: the solution y1 and its error estimate e.
+  void rodas4_stages(double h, Vec& y1, Vec& e) {
+    using C = Rodas4Tableau;
+    const double hg = h * C::gamma;
+    // W^-1 = h*gamma*(I - h*gamma*J)^-1.
+    const IterationInverse<N, F> lu(jac_, hg, o_.jacobian_columns, rest_);
+    const auto w_solve = [&](const Vec& x) -> Vec { return hg * lu.solve(x); };
+    const double inv_h = 1.0 / h;
+    Vec k1, k2, k3, k4, k5, k6, u, fs;
+    k1 = w_solve(f_ + (h * C::d1) * ft_);
+    u = y_ + C::a21 * k1;
+    evaluate(t_ + C::t2 * h, u, fs);
+    k2 = w_solve(fs + (h * C::d2) * ft_ + (C::c21 * inv_h) * k1);
+    u = y_ + C::a31 * k1 + C::a32 * k2;
+    evaluate(t_ + C::t3 * h, u, fs);
+    k3 = w_solve(fs + (h * C::d3) * ft_ + inv_h * (C::c31 * k1 + C::c32 * k2));
+    u = y_ + C::a41 * k1 + C::a42 * k2 + C::a43 * k3;
+    evaluate(t_ + C::t4 * h, u, fs);
+    k4 = w_solve(fs + (h * C::d4) * ft_ + inv_h * (C::c41 * k1 + C::c42 * k2 + C::c43 * k3));
+    u = y_ + C::a51 * k1 + C::a52 * k2 + C::a53 * k3 + C::a54 * k4;
+    evaluate(t_ + h, u, fs);
+    k5 = w_solve(fs + inv_h * (C::c51 * k1 + C::c52 * k2 + C::c53 * k3 + C::c54 * k4));
+    u += k5;
+    evaluate(t_ + h, u, fs);
+    k6 = w_solve(fs + inv_h * (C::c61 * k1 + C::c62 * k2 + C::c63 * k3 + C::c64 * k4 + C::c65 * k5));
+    y1 = u + k6;
+    e = k6;
+  }
+
   // J*x over the formed columns only.
   Vec jacobian_times(const Vec& x) const {
     Vec out = Vec::Zero();
@@ -229,29 +338,48 @@ class RosenbrockW {
     sys_(t, y, dy);
   }
 
+  // The Jacobian's formed columns by forward differences at (t_, y_), and for
+  // Rodas4 df/dt as well (a W-method may take it as zero). The differences are
+  // 1e-6 of each component's scale (and of the time), not the square root of
+  // the machine epsilon: a last-bit difference of f (glibc against musl) then
+  // moves the Jacobian by 1e-10 rather than 1e-8 of itself, too little to
+  // change a step, while a truncation error of 1e-6 costs Rodas4 nothing.
   void form_jacobian() {
     jac_.setZero();
     Vec fp;
     for (int j : o_.jacobian_columns) {
+      if (zero_columns_[j]) continue;
       const double scale = std::max(std::abs(y_[j]), o_.absolute_tolerance[j] / o_.relative_tolerance);
-      const double delta = 1.5e-8 * scale;
+      const double delta = 1e-6 * scale;
       Vec yp = y_;
       yp[j] += delta;
       evaluate(t_, yp, fp);
       jac_.col(j) = (fp - f_) / delta;
     }
     if (!jac_.allFinite()) jac_.setZero();
+    ft_.setZero();
+    if (method_ == RosenbrockMethod::rodas4) {
+      const double delta = 1e-6 * std::max(std::abs(t_), 1.0);
+      evaluate(t_ + delta, y_, fp);
+      ft_ = (fp - f_) / delta;
+      if (!ft_.allFinite()) ft_.setZero();
+    }
     jacobian_valid_ = true;
     jacobian_age_ = 0;
   }
 
   System sys_;
-  IntegratorOptions<N> o_;
+  IntegratorOptions<N, F> o_;
+  std::array<int, N - F> rest_{};  // the components whose Jacobian columns are not formed
   double t_ = 0.0, t_prev_ = 0.0, h_ = 0.5;
   Vec y_ = Vec::Zero(), y_prev_ = Vec::Zero(), f_ = Vec::Zero(), f_prev_ = Vec::Zero();
   Mat jac_ = Mat::Zero();
+  Vec ft_ = Vec::Zero();  // df/dt, for Rodas4
+  RosenbrockMethod method_ = RosenbrockMethod::ros34pw2;
+  std::array<bool, N> zero_columns_{};
   bool jacobian_valid_ = false;
   int jacobian_age_ = 0;
+  long restarts_ = 0;
   IntegratorStats stats_;
 };
 

@@ -96,7 +96,7 @@ struct Control {
 };
 
 struct IntegrationSpec {
-  double relative_tolerance = 1e-6;
+  double relative_tolerance = 3e-6;
   double output_interval_s = 10.0;
   double stop_time_s = 10800.0;
   std::optional<double> stop_altitude_m;

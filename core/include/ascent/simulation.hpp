@@ -86,7 +86,10 @@ class FlightRun {
   std::unique_ptr<Impl> impl_;
 };
 
-// Tolerances and options the flight integrator uses for a scenario.
-IntegratorOptions<kStateSize> integrator_options(const FlightModel& model);
+// Tolerances and options the flight integrator uses for a scenario; the
+// Jacobian is formed in kJacobianColumns of the state's columns.
+constexpr int kJacobianColumns = 6;
+using FlightIntegratorOptions = IntegratorOptions<kStateSize, kJacobianColumns>;
+FlightIntegratorOptions integrator_options(const FlightModel& model);
 
 }  // namespace ascent

@@ -35,8 +35,9 @@ const std::array<ChannelInfo, channel_count>& trajectory_channels();
 class Trajectory {
  public:
   explicit Trajectory(bool diagnostics = true);
+  // air_pressure_Pa: the air's at the balloon, to which y holds the gas's excess.
   void append(double time_s, const StateVector& y, const FlightMode& mode, const Diagnostics* d,
-              double payload_mass_kg);
+              double payload_mass_kg, double air_pressure_Pa);
 
   std::size_t size() const { return columns_[0].size(); }
   // Drops the rows after the first `rows` (a restored flight run).
