@@ -20,8 +20,7 @@ target_compile_options(ascent_wasm PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 set_target_properties(ascent_wasm PROPERTIES OUTPUT_NAME ascent SUFFIX ".mjs")
 target_link_options(ascent_wasm PRIVATE --bind -O3
   "SHELL:-s MODULARIZE=1" "SHELL:-s EXPORT_ES6=1" "SHELL:-s EXPORT_NAME=createAscent"
-  "SHELL:-s ENVIRONMENT=web,worker" "SHELL:-s ALLOW_MEMORY_GROWTH=1" "SHELL:-s FILESYSTEM=0"
-  "SHELL:-s DISABLE_EXCEPTION_CATCHING=0")
+  "SHELL:-s ENVIRONMENT=web,worker" "SHELL:-s ALLOW_MEMORY_GROWTH=1" "SHELL:-s FILESYSTEM=0")
 
 set(ASCENT_WEB_GENERATED "${PROJECT_SOURCE_DIR}/web/src/generated" CACHE PATH
     "Where ascent.mjs and ascent.wasm are copied for the web build")
