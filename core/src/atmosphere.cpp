@@ -124,7 +124,7 @@ double Atmosphere::log_pressure_in_layer(int i, double h) const {
   return log_pressure_[static_cast<std::size_t>(i)] - hydrostatic_constant_K_per_m * dh / base.temperature_K;
 }
 
-// d(ln P)/dX of log_pressure_in_layer: -CC/T in either kind of layer.
+// VIRON's P(X) differentiated: d(ln P)/dX = -CC/T in either kind of layer.
 double Atmosphere::log_pressure_slope_in_layer(int i, double h) const {
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
   if (static_cast<std::size_t>(i) + 1 < levels_.size()) {
