@@ -63,6 +63,10 @@ TEST(Integrator, Ros34pw2ConvergesAtThirdOrder) {
 }
 
 TEST(Integrator, ErrorControlKeepsTheGlobalErrorNearTheTolerance) {
+  // The control holds each step's error estimate (of the lower-order embedded
+  // solution) to the tolerance, and the decaying e^-t damps what was made
+  // earlier; over 10 s the error of the higher-order solution the method
+  // carries may still add up to a few tolerances, so 20 is the bound held.
   for (RosenbrockMethod method : {RosenbrockMethod::rodas4, RosenbrockMethod::ros34pw2}) {
     for (double tolerance : {1e-4, 1e-6, 1e-8}) {
       Rosenbrock<2, 2, Forced> integrator(Forced{}, options(tolerance));
@@ -92,7 +96,9 @@ TEST(Integrator, BothMethodsStepFarBeyondTheStiffTimeConstant) {
     integrator.set_method(method);
     integrator.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
     while (integrator.t() < 10.0) integrator.step(10.0);
-    // The slow solution (k^2 cos t + k sin t)/(1 + k^2), k = 1000, in far fewer steps than 10 s / 1 ms.
+    // The slow solution (k^2 cos t + k sin t)/(1 + k^2), k = 1000, to ten times
+    // the per-step tolerance, in far fewer steps than the 10,000 that an
+    // explicit method, stable only for h < 2/k, would need over 10 s.
     const double k = 1000.0;
     EXPECT_NEAR(integrator.y()[0], (k * k * std::cos(10.0) + k * std::sin(10.0)) / (1.0 + k * k), 1e-5);
     EXPECT_LT(integrator.stats().accepted, 400);

@@ -31,7 +31,7 @@ enum StateIndex : int {
   kGasMass,            // Wg, kg (Eqs. 5, 5a)
   kGasTemperature,     // Tg, K (Eqs. 6, 6a)
   kVolume,             // V, m^3 (Eqs. 7, 7a)
-  kOverpressure,       // Pg - Pa(Z), Pa: Eqs. (8, 8a) less the air's change (see below)
+  kOverpressure,       // Pg - Pa(Z), Pa: Eqs. (8, 8a) less the air's change (see above)
   kVentedGas,          // gas that has left through ducts, valve or leaks, kg
   kStateSize
 };
