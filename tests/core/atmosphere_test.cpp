@@ -84,7 +84,8 @@ TEST(Atmosphere, IsothermalLayerIsExponential) {
 
 TEST(Atmosphere, PressureGradientIsTheSlopeOfThePressure) {
   // dP/dZ in geometric altitude, in lapse-rate layers, an isothermal one
-  // (11-20 km) and above the last level, against a central difference.
+  // (11-20 km) and above the last level, against a central difference over
+  // 1 m, whose truncation error is (0.5 m / 7 km scale height)^2 / 6, ~1e-9.
   const Atmosphere a = Atmosphere::us_standard_1962();
   for (double z : {500.0, 8000.0, 15000.0, 25000.0, 32500.0, 45000.0, 95000.0}) {
     const double dz = 0.5;
