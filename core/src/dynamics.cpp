@@ -161,15 +161,19 @@ double FlightModel::max_volume_m3(double suspended_mass_kg) const {
   return cached_max_volume_m3_;
 }
 
-double FlightModel::convection_switch(double t, const StateVector& y, bool launched) const {
-  if (!launched) return scenario_.launch.ground_wind_mps - scenario_.model.heat.effective_zero_velocity_mps;
+double FlightModel::relative_air_velocity_mps(double t, const StateVector& y) const {
   double w = 0.0;
   if (!perturbations_.empty()) {
     PerturbationContext ctx{t, y[kAltitude], y[kVelocity], 0.0, y[kGasMass], y[kVolume], 0.0, 0.0, 0.0, 0.0, true,
                             false};
     for (const auto& p : perturbations_) w += p->vertical_air_velocity_mps(ctx);
   }
-  return std::abs(y[kVelocity] - w) - scenario_.model.heat.effective_zero_velocity_mps;
+  return y[kVelocity] - w;
+}
+
+double FlightModel::convection_switch(double t, const StateVector& y, bool launched) const {
+  if (!launched) return scenario_.launch.ground_wind_mps - scenario_.model.heat.effective_zero_velocity_mps;
+  return std::abs(relative_air_velocity_mps(t, y)) - scenario_.model.heat.effective_zero_velocity_mps;
 }
 
 void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& mode, StateVector& dy,

@@ -141,6 +141,7 @@ class FlightRun::Impl {
     mode_.launched = ts <= 0.0;
     StateVector y = model_.initial_state();
     mode_.free_convection = model_.convection_switch(t, y, mode_.launched) < 0.0;
+    set_forced_direction(t, y);
     payload_ = model_.payload_mass_kg();
     initial_suspended_ = y[kSuspendedMass];
     summary_.initial_gas_mass_kg = y[kGasMass];
@@ -188,6 +189,11 @@ class FlightRun::Impl {
           // arithmetic (which differ between native and WASM) move the event.
           te = locate_root(g, t_start, t_end, g_start, g_end, 1e-13 * std::max(1.0, std::abs(t_end)));
         } else continue;
+        // A switch handled at this very time does not fire again at it: where
+        // g is exactly zero at the restart (a root found to the last bit), the
+        // switch and its reverse would otherwise trade places while time
+        // stands still. Once the flight has moved on, it may.
+        if (tr.id == last_event_id_ && te <= last_event_time_) continue;
         if (te < t_event) {
           t_event = te;
           which = static_cast<int>(k);
@@ -205,7 +211,9 @@ class FlightRun::Impl {
       emit_samples_through(t_event, true);
       StateVector ye = integrator_.dense(t_event);
       track(t_event, ye);
-      const bool stop = fire(triggers[static_cast<std::size_t>(which)].id, t_event, ye);
+      last_event_id_ = triggers[static_cast<std::size_t>(which)].id;
+      last_event_time_ = t_event;
+      const bool stop = fire(last_event_id_, t_event, ye);
       restart(t_event, ye);
       if (stop) finished_ = true;
     }
@@ -235,15 +243,19 @@ class FlightRun::Impl {
     std::size_t events;
     std::size_t rows;
     FlightSummary summary;
-    double ballast_target, valve_close_at, armed_after;
+    double ballast_target, valve_close_at, armed_after, forced_direction, last_event_time;
+    int last_event_id;
     bool released, risen, fast, window_started, finished;
     std::string termination;
   };
 
   Progress progress() const {
-    Progress p{integrator_.t(), integrator_.y(), integrator_.step_size(), mode_, next_sample_, {}, events_.size(),
-               trajectory_.size(), summary_, ballast_target_, valve_close_at_, armed_after_, released_, risen_, fast_,
-               window_started_, finished_, termination_};
+    Progress p{integrator_.t(),    integrator_.y(),  integrator_.step_size(), mode_,
+               next_sample_,       {},               events_.size(),          trajectory_.size(),
+               summary_,           ballast_target_,  valve_close_at_,         armed_after_,
+               forced_direction_,  last_event_time_, last_event_id_,          released_,
+               risen_,             fast_,            window_started_,         finished_,
+               termination_};
     for (const auto& c : controls_) p.fired.push_back(c.fired);
     return p;
   }
@@ -258,6 +270,9 @@ class FlightRun::Impl {
     ballast_target_ = p.ballast_target;
     valve_close_at_ = p.valve_close_at;
     armed_after_ = p.armed_after;
+    forced_direction_ = p.forced_direction;
+    last_event_time_ = p.last_event_time;
+    last_event_id_ = p.last_event_id;
     released_ = p.released;
     risen_ = p.risen;
     fast_ = p.fast;
@@ -278,14 +293,18 @@ class FlightRun::Impl {
   enum class TriggerId { full, slack, convection, ballast_end, stop_altitude, landed, ceiling, control_base };
 
   // Restarts the integrator at (t, y) after a mode change or a jump of the
-  // state. The slack balloon's smooth flight suits Rodas4, whose steps in the
-  // ascent are minutes long. The full balloon oscillates at float while its
-  // ducts vent: there Rodas4, which needs a fresh Jacobian each step, costs
-  // more than ROS34PW2, whose W-method order holds with a lagged one. (On the
-  // default flight, Rodas4 throughout takes twice as long; ROS34PW2 throughout
-  // leaves the ascent a hundred times less accurate at the same tolerance.)
+  // state. The slack balloon is stiff only where its drag or film relax
+  // faster than the flight changes (low in the ascent of a large balloon):
+  // Dormand-Prince takes it, handing stiff spells to Rodas4 and back, and a
+  // restart keeps whichever of the two was flying. The full balloon oscillates
+  // at float while its ducts vent, a stiff flow whose Jacobian changes faster
+  // than a step: there ROS34PW2, whose W-method order holds with a lagged
+  // Jacobian, costs less than Rodas4, which needs a fresh one each step.
   void restart(double t, const StateVector& y) {
-    integrator_.set_method(mode_.full ? RosenbrockMethod::ros34pw2 : RosenbrockMethod::rodas4);
+    if (mode_.full) integrator_.set_method(StepMethod::ros34pw2);
+    else
+      integrator_.set_method(integrator_.method() == StepMethod::rodas4 ? StepMethod::rodas4 : StepMethod::dopri5,
+                             /*switching=*/true);
     // Nothing depends on the overpressure of a slack balloon (Eq. 8), and the
     // volume of a full one does not change (Eq. 7a): those columns vanish.
     std::array<bool, kStateSize> zero{};
@@ -380,6 +399,7 @@ class FlightRun::Impl {
   void on_release(double t) {
     mode_.launched = true;
     mode_.free_convection = model_.convection_switch(t, integrator_.y(), true) < 0.0;
+    set_forced_direction(t, integrator_.y());
     released_ = true;
     record_event(FlightEvent::Kind::release, t, integrator_.y());
     restart(t, integrator_.y());
@@ -410,7 +430,11 @@ class FlightRun::Impl {
     armed_.clear();
     if (!mode_.launched) return armed_;
     // Forced and free film-air convection meet at |v - w| = VL (a jump in Q4).
-    armed_.push_back({static_cast<int>(TriggerId::convection), mode_.free_convection, 0.0});
+    // Forced convection ends where v - w, of the sign it had, falls to VL: a
+    // single root even when a step carries v - w through the whole band
+    // (|v - w| - VL would be positive at both ends and hide two).
+    armed_.push_back({static_cast<int>(TriggerId::convection), mode_.free_convection,
+                      mode_.free_convection ? 0.0 : forced_direction_});
     const bool armed = t_start >= armed_after_;
     if (!mode_.full && armed) armed_.push_back({static_cast<int>(TriggerId::full), true, 0.0});
     if (mode_.full && armed) armed_.push_back({static_cast<int>(TriggerId::slack), false, 0.0});
@@ -429,7 +453,10 @@ class FlightRun::Impl {
 
   double evaluate(const Trigger& tr, double t, const StateVector& y) const {
     switch (static_cast<TriggerId>(std::min(tr.id, static_cast<int>(TriggerId::control_base)))) {
-      case TriggerId::convection: return model_.convection_switch(t, y, true);
+      case TriggerId::convection:
+        if (tr.param == 0.0) return model_.convection_switch(t, y, true);
+        return tr.param * model_.relative_air_velocity_mps(t, y) -
+               scenario_.model.heat.effective_zero_velocity_mps;
       case TriggerId::full: return y[kVolume] - model_.max_volume_m3(y[kSuspendedMass]);
       case TriggerId::slack: {
         // Venting ends when the gas pressure falls below ambient (oracle README
@@ -480,6 +507,7 @@ class FlightRun::Impl {
         return false;
       case TriggerId::convection:
         mode_.free_convection = !mode_.free_convection;
+        set_forced_direction(t, y);
         return false;
       case TriggerId::ballast_end:
         mode_.ballast_rate_kgps = 0.0;
@@ -502,6 +530,11 @@ class FlightRun::Impl {
     start_control(pc, t);
     y = integrator_.y();
     return false;
+  }
+
+  // The sign of v - w while the film-air convection is forced.
+  void set_forced_direction(double t, const StateVector& y) {
+    forced_direction_ = model_.relative_air_velocity_mps(t, y) < 0.0 ? -1.0 : 1.0;
   }
 
   void set_float(double t, const StateVector& y) {
@@ -541,7 +574,7 @@ class FlightRun::Impl {
   SimulationOptions options_;
   Trajectory trajectory_;
   FlightMode mode_;
-  Rosenbrock<kStateSize, kJacobianColumns, FlightSystem> integrator_;
+  AdaptiveIntegrator<kStateSize, kJacobianColumns, FlightSystem> integrator_;
   std::vector<Trigger> armed_;
   TriggerValues previous_, current_;  // trigger values at the end of the last step, and of this one
   std::vector<double> samples_;
@@ -555,6 +588,9 @@ class FlightRun::Impl {
   double ballast_target_ = 0.0;
   double valve_close_at_ = -1.0;
   double armed_after_ = -std::numeric_limits<double>::infinity();
+  double forced_direction_ = 1.0;
+  int last_event_id_ = -1;  // the trigger that fired last, and when
+  double last_event_time_ = -std::numeric_limits<double>::infinity();
   bool released_ = false;
   bool risen_ = false;
   bool fast_ = false;

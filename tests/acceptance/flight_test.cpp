@@ -47,6 +47,33 @@ TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre
   EXPECT_LT(modern, 1.0);
 }
 
+TEST(Integration, TheConvectionSwitchFindsBothEdgesOfTheFreeBandAtFloat) {
+  // At float the velocity crosses zero every minute or two, often within one
+  // step, and the film-air convection is free only while |v - w| < VL. Oracle
+  // case a floats slack all night: a crossing missed (both edges inside one
+  // step) leaves the film on forced convection; with Dormand-Prince's longer
+  // steps that moved its altitude by 15 m at the default tolerance before the
+  // switch watched the signed velocity. Held here to 0.5 m over 3 h.
+  const double rtol = IntegrationSpec{}.relative_tolerance;
+  EXPECT_LT(max_altitude_difference(oracle_case_a(), rtol, 1e-9), 0.5);
+}
+
+TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
+  // An updraft w of 7 mm/s at release: the balloon leaves forced convection
+  // at v - w = -VL, and on this machine the restart lands exactly on the band
+  // edge. The flight once toggled free and forced at that instant until the
+  // 2,000,000-step guard stopped it; it must fly on.
+  Scenario s = default_scenario();
+  s.model.effects.push_back(
+      {"vertical_air_motion", {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", 3.11}}});
+  SimulationOptions o;
+  o.stop_time_s = 10800.0;
+  o.diagnostics = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  EXPECT_LT(r.stats.accepted, 5000);
+}
+
 TEST(Integration, VentedPlusRemainingGasEqualsTheInitialGas) {
   // Gas leaves through the ducts at float and through the apex valve.
   Scenario s = oracle_case_a();

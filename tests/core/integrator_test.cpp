@@ -1,6 +1,7 @@
-// The two Rosenbrock methods on problems with known solutions: their orders
-// of convergence, stability on a stiff equation, error control, the reduced
-// iteration matrix, and the dense output.
+// The three methods on problems with known solutions: their orders of
+// convergence, stability on a stiff equation, error control, the hand-over
+// between Dormand-Prince and Rodas4 as stiffness comes and goes, the reduced
+// iteration matrix, the dense output and the root finder.
 #include <cmath>
 #include <stdexcept>
 
@@ -36,20 +37,27 @@ IntegratorOptions<2, 2> options(double tolerance) {
 }
 
 // Integrates Forced to t = 4 with every step of size h accepted.
-double fixed_step_error(RosenbrockMethod method, double h) {
+double fixed_step_error(StepMethod method, double h) {
   IntegratorOptions<2, 2> o = options(1e6);  // accept every step
   o.initial_step_s = h;
   o.max_step_s = h;
-  Rosenbrock<2, 2, Forced> integrator(Forced{}, o);
+  AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, o);
   integrator.set_method(method);
   integrator.reset(0.0, Vec2(1.0, 0.0));
   while (integrator.t() < 4.0) integrator.step(4.0);
   return (integrator.y() - Forced::exact(4.0)).norm();
 }
 
+TEST(Integrator, DormandPrinceConvergesAtFifthOrder) {
+  // Halving the step divides the error by 2^5 = 32.
+  const double ratio = fixed_step_error(StepMethod::dopri5, 0.25) / fixed_step_error(StepMethod::dopri5, 0.125);
+  EXPECT_GT(ratio, 26.0);
+  EXPECT_LT(ratio, 40.0);
+}
+
 TEST(Integrator, Rodas4ConvergesAtFourthOrder) {
   // Halving the step divides the error by 2^4 = 16.
-  const double ratio = fixed_step_error(RosenbrockMethod::rodas4, 0.25) / fixed_step_error(RosenbrockMethod::rodas4, 0.125);
+  const double ratio = fixed_step_error(StepMethod::rodas4, 0.25) / fixed_step_error(StepMethod::rodas4, 0.125);
   EXPECT_GT(ratio, 13.0);
   EXPECT_LT(ratio, 20.0);
 }
@@ -57,7 +65,7 @@ TEST(Integrator, Rodas4ConvergesAtFourthOrder) {
 TEST(Integrator, Ros34pw2ConvergesAtThirdOrder) {
   // Halving the step divides the error by 2^3 = 8.
   const double ratio =
-      fixed_step_error(RosenbrockMethod::ros34pw2, 0.25) / fixed_step_error(RosenbrockMethod::ros34pw2, 0.125);
+      fixed_step_error(StepMethod::ros34pw2, 0.25) / fixed_step_error(StepMethod::ros34pw2, 0.125);
   EXPECT_GT(ratio, 6.5);
   EXPECT_LT(ratio, 10.0);
 }
@@ -67,9 +75,9 @@ TEST(Integrator, ErrorControlKeepsTheGlobalErrorNearTheTolerance) {
   // solution) to the tolerance, and the decaying e^-t damps what was made
   // earlier; over 10 s the error of the higher-order solution the method
   // carries may still add up to a few tolerances, so 20 is the bound held.
-  for (RosenbrockMethod method : {RosenbrockMethod::rodas4, RosenbrockMethod::ros34pw2}) {
+  for (StepMethod method : {StepMethod::dopri5, StepMethod::rodas4, StepMethod::ros34pw2}) {
     for (double tolerance : {1e-4, 1e-6, 1e-8}) {
-      Rosenbrock<2, 2, Forced> integrator(Forced{}, options(tolerance));
+      AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(tolerance));
       integrator.set_method(method);
       integrator.reset(0.0, Vec2(1.0, 0.0));
       while (integrator.t() < 10.0) integrator.step(10.0);
@@ -87,12 +95,12 @@ struct Stiff {
 };
 
 TEST(Integrator, BothMethodsStepFarBeyondTheStiffTimeConstant) {
-  for (RosenbrockMethod method : {RosenbrockMethod::rodas4, RosenbrockMethod::ros34pw2}) {
+  for (StepMethod method : {StepMethod::rodas4, StepMethod::ros34pw2}) {
     IntegratorOptions<1, 1> o;
     o.relative_tolerance = 1e-6;
     o.absolute_tolerance = Eigen::Matrix<double, 1, 1>::Constant(1e-6);
     o.jacobian_columns = {0};
-    Rosenbrock<1, 1, Stiff> integrator(Stiff{}, o);
+    AdaptiveIntegrator<1, 1, Stiff> integrator(Stiff{}, o);
     integrator.set_method(method);
     integrator.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
     while (integrator.t() < 10.0) integrator.step(10.0);
@@ -105,9 +113,78 @@ TEST(Integrator, BothMethodsStepFarBeyondTheStiffTimeConstant) {
   }
 }
 
+TEST(Integrator, DormandPrinceHandsAStiffSpellToRodas4) {
+  IntegratorOptions<1, 1> o;
+  o.relative_tolerance = 1e-6;
+  o.absolute_tolerance = Eigen::Matrix<double, 1, 1>::Constant(1e-6);
+  o.jacobian_columns = {0};
+  const double k = 1000.0;
+  const double slow = (k * k * std::cos(10.0) + k * std::sin(10.0)) / (1.0 + k * k);
+  // Alone, Dormand-Prince is held to its stability limit, h*k < 3.3: more
+  // than 3,000 steps over 10 s.
+  AdaptiveIntegrator<1, 1, Stiff> alone(Stiff{}, o);
+  alone.set_method(StepMethod::dopri5);
+  alone.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  while (alone.t() < 10.0) alone.step(10.0);
+  EXPECT_GT(alone.stats().accepted, 3000);
+  EXPECT_EQ(alone.stats().stiffness_switches, 0);
+  // With switching it detects the stiffness and hands over within a few
+  // dozen steps; Rodas4 then keeps the flight.
+  AdaptiveIntegrator<1, 1, Stiff> switching(Stiff{}, o);
+  switching.set_method(StepMethod::dopri5, /*switching=*/true);
+  switching.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  while (switching.t() < 10.0) switching.step(10.0);
+  EXPECT_EQ(switching.method(), StepMethod::rodas4);
+  EXPECT_EQ(switching.stats().stiffness_switches, 1);
+  EXPECT_LT(switching.stats().accepted, 500);
+  EXPECT_NEAR(switching.y()[0], slow, 1e-5);
+}
+
+// y' = -k(t) (y - cos t) with k falling from 1000 to 0.01 per second over
+// 20 s: stiff at first, then not at all.
+struct Relaxing {
+  static double rate(double t) { return 1000.0 * std::pow(1e-5, std::min(t / 20.0, 1.0)); }
+  void operator()(double t, const Eigen::Matrix<double, 1, 1>& y, Eigen::Matrix<double, 1, 1>& dy) const {
+    dy[0] = -rate(t) * (y[0] - std::cos(t));
+  }
+};
+
+TEST(Integrator, Rodas4HandsBackToDormandPrinceWhenTheStiffnessEnds) {
+  IntegratorOptions<1, 1> o;
+  o.relative_tolerance = 1e-6;
+  o.absolute_tolerance = Eigen::Matrix<double, 1, 1>::Constant(1e-6);
+  o.jacobian_columns = {0};
+  AdaptiveIntegrator<1, 1, Relaxing> integrator(Relaxing{}, o);
+  integrator.set_method(StepMethod::dopri5, /*switching=*/true);
+  integrator.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(1.0));
+  bool was_stiff = false;
+  while (integrator.t() < 40.0) {
+    integrator.step(40.0);
+    was_stiff = was_stiff || integrator.method() == StepMethod::rodas4;
+  }
+  EXPECT_TRUE(was_stiff);
+  EXPECT_EQ(integrator.method(), StepMethod::dopri5);
+  EXPECT_GE(integrator.stats().stiffness_switches, 2);
+}
+
+TEST(Integrator, RootFinderStaysInsideItsBracketAtAGrazingRoot) {
+  // g is a hair below zero at ta, so the secant point rounds to ta: the root
+  // returned must not precede the step (an event before its step's start
+  // would send the flight back and forth across it).
+  // (A plain secant (ta*gb - tb*ga)/(gb - ga) rounds to 1e-12 s before ta here.)
+  const double ta = 8100.786467310352, tb = ta + 4.0;
+  const double ga = -8.474352625998634e-18, gb = 0.1343651097481571;
+  // Before ta the tangent parabola is above zero again.
+  const auto g = [&](double t) { return t < ta ? 1e-15 : ga + (gb - ga) * (t - ta) / (tb - ta); };
+  const double root = locate_root(g, ta, tb, ga, gb, 1e-13 * tb);
+  EXPECT_GE(root, ta);
+  EXPECT_LE(root, tb);
+  EXPECT_GE(g(root), 0.0);
+}
+
 TEST(Integrator, DenseOutputMatchesTheStepEnds) {
-  Rosenbrock<2, 2, Forced> integrator(Forced{}, options(1e-8));
-  integrator.set_method(RosenbrockMethod::rodas4);
+  AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(1e-8));
+  integrator.set_method(StepMethod::rodas4);
   integrator.reset(0.0, Vec2(1.0, 0.0));
   integrator.step(10.0);
   const Vec2 first = integrator.y();
@@ -135,7 +212,7 @@ TEST(Integrator, IterationInverseInvertsTheReducedMatrix) {
 TEST(Integrator, RepeatedJacobianColumnsAreRefused) {
   IntegratorOptions<2, 2> o = options(1e-6);
   o.jacobian_columns = {1, 1};
-  EXPECT_THROW((Rosenbrock<2, 2, Forced>(Forced{}, o)), std::invalid_argument);
+  EXPECT_THROW((AdaptiveIntegrator<2, 2, Forced>(Forced{}, o)), std::invalid_argument);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ const oracle = (name) => readFileSync(join(repository, 'tests/fixtures/oracle', 
 // per octave and the Jacobian is formed with differences of 1e-6 of each
 // component, so that its rounding noise (1e-10 relative) stays far below the
 // integrator's decisions. Measured worst, over float and the full/slack
-// cycles: 2.3e-10 (the Froude number, 380 s after release).
+// cycles: 3.4e-10 (the Froude number, 760 s after release).
 const tolerance = 1e-9;
 const scaleColumn = { overpressure_Pa: 'gas_pressure_Pa', superheat_K: 'gas_temperature_K' };
 

@@ -85,6 +85,8 @@ class FlightModel {
   double max_volume_m3(double suspended_mass_kg) const;
   // |v - w| - VL: where the film-air convection switches between forced and free.
   double convection_switch(double t, const StateVector& y, bool launched) const;
+  // v - w: the balloon's speed through the air (w from the vertical-air-motion effects).
+  double relative_air_velocity_mps(double t, const StateVector& y) const;
 
   const Scenario& scenario() const { return scenario_; }
   const Atmosphere& atmosphere() const { return atmosphere_; }

@@ -1,16 +1,21 @@
-// Adaptive, error-controlled integration of the flight equations by one of two
-// linearly implicit (Rosenbrock) methods, which stay stable on the stiff film,
-// velocity and duct-flow equations with a Jacobian formed only in its stiff
-// columns, plus a cubic Hermite dense output for sampling and event location:
+// Adaptive, error-controlled integration of the flight equations, with a
+// cubic Hermite dense output for sampling and event location. Three methods:
+// - Dormand-Prince 5(4) (explicit, FSAL; Hairer, Norsett and Wanner 1993,
+//   Section II.5), for a flight that is not stiff: six evaluations a step and
+//   no Jacobian. Its stiffness test (Hairer's DOPRI5: h*|lambda| estimated
+//   from the last two stages) hands a stiff spell to Rodas4;
 // - Rodas4 (Hairer and Wanner 1996, Section IV.7; 6 stages, order 4, embedded
-//   order 3, stiffly accurate), with the Jacobian and df/dt formed every step:
-//   on a smooth solution it takes steps of minutes;
+//   order 3, stiffly accurate), with the Jacobian and df/dt formed every step.
+//   It hands back to Dormand-Prince when its own step times the Jacobian's
+//   spectral radius says the explicit method would be cheaper;
 // - ROS34PW2 (Rang and Angermann 2005; 4 stages, order 3, embedded order 2,
 //   L-stable), a W-method that keeps its order with a lagged Jacobian: where
 //   the Jacobian changes faster than a step (a duct law near zero flow) it
 //   costs a third of Rodas4's evaluations per step.
+// The two linearly implicit methods form the Jacobian only in its stiff columns.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -39,12 +44,13 @@ struct IntegratorOptions {
   int jacobian_reuse_steps = 8;       // a W-method tolerates a lagged Jacobian
 };
 
-enum class RosenbrockMethod { rodas4, ros34pw2 };
+enum class StepMethod { dopri5, rodas4, ros34pw2 };
 
 struct IntegratorStats {
   long accepted = 0;
   long rejected = 0;
   long evaluations = 0;
+  long stiffness_switches = 0;  // Dormand-Prince to Rodas4 and back
 };
 
 // ROS34PW2 coefficients, Rang and Angermann (2005), BIT 45:761-787, Table 2.
@@ -81,6 +87,20 @@ struct Rodas4Tableau {
                           c63 = -31.52159432874371, c64 = 16.31930543123136, c65 = -6.058818238834054;
   static constexpr double t2 = 0.386, t3 = 0.21, t4 = 0.63;  // stage times (the c_i of the tableau)
   static constexpr double d1 = 0.25, d2 = -0.1043, d3 = 0.1035, d4 = -0.0362;
+};
+
+// Dormand and Prince (1980) 5(4), FSAL: Hairer, Norsett and Wanner (1993), Table II.5.2.
+struct Dopri5Tableau {
+  static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  static constexpr double a21 = 1.0 / 5;
+  static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+  static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                          a65 = -5103.0 / 18656;
+  static constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+  static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                          e6 = 22.0 / 525, e7 = -1.0 / 40;
 };
 
 // Rounds a step size down to 32 values per octave, so that the step sequence
@@ -158,12 +178,12 @@ class IterationInverse {
 
 // System: callable as sys(t, y, dy) with Eigen vectors of size N.
 template <int N, int F, class System>
-class Rosenbrock {
+class AdaptiveIntegrator {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  Rosenbrock(System system, const IntegratorOptions<N, F>& options) : sys_(std::move(system)), o_(options) {
+  AdaptiveIntegrator(System system, const IntegratorOptions<N, F>& options) : sys_(std::move(system)), o_(options) {
     h_ = o_.initial_step_s;
     std::array<bool, N> is_formed{};
     for (int j : o_.jacobian_columns) {
@@ -188,21 +208,29 @@ class Rosenbrock {
     f_prev_ = f_;
   }
 
-  // The method of the following steps; a restart (reset) should follow a change.
-  void set_method(RosenbrockMethod method) { method_ = method; }
+  // The method of the following steps; a restart (reset) should follow a
+  // change. With switching, Dormand-Prince and Rodas4 hand the flight to each
+  // other as it becomes stiff and ceases to be.
+  void set_method(StepMethod method, bool switching = false) {
+    method_ = method;
+    switching_ = switching && method != StepMethod::ros34pw2;
+    stiff_count_ = nonstiff_count_ = 0;
+  }
   // Formed columns known to be zero until further notice (a component nothing
   // depends on, or one that cannot change): they are not evaluated.
   void set_zero_columns(const std::array<bool, N>& zero) { zero_columns_ = zero; }
-  RosenbrockMethod method() const { return method_; }
+  StepMethod method() const { return method_; }
 
   // One accepted step, not beyond t_limit. Dense output then covers [t_prev(), t()].
   void step(double t_limit) {
-    const bool rodas = method_ == RosenbrockMethod::rodas4;
+    const bool explicit_method = method_ == StepMethod::dopri5;
+    const bool rodas = method_ == StepMethod::rodas4;
     // Rodas4 needs the Jacobian at the step's start; ROS34PW2 may lag it.
-    if (!jacobian_valid_ || jacobian_age_ >= (rodas ? 1 : o_.jacobian_reuse_steps)) form_jacobian();
+    if (!explicit_method && (!jacobian_valid_ || jacobian_age_ >= (rodas ? 1 : o_.jacobian_reuse_steps)))
+      form_jacobian();
     for (int attempt = 0;; ++attempt) {
       // A lagged Jacobian that failed once is refreshed at the current state.
-      if (attempt == 1 && jacobian_age_ > 0) form_jacobian();
+      if (!explicit_method && attempt == 1 && jacobian_age_ > 0) form_jacobian();
       double h = std::min(h_, o_.max_step_s);
       bool clipped = false;
       if (t_ + h >= t_limit) {
@@ -212,8 +240,10 @@ class Rosenbrock {
       if (!(h > o_.min_step_s) && !clipped)
         throw ModelError("the integrator's step fell below " + format_number(o_.min_step_s) + " s at t = " +
                          format_number(t_) + " s (the model has no smooth solution here)");
-      Vec y1, e;
-      if (rodas) rodas4_stages(h, y1, e);
+      Vec y1, e, f1;
+      double h_lambda = 0.0;  // Dormand-Prince's estimate of h*|lambda|
+      if (explicit_method) h_lambda = dopri5_stages(h, y1, e, f1);
+      else if (rodas) rodas4_stages(h, y1, e);
       else ros34pw2_stages(h, y1, e);
       double sum = 0.0;
       for (int i = 0; i < N; ++i) {
@@ -228,11 +258,11 @@ class Rosenbrock {
         h_ = quantize_step(h * 0.25);
         continue;
       }
-      // The local error of the embedded solution grows as h^(q+1), q = 3 or 2.
-      const double factor = err > 0.0 ? 0.9 * std::pow(err, rodas ? -0.25 : -1.0 / 3.0) : 5.0;
+      // The local error of the embedded solution grows as h^(q+1), q = 4, 3 or 2.
+      const double order = explicit_method ? 5.0 : rodas ? 4.0 : 3.0;
+      const double factor = err > 0.0 ? 0.9 * std::pow(err, -1.0 / order) : 5.0;
       if (err <= 1.0) {
-        Vec f1;
-        evaluate(t_ + h, y1, f1);
+        if (!explicit_method) evaluate(t_ + h, y1, f1);
         if (!f1.allFinite()) {
           ++stats_.rejected;
           h_ = quantize_step(h * 0.25);
@@ -248,12 +278,23 @@ class Rosenbrock {
         ++jacobian_age_;
         // A step clipped to a time limit says little about the next one.
         if (!clipped || h >= h_) h_ = quantize_step(h * std::clamp(factor, 0.2, 5.0));
+        if (switching_) consider_switch(h, h_lambda);
         return;
       }
       ++stats_.rejected;
       h_ = quantize_step(h * std::clamp(factor, 0.2, 0.9));
     }
   }
+
+  double t() const { return t_; }
+  double t_prev() const { return t_prev_; }
+  const Vec& y() const { return y_; }
+  const Vec& f() const { return f_; }
+  double step_size() const { return h_; }
+  void set_step_size(double h) { h_ = quantize_step(h); }
+  const IntegratorStats& stats() const { return stats_; }
+  long restarts() const { return restarts_; }  // counts reset(): the state may have jumped
+  System& system() { return sys_; }
 
   // Cubic Hermite interpolant on the last step.
   Vec dense(double t) const {
@@ -267,17 +308,63 @@ class Rosenbrock {
     return h00 * y_prev_ + (h10 * h) * f_prev_ + h01 * y_ + (h11 * h) * f_;
   }
 
-  double t() const { return t_; }
-  double t_prev() const { return t_prev_; }
-  const Vec& y() const { return y_; }
-  const Vec& f() const { return f_; }
-  double step_size() const { return h_; }
-  void set_step_size(double h) { h_ = quantize_step(h); }
-  const IntegratorStats& stats() const { return stats_; }
-  long restarts() const { return restarts_; }  // counts reset(): the state may have jumped
-  System& system() { return sys_; }
-
  private:
+  // Dormand-Prince hands a stiff flight to Rodas4 once h*|lambda| has stayed
+  // above 2.5 for 15 accepted steps: the step control then holds it near its
+  // stability limit (3.3 on the negative real axis), so stability, not
+  // accuracy, sets its steps. Hairer's DOPRI5 counts the same way, at 3.25;
+  // six steps below in between start the count afresh. Rodas4 hands it
+  // back when Dormand-Prince, stable up to h*rho = 3.25, would cover its step
+  // for fewer evaluations (6 a step against Rodas4's 7 + formed columns),
+  // judged on five successive steps so the two do not alternate.
+  void consider_switch(double h, double h_lambda) {
+    if (method_ == StepMethod::dopri5) {
+      if (h_lambda > 2.5) {
+        nonstiff_count_ = 0;
+        if (++stiff_count_ >= 15) switch_to(StepMethod::rodas4);
+      } else if (++nonstiff_count_ >= 6) {
+        stiff_count_ = 0;
+      }
+      return;
+    }
+    const double explicit_step = 3.25 / std::max(spectral_radius(), 1e-300);
+    const double rodas_cost = 7.0 + static_cast<double>(F);
+    if (6.0 / std::min(explicit_step, h) < rodas_cost / h) {
+      if (++nonstiff_count_ >= 5) switch_to(StepMethod::dopri5);
+    } else {
+      nonstiff_count_ = 0;
+    }
+  }
+
+  void switch_to(StepMethod method) {
+    method_ = method;
+    stiff_count_ = nonstiff_count_ = 0;
+    jacobian_valid_ = false;
+    ++stats_.stiffness_switches;
+  }
+
+  // The spectral radius of the formed Jacobian block, by power iteration
+  // (an estimate: enough to compare a step with a stability limit).
+  double spectral_radius() const {
+    double x[F], w[F];
+    for (int i = 0; i < F; ++i) x[i] = 1.0 / std::sqrt(static_cast<double>(F)) * (1.0 + 0.1 * i);
+    double rho = 0.0;
+    for (int k = 0; k < 12; ++k) {
+      double norm = 0.0;
+      for (int i = 0; i < F; ++i) {
+        double sum = 0.0;
+        for (int j = 0; j < F; ++j) sum += jac_(o_.jacobian_columns[i], o_.jacobian_columns[j]) * x[j];
+        w[i] = sum;
+        norm += sum * sum;
+      }
+      norm = std::sqrt(norm);
+      if (!(norm > 0.0)) return 0.0;
+      rho = norm;
+      for (int i = 0; i < F; ++i) x[i] = w[i] / norm;
+    }
+    return rho;
+  }
+
   // ROS34PW2 from (t_, y_) over h: the solution y1 and its error estimate e.
   void ros34pw2_stages(double h, Vec& y1, Vec& e) {
     using C = Ros34pw2;
@@ -295,6 +382,32 @@ class Rosenbrock {
     // stiff, well-damped velocity mode does not masquerade as error (Shampine).
     e = lu.solve(Vec((C::b[0] - C::b_hat[0]) * k1 + (C::b[1] - C::b_hat[1]) * k2 + (C::b[2] - C::b_hat[2]) * k3 +
                      (C::b[3] - C::b_hat[3]) * k4));
+  }
+
+  // Dormand-Prince 5(4) from (t_, y_) over h: y1, its error estimate e and
+  // f(t+h, y1). Returns h*|lambda| estimated from the last two stages, which
+  // both sit at t+h (Hairer's DOPRI5 stiffness test).
+  double dopri5_stages(double h, Vec& y1, Vec& e, Vec& f1) {
+    using C = Dopri5Tableau;
+    Vec k2, k3, k4, k5, k6;
+    const Vec& k1 = f_;
+    evaluate(t_ + C::c2 * h, y_ + (h * C::a21) * k1, k2);
+    evaluate(t_ + C::c3 * h, y_ + h * (C::a31 * k1 + C::a32 * k2), k3);
+    evaluate(t_ + C::c4 * h, y_ + h * (C::a41 * k1 + C::a42 * k2 + C::a43 * k3), k4);
+    evaluate(t_ + C::c5 * h, y_ + h * (C::a51 * k1 + C::a52 * k2 + C::a53 * k3 + C::a54 * k4), k5);
+    const Vec y6 = y_ + h * (C::a61 * k1 + C::a62 * k2 + C::a63 * k3 + C::a64 * k4 + C::a65 * k5);
+    evaluate(t_ + h, y6, k6);
+    y1 = y_ + h * (C::b1 * k1 + C::b3 * k3 + C::b4 * k4 + C::b5 * k5 + C::b6 * k6);
+    evaluate(t_ + h, y1, f1);
+    e = h * (C::e1 * k1 + C::e3 * k3 + C::e4 * k4 + C::e5 * k5 + C::e6 * k6 + C::e7 * f1);
+    // In the error scales, so that no unit dominates the quotient.
+    double df2 = 0.0, dy2 = 0.0;
+    for (int i = 0; i < N; ++i) {
+      const double scale = o_.absolute_tolerance[i] + o_.relative_tolerance * o_.relative_weight[i] * std::abs(y1[i]);
+      df2 += ((f1[i] - k6[i]) / scale) * ((f1[i] - k6[i]) / scale);
+      dy2 += ((y1[i] - y6[i]) / scale) * ((y1[i] - y6[i]) / scale);
+    }
+    return dy2 > 0.0 ? h * std::sqrt(df2 / dy2) : 0.0;
   }
 
   // Rodas4 from (t_, y_) over h: the solution y1 and its error estimate e.
@@ -358,7 +471,7 @@ class Rosenbrock {
     }
     if (!jac_.allFinite()) jac_.setZero();
     ft_.setZero();
-    if (method_ == RosenbrockMethod::rodas4) {
+    if (method_ == StepMethod::rodas4) {
       const double delta = 1e-6 * std::max(std::abs(t_), 1.0);
       evaluate(t_ + delta, y_, fp);
       ft_ = (fp - f_) / delta;
@@ -375,7 +488,9 @@ class Rosenbrock {
   Vec y_ = Vec::Zero(), y_prev_ = Vec::Zero(), f_ = Vec::Zero(), f_prev_ = Vec::Zero();
   Mat jac_ = Mat::Zero();
   Vec ft_ = Vec::Zero();  // df/dt, for Rodas4
-  RosenbrockMethod method_ = RosenbrockMethod::ros34pw2;
+  StepMethod method_ = StepMethod::ros34pw2;
+  bool switching_ = false;
+  int stiff_count_ = 0, nonstiff_count_ = 0;
   std::array<bool, N> zero_columns_{};
   bool jacobian_valid_ = false;
   int jacobian_age_ = 0;
@@ -388,7 +503,9 @@ template <class G>
 double locate_root(G&& g, double ta, double tb, double ga, double gb, double tolerance_s) {
   int side = 0;
   for (int i = 0; i < 100 && tb - ta > tolerance_s; ++i) {
-    const double t = (ta * gb - tb * ga) / (gb - ga);
+    // The secant point, written so that rounding keeps it inside [ta, tb]:
+    // a grazing root (g near zero at ta) must not land before the step.
+    const double t = std::clamp(ta + (tb - ta) * (ga / (ga - gb)), ta, tb);
     const double gt = g(t);
     if (gt == 0.0) return t;
     if ((gt > 0) == (gb > 0)) {
