@@ -181,13 +181,31 @@ class FlightRun::Impl {
         current_.values.push_back({tr.id, tr.param, g_end});
         const double* cached = reuse ? previous_.find(tr) : nullptr;
         const double g_start = cached ? *cached : evaluate(tr, t_start, integrator_.dense(t_start));
+        auto g = [&](double tt) { return evaluate(tr, tt, integrator_.dense(tt)); };
+        // Where the condition is off at both ends, it may still have come on
+        // and gone off again inside the step: at a turning point of the
+        // component it watches (the velocity touching the free-convection
+        // band at the top of a float oscillation).
+        double t_on = t_end, g_on = g_end;
+        if (!tr.on(g_start) && !tr.on(g_end)) {
+          const int component = watched_component(tr);
+          std::array<double, 2> turns{};
+          const int n = component < 0 ? 0 : integrator_.turning_points(component, turns);
+          for (int i = 0; i < n; ++i) {
+            const double gt = g(turns[i]);
+            if (tr.on(gt)) {
+              t_on = turns[i];
+              g_on = gt;
+              break;
+            }
+          }
+        }
         double te;
         if (tr.on(g_start)) te = t_start;
-        else if (tr.on(g_end)) {
-          auto g = [&](double tt) { return evaluate(tr, tt, integrator_.dense(tt)); };
+        else if (tr.on(g_on)) {
           // Located to a few ulps: a looser stop would let the last bits of the
           // arithmetic (which differ between native and WASM) move the event.
-          te = locate_root(g, t_start, t_end, g_start, g_end, 1e-13 * std::max(1.0, std::abs(t_end)));
+          te = locate_root(g, t_start, t_on, g_start, g_on, 1e-13 * std::max(1.0, std::abs(t_end)));
         } else continue;
         // A switch handled at this very time does not fire again at it: where
         // g is exactly zero at the restart (a root found to the last bit), the
@@ -449,6 +467,23 @@ class FlightRun::Impl {
       armed_.push_back({static_cast<int>(TriggerId::control_base) + static_cast<int>(i), true, *pc.control->at_altitude_m});
     }
     return armed_;
+  }
+
+  // The state component a trigger's condition follows, whose turning points
+  // inside a step are checked (-1: none; the condition is monotone in a step
+  // or depends on several components).
+  static int watched_component(const Trigger& tr) {
+    switch (static_cast<TriggerId>(std::min(tr.id, static_cast<int>(TriggerId::control_base)))) {
+      case TriggerId::convection:
+      case TriggerId::ceiling: return kVelocity;
+      case TriggerId::full: return kVolume;
+      case TriggerId::stop_altitude:
+      case TriggerId::landed:
+      case TriggerId::control_base: return kAltitude;
+      case TriggerId::slack:
+      case TriggerId::ballast_end: return -1;
+    }
+    return -1;
   }
 
   double evaluate(const Trigger& tr, double t, const StateVector& y) const {

@@ -182,6 +182,39 @@ TEST(Integrator, RootFinderStaysInsideItsBracketAtAGrazingRoot) {
   EXPECT_GE(g(root), 0.0);
 }
 
+// y' = cos t: y = sin t turns at pi/2 and 3pi/2.
+struct Turning {
+  void operator()(double t, const Eigen::Matrix<double, 1, 1>&, Eigen::Matrix<double, 1, 1>& dy) const {
+    dy[0] = std::cos(t);
+  }
+};
+
+TEST(Integrator, TurningPointsOfTheDenseOutputAreFoundInsideTheStep) {
+  // One step of 3 s from t = 0 holds the turn of sin t at pi/2: the condition
+  // y > 0.5 is off at both ends (sin 3 = 0.14) and on at the turn.
+  IntegratorOptions<1, 1> o;
+  o.relative_tolerance = 1e6;  // accept the long step
+  o.absolute_tolerance = Eigen::Matrix<double, 1, 1>::Constant(1e6);
+  o.initial_step_s = 3.0;
+  o.max_step_s = 3.0;
+  o.jacobian_columns = {0};
+  AdaptiveIntegrator<1, 1, Turning> integrator(Turning{}, o);
+  integrator.set_method(StepMethod::dopri5);
+  integrator.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  integrator.step(3.0);
+  ASSERT_LT(integrator.y()[0], 0.5);
+  std::array<double, 2> turns{};
+  ASSERT_EQ(integrator.turning_points(0, turns), 1);
+  // The cubic Hermite interpolant turns at 1.60 s (the solution at pi/2).
+  EXPECT_NEAR(turns[0], 1.6023, 1e-3);
+  EXPECT_GT(integrator.dense(turns[0])[0], 0.5);
+  // A monotone step has none.
+  integrator.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  integrator.set_step_size(1.0);
+  integrator.step(1.0);
+  EXPECT_EQ(integrator.turning_points(0, turns), 0);
+}
+
 TEST(Integrator, DenseOutputMatchesTheStepEnds) {
   AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(1e-8));
   integrator.set_method(StepMethod::rodas4);

@@ -308,6 +308,36 @@ class AdaptiveIntegrator {
     return h00 * y_prev_ + (h10 * h) * f_prev_ + h01 * y_ + (h11 * h) * f_;
   }
 
+  // The times inside the last step where the dense output of component i
+  // turns (its derivative, a quadratic in the step's fraction, vanishes):
+  // where a condition on that component may touch zero and turn back within
+  // one step. Returns how many (0 to 2) it wrote to `times`, in order.
+  int turning_points(int i, std::array<double, 2>& times) const {
+    const double h = t_ - t_prev_;
+    if (!(h > 0.0)) return 0;
+    const double dy = y_prev_[i] - y_[i], g0 = h * f_prev_[i], g1 = h * f_[i];
+    // d/ds of the interpolant: a s^2 + b s + c.
+    const double a = 6.0 * dy + 3.0 * (g0 + g1), b = -6.0 * dy - 4.0 * g0 - 2.0 * g1, c = g0;
+    double roots[2];
+    int n = 0;
+    if (std::abs(a) <= 1e-14 * (std::abs(b) + std::abs(c))) {
+      if (b != 0.0) roots[n++] = -c / b;
+    } else {
+      const double disc = b * b - 4.0 * a * c;
+      if (disc >= 0.0) {
+        // The numerically stable pair of roots.
+        const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+        roots[n++] = q / a;
+        if (q != 0.0) roots[n++] = c / q;
+      }
+    }
+    int count = 0;
+    if (n == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+    for (int k = 0; k < n; ++k)
+      if (roots[k] > 0.0 && roots[k] < 1.0) times[count++] = t_prev_ + roots[k] * h;
+    return count;
+  }
+
  private:
   // Dormand-Prince hands a stiff flight to Rodas4 once h*|lambda| has stayed
   // above 2.5 for 15 accepted steps: the step control then holds it near its
