@@ -120,23 +120,24 @@ TEST(Integrator, DormandPrinceHandsAStiffSpellToRodas4) {
   o.jacobian_columns = {0};
   const double k = 1000.0;
   const double slow = (k * k * std::cos(10.0) + k * std::sin(10.0)) / (1.0 + k * k);
-  // Alone, Dormand-Prince is held to its stability limit, h*k < 3.3: more
-  // than 3,000 steps over 10 s.
+  // Alone, Dormand-Prince is held to its stability limit, h*k < 3.3: at
+  // least 10 s * 1000/s / 3.3 = 3,030 steps (measured 3,303).
   AdaptiveIntegrator<1, 1, Stiff> alone(Stiff{}, o);
   alone.set_method(StepMethod::dopri5);
   alone.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
   while (alone.t() < 10.0) alone.step(10.0);
   EXPECT_GT(alone.stats().accepted, 3000);
   EXPECT_EQ(alone.stats().stiffness_switches, 0);
-  // With switching it detects the stiffness and hands over within a few
-  // dozen steps; Rodas4 then keeps the flight.
+  // With switching it detects the stiffness after 15 steps at the limit and
+  // hands over; Rodas4 then keeps the flight, in no more steps than Rodas4
+  // alone takes (under 400, the test above; measured 372 against 375).
   AdaptiveIntegrator<1, 1, Stiff> switching(Stiff{}, o);
   switching.set_method(StepMethod::dopri5, /*switching=*/true);
   switching.reset(0.0, Eigen::Matrix<double, 1, 1>::Constant(0.0));
   while (switching.t() < 10.0) switching.step(10.0);
   EXPECT_EQ(switching.method(), StepMethod::rodas4);
   EXPECT_EQ(switching.stats().stiffness_switches, 1);
-  EXPECT_LT(switching.stats().accepted, 500);
+  EXPECT_LT(switching.stats().accepted, 400);
   EXPECT_NEAR(switching.y()[0], slow, 1e-5);
 }
 
@@ -205,7 +206,8 @@ TEST(Integrator, TurningPointsOfTheDenseOutputAreFoundInsideTheStep) {
   ASSERT_LT(integrator.y()[0], 0.5);
   std::array<double, 2> turns{};
   ASSERT_EQ(integrator.turning_points(0, turns), 1);
-  // The cubic Hermite interpolant turns at 1.60 s (the solution at pi/2).
+  // The cubic Hermite interpolant through (0, 0, slope 1) and (3, sin 3,
+  // slope cos 3) turns at s = 0.5341 of the step, 1.6023 s (sin t at pi/2).
   EXPECT_NEAR(turns[0], 1.6023, 1e-3);
   EXPECT_GT(integrator.dense(turns[0])[0], 0.5);
   // A monotone step has none.
