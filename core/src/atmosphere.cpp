@@ -138,8 +138,10 @@ double Atmosphere::log_pressure_slope_in_layer(int i, double h) const {
   return -hydrostatic_constant_K_per_m / base.temperature_K;
 }
 
-double Atmosphere::temperature_at_geopotential(double h) const {
-  const int i = layer_index(h);
+double Atmosphere::temperature_at_geopotential(double h) const { return temperature_in_layer(layer_index(h), h); }
+
+// VIRON: the temperature linear in geopotential altitude within layer i.
+double Atmosphere::temperature_in_layer(int i, double h) const {
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
   if (static_cast<std::size_t>(i) + 1 >= levels_.size()) return base.temperature_K;
   const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
@@ -159,7 +161,7 @@ AirState Atmosphere::at(double z) const {
   a.geopotential_altitude_m = geopotential_from_geometric(z);
   const int i = layer_index(a.geopotential_altitude_m);
   a.pressure_Pa = std::exp(log_pressure_in_layer(i, a.geopotential_altitude_m));
-  a.temperature_K = temperature_at_geopotential(a.geopotential_altitude_m);
+  a.temperature_K = temperature_in_layer(i, a.geopotential_altitude_m);
   a.density_kgpm3 = a.pressure_Pa / (air_gas_constant_JpkgK * a.temperature_K);
   // dP/dZ = P*d(ln P)/dX*dX/dZ with dX/dZ = (R/(R+Z))^2.
   const double r = earth_radius_m / (earth_radius_m + z);

@@ -444,10 +444,13 @@ Scenario scenario_from_json(const json& document) {
   if (n.has("integration")) {
     Node i = n.child("integration");
     s.integration.relative_tolerance = i.number("relative_tolerance", s.integration.relative_tolerance);
+    s.integration.ascent_tolerance_factor =
+        i.number("ascent_tolerance_factor", s.integration.ascent_tolerance_factor);
     s.integration.output_interval_s = i.number("output_interval_s", s.integration.output_interval_s);
     s.integration.stop_time_s = i.number("stop_time_s", s.integration.stop_time_s);
     s.integration.stop_altitude_m = i.optional_number("stop_altitude_m");
     require_range(i.at("relative_tolerance"), s.integration.relative_tolerance, 1e-12, 1e-2);
+    require_range(i.at("ascent_tolerance_factor"), s.integration.ascent_tolerance_factor, 1.0, 1000.0);
     require_range(i.at("output_interval_s"), s.integration.output_interval_s, 1e-3, 86400.0, "s");
     require_range(i.at("stop_time_s"), s.integration.stop_time_s, 1.0, 30.0 * 86400.0, "s");
     i.finish();
@@ -571,6 +574,7 @@ ordered_json scenario_to_json(const Scenario& s) {
   }
   j["controls"] = controls;
   j["integration"] = {{"relative_tolerance", s.integration.relative_tolerance},
+                      {"ascent_tolerance_factor", s.integration.ascent_tolerance_factor},
                       {"output_interval_s", s.integration.output_interval_s},
                       {"stop_time_s", s.integration.stop_time_s}};
   if (s.integration.stop_altitude_m) j["integration"]["stop_altitude_m"] = *s.integration.stop_altitude_m;

@@ -114,6 +114,7 @@ class FlightRun::Impl {
     stop_time_ = options.stop_time_s.value_or(scenario_.integration.stop_time_s);
     require_range("integration.stop_time_s", stop_time_, 1.0, 30.0 * 86400.0, "s");
     require_range("integration.relative_tolerance", scenario_.integration.relative_tolerance, 1e-12, 1e-2);
+    require_range("integration.ascent_tolerance_factor", scenario_.integration.ascent_tolerance_factor, 1.0, 1000.0);
     const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
     require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");
     for (std::size_t i = 0; i < scenario_.controls.size(); ++i) {
@@ -161,7 +162,8 @@ class FlightRun::Impl {
         finish_with("stop_time", FlightEvent::Kind::stop_time, t_start, integrator_.y());
         break;
       }
-      integrator_.step(std::min(next_time_limit(t_start), std::max(t_target, t_start + 1e-9)));
+      integrator_.step(std::min({next_time_limit(t_start), band_entry_limit(t_start),
+                                 std::max(t_target, t_start + 1e-9)}));
       const double t_end = integrator_.t();
       check_finite(t_end, integrator_.y());
 
@@ -319,6 +321,9 @@ class FlightRun::Impl {
   // than a step: there ROS34PW2, whose W-method order holds with a lagged
   // Jacobian, costs less than Rodas4, which needs a fresh one each step.
   void restart(double t, const StateVector& y) {
+    // The ascent forgets its errors at float (see IntegrationSpec): until the
+    // balloon first fills or tops out, its tolerances are looser.
+    integrator_.set_tolerance_factor(summary_.time_to_float_s ? 1.0 : scenario_.integration.ascent_tolerance_factor);
     if (mode_.full) integrator_.set_method(StepMethod::ros34pw2);
     else
       integrator_.set_method(integrator_.method() == StepMethod::rodas4 ? StepMethod::rodas4 : StepMethod::dopri5,
@@ -328,7 +333,10 @@ class FlightRun::Impl {
     std::array<bool, kStateSize> zero{};
     zero[mode_.full ? kVolume : kOverpressure] = true;
     integrator_.set_zero_columns(zero);
-    integrator_.reset(t, y);
+    // A full balloon that stays full (the film-air convection switching, a
+    // command) keeps ROS34PW2's Jacobian: its columns are those of the same equations.
+    integrator_.reset(t, y, /*keep_jacobian=*/mode_.full && restarted_full_);
+    restarted_full_ = mode_.full;
   }
 
   void build_samples(double t0) {
@@ -339,6 +347,7 @@ class FlightRun::Impl {
       samples_.erase(std::remove_if(samples_.begin(), samples_.end(),
                                     [&](double s) { return s < t0 || s > stop_time_ || !std::isfinite(s); }),
                      samples_.end());
+      reserve_rows();
       return;
     }
     const double step = options_.sample_interval_s;
@@ -353,7 +362,12 @@ class FlightRun::Impl {
     const long n = static_cast<long>(std::floor(stop_time_ / step + 1e-9));
     for (long i = 0; i <= n; ++i) samples_.push_back(static_cast<double>(i) * step);
     if (samples_.back() < stop_time_) samples_.push_back(stop_time_);
+    reserve_rows();
   }
+
+  // Rows for the whole flight up front, as far as a few megabytes go (a
+  // month-long stop time on a flight that lands in a day should not claim it all).
+  void reserve_rows() { trajectory_.reserve(std::min<std::size_t>(samples_.size(), 20000)); }
 
   void emit_samples_before(double t_end) {
     while (next_sample_ < samples_.size() && samples_[next_sample_] < t_end - 1e-9)
@@ -388,6 +402,24 @@ class FlightRun::Impl {
     if (valve_close_at_ > t) limit = std::min(limit, valve_close_at_);
     if (armed_after_ > t) limit = std::min(limit, armed_after_);
     return limit;
+  }
+
+  // Where forced film-air convection is heading for the free band, the end
+  // of a step that would reach halfway from the band's edge to v - w = 0 on
+  // the present rate of change. The forced law's Re^0.6 turns infinitely
+  // steep at v = w: a step that carries the old law across it fails the error
+  // test two or three times before it is short enough, once for every
+  // passage of a float oscillation through the band.
+  double band_entry_limit(double t) const {
+    constexpr double none = std::numeric_limits<double>::infinity();
+    if (!mode_.launched || mode_.free_convection) return none;
+    const double vl = scenario_.model.heat.effective_zero_velocity_mps;
+    const StateVector& y = integrator_.y();
+    const double g = forced_direction_ * model_.relative_air_velocity_mps(t, y) - vl;
+    const double rate = forced_direction_ * integrator_.f()[kVelocity];  // the air's own motion changes slowly
+    if (!(g > 0.0) || !(rate < 0.0)) return none;
+    const double reach_s = (g + 0.5 * vl) / -rate;
+    return reach_s < integrator_.step_size() ? t + reach_s : none;
   }
 
   // Time-triggered happenings at exactly t; true if the flight stops.
@@ -632,6 +664,7 @@ class FlightRun::Impl {
   bool window_started_ = false;
   bool finished_ = false;
   long steps_taken_ = 0;
+  bool restarted_full_ = false;  // the last restart was of a full balloon
   std::string termination_;
 };
 

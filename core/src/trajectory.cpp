@@ -67,6 +67,11 @@ const std::array<ChannelInfo, channel_count>& trajectory_channels() {
 
 Trajectory::Trajectory(bool diagnostics) : diagnostics_(diagnostics) {}
 
+void Trajectory::reserve(std::size_t rows) {
+  for (int i = 0; i < channel_count; ++i)
+    if (has(static_cast<Channel>(i))) columns_[i].reserve(rows);
+}
+
 void Trajectory::truncate(std::size_t rows) {
   for (auto& c : columns_)
     if (c.size() > rows) c.resize(rows);

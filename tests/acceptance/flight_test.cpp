@@ -20,20 +20,25 @@ Scenario oracle_case_a() {
   return s;
 }
 
-double max_altitude_difference(Scenario s, double tolerance_a, double tolerance_b) {
+double max_altitude_difference(const Scenario& a_scenario, const Scenario& b_scenario) {
   SimulationOptions o;
   o.sample_interval_s = 10.0;
   o.stop_time_s = 10800.0;
   o.diagnostics = false;
-  s.integration.relative_tolerance = tolerance_a;
-  const SimulationResult a = simulate(FlightModel(s), o);
-  s.integration.relative_tolerance = tolerance_b;
-  const SimulationResult b = simulate(FlightModel(s), o);
+  const SimulationResult a = simulate(FlightModel(a_scenario), o);
+  const SimulationResult b = simulate(FlightModel(b_scenario), o);
   const auto& za = a.trajectory.column(Channel::altitude_m);
   const auto& zb = b.trajectory.column(Channel::altitude_m);
   double worst = 0.0;
   for (std::size_t i = 0; i < std::min(za.size(), zb.size()); ++i) worst = std::max(worst, std::abs(za[i] - zb[i]));
   return worst;
+}
+
+double max_altitude_difference(Scenario s, double tolerance_a, double tolerance_b) {
+  Scenario b = s;
+  s.integration.relative_tolerance = tolerance_a;
+  b.integration.relative_tolerance = tolerance_b;
+  return max_altitude_difference(s, b);
 }
 
 TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre) {
@@ -47,33 +52,52 @@ TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre
   EXPECT_LT(modern, 1.0);
 }
 
+TEST(Integration, TheAscentsLooserToleranceMovesTheFlightLittle) {
+  // The ascent is flown at ten times the tolerance (IntegrationSpec): its
+  // errors are forgotten at float. Against the same flights with the ascent
+  // held to the tolerance itself, over 3 h: 0.16 m (default) and 0.04 m
+  // (oracle case a) measured, against 0.35 m and 0.12 m that the tolerance
+  // itself leaves (the convergence test above). Held to 0.3 m.
+  for (Scenario s : {default_scenario(), oracle_case_a()}) {
+    ASSERT_EQ(s.integration.ascent_tolerance_factor, 10.0);
+    Scenario tight = s;
+    tight.integration.ascent_tolerance_factor = 1.0;
+    EXPECT_LT(max_altitude_difference(s, tight), 0.3) << s.title;
+  }
+}
+
 TEST(Integration, TheConvectionSwitchFindsBothEdgesOfTheFreeBandAtFloat) {
   // At float the velocity crosses zero every minute or two, often within one
   // step, and the film-air convection is free only while |v - w| < VL. Oracle
   // case a floats slack all night: a crossing missed (both edges inside one
   // step) leaves the film on forced convection; with Dormand-Prince's longer
   // steps that moved its altitude by 15 m at the default tolerance before the
-  // switch watched the signed velocity; now 0.04 m (measured). Held to
+  // switch watched the signed velocity; now 0.16 m (measured). Held to
   // 0.5 m over 3 h, well clear of both.
   const double rtol = IntegrationSpec{}.relative_tolerance;
   EXPECT_LT(max_altitude_difference(oracle_case_a(), rtol, 1e-9), 0.5);
 }
 
 TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
-  // An updraft w of 7 mm/s at release: the balloon leaves forced convection
-  // at v - w = -VL, and on this machine the restart lands exactly on the band
-  // edge. The flight once toggled free and forced at that instant until the
-  // 2,000,000-step guard stopped it; it must fly on, in about the 1,150
-  // steps the default flight takes (5,000 allows for the updraft).
-  Scenario s = default_scenario();
-  s.model.effects.push_back(
-      {"vertical_air_motion", {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", 3.11}}});
-  SimulationOptions o;
-  o.stop_time_s = 10800.0;
-  o.diagnostics = false;
-  const SimulationResult r = simulate(FlightModel(s), o);
-  EXPECT_EQ(r.summary.termination, "stop_time");
-  EXPECT_LT(r.stats.accepted, 5000);
+  // An updraft of 0.29 m/s amplitude: at these two phases the balloon leaves
+  // forced convection at v - w = -VL, and on this machine the restart lands
+  // exactly on the band edge. The flight once toggled free and forced at that
+  // instant until the 2,000,000-step guard stopped it; it must fly on, in
+  // about the 1,000 steps the default flight takes (5,000 allows for the
+  // updraft). The phases depend on the step sequence: when the integrator
+  // changes, a search with the guard removed finds new ones (3.11 before the
+  // ascent's tolerance was loosened; 0.05 and 3.13 now).
+  for (double phase_rad : {0.05, 3.13}) {
+    Scenario s = default_scenario();
+    s.model.effects.push_back(
+        {"vertical_air_motion", {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", phase_rad}}});
+    SimulationOptions o;
+    o.stop_time_s = 10800.0;
+    o.diagnostics = false;
+    const SimulationResult r = simulate(FlightModel(s), o);
+    EXPECT_EQ(r.summary.termination, "stop_time") << "phase " << phase_rad;
+    EXPECT_LT(r.stats.accepted, 5000) << "phase " << phase_rad;
+  }
 }
 
 TEST(Integration, VentedPlusRemainingGasEqualsTheInitialGas) {

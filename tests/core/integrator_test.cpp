@@ -1,7 +1,8 @@
 // The three methods on problems with known solutions: their orders of
 // convergence, stability on a stiff equation, error control, the hand-over
-// between Dormand-Prince and Rodas4 as stiffness comes and goes, the reduced
-// iteration matrix, the dense output and the root finder.
+// between Dormand-Prince and Rodas4 as stiffness comes and goes, the step
+// control at a kink, the Jacobian kept across a restart, the tolerance
+// factor, the reduced iteration matrix, the dense output and the root finder.
 #include <cmath>
 #include <stdexcept>
 
@@ -230,7 +231,7 @@ TEST(Integrator, DenseOutputMatchesTheStepEnds) {
   EXPECT_NEAR((integrator.dense(mid) - Forced::exact(mid)).norm(), 0.0, 1e-6);
 }
 
-TEST(Integrator, IterationInverseInvertsTheReducedMatrix) {
+TEST(Integrator, IterationMatrixSolvesTheReducedSystem) {
   // J nonzero only in columns 0, 2 and 3 of 5.
   Eigen::Matrix<double, 5, 5> jac = Eigen::Matrix<double, 5, 5>::Random();
   jac.col(1).setZero();
@@ -238,10 +239,75 @@ TEST(Integrator, IterationInverseInvertsTheReducedMatrix) {
   const std::array<int, 3> formed = {3, 0, 2};
   const std::array<int, 2> rest = {1, 4};
   const double c = 0.7;
-  const IterationInverse<5, 3> inverse(jac, c, formed, rest);
+  const IterationMatrix<5, 3> matrix(jac, c, formed, rest);
   const Eigen::Matrix<double, 5, 5> m = Eigen::Matrix<double, 5, 5>::Identity() - c * jac;
   const Eigen::Matrix<double, 5, 1> b = Eigen::Matrix<double, 5, 1>::Random();
-  EXPECT_LT((m * inverse.solve(b) - b).norm(), 1e-12 * b.norm());
+  EXPECT_LT((m * matrix.solve(b) - b).norm(), 1e-12 * b.norm());
+}
+
+// y' = 0 until t = 5, then y' = 1: a kink like a layer boundary of the sounding.
+struct Kink {
+  void operator()(double t, const Vec2& y, Vec2& dy) const {
+    dy[0] = t < 5.0 ? 0.0 : 1.0;
+    dy[1] = -y[1];
+  }
+};
+
+TEST(Integrator, AStepThatNeededARejectionDoesNotGrowTheNextOne) {
+  // Without the rule the step after the rejection grows fivefold, past the
+  // kink again, and fails once more.
+  for (StepMethod method : {StepMethod::dopri5, StepMethod::rodas4, StepMethod::ros34pw2}) {
+    IntegratorOptions<2, 2> o = options(1e-6);
+    o.initial_step_s = 1.0;
+    AdaptiveIntegrator<2, 2, Kink> integrator(Kink{}, o);
+    integrator.set_method(method);
+    integrator.reset(0.0, Vec2(0.0, 1.0));
+    int checked = 0;
+    while (integrator.t() < 10.0) {
+      const long rejected = integrator.stats().rejected;
+      integrator.step(10.0);
+      if (integrator.stats().rejected > rejected) {
+        ++checked;
+        EXPECT_LE(integrator.step_size(), integrator.t() - integrator.t_prev())
+            << "method " << static_cast<int>(method) << " at t = " << integrator.t();
+      }
+    }
+    EXPECT_GT(checked, 0) << "the kink should cost at least one rejection";
+  }
+}
+
+TEST(Integrator, Ros34pw2KeepsItsJacobianAcrossARestartWhenAsked) {
+  // A restart costs one evaluation (f at the new state); ROS34PW2's next step
+  // then takes three stages and f at its end. Forming the Jacobian would add
+  // one evaluation per column.
+  for (bool keep : {true, false}) {
+    AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(1e-6));
+    integrator.set_method(StepMethod::ros34pw2);
+    integrator.reset(0.0, Vec2(1.0, 0.0));
+    integrator.step(10.0);
+    const long before = integrator.stats().evaluations;
+    integrator.reset(integrator.t(), integrator.y(), keep);
+    integrator.set_step_size(1e-3);  // surely accepted
+    integrator.step(10.0);
+    EXPECT_EQ(integrator.stats().evaluations - before, keep ? 5 : 7) << "keep_jacobian " << keep;
+  }
+}
+
+TEST(Integrator, ToleranceFactorScalesTheErrorControl) {
+  // Ten times looser tolerances take fewer steps and err more.
+  long steps[2];
+  double error[2];
+  for (int i = 0; i < 2; ++i) {
+    AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(1e-8));
+    integrator.set_method(StepMethod::dopri5);
+    integrator.set_tolerance_factor(i == 0 ? 1.0 : 100.0);
+    integrator.reset(0.0, Vec2(1.0, 0.0));
+    while (integrator.t() < 10.0) integrator.step(10.0);
+    steps[i] = integrator.stats().accepted;
+    error[i] = (integrator.y() - Forced::exact(10.0)).norm();
+  }
+  EXPECT_LT(steps[1], steps[0] / 2);
+  EXPECT_GT(error[1], 10.0 * error[0]);
 }
 
 TEST(Integrator, RepeatedJacobianColumnsAreRefused) {

@@ -131,6 +131,7 @@ void expect_same_scenario(const Scenario& a, const Scenario& b, bool compare_tro
     EXPECT_EQ(a.controls[i].duration_s, b.controls[i].duration_s);
   }
   EXPECT_EQ(a.integration.relative_tolerance, b.integration.relative_tolerance);
+  EXPECT_EQ(a.integration.ascent_tolerance_factor, b.integration.ascent_tolerance_factor);
   EXPECT_EQ(a.integration.output_interval_s, b.integration.output_interval_s);
   EXPECT_EQ(a.integration.stop_time_s, b.integration.stop_time_s);
   EXPECT_EQ(a.integration.stop_altitude_m, b.integration.stop_altitude_m);
@@ -335,6 +336,12 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
   json d = document_of(default_scenario());
   d["model"]["film"]["ir_emissivity"] = 1.5;
   EXPECT_EQ(read_error(d).where(), "model.film.ir_emissivity");
+  // So are the integration settings.
+  d = document_of(default_scenario());
+  d["integration"]["ascent_tolerance_factor"] = 0.5;
+  const InputError e = read_error(d);
+  EXPECT_EQ(e.where(), "integration.ascent_tolerance_factor");
+  EXPECT_NE(std::string(e.what()).find("1000"), std::string::npos) << e.what();
 }
 
 TEST(ScenarioJson, ModelPresets) {

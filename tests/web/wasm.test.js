@@ -24,10 +24,12 @@ const oracle = (name) => readFileSync(join(repository, 'tests/fixtures/oracle', 
 // hundredths of a pascal, and a last-bit difference in the heat terms moves
 // it by about 1e-9 of its own range (measured 1.3e-9).
 // The last bits cannot change a step: the step sizes are rounded to 32 values
-// per octave and the Jacobian is formed with differences of 1e-6 of each
-// component, so that its rounding noise (1e-10 relative) stays far below the
-// integrator's decisions. Measured worst, over float and the full/slack
-// cycles: 3.4e-10 (the Froude number, 760 s after release).
+// per octave and the Jacobian is formed with differences of 3e-6 of each
+// component, so that its rounding noise (a few 1e-11 relative) stays far
+// below the integrator's decisions; Rodas4's 100 s ascent steps carry it as
+// h^2*dJ*f (with 1e-6 the Froude number drifted by 1.2e-9). Measured worst,
+// over float and the full/slack cycles: 3.0e-10 (the velocity at the
+// arrival at float, 7860 s).
 const tolerance = 1e-9;
 const scaleColumn = { overpressure_Pa: 'gas_pressure_Pa', superheat_K: 'gas_temperature_K' };
 

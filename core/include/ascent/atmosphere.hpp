@@ -76,6 +76,7 @@ class Atmosphere {
   int layer_index(double geopotential_m) const;
   double log_pressure_in_layer(int i, double geopotential_m) const;
   double log_pressure_slope_in_layer(int i, double geopotential_m) const;
+  double temperature_in_layer(int i, double geopotential_m) const;
 
   std::vector<SoundingLevel> levels_;
   std::vector<double> log_pressure_;  // ln(Pa) at each level

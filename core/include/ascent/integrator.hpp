@@ -41,7 +41,7 @@ struct IntegratorOptions {
   double max_step_s = 300.0;
   double min_step_s = 1e-7;
   std::array<int, F> jacobian_columns{};  // distinct state components whose Jacobian columns are formed
-  int jacobian_reuse_steps = 8;       // a W-method tolerates a lagged Jacobian
+  int jacobian_reuse_steps = 16;      // a W-method tolerates a lagged Jacobian
 };
 
 enum class StepMethod { dopri5, rodas4, ros34pw2 };
@@ -111,69 +111,71 @@ inline double quantize_step(double h) {
   return std::ldexp(std::floor(mantissa * 32.0) / 32.0, exponent);
 }
 
-// The inverse of the iteration matrix M = I - c*J for a Jacobian J that is
-// nonzero only in the F columns `formed`. In the order (formed, rest)
-// M = [A, 0; -c*J_rf, I] with A = I - c*J_ff, so only A is factorised (LU with
-// partial pivoting) and M^-1 = [A^-1, 0; c*J_rf*A^-1, I]: each stage of a step
-// then costs one matrix-vector product. Sizes are fixed at compile time, so
-// the loops unroll; Eigen's general kernels cost more at this size.
+// The iteration matrix M = I - c*J for a Jacobian J that is nonzero only in
+// the F columns `formed`, factorised for solving. In the order (formed, rest)
+// M = [A, 0; -c*J_rf, I] with A = I - c*J_ff, so only A is factorised (LU
+// with partial pivoting), and M x = b is x_f = A^-1 b_f, x_r = b_r + c*J_rf*x_f.
+// Sizes are fixed at compile time, so the loops unroll; Eigen's general
+// kernels cost more at this size.
 template <int N, int F>
-class IterationInverse {
+class IterationMatrix {
  public:
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  IterationInverse(const Mat& jac, double c, const std::array<int, F>& formed, const std::array<int, N - F>& rest) {
-    double a[F][F];
-    int perm[F];
+  IterationMatrix() = default;
+  IterationMatrix(const Mat& jac, double c, const std::array<int, F>& formed, const std::array<int, N - F>& rest)
+      : formed_(formed), rest_(rest) {
     for (int i = 0; i < F; ++i)
-      for (int j = 0; j < F; ++j) a[i][j] = (i == j ? 1.0 : 0.0) - c * jac(formed[i], formed[j]);
+      for (int j = 0; j < F; ++j) lu_[i][j] = (i == j ? 1.0 : 0.0) - c * jac(formed[i], formed[j]);
+    for (int r = 0; r < N - F; ++r)
+      for (int j = 0; j < F; ++j) coupling_[r][j] = c * jac(rest[r], formed[j]);
     for (int k = 0; k < F; ++k) {
       int p = k;
       for (int i = k + 1; i < F; ++i)
-        if (std::abs(a[i][k]) > std::abs(a[p][k])) p = i;
-      perm[k] = p;
+        if (std::abs(lu_[i][k]) > std::abs(lu_[p][k])) p = i;
+      perm_[k] = p;
       if (p != k)
-        for (int j = 0; j < F; ++j) std::swap(a[k][j], a[p][j]);
-      const double pivot = a[k][k];
+        for (int j = 0; j < F; ++j) std::swap(lu_[k][j], lu_[p][j]);
+      const double pivot = lu_[k][k];
       for (int i = k + 1; i < F; ++i) {
-        const double f = pivot != 0.0 ? a[i][k] / pivot : 0.0;
-        a[i][k] = f;
-        for (int j = k + 1; j < F; ++j) a[i][j] -= f * a[k][j];
+        const double f = pivot != 0.0 ? lu_[i][k] / pivot : 0.0;
+        lu_[i][k] = f;
+        for (int j = k + 1; j < F; ++j) lu_[i][j] -= f * lu_[k][j];
       }
+      inverse_pivot_[k] = pivot != 0.0 ? 1.0 / pivot : 0.0;
     }
-    // A^-1 column by column from the factors.
-    double x[F][F];
-    for (int i = 0; i < F; ++i)
-      for (int col = 0; col < F; ++col) x[i][col] = i == col ? 1.0 : 0.0;
-    for (int k = 0; k < F; ++k)
-      if (perm[k] != k)
-        for (int col = 0; col < F; ++col) std::swap(x[k][col], x[perm[k]][col]);
-    for (int i = 1; i < F; ++i)
-      for (int j = 0; j < i; ++j)
-        for (int col = 0; col < F; ++col) x[i][col] -= a[i][j] * x[j][col];
-    for (int i = F - 1; i >= 0; --i) {
-      for (int j = i + 1; j < F; ++j)
-        for (int col = 0; col < F; ++col) x[i][col] -= a[i][j] * x[j][col];
-      const double d = 1.0 / a[i][i];
-      for (int col = 0; col < F; ++col) x[i][col] *= d;
-    }
-    inverse_.setIdentity();
-    for (int i = 0; i < F; ++i)
-      for (int col = 0; col < F; ++col) inverse_(formed[i], formed[col]) = x[i][col];
-    for (int r = 0; r < N - F; ++r)
-      for (int col = 0; col < F; ++col) {
-        double sum = 0.0;
-        for (int i = 0; i < F; ++i) sum += jac(rest[r], formed[i]) * x[i][col];
-        inverse_(rest[r], formed[col]) = c * sum;
-      }
   }
 
   // x = M^-1 b.
-  Vec solve(const Vec& b) const { return inverse_.lazyProduct(b); }
+  Vec solve(const Vec& b) const {
+    double x[F];
+    for (int i = 0; i < F; ++i) x[i] = b[formed_[i]];
+    for (int k = 0; k < F; ++k)
+      if (perm_[k] != k) std::swap(x[k], x[perm_[k]]);
+    for (int i = 1; i < F; ++i)
+      for (int j = 0; j < i; ++j) x[i] -= lu_[i][j] * x[j];
+    for (int i = F - 1; i >= 0; --i) {
+      for (int j = i + 1; j < F; ++j) x[i] -= lu_[i][j] * x[j];
+      x[i] *= inverse_pivot_[i];
+    }
+    Vec out;
+    for (int i = 0; i < F; ++i) out[formed_[i]] = x[i];
+    for (int r = 0; r < N - F; ++r) {
+      double sum = b[rest_[r]];
+      for (int j = 0; j < F; ++j) sum += coupling_[r][j] * x[j];
+      out[rest_[r]] = sum;
+    }
+    return out;
+  }
 
  private:
-  Mat inverse_;
+  std::array<int, F> formed_{};
+  std::array<int, N - F> rest_{};
+  double lu_[F][F] = {};
+  double inverse_pivot_[F] = {};
+  int perm_[F] = {};
+  double coupling_[N - F > 0 ? N - F : 1][F] = {};  // c*J_rf
 };
 
 // System: callable as sys(t, y, dy) with Eigen vectors of size N.
@@ -183,7 +185,9 @@ class AdaptiveIntegrator {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
 
-  AdaptiveIntegrator(System system, const IntegratorOptions<N, F>& options) : sys_(std::move(system)), o_(options) {
+  AdaptiveIntegrator(System system, const IntegratorOptions<N, F>& options)
+      : sys_(std::move(system)), o_(options), base_relative_tolerance_(options.relative_tolerance),
+        base_absolute_tolerance_(options.absolute_tolerance) {
     h_ = o_.initial_step_s;
     std::array<bool, N> is_formed{};
     for (int j : o_.jacobian_columns) {
@@ -196,13 +200,15 @@ class AdaptiveIntegrator {
       if (!is_formed[j]) rest_[rest++] = j;
   }
 
-  // Starts (or restarts after a discontinuity) at (t, y).
-  void reset(double t, const Vec& y) {
+  // Starts (or restarts after a discontinuity) at (t, y). ROS34PW2 may keep
+  // its Jacobian across a restart (`keep_jacobian`): a W-method keeps its
+  // order with any Jacobian, and a refresh falls due after a rejected step.
+  void reset(double t, const Vec& y, bool keep_jacobian = false) {
     ++restarts_;
     t_ = t;
     y_ = y;
     evaluate(t_, y_, f_);
-    jacobian_valid_ = false;
+    if (!(keep_jacobian && method_ == StepMethod::ros34pw2)) jacobian_valid_ = false;
     t_prev_ = t_;
     y_prev_ = y_;
     f_prev_ = f_;
@@ -220,6 +226,11 @@ class AdaptiveIntegrator {
   // depends on, or one that cannot change): they are not evaluated.
   void set_zero_columns(const std::array<bool, N>& zero) { zero_columns_ = zero; }
   StepMethod method() const { return method_; }
+  // Scales both tolerances of the following steps by k (>= 1 loosens them).
+  void set_tolerance_factor(double k) {
+    o_.relative_tolerance = k * base_relative_tolerance_;
+    o_.absolute_tolerance = k * base_absolute_tolerance_;
+  }
 
   // One accepted step, not beyond t_limit. Dense output then covers [t_prev(), t()].
   void step(double t_limit) {
@@ -276,9 +287,12 @@ class AdaptiveIntegrator {
         y_ = y1;
         f_ = f1;
         ++jacobian_age_;
-        // A step clipped to a time limit says little about the next one.
-        if (!clipped || h >= h_) h_ = quantize_step(h * std::clamp(factor, 0.2, 5.0));
-        if (switching_) consider_switch(h, h_lambda);
+        // A step clipped to a time limit says little about the next one. Right
+        // after a rejection the step does not grow (Hairer, Norsett and Wanner,
+        // Section II.4): at a kink of the model (a layer of the sounding) it
+        // would otherwise grow back past the kink and fail again.
+        if (!clipped || h >= h_) h_ = quantize_step(h * std::clamp(factor, 0.2, attempt > 0 ? 1.0 : 5.0));
+        if (switching_) consider_switch(h_, h_lambda, attempt > 0);
         return;
       }
       ++stats_.rejected;
@@ -344,10 +358,12 @@ class AdaptiveIntegrator {
   // stability limit (3.3 on the negative real axis), so stability, not
   // accuracy, sets its steps. Hairer's DOPRI5 counts the same way, at 3.25;
   // six steps below in between start the count afresh. Rodas4 hands it
-  // back when Dormand-Prince, stable up to h*rho = 3.25, would cover its step
-  // for fewer evaluations (6 a step against Rodas4's 7 + formed columns),
-  // judged on five successive steps so the two do not alternate.
-  void consider_switch(double h, double h_lambda) {
+  // back when Dormand-Prince, stable up to h*rho = 3.25, would cover its next
+  // step h for fewer evaluations (6 a step against Rodas4's 7 + formed
+  // columns), judged on five successive steps so the two do not alternate.
+  // A step that needed a rejection (a kink of the model) does not count: the
+  // short steps that pass the kink say nothing of the flight beyond it.
+  void consider_switch(double h, double h_lambda, bool after_rejection) {
     if (method_ == StepMethod::dopri5) {
       if (h_lambda > 2.5) {
         nonstiff_count_ = 0;
@@ -359,7 +375,7 @@ class AdaptiveIntegrator {
     }
     const double explicit_step = 3.25 / std::max(spectral_radius(), 1e-300);
     const double rodas_cost = 7.0 + static_cast<double>(F);
-    if (6.0 / std::min(explicit_step, h) < rodas_cost / h) {
+    if (!after_rejection && 6.0 / std::min(explicit_step, h) < rodas_cost / h) {
       if (++nonstiff_count_ >= 5) switch_to(StepMethod::dopri5);
     } else {
       nonstiff_count_ = 0;
@@ -395,10 +411,22 @@ class AdaptiveIntegrator {
     return rho;
   }
 
+  // I - c*J for the current Jacobian, factorised, kept while neither changes: the
+  // quantised steps often repeat, and ROS34PW2 keeps a Jacobian for several.
+  const IterationMatrix<N, F>& iteration_matrix(double c) {
+    if (!(iteration_valid_ && iteration_c_ == c && iteration_jacobian_ == jacobian_serial_)) {
+      iteration_ = IterationMatrix<N, F>(jac_, c, o_.jacobian_columns, rest_);
+      iteration_valid_ = true;
+      iteration_c_ = c;
+      iteration_jacobian_ = jacobian_serial_;
+    }
+    return iteration_;
+  }
+
   // ROS34PW2 from (t_, y_) over h: the solution y1 and its error estimate e.
   void ros34pw2_stages(double h, Vec& y1, Vec& e) {
     using C = Ros34pw2;
-    const IterationInverse<N, F> lu(jac_, h * C::gamma, o_.jacobian_columns, rest_);
+    const IterationMatrix<N, F>& lu = iteration_matrix(h * C::gamma);
     Vec k1, k2, k3, k4, fs;
     k1 = lu.solve(h * f_);
     evaluate(t_ + C::c2 * h, y_ + C::a21 * k1, fs);
@@ -445,7 +473,7 @@ class AdaptiveIntegrator {
     using C = Rodas4Tableau;
     const double hg = h * C::gamma;
     // W^-1 = h*gamma*(I - h*gamma*J)^-1.
-    const IterationInverse<N, F> lu(jac_, hg, o_.jacobian_columns, rest_);
+    const IterationMatrix<N, F>& lu = iteration_matrix(hg);
     const auto w_solve = [&](const Vec& x) -> Vec { return hg * lu.solve(x); };
     const double inv_h = 1.0 / h;
     Vec k1, k2, k3, k4, k5, k6, u, fs;
@@ -483,17 +511,21 @@ class AdaptiveIntegrator {
 
   // The Jacobian's formed columns by forward differences at (t_, y_), and for
   // Rodas4 df/dt as well (a W-method may take it as zero). The differences are
-  // 1e-6 of each component's scale (and of the time), not the square root of
-  // the machine epsilon: a last-bit difference of f (glibc against musl) then
-  // moves the Jacobian by 1e-10 rather than 1e-8 of itself, too little to
-  // change a step, while a truncation error of 1e-6 costs Rodas4 nothing.
+  // 3e-6 of each component's scale (and 1e-6 of the time), not the square
+  // root of the machine epsilon: a last-bit difference of f (glibc against
+  // musl) then moves the Jacobian by a few 1e-11 of itself rather than 1e-8.
+  // That matters because Rodas4 needs the exact Jacobian: its error enters a
+  // step as h^2*dJ*f, and the ascent's steps reach 100 s. With 1e-6 native
+  // and WASM flights drifted apart by 1.2e-9 (in the Froude number, early in
+  // the ascent); now by about 4e-10. The truncation error of 3e-6 costs
+  // Rodas4 a few per cent more evaluations.
   void form_jacobian() {
     jac_.setZero();
     Vec fp;
     for (int j : o_.jacobian_columns) {
       if (zero_columns_[j]) continue;
       const double scale = std::max(std::abs(y_[j]), o_.absolute_tolerance[j] / o_.relative_tolerance);
-      const double delta = 1e-6 * scale;
+      const double delta = 3e-6 * scale;
       Vec yp = y_;
       yp[j] += delta;
       evaluate(t_, yp, fp);
@@ -509,10 +541,13 @@ class AdaptiveIntegrator {
     }
     jacobian_valid_ = true;
     jacobian_age_ = 0;
+    ++jacobian_serial_;
   }
 
   System sys_;
   IntegratorOptions<N, F> o_;
+  double base_relative_tolerance_;  // the tolerances as given, before set_tolerance_factor
+  Vec base_absolute_tolerance_;
   std::array<int, N - F> rest_{};  // the components whose Jacobian columns are not formed
   double t_ = 0.0, t_prev_ = 0.0, h_ = 0.5;
   Vec y_ = Vec::Zero(), y_prev_ = Vec::Zero(), f_ = Vec::Zero(), f_prev_ = Vec::Zero();
@@ -524,6 +559,11 @@ class AdaptiveIntegrator {
   std::array<bool, N> zero_columns_{};
   bool jacobian_valid_ = false;
   int jacobian_age_ = 0;
+  long jacobian_serial_ = 0;  // counts formed Jacobians
+  IterationMatrix<N, F> iteration_;
+  bool iteration_valid_ = false;
+  double iteration_c_ = 0.0;
+  long iteration_jacobian_ = -1;
   long restarts_ = 0;
   IntegratorStats stats_;
 };

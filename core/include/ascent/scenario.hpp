@@ -97,6 +97,14 @@ struct Control {
 
 struct IntegrationSpec {
   double relative_tolerance = 3e-6;
+  // The ascent's tolerances are this many times looser, until the balloon
+  // first fills or tops out. Its errors do not grow: the float's equilibrium
+  // sets the altitude afresh, and a slack balloon's gas mass does not change
+  // unless the valve is open. At float the venting carries an error of the
+  // gas mass into every later hour, and the float's oscillations (the
+  // envelope filling and going slack) amplify it about tenfold (README,
+  // "Convergence"). 10 moves the default 3-hour flight by under 0.06 m.
+  double ascent_tolerance_factor = 10.0;
   double output_interval_s = 10.0;
   double stop_time_s = 10800.0;
   std::optional<double> stop_altitude_m;

@@ -40,6 +40,9 @@ class Trajectory {
               double payload_mass_kg, double air_pressure_Pa);
 
   std::size_t size() const { return columns_[0].size(); }
+  // Room for `rows` rows in every column, so that appending them does not
+  // reallocate (a 3-hour flight's columns would otherwise grow a dozen times).
+  void reserve(std::size_t rows);
   // Drops the rows after the first `rows` (a restored flight run).
   void truncate(std::size_t rows);
   bool has(Channel c) const;
