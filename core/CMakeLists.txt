@@ -45,8 +45,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ascent_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()
 if(EMSCRIPTEN)
-  target_compile_options(ascent_core PUBLIC -fwasm-exceptions -msimd128)
-  target_link_options(ascent_core PUBLIC -fwasm-exceptions)
+  # Link-time optimisation inlines the atmosphere, shape and heat terms into
+  # the right-hand side across files: 5 % off the default flight in WASM
+  # (README, Benchmarks). Native builds go without: there it gains 4 % of the
+  # instructions and costs every test executable a slower link.
+  target_compile_options(ascent_core PUBLIC -fwasm-exceptions -msimd128 -flto)
+  target_link_options(ascent_core PUBLIC -fwasm-exceptions -flto)
 endif()
 
 if(ASCENT_BUILD_CLI AND NOT EMSCRIPTEN)

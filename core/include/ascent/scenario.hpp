@@ -98,12 +98,12 @@ struct Control {
 struct IntegrationSpec {
   double relative_tolerance = 3e-6;
   // The ascent's tolerances are this many times looser, until the balloon
-  // first fills or tops out. Its errors do not grow: the float's equilibrium
-  // sets the altitude afresh, and a slack balloon's gas mass does not change
-  // unless the valve is open. At float the venting carries an error of the
-  // gas mass into every later hour, and the float's oscillations (the
-  // envelope filling and going slack) amplify it about tenfold (README,
-  // "Convergence"). 10 moves the default 3-hour flight by under 0.06 m.
+  // first fills or tops out. Its errors are forgotten at float: the float's
+  // equilibrium sets the altitude afresh, and a slack balloon's gas mass does
+  // not change unless the valve is open. Errors made at float last, and the
+  // envelope filling and going slack at each oscillation amplifies them about
+  // tenfold. 10 moves the default 3-hour flight by 0.16 m (README, "The model
+  // and its verification").
   double ascent_tolerance_factor = 10.0;
   double output_interval_s = 10.0;
   double stop_time_s = 10800.0;
