@@ -267,6 +267,7 @@ class FlightRun::Impl {
     int last_event_id;
     bool released, risen, fast, window_started, finished;
     std::string termination;
+    StepMethod method;  // Dormand-Prince or Rodas4, for the slack balloon
   };
 
   Progress progress() const {
@@ -275,7 +276,7 @@ class FlightRun::Impl {
                summary_,           ballast_target_,  valve_close_at_,         armed_after_,
                forced_direction_,  last_event_time_, last_event_id_,          released_,
                risen_,             fast_,            window_started_,         finished_,
-               termination_};
+               termination_,       integrator_.method()};
     for (const auto& c : controls_) p.fired.push_back(c.fired);
     return p;
   }
@@ -299,6 +300,11 @@ class FlightRun::Impl {
     window_started_ = p.window_started;
     finished_ = p.finished;
     termination_ = p.termination;
+    // The method and the Jacobian in hand belong to whatever was flown last:
+    // take the snapshot's method and form the Jacobian afresh, so that a
+    // restored flight depends on the snapshot alone.
+    integrator_.set_method(p.method);
+    restarted_full_ = false;
     restart(p.t, p.y);
     integrator_.set_step_size(p.step_size);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -97,6 +98,31 @@ TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
     const SimulationResult r = simulate(FlightModel(s), o);
     EXPECT_EQ(r.summary.termination, "stop_time") << "phase " << phase_rad;
     EXPECT_LT(r.stats.accepted, 5000) << "phase " << phase_rad;
+  }
+}
+
+TEST(Integration, ARestoredFlightDependsOnTheSnapshotAlone) {
+  // FINDCD's inversion restores one snapshot for every trial drag
+  // coefficient: a trial must not inherit the method or the Jacobian of the
+  // one flown before it. Once in the ascent: Rodas4 flies at 300 s and
+  // 3000 s, Dormand-Prince at 5200 s, and a restore after the detour once
+  // went on with Dormand-Prince. Once at float: ROS34PW2 keeps its Jacobian
+  // across restarts, and a restore once kept the detour's.
+  for (const auto& [snap_s, until_s, detour_s] : {std::tuple{300.0, 3000.0, 5200.0}, std::tuple{8000.0, 8300.0, 8650.0}}) {
+    const FlightModel model(default_scenario());
+    SimulationOptions o;
+    o.stop_time_s = 10800.0;
+    o.record = false;
+    FlightRun run(model, o);
+    run.advance_to(snap_s);
+    const auto snapshot = run.snapshot();
+    run.advance_to(detour_s);
+    run.restore(*snapshot);
+    run.advance_to(until_s);
+    const StateVector after_detour = run.state();
+    run.restore(*snapshot);
+    run.advance_to(until_s);
+    EXPECT_EQ(run.state(), after_detour) << "restored at " << snap_s << " s";
   }
 }
 
