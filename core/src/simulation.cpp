@@ -30,9 +30,11 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
   const StateVector y0 = model.initial_state();
   FlightIntegratorOptions o;
   o.relative_tolerance = s.integration.relative_tolerance;
-  // Error scales: the altitude the balloon reaches hinges on the gas
-  // temperature (1 K is about 0.5 % of the lift), so temperatures, speed and
-  // altitude are held to absolute errors, masses and volumes to relative ones.
+  // Error scales: temperatures, speed and altitude are held to absolute
+  // errors, masses and volumes to relative ones. The gas temperature's and
+  // the altitude's weigh alike in the lift: 3 K is 1.3 % of it at 230 K, and
+  // 100 m moves the air's density by 1.4 %. (A 1 K scale cost 6 % more
+  // evaluations and changed no flight by more than its convergence error.)
   StateVector scale;
   StateVector weight = StateVector::Ones();
   scale[kVelocity] = 10.0;
@@ -40,7 +42,7 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
   scale[kAltitude] = 100.0;
   scale[kFilmTemperature] = 10.0;
   scale[kGasMass] = y0[kGasMass];
-  scale[kGasTemperature] = 1.0;
+  scale[kGasTemperature] = 3.0;
   scale[kVolume] = y0[kVolume];
   // Pa, the apex differential pressure at float: the ducts vent on hundredths
   // of a pascal, which an error scale of the gas pressure (1000 Pa) would drown.

@@ -56,8 +56,8 @@ TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre
 TEST(Integration, TheAscentsLooserToleranceMovesTheFlightLittle) {
   // The ascent is flown at ten times the tolerance (IntegrationSpec): its
   // errors are forgotten at float. Against the same flights with the ascent
-  // held to the tolerance itself, over 3 h: 0.16 m (default) and 0.04 m
-  // (oracle case a) measured, against 0.35 m and 0.12 m that the tolerance
+  // held to the tolerance itself, over 3 h: 0.12 m (default) and 0.04 m
+  // (oracle case a) measured, against 0.31 m and 0.12 m that the tolerance
   // itself leaves (the convergence test above). Held to 0.3 m.
   for (Scenario s : {default_scenario(), oracle_case_a()}) {
     ASSERT_EQ(s.integration.ascent_tolerance_factor, 10.0);
@@ -73,31 +73,34 @@ TEST(Integration, TheConvectionSwitchFindsBothEdgesOfTheFreeBandAtFloat) {
   // case a floats slack all night: a crossing missed (both edges inside one
   // step) leaves the film on forced convection; with Dormand-Prince's longer
   // steps that moved its altitude by 15 m at the default tolerance before the
-  // switch watched the signed velocity; now 0.16 m (measured). Held to
+  // switch watched the signed velocity; now 0.15 m (measured). Held to
   // 0.5 m over 3 h, well clear of both.
   const double rtol = IntegrationSpec{}.relative_tolerance;
   EXPECT_LT(max_altitude_difference(oracle_case_a(), rtol, 1e-9), 0.5);
 }
 
 TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
-  // An updraft of 0.29 m/s amplitude: at these two phases the balloon leaves
+  // An updraft of 0.29 m/s amplitude: at some phases the balloon leaves
   // forced convection at v - w = -VL, and on this machine the restart lands
   // exactly on the band edge. The flight once toggled free and forced at that
   // instant until the 2,000,000-step guard stopped it; it must fly on, in
   // about the 1,000 steps the default flight takes (5,000 allows for the
-  // updraft). The phases depend on the step sequence: when the integrator
-  // changes, a search with the guard removed finds new ones (3.11 before the
-  // ascent's tolerance was loosened; 0.05 and 3.13 now).
-  for (double phase_rad : {0.05, 3.13}) {
-    Scenario s = default_scenario();
-    s.model.effects.push_back(
-        {"vertical_air_motion", {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", phase_rad}}});
-    SimulationOptions o;
-    o.stop_time_s = 10800.0;
-    o.diagnostics = false;
-    const SimulationResult r = simulate(FlightModel(s), o);
-    EXPECT_EQ(r.summary.termination, "stop_time") << "phase " << phase_rad;
-    EXPECT_LT(r.stats.accepted, 5000) << "phase " << phase_rad;
+  // updraft). Which phases do it depends on the step sequence (with the guard
+  // removed: 3.11 once; 0.05, 0.06 and 3.13 as the integrator changed), so
+  // the test flies the neighbourhoods of all of them.
+  for (double phase_rad = 0.02; phase_rad < 0.095; phase_rad += 0.01) {
+    for (double offset_rad : {0.0, 3.08}) {
+      Scenario s = default_scenario();
+      s.model.effects.push_back({"vertical_air_motion",
+                                 {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", phase_rad + offset_rad}}});
+      SimulationOptions o;
+      o.stop_time_s = 10800.0;
+      o.diagnostics = false;
+      o.record = false;
+      const SimulationResult r = simulate(FlightModel(s), o);
+      EXPECT_EQ(r.summary.termination, "stop_time") << "phase " << phase_rad + offset_rad;
+      EXPECT_LT(r.stats.accepted, 5000) << "phase " << phase_rad + offset_rad;
+    }
   }
 }
 
