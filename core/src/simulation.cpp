@@ -414,10 +414,11 @@ class FlightRun::Impl {
 
   // Where forced film-air convection is heading for the free band, the end
   // of a step that would reach halfway from the band's edge to v - w = 0 on
-  // the present rate of change. The forced law's Re^0.6 turns infinitely
-  // steep at v = w: a step that carries the old law across it fails the error
-  // test two or three times before it is short enough, once for every
-  // passage of a float oscillation through the band.
+  // the present rate of change (with no band, VL = 0, a tenth of the way
+  // beyond the crossing, so that the step carries it). The forced law's
+  // Re^0.6 turns infinitely steep at v = w: a step that carries the old law
+  // across it fails the error test two or three times before it is short
+  // enough, once for every passage of a float oscillation through the band.
   double band_entry_limit(double t) const {
     constexpr double none = std::numeric_limits<double>::infinity();
     if (!mode_.launched || mode_.free_convection) return none;
@@ -426,7 +427,7 @@ class FlightRun::Impl {
     const double g = forced_direction_ * model_.relative_air_velocity_mps(t, y) - vl;
     const double rate = forced_direction_ * integrator_.f()[kVelocity];  // the air's own motion changes slowly
     if (!(g > 0.0) || !(rate < 0.0)) return none;
-    const double reach_s = (g + 0.5 * vl) / -rate;
+    const double reach_s = (g + (vl > 0.0 ? 0.5 * vl : 0.1 * g)) / -rate;
     return reach_s < integrator_.step_size() ? t + reach_s : none;
   }
 

@@ -104,6 +104,21 @@ TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
   }
 }
 
+TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
+  // VL = 0 (allowed): the forced law holds down to v = w, and the step that
+  // approaches it is sent a tenth beyond the crossing instead of into a band.
+  // The 8-hour default flight lands after sunset in about 1,600 steps
+  // (measured 1,593; 1,554 with the seed's VL).
+  Scenario s = default_scenario();
+  s.model.heat.effective_zero_velocity_mps = 0.0;
+  SimulationOptions o;
+  o.stop_time_s = 8.0 * 3600.0;
+  o.record = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  EXPECT_EQ(r.summary.termination, "landed");
+  EXPECT_LT(r.stats.accepted, 3000);
+}
+
 TEST(Integration, ARestoredFlightDependsOnTheSnapshotAlone) {
   // FINDCD's inversion restores one snapshot for every trial drag
   // coefficient: a trial must not inherit the method or the Jacobian of the
