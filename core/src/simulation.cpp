@@ -31,10 +31,12 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
   FlightIntegratorOptions o;
   o.relative_tolerance = s.integration.relative_tolerance;
   // Error scales: temperatures, speed and altitude are held to absolute
-  // errors, masses and volumes to relative ones. The gas temperature's and
-  // the altitude's weigh alike in the lift: 3 K is 1.3 % of it at 230 K, and
-  // 100 m moves the air's density by 1.4 %. (A 1 K scale cost 6 % more
-  // evaluations and changed no flight by more than its convergence error.)
+  // errors, masses and volumes to relative ones. The gas temperature's is
+  // tighter than its share of the lift alone would ask (3 K weighs about as
+  // much as 100 m of altitude): at float a grazing passage through the free
+  // band hinges on it. With 3 K the default flight took 6 % fewer
+  // evaluations, but oracle case b (day) ended 17 m from its converged
+  // altitude at the default tolerance instead of 8 m.
   StateVector scale;
   StateVector weight = StateVector::Ones();
   scale[kVelocity] = 10.0;
@@ -42,7 +44,7 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
   scale[kAltitude] = 100.0;
   scale[kFilmTemperature] = 10.0;
   scale[kGasMass] = y0[kGasMass];
-  scale[kGasTemperature] = 3.0;
+  scale[kGasTemperature] = 1.0;
   scale[kVolume] = y0[kVolume];
   // Pa, the apex differential pressure at float: the ducts vent on hundredths
   // of a pascal, which an error scale of the gas pressure (1000 Pa) would drown.
@@ -267,7 +269,7 @@ class FlightRun::Impl {
     FlightSummary summary;
     double ballast_target, valve_close_at, armed_after, forced_direction, last_event_time;
     int last_event_id;
-    bool released, risen, fast, window_started, finished;
+    bool released, fast, window_started, finished;
     std::string termination;
     StepMethod method;  // Dormand-Prince or Rodas4, for the slack balloon
   };
@@ -277,8 +279,8 @@ class FlightRun::Impl {
                next_sample_,       {},               events_.size(),          trajectory_.size(),
                summary_,           ballast_target_,  valve_close_at_,         armed_after_,
                forced_direction_,  last_event_time_, last_event_id_,          released_,
-               risen_,             fast_,            window_started_,         finished_,
-               termination_,       integrator_.method()};
+               fast_,              window_started_,  finished_,               termination_,
+               integrator_.method()};
     for (const auto& c : controls_) p.fired.push_back(c.fired);
     return p;
   }
@@ -297,7 +299,6 @@ class FlightRun::Impl {
     last_event_time_ = p.last_event_time;
     last_event_id_ = p.last_event_id;
     released_ = p.released;
-    risen_ = p.risen;
     fast_ = p.fast;
     window_started_ = p.window_started;
     finished_ = p.finished;
@@ -501,7 +502,9 @@ class FlightRun::Impl {
     if (scenario_.integration.stop_altitude_m)
       armed_.push_back({static_cast<int>(TriggerId::stop_altitude), true, *scenario_.integration.stop_altitude_m});
     if (fast_ && !summary_.time_to_float_s) armed_.push_back({static_cast<int>(TriggerId::ceiling), false, 0.0});
-    if (risen_) armed_.push_back({static_cast<int>(TriggerId::landed), false, scenario_.launch.elevation_m});
+    // Below the launch site is below the ground: a balloon too heavy to rise
+    // (negative free lift) lands at release.
+    armed_.push_back({static_cast<int>(TriggerId::landed), false, scenario_.launch.elevation_m});
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       const PendingControl& pc = controls_[i];
       if (pc.fired || !pc.control->at_altitude_m) continue;
@@ -622,7 +625,6 @@ class FlightRun::Impl {
     summary_.max_altitude_m = std::max(summary_.max_altitude_m, y[kAltitude]);
     if (!mode_.launched) return;
     const double v = y[kVelocity];
-    if (y[kAltitude] > scenario_.launch.elevation_m + 50.0) risen_ = true;
     if (v > 1.0) fast_ = true;
     if (t >= ascent_window_start_s && !summary_.time_to_float_s) {
       if (!window_started_) {
@@ -668,7 +670,6 @@ class FlightRun::Impl {
   int last_event_id_ = -1;  // the trigger that fired last, and when
   double last_event_time_ = -std::numeric_limits<double>::infinity();
   bool released_ = false;
-  bool risen_ = false;
   bool fast_ = false;
   bool window_started_ = false;
   bool finished_ = false;

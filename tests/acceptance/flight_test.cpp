@@ -21,6 +21,14 @@ Scenario oracle_case_a() {
   return s;
 }
 
+// A flight to stop_time_s without rows: its summary and integration statistics.
+SimulationResult fly(const Scenario& s, double stop_time_s) {
+  SimulationOptions o;
+  o.stop_time_s = stop_time_s;
+  o.record = false;
+  return simulate(FlightModel(s), o);
+}
+
 double max_altitude_difference(const Scenario& a_scenario, const Scenario& b_scenario) {
   SimulationOptions o;
   o.sample_interval_s = 10.0;
@@ -56,8 +64,8 @@ TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre
 TEST(Integration, TheAscentsLooserToleranceMovesTheFlightLittle) {
   // The ascent is flown at ten times the tolerance (IntegrationSpec): its
   // errors are forgotten at float. Against the same flights with the ascent
-  // held to the tolerance itself, over 3 h: 0.12 m (default) and 0.04 m
-  // (oracle case a) measured, against 0.31 m and 0.12 m that the tolerance
+  // held to the tolerance itself, over 3 h: 0.16 m (default) and 0.04 m
+  // (oracle case a) measured, against 0.36 m and 0.12 m that the tolerance
   // itself leaves (the convergence test above). Held to 0.3 m.
   for (Scenario s : {default_scenario(), oracle_case_a()}) {
     ASSERT_EQ(s.integration.ascent_tolerance_factor, 10.0);
@@ -93,11 +101,7 @@ TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
       Scenario s = default_scenario();
       s.model.effects.push_back({"vertical_air_motion",
                                  {{"amplitude_mps", 0.294662}, {"period_s", 3895.32}, {"phase_rad", phase_rad + offset_rad}}});
-      SimulationOptions o;
-      o.stop_time_s = 10800.0;
-      o.diagnostics = false;
-      o.record = false;
-      const SimulationResult r = simulate(FlightModel(s), o);
+      const SimulationResult r = fly(s, 10800.0);
       EXPECT_EQ(r.summary.termination, "stop_time") << "phase " << phase_rad + offset_rad;
       EXPECT_LT(r.stats.accepted, 5000) << "phase " << phase_rad + offset_rad;
     }
@@ -111,12 +115,21 @@ TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
   // (measured 1,593; 1,554 with the seed's VL).
   Scenario s = default_scenario();
   s.model.heat.effective_zero_velocity_mps = 0.0;
-  SimulationOptions o;
-  o.stop_time_s = 8.0 * 3600.0;
-  o.record = false;
-  const SimulationResult r = simulate(FlightModel(s), o);
+  const SimulationResult r = fly(s, 8.0 * 3600.0);
   EXPECT_EQ(r.summary.termination, "landed");
   EXPECT_LT(r.stats.accepted, 3000);
+}
+
+TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
+  // Negative free lift is allowed (a fit may pass through it); the balloon
+  // does not leave the ground, rather than sinking through the sounding
+  // (it once reached -23 km in 8 hours).
+  Scenario s = default_scenario();
+  s.load.free_lift_fraction = -0.05;
+  const SimulationResult r = fly(s, 8.0 * 3600.0);
+  EXPECT_EQ(r.summary.termination, "landed");
+  EXPECT_LT(r.summary.final_time_s, 60.0);
+  EXPECT_NEAR(r.summary.final_altitude_m, s.launch.elevation_m, 1.0);
 }
 
 TEST(Integration, ARestoredFlightDependsOnTheSnapshotAlone) {

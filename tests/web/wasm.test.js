@@ -28,8 +28,8 @@ const oracle = (name) => readFileSync(join(repository, 'tests/fixtures/oracle', 
 // component, so that its rounding noise (a few 1e-11 relative) stays far
 // below the integrator's decisions; Rodas4's 100 s ascent steps carry it as
 // h^2*dJ*f (with 1e-6 the Froude number drifted by 1.2e-9). Measured worst,
-// over float and the full/slack cycles: 2.8e-10 (the Froude number, 320 s
-// after release).
+// over float and the full/slack cycles: 3.0e-10 (the velocity as the
+// balloon reaches float, 7860 s).
 const tolerance = 1e-9;
 const scaleColumn = { overpressure_Pa: 'gas_pressure_Pa', superheat_K: 'gas_temperature_K' };
 

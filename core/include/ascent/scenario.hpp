@@ -102,7 +102,7 @@ struct IntegrationSpec {
   // equilibrium sets the altitude afresh, and a slack balloon's gas mass does
   // not change unless the valve is open. Errors made at float last, and the
   // envelope filling and going slack at each oscillation amplifies them about
-  // tenfold. 10 moves the default 3-hour flight by 0.12 m (README, "The model
+  // tenfold. 10 moves the default 3-hour flight by 0.16 m (README, "The model
   // and its verification").
   double ascent_tolerance_factor = 10.0;
   double output_interval_s = 10.0;
