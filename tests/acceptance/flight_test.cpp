@@ -111,8 +111,8 @@ TEST(Integration, ASwitchAndItsReverseDoNotTradePlacesAtOneInstant) {
 TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
   // VL = 0 (allowed): the forced law holds down to v = w, and the step that
   // approaches it is sent a tenth beyond the crossing instead of into a band.
-  // The 8-hour default flight lands after sunset in about 1,600 steps
-  // (measured 1,593; 1,554 with the seed's VL).
+  // The 8-hour default flight lands after sunset in about 1,700 steps
+  // (measured 1,687; 1,666 with the seed's VL).
   Scenario s = default_scenario();
   s.model.heat.effective_zero_velocity_mps = 0.0;
   const SimulationResult r = fly(s, 8.0 * 3600.0);
