@@ -123,7 +123,8 @@ TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
   // Negative free lift is allowed (a fit may pass through it); the balloon
   // does not leave the ground, rather than sinking through the sounding
-  // (it once reached -23 km in 8 hours).
+  // (it once reached -23 km in 8 hours). Landing is armed at release (t = 0),
+  // so the flight ends in its first step; 60 s and 1 m leave room for that step.
   Scenario s = default_scenario();
   s.load.free_lift_fraction = -0.05;
   const SimulationResult r = fly(s, 8.0 * 3600.0);

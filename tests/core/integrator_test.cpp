@@ -294,7 +294,9 @@ TEST(Integrator, Ros34pw2KeepsItsJacobianAcrossARestartWhenAsked) {
 }
 
 TEST(Integrator, ToleranceFactorScalesTheErrorControl) {
-  // Ten times looser tolerances take fewer steps and err more.
+  // A hundred times looser tolerances: Dormand-Prince's steps, set by an
+  // error of order h^5, grow about 100^(1/5) = 2.5-fold, and the error
+  // grows about as the tolerance. Held to at least 2-fold and 10-fold.
   long steps[2];
   double error[2];
   for (int i = 0; i < 2; ++i) {
