@@ -50,6 +50,14 @@ column has no unit ("altitude", "GPS altitude"), give --altitude-unit m|ft
 release; all outputs are SI.
 )";
 
+// Indented JSON text. A title read from a deck may hold bytes that are not
+// UTF-8 (an old editor's code page); they become U+FFFD, as in the WASM API,
+// rather than failing the whole document.
+template <class Json>
+std::string json_text(const Json& j) {
+  return j.dump(2, ' ', false, Json::error_handler_t::replace);
+}
+
 struct Arguments {
   std::string command;
   std::vector<std::string> positional;
@@ -166,7 +174,7 @@ int simulate_command(const Arguments& a) {
   if (auto it = a.options.find("--out"); it != a.options.end()) {
     write_text(it->second, r.trajectory.csv());
   }
-  if (a.json) std::cout << summary_to_json(r).dump(2) << '\n';
+  if (a.json) std::cout << json_text(summary_to_json(r)) << '\n';
   else if (!(a.options.count("--out") && a.options.at("--out") == "-")) print_summary(s, r);
   return 0;
 }
@@ -208,7 +216,7 @@ int compare_command(const Arguments& a) {
   o.noise_m = noise_option(a);
   const Comparison c = compare_flight(FlightModel(s), m, o);
   if (a.json) {
-    std::cout << comparison_to_json(c).dump(2) << '\n';
+    std::cout << json_text(comparison_to_json(c)) << '\n';
     return 0;
   }
   const ComparisonMetrics& mt = c.metrics;
@@ -240,7 +248,7 @@ int invert_drag_command(const Arguments& a) {
   if (a.json) {
     auto j = inversion_to_json(inv, fits);
     if (!fit_note.empty()) j["fit_note"] = fit_note;
-    std::cout << j.dump(2) << '\n';
+    std::cout << json_text(j) << '\n';
     return 0;
   }
   std::printf("%8s %8s %12s %10s %8s %8s %9s\n", "t0_s", "t1_s", "Re", "Fr", "VB", "CD", "closure_m");
@@ -284,10 +292,10 @@ int diagnose_command(const Arguments& a) {
     }
     Scenario updated = apply_diagnosed_effect(s, *found);
     updated.measured = m;
-    write_text(a.options.at("--out"), scenario_to_json(updated).dump(2) + "\n");
+    write_text(a.options.at("--out"), json_text(scenario_to_json(updated)) + "\n");
   }
   if (a.json) {
-    std::cout << diagnosis_to_json(d).dump(2) << '\n';
+    std::cout << json_text(diagnosis_to_json(d)) << '\n';
     return 0;
   }
   std::printf("%s\n", d.why.c_str());
@@ -357,7 +365,7 @@ int effects_command(const Arguments& a) {
   const Scenario s = a.positional.empty() ? default_scenario() : load(a);
   const auto catalog = effect_catalog_to_json(s);
   if (a.json) {
-    std::cout << catalog.dump(2) << '\n';
+    std::cout << json_text(catalog) << '\n';
     return 0;
   }
   for (const auto& e : catalog) {
@@ -374,14 +382,14 @@ int convert_command(const Arguments& a) {
   const Scenario s = load(a);
   FlightModel check(s);  // a converted document must describe a flight that can run
   if (!a.options.count("--to")) throw InputError("--to", "is required: the scenario .json to write");
-  write_text(a.options.at("--to"), scenario_to_json(s).dump(2) + "\n");
+  write_text(a.options.at("--to"), json_text(scenario_to_json(s)) + "\n");
   return 0;
 }
 
 int example_command(const Arguments& a) {
   const std::string name = a.positional.empty() ? "default" : a.positional[0];
   if (name != "default") throw InputError(name, "unknown example (available: default)");
-  const std::string text = scenario_to_json(default_scenario()).dump(2) + "\n";
+  const std::string text = json_text(scenario_to_json(default_scenario())) + "\n";
   write_text(a.options.count("--to") ? a.options.at("--to") : "-", text);
   return 0;
 }

@@ -471,7 +471,8 @@ Scenario scenario_from_json_text(const std::string& text) {
   json document;
   try {
     document = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // A syntax error, or a number beyond double's range (out_of_range.406).
     throw InputError("document", std::string("is not valid JSON: ") + e.what());
   }
   return scenario_from_json(document);

@@ -66,6 +66,11 @@ namespace {
 
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr double ascent_window_start_s = 120.0;
+// More events than this within a second of flight time: the state hovers at
+// a switch (a drag so steep that the speed is pinned at the free band's edge),
+// and the flight would otherwise crawl on to the step guard.
+constexpr int event_storm_count = 1000;
+constexpr double event_storm_window_s = 1.0;
 
 // A condition on the state that starts something when it becomes true:
 // g(t, y) of kind `id` (TriggerId below), with a parameter.
@@ -237,6 +242,7 @@ class FlightRun::Impl {
       track(t_event, ye);
       last_event_id_ = triggers[static_cast<std::size_t>(which)].id;
       last_event_time_ = t_event;
+      count_towards_storm(last_event_id_, t_event, ye);
       const bool stop = fire(last_event_id_, t_event, ye);
       restart(t_event, ye);
       if (stop) finished_ = true;
@@ -272,6 +278,8 @@ class FlightRun::Impl {
     bool released, fast, window_started, finished;
     std::string termination;
     StepMethod method;  // Dormand-Prince or Rodas4, for the slack balloon
+    double storm_start;
+    int storm_events;
   };
 
   Progress progress() const {
@@ -280,7 +288,7 @@ class FlightRun::Impl {
                summary_,           ballast_target_,  valve_close_at_,         armed_after_,
                forced_direction_,  last_event_time_, last_event_id_,          released_,
                fast_,              window_started_,  finished_,               termination_,
-               integrator_.method()};
+               integrator_.method(), storm_start_s_,  storm_events_};
     for (const auto& c : controls_) p.fired.push_back(c.fired);
     return p;
   }
@@ -298,6 +306,8 @@ class FlightRun::Impl {
     forced_direction_ = p.forced_direction;
     last_event_time_ = p.last_event_time;
     last_event_id_ = p.last_event_id;
+    storm_start_s_ = p.storm_start;
+    storm_events_ = p.storm_events;
     released_ = p.released;
     fast_ = p.fast;
     window_started_ = p.window_started;
@@ -429,7 +439,9 @@ class FlightRun::Impl {
     const double rate = forced_direction_ * integrator_.f()[kVelocity];  // the air's own motion changes slowly
     if (!(g > 0.0) || !(rate < 0.0)) return none;
     const double reach_s = (g + (vl > 0.0 ? 0.5 * vl : 0.1 * g)) / -rate;
-    return reach_s < integrator_.step_size() ? t + reach_s : none;
+    // A drag so steep that the band is a rounding error away is left to the
+    // convection trigger: a limit at t itself would be a step of no length.
+    return reach_s < integrator_.step_size() && t + reach_s > t ? t + reach_s : none;
   }
 
   // Time-triggered happenings at exactly t; true if the flight stops.
@@ -611,6 +623,24 @@ class FlightRun::Impl {
     return false;
   }
 
+  // Ends the flight when events come in a storm (event_storm_count above).
+  void count_towards_storm(int id, double t, const StateVector& y) {
+    if (!(t - storm_start_s_ <= event_storm_window_s)) {
+      storm_start_s_ = t;
+      storm_events_ = 0;
+    }
+    if (++storm_events_ <= event_storm_count) return;
+    const bool convection = id == static_cast<int>(TriggerId::convection);
+    throw ModelError(std::string(convection ? "the film-air convection switched between free and forced"
+                                            : "the flight's events fired") +
+                     " more than " + std::to_string(event_storm_count) + " times within " +
+                     format_number(event_storm_window_s) + " s of flight time at t = " + format_number(t) +
+                     " s, altitude " + format_number(y[kAltitude]) + " m: the flight hovers at the switch" +
+                     (convection ? " (|v - w| = VL; check model.drag and "
+                                   "model.heat_transfer.effective_zero_velocity_mps)"
+                                 : ""));
+  }
+
   // The sign of v - w while the film-air convection is forced.
   void set_forced_direction(double t, const StateVector& y) {
     forced_direction_ = model_.relative_air_velocity_mps(t, y) < 0.0 ? -1.0 : 1.0;
@@ -669,6 +699,8 @@ class FlightRun::Impl {
   double forced_direction_ = 1.0;
   int last_event_id_ = -1;  // the trigger that fired last, and when
   double last_event_time_ = -std::numeric_limits<double>::infinity();
+  double storm_start_s_ = -std::numeric_limits<double>::infinity();  // events counted since, towards a storm
+  int storm_events_ = 0;
   bool released_ = false;
   bool fast_ = false;
   bool window_started_ = false;

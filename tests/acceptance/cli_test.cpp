@@ -114,6 +114,23 @@ TEST_F(Cli, ConvertWritesAScenarioThatSimulatesTheSame) {
   EXPECT_EQ(json::parse(from_deck.out)["final_altitude_m"], json::parse(from_json.out)["final_altitude_m"]);
 }
 
+TEST_F(Cli, ConvertKeepsADeckWhoseTitleIsNotUtf8) {
+  // Found by fuzzing: a title byte from an old code page (0xC8, "E" grave in
+  // Latin-1) made the JSON writer throw, and convert wrote nothing. The byte
+  // becomes U+FFFD; the numbers are the deck's.
+  std::string deck = read_text(day_deck);
+  deck.insert(0, "\xC8 ");
+  std::ofstream(path("latin1.fly"), std::ios::binary) << deck;
+  const Outcome r = ascent("convert '" + path("latin1.fly") + "' --to '" + path("latin1.json") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json scenario = json::parse(read_text(path("latin1.json")));
+  EXPECT_EQ(scenario["title"].get<std::string>().rfind("\xEF\xBF\xBD ", 0), 0u) << scenario["title"];
+  const Outcome summary = ascent("simulate '" + path("latin1.fly") + "' --until 600 --json");
+  ASSERT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_EQ(json::parse(summary.out)["final_altitude_m"],
+            json::parse(ascent("simulate '" + day_deck + "' --until 600 --json").out)["final_altitude_m"]);
+}
+
 TEST_F(Cli, CompareInvertAndDiagnoseUseTheDecksFlightPoints) {
   const Outcome compared = ascent("compare '" + findcd_deck + "' --json");
   ASSERT_EQ(compared.exit_code, 0) << compared.err;

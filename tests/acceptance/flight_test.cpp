@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +119,33 @@ TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
   const SimulationResult r = fly(s, 8.0 * 3600.0);
   EXPECT_EQ(r.summary.termination, "landed");
   EXPECT_LT(r.stats.accepted, 3000);
+}
+
+TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
+  // Found by fuzzing the .RFV import (exponents up to 5 are allowed): drags
+  // that pin the balloon at a fraction of a millimetre per second, relaxing
+  // in picoseconds. The first once made a step of no length (the free band a
+  // rounding error away) that the integrator retried for ever. The others
+  // crawled on to the 2,000,000-step guard (5 to 8 s): Dormand-Prince's
+  // stages overflowed beyond its stability limit without the stiffness test
+  // ever handing over, and then the speed chattered across the band's edge.
+  // Each flight must now end at once, with an outcome or a ModelError that
+  // names the drag.
+  const std::vector<std::vector<DragTerm>> steep = {
+      {{0.3, 0.0, 0.0, 1e-4}, {0.6, 0.0, 0.25, -0.1}, {0.05, 5.0, 0.0, 0.0}},
+      {{0.35, 0.0, 3.0, 0.0}, {0.05, 5.0, 0.0, 0.05}},
+      {{1.0, 2.5, -1.0, 0.05}},
+  };
+  for (std::size_t i = 0; i < steep.size(); ++i) {
+    Scenario s = default_scenario();
+    s.model.drag = DragModel::power_sum(steep[i], "steep");
+    try {
+      const SimulationResult r = fly(s, 900.0);
+      EXPECT_LT(r.stats.evaluations, 100000) << "drag " << i << ": " << r.summary.termination;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find("model.drag"), std::string::npos) << "drag " << i << ": " << e.what();
+    }
+  }
 }
 
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {

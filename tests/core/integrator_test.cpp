@@ -2,7 +2,8 @@
 // convergence, stability on a stiff equation, error control, the hand-over
 // between Dormand-Prince and Rodas4 as stiffness comes and goes, the step
 // control at a kink, the Jacobian kept across a restart, the tolerance
-// factor, the reduced iteration matrix, the dense output and the root finder.
+// factor, the reduced iteration matrix, the dense output, the root finder and
+// a step of no length.
 #include <cmath>
 #include <stdexcept>
 
@@ -310,6 +311,20 @@ TEST(Integrator, ToleranceFactorScalesTheErrorControl) {
   }
   EXPECT_LT(steps[1], steps[0] / 2);
   EXPECT_GT(error[1], 10.0 * error[0]);
+}
+
+TEST(Integrator, AStepOfNoLengthIsAnErrorNotALoop) {
+  // A time limit at the present time clips the step to zero. The linearly
+  // implicit methods then divide by h and fail; the failed step used to be
+  // retried at a quarter of zero for ever (found by fuzzing the .RFV import:
+  // a drag steep enough to put the free band a rounding error away).
+  for (StepMethod method : {StepMethod::dopri5, StepMethod::rodas4, StepMethod::ros34pw2}) {
+    AdaptiveIntegrator<2, 2, Forced> integrator(Forced{}, options(1e-8));
+    integrator.set_method(method);
+    integrator.reset(1.0, Forced::exact(1.0));
+    EXPECT_THROW(integrator.step(1.0), ModelError) << static_cast<int>(method);
+    EXPECT_EQ(integrator.t(), 1.0);
+  }
 }
 
 TEST(Integrator, RepeatedJacobianColumnsAreRefused) {

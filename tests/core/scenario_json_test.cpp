@@ -298,6 +298,14 @@ TEST(ScenarioJson, VersionAndFormatMismatch) {
   EXPECT_EQ(input_error([] { scenario_from_json_text("{\"balloon\": "); }).where(), "document");
 }
 
+TEST(ScenarioJson, ANumberBeyondDoublesRangeIsAnInputError) {
+  // Found by fuzzing: nlohmann-json reports 1E400 as out_of_range, not as a
+  // parse error, and it escaped as an unexplained library exception.
+  const InputError e = input_error([] { scenario_from_json_text("{\"load\": {\"payload_mass_kg\": 1E400}}"); });
+  EXPECT_EQ(e.where(), "document");
+  EXPECT_NE(std::string(e.what()).find("1E400"), std::string::npos) << e.what();
+}
+
 TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
   // The default scenario builds; each change below is out of range and named by its path.
   EXPECT_NO_THROW({

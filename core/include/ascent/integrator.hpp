@@ -3,7 +3,8 @@
 // - Dormand-Prince 5(4) (explicit, FSAL; Hairer, Norsett and Wanner 1993,
 //   Section II.5), for a flight that is not stiff: six evaluations a step and
 //   no Jacobian. Its stiffness test (Hairer's DOPRI5: h*|lambda| estimated
-//   from the last two stages) hands a stiff spell to Rodas4;
+//   from the last two stages, and stages that overflow) hands a stiff spell
+//   to Rodas4;
 // - Rodas4 (Hairer and Wanner 1996, Section IV.7; 6 stages, order 4, embedded
 //   order 3, stiffly accurate), with the Jacobian and df/dt formed every step.
 //   It hands back to Dormand-Prince when its own step times the Jacobian's
@@ -248,9 +249,9 @@ class AdaptiveIntegrator {
         h = t_limit - t_;
         clipped = true;
       }
-      if (!(h > o_.min_step_s) && !clipped)
-        throw ModelError("the integrator's step fell below " + format_number(o_.min_step_s) + " s at t = " +
-                         format_number(t_) + " s (the model has no smooth solution here)");
+      // A step clipped to a limit just ahead may be shorter than the minimum;
+      // one of no length would repeat for ever.
+      if (!(h > 0.0) || (!(h > o_.min_step_s) && !clipped)) throw step_too_small();
       Vec y1, e, f1;
       double h_lambda = 0.0;  // Dormand-Prince's estimate of h*|lambda|
       if (explicit_method) h_lambda = dopri5_stages(h, y1, e, f1);
@@ -265,8 +266,8 @@ class AdaptiveIntegrator {
       }
       const double err = std::sqrt(sum / N);
       if (!std::isfinite(err)) {
-        ++stats_.rejected;
-        h_ = quantize_step(h * 0.25);
+        reject(h, 0.25);
+        if (explicit_method && blew_up()) return step(t_limit);
         continue;
       }
       // The local error of the embedded solution grows as h^(q+1), q = 4, 3 or 2.
@@ -275,8 +276,8 @@ class AdaptiveIntegrator {
       if (err <= 1.0) {
         if (!explicit_method) evaluate(t_ + h, y1, f1);
         if (!f1.allFinite()) {
-          ++stats_.rejected;
-          h_ = quantize_step(h * 0.25);
+          reject(h, 0.25);
+          if (explicit_method && blew_up()) return step(t_limit);
           continue;
         }
         ++stats_.accepted;
@@ -295,8 +296,7 @@ class AdaptiveIntegrator {
         if (switching_) consider_switch(h_, h_lambda, attempt > 0);
         return;
       }
-      ++stats_.rejected;
-      h_ = quantize_step(h * std::clamp(factor, 0.2, 0.9));
+      reject(h, std::clamp(factor, 0.2, 0.9));
     }
   }
 
@@ -380,6 +380,33 @@ class AdaptiveIntegrator {
     } else {
       nonstiff_count_ = 0;
     }
+  }
+
+  ModelError step_too_small() const {
+    return ModelError("the integrator's step fell below " + format_number(o_.min_step_s) + " s at t = " +
+                      format_number(t_) + " s (the model has no smooth solution here)");
+  }
+
+  // A failed attempt of length h: the next is shorter by `factor`. One that
+  // failed at the minimum step (a short step clipped to a limit may start
+  // below it) has nothing shorter left to try.
+  void reject(double h, double factor) {
+    ++stats_.rejected;
+    if (!(h > o_.min_step_s)) throw step_too_small();
+    h_ = quantize_step(h * factor);
+  }
+
+  // Dormand-Prince's stages overflowed: past its stability limit a stiff law
+  // (a steep drag) runs away within one step. Such a step counts as stiff,
+  // as one with h*|lambda| above the limit does; the accepted steps between
+  // stay below it, so the test on them alone would never hand over.
+  // True when the flight has been handed to Rodas4.
+  bool blew_up() {
+    if (!switching_) return false;
+    nonstiff_count_ = 0;
+    if (++stiff_count_ < 15) return false;
+    switch_to(StepMethod::rodas4);
+    return true;
   }
 
   void switch_to(StepMethod method) {
