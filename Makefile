@@ -8,7 +8,10 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEBIAN_PACKAGES := cmake g++ make libgtest-dev libbenchmark-dev libeigen3-dev nlohmann-json3-dev \
                    emscripten chromium gfortran gnuplot-nox
 
-.PHONY: run test deps native wasm web bench plot clean
+FUZZ_SECONDS ?= 600
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+
+.PHONY: run test deps native wasm web bench plot fuzz clean
 
 deps:
 	@need=""; for p in $(DEBIAN_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || need="$$need $$p"; done; \
@@ -44,6 +47,19 @@ bench: native web
 	sh bench/oracle_speed.sh
 	npm run --silent bench
 	npm run --silent bench:web
+
+# libFuzzer with ASan and UBSan on every input path (tests/fuzz); not part of
+# `make test`. New inputs go to build/fuzz/corpus, defects to build/fuzz/findings.
+fuzz: native
+	@need=""; for p in $(FUZZ_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || need="$$need $$p"; done; \
+	if [ -n "$$need" ]; then echo "installing:$$need"; \
+	  export DEBIAN_FRONTEND=noninteractive; $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq $$need; fi
+	cmake --preset fuzz >/dev/null
+	cmake --build --preset fuzz -j$(JOBS)
+	sh tools/fuzz_seeds.sh build/fuzz/seeds build/native/core/ascent
+	mkdir -p build/fuzz/corpus build/fuzz/findings
+	./build/fuzz/tests/fuzz/fuzz_inputs build/fuzz/corpus build/fuzz/seeds -artifact_prefix=build/fuzz/findings/ \
+	  -max_total_time=$(FUZZ_SECONDS) -timeout=20 -max_len=12000 -rss_limit_mb=4096
 
 plot: native
 	tools/plot_default.sh build/plots/default_flight.png

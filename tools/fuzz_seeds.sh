@@ -1,0 +1,24 @@
+#!/bin/sh
+# Seeds for tests/fuzz/fuzz_inputs: each fixture file behind the byte that
+# picks its path in the target (0 .FLY, 1 scenario JSON, 2 .RFV, 3 .CMV,
+# 4 .GAF, 5 measured CSV, 6 .FLY with flight points for FINDCD's inversion).
+# Usage: tools/fuzz_seeds.sh OUT_DIR [ASCENT_CLI]   (the CLI writes the JSON seed)
+set -eu
+out=${1:?usage: tools/fuzz_seeds.sh OUT_DIR [ASCENT_CLI]}
+cli=${2:-build/native/core/ascent}
+here=$(dirname "$0")/..
+fixtures=$here/tests/fixtures/oracle
+mkdir -p "$out"
+seed() {  # seed BYTE NAME FILE
+  { printf "\\$(printf '%03o' "$1")"; cat "$3"; } > "$out/$2"
+}
+for deck in "$fixtures"/*.fly; do seed 0 "fly_$(basename "$deck" .fly)" "$deck"; done
+if [ -x "$cli" ]; then
+  "$cli" example default --to "$out/default.json.tmp" && seed 1 json_default "$out/default.json.tmp"
+  rm -f "$out/default.json.tmp"
+fi
+for rfv in "$fixtures"/*.rfv; do seed 2 "rfv_$(basename "$rfv" .rfv)" "$rfv"; done
+seed 3 cmv_carlson "$fixtures/carlson.cmv"
+seed 4 gaf_default "$fixtures/default.gaf"
+seed 5 csv_measured "$here/web/public/examples/measured-flight.csv"
+seed 6 findcd_c "$fixtures/findcd_c.fly"
