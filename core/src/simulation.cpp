@@ -66,11 +66,14 @@ namespace {
 
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr double ascent_window_start_s = 120.0;
-// More events than this within a second of flight time: the state hovers at
-// a switch (a drag so steep that the speed is pinned at the free band's edge),
-// and the flight would otherwise crawl on to the step guard.
-constexpr int event_storm_count = 1000;
-constexpr double event_storm_window_s = 1.0;
+// More events than this within event_storm_window_s of flight time: the
+// state hovers at a switch (a drag so steep that the speed is pinned at the
+// free band's edge, or held there by the switch itself), and the flight would
+// otherwise crawl on to the step guard. A flight has a few at most: the float
+// passes the band twice in a fraction of a second, then not for minutes; no
+// test flight reaches 10.
+constexpr int event_storm_count = 100;
+constexpr double event_storm_window_s = 10.0;
 
 // A condition on the state that starts something when it becomes true:
 // g(t, y) of kind `id` (TriggerId below), with a parameter.
@@ -635,10 +638,10 @@ class FlightRun::Impl {
                                             : "the flight's events fired") +
                      " more than " + std::to_string(event_storm_count) + " times within " +
                      format_number(event_storm_window_s) + " s of flight time at t = " + format_number(t) +
-                     " s, altitude " + format_number(y[kAltitude]) + " m: the flight hovers at the switch" +
-                     (convection ? " (|v - w| = VL; check model.drag and "
-                                   "model.heat_transfer.effective_zero_velocity_mps)"
-                                 : ""));
+                     " s, altitude " + format_number(y[kAltitude]) + " m: " +
+                     (convection ? "the balloon's speed through the air stays at the switch, |v - w| = VL (check "
+                                   "model.drag and model.heat_transfer.effective_zero_velocity_mps)"
+                                 : "the flight hovers at a switch"));
   }
 
   // The sign of v - w while the film-air convection is forced.

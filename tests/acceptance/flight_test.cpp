@@ -125,16 +125,18 @@ TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   // Found by fuzzing the .RFV import (exponents up to 5 are allowed): drags
   // that pin the balloon at a fraction of a millimetre per second, relaxing
   // in picoseconds. The first once made a step of no length (the free band a
-  // rounding error away) that the integrator retried for ever. The others
+  // rounding error away) that the integrator retried for ever. The next two
   // crawled on to the 2,000,000-step guard (5 to 8 s): Dormand-Prince's
   // stages overflowed beyond its stability limit without the stiffness test
   // ever handing over, and then the speed chattered across the band's edge.
-  // Each flight must now end at once, with an outcome or a ModelError that
-  // names the drag.
+  // Under the last (CD = RN**1.8) the switch itself holds the speed at VL:
+  // 7 million evaluations for 900 s, some 500 switches a second. Each flight
+  // must now end at once, with an outcome or a ModelError that names the drag.
   const std::vector<std::vector<DragTerm>> steep = {
       {{0.3, 0.0, 0.0, 1e-4}, {0.6, 0.0, 0.25, -0.1}, {0.05, 5.0, 0.0, 0.0}},
       {{0.35, 0.0, 3.0, 0.0}, {0.05, 5.0, 0.0, 0.05}},
       {{1.0, 2.5, -1.0, 0.05}},
+      {{1.0, 1.8, 0.0011, 0.0}},
   };
   for (std::size_t i = 0; i < steep.size(); ++i) {
     Scenario s = default_scenario();
