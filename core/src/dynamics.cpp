@@ -49,6 +49,11 @@ Scenario validated(const Scenario& s) {
   require_range("model.gas.cv_JpkgK", m.gas.cv_JpkgK, 100.0, 20000.0, "J/(kg K)");
   require_range("model.gas.gas_constant_JpkgK", m.gas.gas_constant_JpkgK, 100.0, 10000.0, "J/(kg K)");
   require_above("model.gas.viscosity_coefficient", m.gas.viscosity_coefficient, 0.0);
+  // Helium's viscosity goes as T^0.68, a gas's between T^0.5 and T^1; a
+  // steeper law makes the gas-film exchange explode before release.
+  require_range("model.gas.viscosity_exponent", m.gas.viscosity_exponent, 0.0, 1.5);
+  require_range("model.gas.conductivity_factor_JpkgK", m.gas.conductivity_factor_JpkgK, 100.0, 100000.0, "J/(kg K)");
+  require_range("model.gas.prandtl_number", m.gas.prandtl_number, 0.1, 10.0);
   require_range("model.film.specific_heat_JpkgK", m.film.specific_heat_JpkgK, 100.0, 10000.0, "J/(kg K)");
   require_range("model.film.density_kgpm3", m.film.density_kgpm3, 100.0, 5000.0, "kg/m3");
   require_range("model.heat_transfer.effective_zero_velocity_mps", m.heat.effective_zero_velocity_mps, 0.0, 10.0,
@@ -56,6 +61,13 @@ Scenario validated(const Scenario& s) {
   for (std::size_t i = 0; i < 11; ++i)
     require_range("model.heat_transfer.correction_factors.q" + std::to_string(i + 1), m.heat.correction[i], 0.0,
                   100.0);
+  // GN1-GN3 scale Nusselt numbers as the CQ scale heat terms; a negative one
+  // would run heat from cold to warm.
+  require_range("model.heat_transfer.nusselt_factors.gas_film", m.heat.gas_film_nusselt_factor, 0.0, 100.0);
+  require_range("model.heat_transfer.nusselt_factors.film_air_free", m.heat.film_air_free_nusselt_factor, 0.0, 100.0);
+  require_range("model.heat_transfer.nusselt_factors.film_air_forced", m.heat.film_air_forced_nusselt_factor, 0.0,
+                100.0);
+  require_range("model.heat_transfer.air_prandtl_number", m.heat.air_prandtl_number, 0.1, 10.0);
   if (m.drag.kind == DragModel::Kind::constant)
     require_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
   if (m.drag.kind == DragModel::Kind::power_sum && (m.drag.terms.empty() || m.drag.terms.size() > 20))

@@ -331,6 +331,15 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
       {"model.drag.drag_coefficient", [](Scenario& s) { s.model.drag = DragModel::constant(20.0); }},
       {"model.heat_transfer.correction_factors.q3", [](Scenario& s) { s.model.heat.correction[2] = -1.0; }},
       {"model.film.density_kgpm3", [](Scenario& s) { s.model.film.density_kgpm3 = 1.0; }},
+      // Found by throwing mutated scenarios at the WASM API: accepted, they
+      // ended in "the integrator's step fell below 1e-07 s" before release.
+      {"model.gas.viscosity_exponent", [](Scenario& s) { s.model.gas.viscosity_exponent = 6.82; }},
+      {"model.gas.prandtl_number", [](Scenario& s) { s.model.gas.prandtl_number = 0.0; }},
+      {"model.gas.conductivity_factor_JpkgK", [](Scenario& s) { s.model.gas.conductivity_factor_JpkgK = -1.0; }},
+      {"model.heat_transfer.nusselt_factors.gas_film", [](Scenario& s) { s.model.heat.gas_film_nusselt_factor = -1.0; }},
+      {"model.heat_transfer.nusselt_factors.film_air_forced",
+       [](Scenario& s) { s.model.heat.film_air_forced_nusselt_factor = 1e3; }},
+      {"model.heat_transfer.air_prandtl_number", [](Scenario& s) { s.model.heat.air_prandtl_number = 100.0; }},
   };
   for (const Case& c : cases) {
     Scenario s = default_scenario();

@@ -148,6 +148,44 @@ describe('bad input comes back as a failure result, never as an exception', () =
     expect(simulateSafely(42)).toMatchObject({ ok: false, error: { code: 'input' } });
   });
 
+  it('answers 1,000 randomly mutated scenarios with a result or a named error', () => {
+    // A seeded walk over the default scenario: fields deleted, set to values
+    // of the wrong type or out of any range, or scaled by 0, -1, 10, 1000...
+    // It once found a negative Nusselt factor and a viscosity exponent of 6.8
+    // accepted, and ending in "the integrator's step fell below 1e-07 s"
+    // before release. Every answer must now be a flight, an input error that
+    // names a field, or a model error; never an exception or an internal error.
+    let seed = 1985;
+    const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const pick = (values) => values[Math.floor(random() * values.length)];
+    const odd = [0, -1, 1e308, -1e308, 1e-308, NaN, Infinity, null, '', 'x', [], {}, true, 3.5, 1e6, -1e6];
+    const mutate = (node) => {
+      for (const key of Object.keys(node)) {
+        const r = random();
+        if (r < 0.005) delete node[key];
+        else if (r < 0.012) node[key] = pick(odd);
+        else if (typeof node[key] === 'number' && r < 0.05) node[key] *= pick([0, -1, 10, 0.1, 1e3, 1e-3]);
+        else if (node[key] && typeof node[key] === 'object') mutate(node[key]);
+      }
+      return node;
+    };
+    const base = ascent.defaultScenario();
+    const answers = { flight: 0, input: 0, model: 0 };
+    for (let i = 0; i < 1000; ++i) {
+      const result = simulateSafely(mutate(structuredClone(base)), { until_s: 600, diagnostics: false });
+      if (result.ok) {
+        answers.flight++;
+        continue;
+      }
+      expect(['input', 'model']).toContain(result.error.code);
+      if (result.error.code === 'input') expect(result.error.where).not.toBe('');
+      else expect(result.error.message).not.toMatch(/step fell below/);
+      answers[result.error.code]++;
+    }
+    expect(answers.flight).toBeGreaterThan(100);  // the walk leaves many scenarios valid
+    expect(answers.input).toBeGreaterThan(100);
+  });
+
   it('names an unknown or mistyped option', () => {
     const scenario = ascent.defaultScenario();
     expect(simulateSafely(scenario, { until: 100 })).toMatchObject({ ok: false, error: { where: 'options.until' } });
