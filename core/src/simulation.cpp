@@ -65,6 +65,7 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
 namespace {
 
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
+constexpr long max_steps = 2000000;     // a flight that needs more has stalled
 constexpr double ascent_window_start_s = 120.0;
 // More events than this within event_storm_window_s of flight time: the
 // state hovers at a switch (a drag so steep that the speed is pinned at the
@@ -168,7 +169,14 @@ class FlightRun::Impl {
   // Integrates, with every event, until flight time t_target or the end of the flight.
   void advance_to(double t_target) {
     while (!finished_ && integrator_.t() < t_target) {
-      if (++steps_taken_ > 2000000) throw ModelError("the flight needed more than 2,000,000 steps");
+      if (++steps_taken_ > max_steps) {
+        // Say where it stalled: a drag law that does not vanish with the
+        // speed (a negative Froude exponent) pins the balloon in ms steps.
+        const StateVector& y = integrator_.y();
+        throw ModelError("the flight needed more than 2,000,000 steps by t = " + format_number(integrator_.t()) +
+                         " s, at altitude " + format_number(y[kAltitude]) + " m and speed " +
+                         format_number(y[kVelocity]) + " m/s (check model.drag)");
+      }
       const double t_start = integrator_.t();
       if (t_start >= stop_time_) {
         finish_with("stop_time", FlightEvent::Kind::stop_time, t_start, integrator_.y());
