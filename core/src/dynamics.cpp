@@ -72,6 +72,19 @@ Scenario validated(const Scenario& s) {
     require_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
   if (m.drag.kind == DragModel::Kind::power_sum && (m.drag.terms.empty() || m.drag.terms.size() > 20))
     throw InputError("model.drag.terms", "needs 1 to 20 terms (got " + std::to_string(m.drag.terms.size()) + ")");
+  // A term's drag, 0.5*RO*CD*HC*v^2, goes as v^(2 + a + 2b) for RN^a*FR^b
+  // (RN ~ v, FR ~ v^2). Below v^1 (Stokes drag, CD ~ 1/RN) it does not
+  // vanish with the speed as a drag must: with FR^-1 it is a constant force
+  // that pins the balloon at rest, in microsecond steps.
+  for (std::size_t i = 0; i < m.drag.terms.size(); ++i) {
+    const DragTerm& t = m.drag.terms[i];
+    const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
+    if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
+      throw InputError("model.drag.terms[" + std::to_string(i) + "]",
+                       "its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) does: "
+                       "2 + reynolds_exponent + 2*froude_exponent must be at least 1 (got " +
+                       format_number(speed_exponent) + ")");
+  }
   out.balloon = resolve_balloon(s.balloon, s.load, s.model.film.density_kgpm3);
   return out;
 }

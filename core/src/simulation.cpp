@@ -170,8 +170,7 @@ class FlightRun::Impl {
   void advance_to(double t_target) {
     while (!finished_ && integrator_.t() < t_target) {
       if (++steps_taken_ > max_steps) {
-        // Say where it stalled: a drag law that does not vanish with the
-        // speed (a negative Froude exponent) pins the balloon in ms steps.
+        // Say where it stalled (a balloon pinned by a steep drag, say).
         const StateVector& y = integrator_.y();
         throw ModelError("the flight needed more than 2,000,000 steps by t = " + format_number(integrator_.t()) +
                          " s, at altitude " + format_number(y[kAltitude]) + " m and speed " +

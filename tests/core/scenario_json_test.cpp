@@ -340,6 +340,10 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
       {"model.heat_transfer.nusselt_factors.film_air_forced",
        [](Scenario& s) { s.model.heat.film_air_forced_nusselt_factor = 1e3; }},
       {"model.heat_transfer.air_prandtl_number", [](Scenario& s) { s.model.heat.air_prandtl_number = 100.0; }},
+      // Found by fuzzing the .RFV import: 6*FR**-1 is a drag that does not
+      // vanish with the speed (v^0); it pinned the balloon in 25 us steps
+      // until the 2,000,000-step guard.
+      {"model.drag.terms[1]", [](Scenario& s) { s.model.drag = DragModel::power_sum({{0.3, 0, 0, 0}, {6.0, 0, -1.0, -1.0}}); }},
   };
   for (const Case& c : cases) {
     Scenario s = default_scenario();
