@@ -131,7 +131,8 @@ TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   // ever handing over, and then the speed chattered across the band's edge.
   // Under the last (CD = RN**1.8) the switch itself holds the speed at VL:
   // 7 million evaluations for 900 s, some 500 switches a second. Each flight
-  // must now end at once, with an outcome or a ModelError that names the drag.
+  // must now end at once in a ModelError that names the drag: measured, all
+  // four end in the event-storm error, 0.14, 1.6, 75 and 0.27 s after release.
   const std::vector<std::vector<DragTerm>> steep = {
       {{0.3, 0.0, 0.0, 1e-4}, {0.6, 0.0, 0.25, -0.1}, {0.05, 5.0, 0.0, 0.0}},
       {{0.35, 0.0, 3.0, 0.0}, {0.05, 5.0, 0.0, 0.05}},
@@ -143,7 +144,8 @@ TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
     s.model.drag = DragModel::power_sum(steep[i], "steep");
     try {
       const SimulationResult r = fly(s, 900.0);
-      EXPECT_LT(r.stats.evaluations, 100000) << "drag " << i << ": " << r.summary.termination;
+      ADD_FAILURE() << "drag " << i << " flew on to " << r.summary.termination << " in " << r.stats.evaluations
+                    << " evaluations";
     } catch (const ModelError& e) {
       EXPECT_NE(std::string(e.what()).find("model.drag"), std::string::npos) << "drag " << i << ": " << e.what();
     }
