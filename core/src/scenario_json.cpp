@@ -18,6 +18,16 @@ using nlohmann::ordered_json;
 
 namespace {
 
+// nlohmann-json's message without its "[json.exception.parse_error.101] " tag,
+// which says nothing to the person who wrote the document.
+std::string library_message(const std::string& what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    const std::size_t end = what.find("] ");
+    if (end != std::string::npos) return what.substr(end + 2);
+  }
+  return what;
+}
+
 std::string join(const std::vector<std::string>& items) {
   std::string out;
   for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
@@ -471,9 +481,12 @@ Scenario scenario_from_json_text(const std::string& text) {
   json document;
   try {
     document = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    // nlohmann-json reports a number beyond double's range (1E400) this way.
+    throw InputError("document", "holds a number beyond the range of a double (about 1.8E308): " +
+                                     library_message(e.what()));
   } catch (const json::exception& e) {
-    // A syntax error, or a number beyond double's range (out_of_range.406).
-    throw InputError("document", std::string("is not valid JSON: ") + e.what());
+    throw InputError("document", "is not valid JSON: " + library_message(e.what()));
   }
   return scenario_from_json(document);
 }

@@ -295,7 +295,12 @@ TEST(ScenarioJson, VersionAndFormatMismatch) {
   d["format"] = "ascent-result";
   EXPECT_EQ(read_error(d).where(), "format");
   EXPECT_EQ(document_of(default_scenario())["version"], scenario_format_version);
-  EXPECT_EQ(input_error([] { scenario_from_json_text("{\"balloon\": "); }).where(), "document");
+  const InputError syntax = input_error([] { scenario_from_json_text("{\"balloon\": "); });
+  EXPECT_EQ(syntax.where(), "document");
+  // The library's position is kept, its internal tag is not.
+  EXPECT_NE(std::string(syntax.what()).find("is not valid JSON: parse error at line 1, column 13"), std::string::npos)
+      << syntax.what();
+  EXPECT_EQ(std::string(syntax.what()).find("[json.exception"), std::string::npos) << syntax.what();
 }
 
 TEST(ScenarioJson, ANumberBeyondDoublesRangeIsAnInputError) {
@@ -304,6 +309,8 @@ TEST(ScenarioJson, ANumberBeyondDoublesRangeIsAnInputError) {
   const InputError e = input_error([] { scenario_from_json_text("{\"load\": {\"payload_mass_kg\": 1E400}}"); });
   EXPECT_EQ(e.where(), "document");
   EXPECT_NE(std::string(e.what()).find("1E400"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("beyond the range of a double"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find("[json.exception"), std::string::npos) << e.what();
 }
 
 TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
