@@ -152,6 +152,29 @@ TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   }
 }
 
+TEST(Integration, ADragThatRunsAwayWithinAStepIsHandedToRodas4) {
+  // Found by fuzzing the .RFV import: a term in RN^-1*FR^5 (drag growing as
+  // v^11) pins the balloon at about a millimetre per second. Dormand-Prince
+  // cycled through accepted steps inside its stability limit and a grown
+  // step whose error came out 1e100 times its tolerance, yet finite, so the
+  // stiffness test never handed over: 983,288 steps and 7,866,314
+  // evaluations for 900 s, ending 9 cm above the converged altitude.
+  // Measured now: 57 steps and 524 evaluations, one hand-over, and the
+  // flight at 3e-8 agrees to a tenth of a millimetre.
+  const auto flight = [](double tolerance) {
+    Scenario s = default_scenario();
+    s.model.drag =
+        DragModel::power_sum({{3.0, 0.0, 0.0, 5.0}, {2.0, 2.5, -1.0, 5.0}, {5.0, -1.0, 5.0, -1.0}}, "runaway");
+    s.integration.relative_tolerance = tolerance;
+    return fly(s, 900.0);
+  };
+  const SimulationResult r = flight(3e-6);
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  EXPECT_GE(r.stats.stiffness_switches, 1);
+  EXPECT_LT(r.stats.evaluations, 5000);
+  EXPECT_NEAR(r.summary.final_altitude_m, flight(3e-8).summary.final_altitude_m, 0.01);
+}
+
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
   // Negative free lift is allowed (a fit may pass through it); the balloon
   // does not leave the ground, rather than sinking through the sounding

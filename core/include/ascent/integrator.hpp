@@ -3,7 +3,7 @@
 // - Dormand-Prince 5(4) (explicit, FSAL; Hairer, Norsett and Wanner 1993,
 //   Section II.5), for a flight that is not stiff: six evaluations a step and
 //   no Jacobian. Its stiffness test (Hairer's DOPRI5: h*|lambda| estimated
-//   from the last two stages, and stages that overflow) hands a stiff spell
+//   from the last two stages, and steps that overflow or run away) hands a stiff spell
 //   to Rodas4;
 // - Rodas4 (Hairer and Wanner 1996, Section IV.7; 6 stages, order 4, embedded
 //   order 3, stiffly accurate), with the Jacobian and df/dt formed every step.
@@ -270,6 +270,11 @@ class AdaptiveIntegrator {
         if (explicit_method && blew_up()) return step(t_limit);
         continue;
       }
+      if (explicit_method && err > runaway_error) {
+        reject(h, 0.2);
+        if (blew_up()) return step(t_limit);
+        continue;
+      }
       // The local error of the embedded solution grows as h^(q+1), q = 4, 3 or 2.
       const double order = explicit_method ? 5.0 : rodas ? 4.0 : 3.0;
       const double factor = err > 0.0 ? 0.9 * std::pow(err, -1.0 / order) : 5.0;
@@ -382,6 +387,13 @@ class AdaptiveIntegrator {
     }
   }
 
+  // A rejected explicit step this far beyond its tolerance ran away (found by
+  // fuzzing: a drag term in RN^-1*FR^5 grew 1e100-fold in a step, and the
+  // flight crawled at millisecond steps without ever handing over). An
+  // ordinary rejection, at a kink of the model, is at most a few hundred:
+  // 307 in the default flight.
+  static constexpr double runaway_error = 1e6;
+
   ModelError step_too_small() const {
     return ModelError("the integrator's step fell below " + format_number(o_.min_step_s) + " s at t = " +
                       format_number(t_) + " s (the model has no smooth solution here)");
@@ -396,10 +408,11 @@ class AdaptiveIntegrator {
     h_ = quantize_step(h * factor);
   }
 
-  // Dormand-Prince's stages overflowed: past its stability limit a stiff law
-  // (a steep drag) runs away within one step. Such a step counts as stiff,
-  // as one with h*|lambda| above the limit does; the accepted steps between
-  // stay below it, so the test on them alone would never hand over.
+  // Dormand-Prince's stages overflowed, or its error estimate came out
+  // above runaway_error: past its stability limit a stiff law (a steep drag)
+  // runs away within one step. Such a step counts as stiff, as one with
+  // h*|lambda| above the limit does; the accepted steps between stay below
+  // it, so the test on them alone would never hand over.
   // True when the flight has been handed to Rodas4.
   bool blew_up() {
     if (!switching_) return false;
