@@ -3,8 +3,8 @@
 // - Dormand-Prince 5(4) (explicit, FSAL; Hairer, Norsett and Wanner 1993,
 //   Section II.5), for a flight that is not stiff: six evaluations a step and
 //   no Jacobian. Its stiffness test (Hairer's DOPRI5: h*|lambda| estimated
-//   from the last two stages, and steps that overflow or run away) hands a stiff spell
-//   to Rodas4;
+//   from the last two stages, and steps that overflow or run away) hands a
+//   stiff spell to Rodas4;
 // - Rodas4 (Hairer and Wanner 1996, Section IV.7; 6 stages, order 4, embedded
 //   order 3, stiffly accurate), with the Jacobian and df/dt formed every step.
 //   It hands back to Dormand-Prince when its own step times the Jacobian's
