@@ -102,19 +102,7 @@ std::string read_all(std::istream& in) {
 Scenario load(const Arguments& a) {
   if (a.positional.empty()) throw InputError("FILE", "is missing (a scenario .json or a .FLY deck)");
   const std::string& path = a.positional[0];
-  Scenario s;
-  if (path == "-") {
-    const std::string text = read_all(std::cin);
-    const std::size_t first = text.find_first_not_of(" \t\r\n");
-    if (first != std::string::npos && text[first] == '{') {
-      s = scenario_from_json_text(text);
-    } else {
-      std::istringstream deck(text);
-      s = read_fly(deck, "stdin");
-    }
-  } else {
-    s = read_scenario_file(path);
-  }
+  Scenario s = path == "-" ? read_scenario_text(read_all(std::cin), "stdin") : read_scenario_file(path);
   if (auto it = a.options.find("--gaf"); it != a.options.end()) apply_gaf_file(s, it->second);
   if (auto it = a.options.find("--cmv"); it != a.options.end()) apply_cmv_file(s, it->second);
   if (auto it = a.options.find("--rfv"); it != a.options.end()) apply_rfv_file(s, it->second);

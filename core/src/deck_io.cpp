@@ -25,8 +25,7 @@ class RecordReader {
 
   std::string title() {
     std::string line;
-    if (!std::getline(in_, line)) throw InputError(name_, "is empty (expected a title line)");
-    ++line_;
+    if (!next_line(line)) throw InputError(name_, "is empty (expected a title line)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return line;
   }
@@ -35,9 +34,7 @@ class RecordReader {
     std::vector<double> out;
     while (out.size() < n) {
       std::string line;
-      if (!std::getline(in_, line))
-        throw InputError(name_ + ":" + std::to_string(line_), "file ends before " + what);
-      ++line_;
+      if (!next_line(line)) throw InputError(name_ + ":" + std::to_string(line_), "file ends before " + what);
       std::replace(line.begin(), line.end(), ',', ' ');
       std::istringstream tokens(line);
       std::string token;
@@ -61,6 +58,13 @@ class RecordReader {
   const std::string& name() const { return name_; }
 
  private:
+  // The next line, without the byte-order mark in front of the first.
+  bool next_line(std::string& line) {
+    if (!std::getline(in_, line)) return false;
+    if (line_++ == 0 && line.rfind(utf8_bom, 0) == 0) line.erase(0, utf8_bom.size());
+    return true;
+  }
+
   std::istream& in_;
   std::string name_;
   int line_ = 0;

@@ -612,22 +612,26 @@ ordered_json measured_to_json(const MeasuredFlight& mf) {
   return mj;
 }
 
+Scenario read_scenario_text(const std::string& text, const std::string& name) {
+  const std::size_t start = text.rfind(utf8_bom, 0) == 0 ? utf8_bom.size() : 0;
+  const std::size_t first = text.find_first_not_of(" \t\r\n", start);
+  if (first != std::string::npos && text[first] == '{') {
+    try {
+      return scenario_from_json_text(text);  // nlohmann-json skips the mark itself
+    } catch (const InputError& e) {
+      throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
+    }
+  }
+  std::istringstream deck(text);
+  return read_fly(deck, name);
+}
+
 Scenario read_scenario_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot be opened");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  const std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') {
-    try {
-      return scenario_from_json_text(text);
-    } catch (const InputError& e) {
-      throw InputError(path + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
-    }
-  }
-  std::istringstream deck(text);
-  return read_fly(deck, path);
+  return read_scenario_text(buffer.str(), path);
 }
 
 }  // namespace ascent

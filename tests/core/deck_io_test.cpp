@@ -160,6 +160,21 @@ TEST(DeckIo, ShortFileNamesWhatIsMissing) {
   EXPECT_EQ(fly_error("", "empty.fly").where(), "empty.fly");
 }
 
+TEST(DeckIo, AByteOrderMarkBeforeTheTitleIsSkipped) {
+  // Windows editors save UTF-8 with a mark in front; it is not part of the title.
+  const std::string deck = slurp(night_fly);
+  const Scenario plain = read_fly_text(deck, "night.fly");
+  const Scenario marked = read_fly_text(std::string(utf8_bom) + deck, "night.fly");
+  EXPECT_EQ(marked.title, plain.title);
+  EXPECT_EQ(marked.balloon.gore_length_m, plain.balloon.gore_length_m);
+  std::istringstream rfv(std::string(utf8_bom) + slurp(fixture_path("oracle/cd_const.rfv")));
+  EXPECT_EQ(read_rfv(rfv, "cd_const.rfv").title, "CONSTANT CD = 0.8");
+  // Only the first line's: one further on is a garbled value, named as such.
+  std::vector<std::string> lines = lines_of(deck);
+  lines[2] = std::string(utf8_bom) + lines[2];
+  EXPECT_EQ(fly_error(joined(lines), "bom.fly").where(), "bom.fly:3");
+}
+
 TEST(DeckIo, NonIncreasingLevelsAreRejected) {
   std::vector<std::string> lines = lines_of(slurp(night_fly));
   lines[33] = "   4.00000  255.6500";  // line 34, level 5 at 4 gkm after level 4 at 4 gkm

@@ -303,6 +303,17 @@ TEST(ScenarioJson, VersionAndFormatMismatch) {
   EXPECT_EQ(std::string(syntax.what()).find("[json.exception"), std::string::npos) << syntax.what();
 }
 
+TEST(ScenarioJson, AByteOrderMarkBeforeTheDocumentIsSkipped) {
+  // Told apart from a .FLY deck by its '{', after the mark Windows editors write.
+  const std::string text = scenario_to_json(default_scenario()).dump(2);
+  const Scenario s = read_scenario_text(std::string(utf8_bom) + "\n " + text, "bom.json");
+  EXPECT_EQ(scenario_to_json(s).dump(), scenario_to_json(default_scenario()).dump());
+  // A broken document after the mark is a JSON error, not a deck's first value.
+  const InputError e = input_error([&] { read_scenario_text(std::string(utf8_bom) + "{\"format\": 3", "bom.json"); });
+  EXPECT_EQ(e.where(), "bom.json: document");
+  EXPECT_NE(std::string(e.what()).find("is not valid JSON"), std::string::npos) << e.what();
+}
+
 TEST(ScenarioJson, ANumberBeyondDoublesRangeIsAnInputError) {
   // Found by fuzzing: nlohmann-json reports 1E400 as out_of_range, not as a
   // parse error, and it escaped as an unexplained library exception.

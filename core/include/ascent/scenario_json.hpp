@@ -21,7 +21,10 @@ nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 MeasuredFlight measured_from_json(const nlohmann::json& block, const std::string& path = "measured");
 nlohmann::ordered_json measured_to_json(const MeasuredFlight& measured);
 
-// Reads a scenario JSON or a .FLY deck, by content (a JSON document starts with '{').
+// A scenario JSON or a .FLY deck, told apart by content: a JSON document
+// starts with '{' (after white space and a UTF-8 byte-order mark, which
+// Windows editors write). `name` prefixes the messages (a path, "stdin").
+Scenario read_scenario_text(const std::string& text, const std::string& name);
 Scenario read_scenario_file(const std::string& path);
 
 }  // namespace ascent
