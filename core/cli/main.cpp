@@ -1,10 +1,13 @@
 // The ascent command-line tool. Its flags, CSV columns and JSON fields are a
 // contract (README, "Command line"): keep them.
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -117,8 +120,15 @@ double seconds_option(const Arguments& a, const std::string& name) {
   const std::string& text = a.options.at(name);
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(v > 0.0))
+  if (end == text.c_str() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
     throw InputError(name, "must be a positive number of seconds (got \"" + text + "\")");
+  return v;
+}
+
+// --until: the stop time, from 1 s to 30 days as the scenario's.
+double until_option(const Arguments& a) {
+  const double v = seconds_option(a, "--until");
+  require_range("--until", v, 1.0, max_stop_time_s, "s");
   return v;
 }
 
@@ -157,7 +167,7 @@ int simulate_command(const Arguments& a) {
   FlightModel model(s);
   SimulationOptions o;
   o.sample_interval_s = s.integration.output_interval_s;
-  if (a.options.count("--until")) o.stop_time_s = seconds_option(a, "--until");
+  if (a.options.count("--until")) o.stop_time_s = until_option(a);
   const SimulationResult r = simulate(model, o);
   if (auto it = a.options.find("--out"); it != a.options.end()) {
     write_text(it->second, r.trajectory.csv());
@@ -185,6 +195,17 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
   if (!s.measured)
     throw InputError("--measured", "no measured flight: give --measured M.csv, or a scenario or deck with flight points");
   return *s.measured;
+}
+
+// --seed: the noise generator's seed, a whole number from 0 to 4294967295.
+unsigned seed_option(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE ||
+      v > std::numeric_limits<unsigned>::max())
+    throw InputError("--seed", "must be a whole number from 0 to 4294967295 (got \"" + text + "\")");
+  return static_cast<unsigned>(v);
 }
 
 std::optional<double> noise_option(const Arguments& a) {
@@ -324,10 +345,15 @@ int synthesize_command(const Arguments& a) {
     while (std::getline(list, one, ';')) s.model.effects.push_back(parse_effect(one));
   }
   const double interval = a.options.count("--interval") ? seconds_option(a, "--interval") : 36.0;
-  const double until = a.options.count("--until") ? seconds_option(a, "--until") : s.integration.stop_time_s;
+  const double until = a.options.count("--until") ? until_option(a) : s.integration.stop_time_s;
   const double noise = noise_option(a).value_or(0.0);
-  const unsigned seed = a.options.count("--seed") ? static_cast<unsigned>(std::stoul(a.options.at("--seed"))) : 1u;
+  const unsigned seed = a.options.count("--seed") ? seed_option(a.options.at("--seed")) : 1u;
   if (!a.options.count("--out")) throw InputError("--out", "is required: the measured.csv to write");
+  if (until / interval > max_trajectory_rows)
+    throw InputError("--interval", format_number(interval) + " s would give more than " +
+                                       format_number(max_trajectory_rows) + " points over " + format_number(until) +
+                                       " s (use at least " + format_number(until / max_trajectory_rows) +
+                                       " s, or a shorter --until)");
   SimulationOptions o;
   for (double t = 0.0; t <= until + 1e-9; t += interval) o.sample_times_s.push_back(t);
   o.diagnostics = false;

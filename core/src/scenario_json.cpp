@@ -10,6 +10,7 @@
 #include "ascent/deck_io.hpp"
 #include "ascent/error.hpp"
 #include "ascent/heat_transfer.hpp"
+#include "ascent/simulation.hpp"
 
 namespace ascent {
 
@@ -462,7 +463,7 @@ Scenario scenario_from_json(const json& document) {
     require_range(i.at("relative_tolerance"), s.integration.relative_tolerance, 1e-12, 1e-2);
     require_range(i.at("ascent_tolerance_factor"), s.integration.ascent_tolerance_factor, 1.0, 1000.0);
     require_range(i.at("output_interval_s"), s.integration.output_interval_s, 1e-3, 86400.0, "s");
-    require_range(i.at("stop_time_s"), s.integration.stop_time_s, 1.0, 30.0 * 86400.0, "s");
+    require_range(i.at("stop_time_s"), s.integration.stop_time_s, 1.0, max_stop_time_s, "s");
     i.finish();
   }
   if (n.has("inversion")) {

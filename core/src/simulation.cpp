@@ -125,17 +125,27 @@ class FlightRun::Impl {
         trajectory_(options.diagnostics),
         integrator_(FlightSystem{&model, &mode_}, integrator_options(model)) {
     stop_time_ = options.stop_time_s.value_or(scenario_.integration.stop_time_s);
-    require_range("integration.stop_time_s", stop_time_, 1.0, 30.0 * 86400.0, "s");
+    require_range("integration.stop_time_s", stop_time_, 1.0, max_stop_time_s, "s");
     require_range("integration.relative_tolerance", scenario_.integration.relative_tolerance, 1e-12, 1e-2);
     require_range("integration.ascent_tolerance_factor", scenario_.integration.ascent_tolerance_factor, 1.0, 1000.0);
     const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
     require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");
+    const double span_s = stop_time_ + (options.include_prelaunch ? scenario_.launch.stabilization_s : 0.0);
+    if (options.record && options.sample_times_s.empty() && span_s / interval > max_trajectory_rows)
+      throw InputError("integration.output_interval_s",
+                       format_number(interval) + " s would give " + format_number(std::floor(span_s / interval)) +
+                           " rows over " + format_number(span_s) + " s of flight; at most " +
+                           format_number(max_trajectory_rows) + " are kept (use at least " +
+                           format_number(span_s / max_trajectory_rows) + " s, or a shorter stop time)");
+    if (options.sample_times_s.size() > max_trajectory_rows)
+      throw InputError("sample times", "are " + format_number(static_cast<double>(options.sample_times_s.size())) +
+                                           "; at most " + format_number(max_trajectory_rows) + " rows are kept");
     for (std::size_t i = 0; i < scenario_.controls.size(); ++i) {
       const Control& c = scenario_.controls[i];
       const std::string where = "controls[" + std::to_string(i) + "]";
       if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
         throw InputError(where, "needs exactly one of at_time_s and at_altitude_m");
-      if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, 30.0 * 86400.0, "s");
+      if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
       if (c.kind == Control::Kind::ballast) {
         require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
         const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;

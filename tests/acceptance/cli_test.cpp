@@ -221,4 +221,27 @@ TEST_F(Cli, BadInputExitsWithCodeTwoAndNamesTheField) {
   EXPECT_NE(rows.err.find("line 3"), std::string::npos) << rows.err;
 }
 
+TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
+  // Each was once a crash, an internal error or a run that would not end.
+  const struct {
+    std::string args;
+    std::string named;
+  } cases[] = {
+      {"simulate '" + day_deck + "' --until inf", "--until: must be a positive number"},
+      {"simulate '" + day_deck + "' --until 1e400", "--until: must be a positive number"},
+      {"simulate '" + day_deck + "' --until 0.5", "--until: must be between 1 s and"},
+      {"synthesize '" + day_deck + "' --seed abc --out '" + path("m.csv") + "'", "--seed: must be a whole number"},
+      {"synthesize '" + day_deck + "' --seed -1 --out '" + path("m.csv") + "'", "--seed: must be a whole number"},
+      // 28.8 million points: minutes and gigabytes before.
+      {"synthesize '" + day_deck + "' --interval 0.001 --until 28800 --out '" + path("m.csv") + "'",
+       "--interval: 0.001 s would give more than 500000 points"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = ascent(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
 }  // namespace

@@ -11,6 +11,7 @@
 #include "ascent/deck_io.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/units.hpp"
+#include "core/oracle_units.hpp"
 #include "test_support.hpp"
 
 namespace ascent {
@@ -173,6 +174,21 @@ TEST(Integration, ADragThatRunsAwayWithinAStepIsHandedToRodas4) {
   EXPECT_GE(r.stats.stiffness_switches, 1);
   EXPECT_LT(r.stats.evaluations, 5000);
   EXPECT_NEAR(r.summary.final_altitude_m, flight(3e-8).summary.final_altitude_m, 0.01);
+}
+
+TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
+  // 8 h at 1 ms would be 29 million rows of 48 columns (11 GB); it was a
+  // std::bad_alloc after minutes. The message says what interval would do.
+  const Scenario s = default_scenario();
+  SimulationOptions o;
+  o.sample_interval_s = 1e-3;
+  const InputError e = test::input_error([&] { simulate(FlightModel(s), o); });
+  EXPECT_EQ(e.where(), "integration.output_interval_s");
+  EXPECT_NE(std::string(e.what()).find("at most 500000"), std::string::npos) << e.what();
+  // Without rows (fits, inversions) the grid does not matter.
+  o.record = false;
+  o.stop_time_s = 600.0;
+  EXPECT_NO_THROW(simulate(FlightModel(s), o));
 }
 
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
