@@ -137,9 +137,6 @@ class FlightRun::Impl {
                            " rows over " + format_number(span_s) + " s of flight; at most " +
                            format_number(max_trajectory_rows) + " are kept (use at least " +
                            format_number(span_s / max_trajectory_rows) + " s, or a shorter stop time)");
-    if (options.sample_times_s.size() > max_trajectory_rows)
-      throw InputError("sample times", "are " + format_number(static_cast<double>(options.sample_times_s.size())) +
-                                           "; at most " + format_number(max_trajectory_rows) + " rows are kept");
     for (std::size_t i = 0; i < scenario_.controls.size(); ++i) {
       const Control& c = scenario_.controls[i];
       const std::string where = "controls[" + std::to_string(i) + "]";

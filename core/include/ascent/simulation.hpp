@@ -57,9 +57,10 @@ struct SimulationResult {
   IntegratorStats stats;
 };
 
-// Rows a trajectory may hold (some 200 MB with every diagnostic column): an
-// output interval that would give more is an input error, not a run that
-// exhausts the memory (8 hours at 0.1 s are 288,000).
+// Rows an output grid may give (some 200 MB with every diagnostic column): an
+// interval that would give more is an input error, not a run that exhausts
+// the memory (8 hours at 0.1 s are 288,000). Explicit sample times (a
+// measured flight's) are as many as the data they come from.
 inline constexpr double max_trajectory_rows = 500000;
 // The longest flight a run follows: 30 days.
 inline constexpr double max_stop_time_s = 30.0 * 86400.0;
