@@ -1,5 +1,6 @@
 add_library(ascent_core
   src/error.cpp
+  src/text_file.cpp
   src/atmosphere.cpp
   src/natural_shape.cpp
   src/bubble_shape.cpp

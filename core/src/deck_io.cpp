@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <istream>
 #include <ostream>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
 #include "ascent/sun.hpp"
+#include "ascent/text_file.hpp"
 #include "ascent/units.hpp"
 
 namespace ascent {
@@ -70,11 +70,7 @@ class RecordReader {
   int line_ = 0;
 };
 
-std::ifstream open_or_throw(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot be opened");
-  return in;
-}
+std::istringstream open_or_throw(const std::string& path) { return std::istringstream(read_text_file(path)); }
 
 void print(std::ostream& out, double v, const char* comment) {
   char buffer[64];
@@ -202,7 +198,7 @@ Scenario read_fly(std::istream& in, const std::string& name) {
 }
 
 Scenario read_fly_file(const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::istringstream in = open_or_throw(path);
   return read_fly(in, path);
 }
 
@@ -413,17 +409,17 @@ void write_rfv(std::ostream& out, const DragModel& drag) {
 }
 
 void apply_gaf_file(Scenario& s, const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::istringstream in = open_or_throw(path);
   read_gaf(in, path, s.model);
 }
 
 void apply_cmv_file(Scenario& s, const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::istringstream in = open_or_throw(path);
   read_cmv(in, path, s.model);
 }
 
 void apply_rfv_file(Scenario& s, const std::string& path) {
-  std::ifstream in = open_or_throw(path);
+  std::istringstream in = open_or_throw(path);
   s.model.drag = read_rfv(in, path);
 }
 

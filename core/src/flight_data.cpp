@@ -4,13 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
 #include "ascent/sun.hpp"
+#include "ascent/text_file.hpp"
 #include "ascent/units.hpp"
 
 namespace ascent {
@@ -135,7 +135,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   }
   if (header.empty()) throw InputError(name, "has no header row (expected columns such as time_s,altitude_m)");
   // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first name.
-  if (header.front().rfind("\xEF\xBB\xBF", 0) == 0) header.front().erase(0, 3);
+  if (header.front().rfind(utf8_bom, 0) == 0) header.front().erase(0, utf8_bom.size());
   for (std::string& h : header) h = trim(h);
   std::map<std::string, int> column;
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -334,11 +334,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
 }
 
 MeasuredReadReport read_measured_csv_file(const std::string& path, const MeasuredReadOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot be opened");
-  std::stringstream s;
-  s << in.rdbuf();
-  return read_measured_csv(s.str(), path, options);
+  return read_measured_csv(read_text_file(path), path, options);
 }
 
 }  // namespace ascent

@@ -1,7 +1,6 @@
 #include "ascent/scenario_json.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "ascent/error.hpp"
 #include "ascent/heat_transfer.hpp"
 #include "ascent/simulation.hpp"
+#include "ascent/text_file.hpp"
 
 namespace ascent {
 
@@ -628,11 +628,7 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
 }
 
 Scenario read_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot be opened");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return read_scenario_text(buffer.str(), path);
+  return read_scenario_text(read_text_file(path), path);
 }
 
 }  // namespace ascent

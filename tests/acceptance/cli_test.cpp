@@ -235,6 +235,9 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
       // 28.8 million points: minutes and gigabytes before.
       {"synthesize '" + day_deck + "' --interval 0.001 --until 28800 --out '" + path("m.csv") + "'",
        "--interval: 0.001 s would give more than 500000 points"},
+      // A folder opened as a file read as empty: "expected a title line".
+      {"simulate '" + dir_.string() + "'", dir_.string() + ": is a folder, not a file"},
+      {"simulate '" + day_deck + "' --rfv '" + dir_.string() + "'", ": is a folder, not a file"},
   };
   for (const auto& c : cases) {
     const Outcome r = ascent(c.args);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "ascent/error.hpp"
+#include "ascent/text_file.hpp"
 #include "core/oracle_units.hpp"
 
 namespace ascent {

@@ -12,6 +12,7 @@
 #include "ascent/deck_io.hpp"
 #include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
+#include "ascent/text_file.hpp"
 #include "core/oracle_units.hpp"
 
 namespace ascent {

@@ -7,15 +7,10 @@
 
 #include <iosfwd>
 #include <string>
-#include <string_view>
 
 #include "ascent/scenario.hpp"
 
 namespace ascent {
-
-// The UTF-8 byte-order mark some editors put before a text file's first
-// line; every reader here skips it.
-inline constexpr std::string_view utf8_bom = "\xEF\xBB\xBF";
 
 // Parses a .FLY deck into a scenario with the seed_1985 model (FROUDE's DATA
 // defaults). name labels the errors ("case.fly:12: ...").
