@@ -56,8 +56,16 @@ std::optional<FloatPoint> find_float(const std::vector<double>& t, const std::ve
   const double top = *std::max_element(z.begin(), z.end());
   const double climb = top - z0;
   if (climb < 1000.0) return std::nullopt;
+  const double band_floor = top - 0.02 * climb;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (z[i] < top - 0.02 * climb) continue;
+    if (z[i] < band_floor) continue;
+    // Float holds the band for float_hold_s: a record that ends while still
+    // climbing, or a latex balloon's burst, has no float (their top was once
+    // taken for one, with a float error against the model's).
+    if (t.back() < t[i] + float_hold_s) return std::nullopt;
+    bool held = true;
+    for (std::size_t j = i; j < t.size() && t[j] <= t[i] + float_hold_s && held; ++j) held = z[j] >= band_floor;
+    if (!held) continue;
     std::vector<double> after;
     for (std::size_t j = i; j < t.size() && t[j] <= t[i] + 1800.0; ++j) after.push_back(z[j]);
     return FloatPoint{t[i], median_of(after)};

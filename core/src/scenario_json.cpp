@@ -156,6 +156,13 @@ void read_launch(Node n, LaunchSpec& l) {
       throw InputError(n.at("time_utc"),
                        "give either time_utc or greenwich_hour_angle_deg with declination_deg, not both");
   }
+  // The sun at release, from the instant or from the two angles: without
+  // either, a flight by day or by night would be a guess (once GHA 0, noon at Greenwich).
+  const bool angle = n.has("greenwich_hour_angle_deg"), declination = n.has("declination_deg");
+  if (!l.time_utc && !(angle && declination))
+    throw InputError(n.at(angle ? "declination_deg" : declination ? "greenwich_hour_angle_deg" : "time_utc"),
+                     "is missing: the sun's position at release needs time_utc (ISO 8601 UTC), or "
+                     "greenwich_hour_angle_deg with declination_deg");
   l.greenwich_hour_angle_deg = n.number("greenwich_hour_angle_deg", 0.0);
   l.declination_deg = n.number("declination_deg", 0.0);
   l.ground_wind_mps = n.number("ground_wind_mps", 0.0);

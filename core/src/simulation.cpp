@@ -145,6 +145,8 @@ class FlightRun::Impl {
       if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
       if (c.kind == Control::Kind::ballast) {
         require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
+        // 0 takes the load's rate, as a negative one never did silently.
+        require_range(where + ".rate_kgps", c.rate_kgps, 0.0, 1000.0, "kg/s");
         const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
         if (!(rate > 0.0))
           throw InputError(where + ".rate_kgps", "must be greater than 0 kg/s (or set load.ballast_rate_kgps)");

@@ -318,6 +318,22 @@ TEST(Controls, BallastDropPoursTheGivenMassAtTheGivenRate) {
   EXPECT_LT(*r.summary.time_to_float_s, *plain.summary.time_to_float_s - 30.0);
 }
 
+TEST(Controls, ABallastRateOutsideZeroTo1000KgPerSecondIsAnInputError) {
+  // A negative rate was taken as the load's without a word; 1e30 kg/s ended
+  // in "the integrator's step fell below 1e-07 s", which named no field.
+  for (const double rate : {-1.0, 1e30}) {
+    Scenario s = default_scenario();
+    Control drop;
+    drop.kind = Control::Kind::ballast;
+    drop.at_time_s = 3600.0;
+    drop.mass_kg = 50.0;
+    drop.rate_kgps = rate;
+    s.controls.push_back(drop);
+    const InputError e = test::input_error([&] { simulate(FlightModel(s), {}); });
+    EXPECT_EQ(e.where(), "controls[0].rate_kgps") << rate;
+  }
+}
+
 TEST(Controls, ValveOpensForItsDurationAndVents) {
   Scenario s = oracle_case_a();
   Control valve;

@@ -189,6 +189,31 @@ TEST(Measured, ComparisonBreaksTheErrorDownAndFindsWhereItExceedsTheNoise) {
   EXPECT_LT(std::abs(*self.metrics.time_to_float_error_s), 120.0);
 }
 
+TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
+  // A steady 4 m/s climb for 30 minutes; its top was once taken for a float,
+  // with a float altitude error of -156 m against the model (found on the page).
+  std::vector<double> t, z;
+  for (int i = 0; i <= 180; ++i) t.push_back(10.0 * i), z.push_back(1260.0 + 40.0 * i);
+  EXPECT_FALSE(find_float(t, z).has_value());
+  // A latex balloon's burst at 8,460 m, then a 10 m/s descent: no float either.
+  for (int i = 1; i <= 80; ++i) t.push_back(1800.0 + 10.0 * i), z.push_back(8460.0 - 100.0 * i);
+  EXPECT_FALSE(find_float(t, z).has_value());
+  // The same climb levelling off for an hour at 8,460 m, +-50 m: float where it tops out.
+  t.resize(181), z.resize(181);
+  for (int i = 1; i <= 360; ++i) t.push_back(1800.0 + 10.0 * i), z.push_back(8460.0 + 50.0 * std::sin(i / 10.0));
+  const auto f = find_float(t, z);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR(f->time_s, 1800.0, 60.0);
+  EXPECT_NEAR(f->altitude_m, 8460.0, 50.0);
+  // Through the comparison: the record's metrics leave the float errors out.
+  MeasuredFlight m;
+  m.source = "test";
+  for (int i = 0; i <= 180; ++i) m.time_s.push_back(10.0 * i), m.altitude_m.push_back(1260.0 + 4.0 * 10.0 * i);
+  const Comparison c = compare_flight(FlightModel(default_scenario()), m);
+  EXPECT_FALSE(c.metrics.float_altitude_error_m.has_value());
+  EXPECT_FALSE(c.metrics.time_to_float_error_s.has_value());
+}
+
 TEST(DragInversion, ReproducesFindcdOnTheVariableDragCase) {
   // FINDCD (../shared/oracle) on FROUDE case (c') sampled every 90 s, whose
   // CD = 0.30 + 0.60 Fr^.25 VB^-.10 + 0.05 Re^.05 varies from 0.94 to 0.6;

@@ -315,6 +315,24 @@ TEST(ScenarioJson, AByteOrderMarkBeforeTheDocumentIsSkipped) {
   EXPECT_NE(std::string(e.what()).find("is not valid JSON"), std::string::npos) << e.what();
 }
 
+TEST(ScenarioJson, ALaunchWithoutTheSunsPositionNamesTheMissingField) {
+  // Found on the page: clearing the release time flew at GHA 0 and declination 0.
+  json d = document_of(default_scenario());
+  d["launch"].erase("time_utc");
+  InputError e = read_error(d);
+  EXPECT_EQ(e.where(), "launch.time_utc");
+  EXPECT_NE(std::string(e.what()).find("greenwich_hour_angle_deg with declination_deg"), std::string::npos) << e.what();
+  d["launch"]["greenwich_hour_angle_deg"] = 45.0;
+  EXPECT_EQ(read_error(d).where(), "launch.declination_deg");
+  d["launch"].erase("greenwich_hour_angle_deg");
+  d["launch"]["declination_deg"] = 3.0;
+  EXPECT_EQ(read_error(d).where(), "launch.greenwich_hour_angle_deg");
+  d["launch"]["greenwich_hour_angle_deg"] = 45.0;
+  const Scenario s = scenario_from_json(d);
+  EXPECT_EQ(s.launch.greenwich_hour_angle_deg, 45.0);
+  EXPECT_EQ(s.launch.declination_deg, 3.0);
+}
+
 TEST(ScenarioJson, ANumberBeyondDoublesRangeIsAnInputError) {
   // Found by fuzzing: nlohmann-json reports 1E400 as out_of_range, not as a
   // parse error, and it escaped as an unexplained library exception.
@@ -363,6 +381,11 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
       // vanish with the speed (v^0); it pinned the balloon in 25 us steps
       // until the 2,000,000-step guard.
       {"model.drag.terms[1]", [](Scenario& s) { s.model.drag = DragModel::power_sum({{0.3, 0, 0, 0}, {6.0, 0, -1.0, -1.0}}); }},
+      // 0 means derived; a negative value was taken as 0 without a word (found on the page).
+      {"balloon.gore_length_m", [](Scenario& s) { s.balloon.gore_length_m = -1.0; }},
+      {"balloon.design_sigma", [](Scenario& s) { s.balloon.design_sigma = -0.5; }},
+      {"balloon.cap_length_m", [](Scenario& s) { s.balloon.cap_length_m = -5.0; }},
+      {"balloon.balloon_mass_kg", [](Scenario& s) { s.balloon.balloon_mass_kg = -3.0; }},
   };
   for (const Case& c : cases) {
     Scenario s = default_scenario();

@@ -31,7 +31,9 @@ struct ComparisonMetrics {
 };
 
 // A float point found the same way in the model and in the record: the first
-// time the altitude is within 2 % of the climb from its maximum.
+// time the altitude is within 2 % of the climb from its maximum and stays
+// there for float_hold_s (none if the record ends sooner).
+inline constexpr double float_hold_s = 600.0;
 struct FloatPoint {
   double time_s;
   double altitude_m;  // median over the following 30 minutes
