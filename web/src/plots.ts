@@ -5,6 +5,7 @@
 // itself as PNG. Drag to zoom, double-click to reset, hover for the legend.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { safeRange } from './lib/ranges';
 
 export interface Series {
   label: string;
@@ -143,10 +144,13 @@ export class Chart {
     const compact = new Intl.NumberFormat('en', { notation: 'compact', maximumSignificantDigits: 3 });
     const xAxis: uPlot.Axis = spec.compactX ? { label: spec.xLabel, space: 50, values: (_u, splits) => splits.map((v) => compact.format(v)) } : { label: spec.xLabel };
     const axes: uPlot.Axis[] = [xAxis, { label: spec.yLabel, scale: 'y', size: 64 }];
-    const scales: uPlot.Scales = { x: { time: false }, y: spec.logY ? { distr: 3 } : {} };
+    const scales: uPlot.Scales = {
+      x: { time: false, range: xRange },
+      y: spec.logY ? { distr: 3, range: logRange } : { range: yRange },
+    };
     if (spec.y2Label) {
       axes.push({ label: spec.y2Label, scale: 'y2', side: 1, grid: { show: false }, size: 64 });
-      scales.y2 = {};
+      scales.y2 = { range: yRange };
     }
     return {
       width: this.width(),
@@ -174,6 +178,22 @@ export class Chart {
     ctx.restore();
   }
 }
+
+// Scale ranges: uPlot's own, except where the data is flat or missing
+// (a flight that lands at release, a constant series), where uPlot's tick
+// loop would never end (lib/ranges.ts).
+type MinMax = [number | null, number | null];
+const none: MinMax = [null, null];
+function guarded(min: number | null, max: number | null, log: boolean, otherwise: () => MinMax): MinMax {
+  const safe = safeRange(min, max, log);
+  if (safe === 'default') return otherwise();
+  return safe ?? none;
+}
+const xRange = (_u: uPlot, min: number | null, max: number | null): MinMax => guarded(min, max, false, () => [min, max]);
+const yRange = (_u: uPlot, min: number | null, max: number | null): MinMax =>
+  guarded(min, max, false, () => uPlot.rangeNum(min as number, max as number, 0.1, true));
+const logRange = (_u: uPlot, min: number | null, max: number | null): MinMax =>
+  guarded(min, max, true, () => uPlot.rangeLog(min as number, max as number, 10, false));
 
 export function formatNumber(v: number): string {
   const a = Math.abs(v);

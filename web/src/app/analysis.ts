@@ -10,7 +10,8 @@ import { fixed } from './numbers';
 export interface AnalysisActions {
   diagnose(): void;
   invert(): void;
-  addEffect(effect: DiagnosedEffect): void;
+  // revision: the scenario revision the diagnosis was computed for.
+  addEffect(effect: DiagnosedEffect, revision: number): void;
 }
 
 export class AnalysisPanel {
@@ -73,18 +74,26 @@ export class AnalysisPanel {
   clearDiagnosis(text = ''): void {
     this.effects.replaceChildren();
     this.diagnosisWhy.textContent = text;
+    delete this.diagnosisWhy.dataset.discarded;
   }
 
-  showDiagnosis(diagnosis: Diagnosis): void {
-    this.diagnosisWhy.textContent = diagnosis.why ?? '';
-    this.effects.replaceChildren(...diagnosis.effects.map((effect, rank) => this.effectRow(effect, rank + 1)));
+  // A diagnosis computed for an earlier scenario: nothing of it is shown.
+  discardDiagnosis(text: string): void {
+    this.clearDiagnosis(text);
+    this.diagnosisWhy.dataset.discarded = 'true';
   }
 
-  private effectRow(effect: DiagnosedEffect, rank: number): HTMLElement {
+  showDiagnosis(diagnosis: Diagnosis, revision: number): void {
+    this.clearDiagnosis(diagnosis.why ?? '');
+    this.effects.dataset.revision = String(revision);
+    this.effects.replaceChildren(...diagnosis.effects.map((effect, rank) => this.effectRow(effect, rank + 1, revision)));
+  }
+
+  private effectRow(effect: DiagnosedEffect, rank: number, revision: number): HTMLElement {
     const params = Object.entries(effect.params).map(([name, p]) =>
       h('li', {}, `${name} = ${formatNumber(p.value)}${p.sigma !== null && p.sigma !== undefined ? ` ± ${formatNumber(p.sigma)}` : ''}${p.unit ? ` ${p.unit}` : ''}`),
     );
-    const add = button('Add to the model', () => this.actions.addEffect(effect), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
+    const add = button('Add to the model', () => this.actions.addEffect(effect, revision), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
     return h(
       'li',
       { class: `effect-row${effect.significant ? ' significant' : ''}`, 'data-testid': 'effect-row', 'data-effect-id': effect.id },
@@ -105,10 +114,19 @@ export class AnalysisPanel {
   clearInversion(text = ''): void {
     this.intervals.replaceChildren();
     this.inversionNote.textContent = text;
+    delete this.inversionNote.dataset.discarded;
     for (const chart of this.cdCharts) chart.clear();
   }
 
-  showInversion(inversion: DragInversion): void {
+  // An inversion computed for an earlier scenario: nothing of it is shown.
+  discardInversion(text: string): void {
+    this.clearInversion(text);
+    this.inversionNote.dataset.discarded = 'true';
+  }
+
+  showInversion(inversion: DragInversion, revision: number): void {
+    this.clearInversion();
+    this.intervals.dataset.revision = String(revision);
     const rows = inversion.intervals.map((i) =>
       h('tr', { class: i.converged ? '' : 'unconverged' }, ...[i.t0_s, i.t1_s].map((t) => h('td', {}, fixed(t, 0))), h('td', {}, formatNumber(i.reynolds_number)), h('td', {}, formatNumber(i.froude_number)), h('td', {}, formatNumber(i.fractional_volume)), h('td', {}, formatNumber(i.drag_coefficient)), h('td', {}, formatNumber(i.closure_error_m)), h('td', {}, i.converged ? 'yes' : 'no')),
     );

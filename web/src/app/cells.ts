@@ -3,7 +3,8 @@
 import { fromDisplay, toDisplay, unit, type Quantity, type UnitSystem } from '../lib/units';
 import { h, uniqueId } from './dom';
 import type { Field } from './fields';
-import { formatInput, parseNumber } from './numbers';
+import { formatInput, readNumber } from './numbers';
+import { numberProblem, validityEvent } from './validity';
 
 export interface Registered {
   field: Field;
@@ -35,15 +36,21 @@ export function numberCell(
   });
   const error = h('span', { class: 'field-error', 'data-error-for': path, id: `${id}-error`, role: 'alert' });
   input.addEventListener('change', () => {
-    const shown = parseNumber(input.value);
-    if (shown === null) {
-      error.textContent = 'not a number';
+    const read = readNumber(input.value);
+    const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity }, units) ?? 'not a number');
+    const wasRefused = error.dataset.source === 'page';
+    if (problem !== null) {
+      error.textContent = problem;
+      error.dataset.source = 'page';
       input.setAttribute('aria-invalid', 'true');
+      input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
       return;
     }
     error.textContent = '';
+    delete error.dataset.source;
     input.removeAttribute('aria-invalid');
-    commit(fromDisplay(quantity, shown, units));
+    if (wasRefused) input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
+    if (read.kind === 'number') commit(fromDisplay(quantity, read.value, units));
   });
   register({ field: { kind: 'number', path, label, quantity }, input, error });
   return h(

@@ -2,15 +2,19 @@
 // document the core reads), the measurement, the unit system and an undo
 // stack. A change re-simulates, re-compares and redraws in place; runs are
 // sequenced and stale results dropped; the state goes to the URL hash and
-// localStorage.
+// localStorage. Every change of the scenario or the measurement is a new
+// revision: a diagnosis or inversion still running is cancelled, and
+// results computed for an earlier revision are dropped, never shown or
+// applied. While the form holds a value the page refuses (not a number),
+// the results are marked stale and the status names the field.
 import { CancelledError, EngineClient } from '../engine/client';
 import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
-import { soundingToScenario, type Sounding } from '../lib/sounding';
+import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
 import type { UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { byTestId, h, message } from './dom';
-import { ScenarioForm } from './form';
+import { ScenarioForm, type PageError } from './form';
 import { clone, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
@@ -34,8 +38,14 @@ export class App {
   private comparison: Comparison | null = null;
   private before: { time_s: Float64Array; altitude_m: Float64Array; rmse: number | null } | null = null;
   private seq = 0;
+  // The scenario and measurement's revision; analyses carry the one they ran for.
+  private revision = 0;
+  // Diagnoses and inversions in the engine now.
+  private analysing = 0;
   private changedAt = performance.now();
   private compute_ms = 0;
+  private runFreeLift: number | undefined;
+  private lossReported = false;
 
   private readonly status = new RunStatus(byTestId('run-status'), byTestId<HTMLButtonElement>('cancel'));
   private readonly engine = new EngineClient((busy, method) => (busy ? this.status.busy(method ?? '') : this.status.idle()));
@@ -49,11 +59,16 @@ export class App {
   private readonly title = byTestId('scenario-title');
 
   constructor() {
-    this.form = new ScenarioForm(byTestId('scenario-form'), (path, value) => this.edit(path, value), byTestId('error-summary'));
+    this.form = new ScenarioForm(
+      byTestId('scenario-form'),
+      (path, value) => this.edit(path, value),
+      byTestId('error-summary'),
+      () => this.validityChanged(),
+    );
     this.analysis = new AnalysisPanel({
       diagnose: () => void this.diagnose(),
       invert: () => void this.invert(),
-      addEffect: (effect) => void this.addEffect(effect),
+      addEffect: (effect, revision) => void this.addEffect(effect, revision),
     });
     this.soundingPanel = new SoundingPanel({
       useSounding: (s, warnings) => this.useSounding(s, warnings),
@@ -70,6 +85,8 @@ export class App {
       const restored = this.persistence.restore();
       if (restored.error) this.report([`the shared link was not read: ${restored.error}`], true);
       const state = restored.state;
+      if (restored.measuredFromStorage && state?.measured)
+        this.report([`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`], false);
       this.scenario = state?.scenario ?? (await this.engine.call('defaultScenario'));
       this.measured = state?.measured ?? null;
       this.units = state?.units ?? 'si';
@@ -90,7 +107,7 @@ export class App {
       this.showUnits();
       this.redraw();
       if (this.run && !byTestId('run-status').classList.contains('error'))
-        this.status.ready(`${describeSummary(this.run.summary, this.units)} (${this.compute_ms.toFixed(0)} ms)`);
+        this.status.ready(`${this.describe(this.run)} (${this.compute_ms.toFixed(0)} ms)`);
       this.persist();
     });
     byTestId('undo').addEventListener('click', () => this.popUndo());
@@ -130,7 +147,7 @@ export class App {
         },
       });
     } catch (error) {
-      if (!(error instanceof CancelledError)) this.report([message(error)], true);
+      this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
     }
   }
 
@@ -139,17 +156,29 @@ export class App {
     this.uploadLog.classList.toggle('error', isError);
   }
 
-  private useSounding(sounding: Sounding, warnings: string[]): void {
-    const { atmosphere, launch } = soundingToScenario(sounding);
+  // The sounding becomes the atmosphere; the launch moves only as
+  // soundingForLaunch says, and every launch field it changes is logged.
+  private useSounding(sounding: Sounding, warnings: string[]): string[] {
+    const current = (this.scenario.launch ?? {}) as Record<string, unknown>;
+    const { atmosphere, launch, changes, notes } = soundingForLaunch(sounding, current);
     this.change((d) => {
       d.atmosphere = atmosphere;
-      const l = (d.launch ?? {}) as Record<string, unknown>;
-      for (const [key, value] of Object.entries(launch)) if (value !== undefined) l[key] = value;
-      // The sounding gives the ground pressure; the core takes one of the two.
-      if (launch.pressure_Pa !== undefined || atmosphere.first_level_pressure_Pa !== undefined) delete l.pressure_Pa;
-      d.launch = l;
+      d.launch = launch as ScenarioDocument['launch'];
     });
-    this.report([`sounding: ${sounding.levels.length} levels (${sounding.format})${warnings.length ? `, ${warnings.length} lines skipped` : ''}`], false);
+    const name = sounding.file_name ? `${sounding.file_name}: ` : '';
+    const lines = [
+      `${name}sounding: ${sounding.levels.length} levels (${sounding.format})${warnings.length ? `, ${warnings.length} lines skipped` : ''}`,
+      ...notes,
+      ...(changes.length
+        ? changes.map((c) => `the sounding changed ${describeLaunchChange(c)}`)
+        : [
+            hasStationInfo(sounding)
+              ? `the launch is unchanged: the sounding reaches down to its elevation${typeof current.elevation_m === 'number' ? ` (${current.elevation_m} m)` : ''}`
+              : 'the launch is unchanged: a table without station information never moves it',
+          ]),
+    ];
+    this.report(lines, false);
+    return lines;
   }
 
   // One form edit: path = SI value (undefined removes the field).
@@ -163,20 +192,30 @@ export class App {
     this.replace(draft, this.measured, keepBefore);
   }
 
+  // A new revision: analyses of the last one are cancelled (the engine runs
+  // one call at a time, and the new run would wait for them) and dropped.
+  private newRevision(): void {
+    this.revision += 1;
+    if (this.analysing > 0) this.engine.cancel();
+    this.analysis.clearDiagnosis();
+    this.analysis.clearInversion();
+  }
+
   private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false): void {
+    this.newRevision();
     this.undo.push({ scenario: this.scenario, measured: this.measured });
     if (this.undo.length > undoDepth) this.undo.shift();
     const split = splitMeasured(scenario);
     this.scenario = split.scenario;
     this.measured = split.measured ?? measured;
     if (!keepBefore) this.before = null;
-    this.analysis.clearDiagnosis();
     void this.rerun();
   }
 
   private popUndo(): void {
     const last = this.undo.pop();
     if (!last) return;
+    this.newRevision();
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
@@ -199,7 +238,8 @@ export class App {
       if (!result.ok) {
         this.form.showErrors([result.error]);
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.listWarnings([result.error.message]);
-        this.status.error(result.error.message);
+        const refused = this.form.pageErrors();
+        this.status.error(refused.length ? `${refusedText(refused)}; ${result.error.message}` : result.error.message);
         document.body.classList.add('stale');
         return;
       }
@@ -213,13 +253,18 @@ export class App {
       const compute_ms = performance.now() - started;
       this.compute_ms = compute_ms;
       this.form.clearErrors();
-      document.body.classList.remove('stale');
+      // Inputs left alone while they showed the core's message take the scenario's values again.
+      this.form.show(scenario, this.units);
       this.run = result;
+      this.runFreeLift = freeLiftOf(scenario);
       this.comparison = comparison;
       this.analysis.enable(measured !== null);
       this.redraw();
-      const text = describeSummary(result.summary, this.units);
-      this.status.ready(`${text} (${compute_ms.toFixed(0)} ms)`, { ms: performance.now() - this.changedAt });
+      const text = this.describe(result);
+      const refused = this.form.pageErrors();
+      document.body.classList.toggle('stale', refused.length > 0);
+      if (refused.length) this.status.invalid(refusedText(refused), { ms: performance.now() - this.changedAt });
+      else this.status.ready(`${text} (${compute_ms.toFixed(0)} ms)`, { ms: performance.now() - this.changedAt });
       this.persist();
     } catch (error) {
       if (seq !== this.seq) return;
@@ -231,7 +276,7 @@ export class App {
   private redraw(): void {
     if (!this.run) return;
     this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison });
-    this.summary.textContent = describeSummary(this.run.summary, this.units);
+    this.summary.textContent = this.describe(this.run);
     this.analysis.showComparison(this.comparison);
     this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null);
   }
@@ -243,37 +288,88 @@ export class App {
     this.form.show(this.scenario, this.units);
   }
 
-  private async diagnose(): Promise<void> {
-    if (!this.measured) return;
-    this.analysis.clearDiagnosis('Fitting every catalog effect to the measurement…');
+  private describe(run: SimulationSuccess): string {
+    return describeSummary(run.summary, this.units, this.runFreeLift);
+  }
+
+  // The page started or stopped refusing a typed value.
+  private validityChanged(): void {
+    const refused = this.form.pageErrors();
+    if (refused.length) {
+      document.body.classList.add('stale');
+      this.status.invalid(refusedText(refused));
+    } else void this.rerun();
+  }
+
+  // Runs an analysis for the current revision; null when it was for an
+  // earlier one (cancelled or finished after an edit): its results are dropped.
+  private async analyse<T>(call: () => Promise<T>): Promise<{ value: T; revision: number } | { error: unknown; revision: number } | null> {
+    const revision = this.revision;
+    this.analysing += 1;
     try {
-      const result = await this.engine.call('diagnose', this.scenario, this.measured);
-      if (!result.ok) {
-        this.analysis.clearDiagnosis(`error: ${result.error.message}`);
-        return;
-      }
-      this.analysis.showDiagnosis(result.result);
-      this.status.restore(`diagnosis: ${result.result.effects.length} effects ranked`);
+      const value = await call();
+      return revision === this.revision ? { value, revision } : null;
     } catch (error) {
-      this.analysis.clearDiagnosis(error instanceof CancelledError ? 'cancelled' : `error: ${message(error)}`);
+      return revision === this.revision ? { error, revision } : null;
+    } finally {
+      this.analysing -= 1;
     }
+  }
+
+  private async diagnose(): Promise<void> {
+    const measured = this.measured;
+    if (!measured) return;
+    const scenario = this.scenario;
+    this.analysis.clearDiagnosis('Fitting every catalog effect to the measurement…');
+    const outcome = await this.analyse(() => this.engine.call('diagnose', scenario, measured));
+    if (outcome === null) {
+      this.analysis.discardDiagnosis(discarded('diagnosis'));
+      return;
+    }
+    if ('error' in outcome) {
+      this.analysis.clearDiagnosis(outcome.error instanceof CancelledError ? 'cancelled' : `error: ${message(outcome.error)}`);
+      return;
+    }
+    const result = outcome.value;
+    if (!result.ok) {
+      this.analysis.clearDiagnosis(`error: ${result.error.message}`);
+      return;
+    }
+    this.analysis.showDiagnosis(result.result, outcome.revision);
+    this.status.restore(`diagnosis: ${result.result.effects.length} effects ranked`);
   }
 
   private async invert(): Promise<void> {
-    if (!this.measured) return;
+    const measured = this.measured;
+    if (!measured) return;
+    const scenario = this.scenario;
     this.analysis.clearInversion('Inverting the drag coefficient interval by interval…');
-    try {
-      const result = await this.engine.call('invertDrag', this.scenario, this.measured);
-      if (!result.ok) this.analysis.clearInversion(`error: ${result.error.message}`);
-      else this.analysis.showInversion(result.result);
-    } catch (error) {
-      this.analysis.clearInversion(error instanceof CancelledError ? 'cancelled' : `error: ${message(error)}`);
+    const outcome = await this.analyse(() => this.engine.call('invertDrag', scenario, measured));
+    if (outcome === null) {
+      this.analysis.discardInversion(discarded('drag inversion'));
+      return;
     }
+    if ('error' in outcome) {
+      this.analysis.clearInversion(outcome.error instanceof CancelledError ? 'cancelled' : `error: ${message(outcome.error)}`);
+      return;
+    }
+    const result = outcome.value;
+    if (!result.ok) this.analysis.clearInversion(`error: ${result.error.message}`);
+    else this.analysis.showInversion(result.result, outcome.revision);
   }
 
-  private async addEffect(effect: DiagnosedEffect): Promise<void> {
+  // Adds a diagnosed effect to the scenario it was fitted for, and only to that one.
+  private async addEffect(effect: DiagnosedEffect, revision: number): Promise<void> {
+    if (revision !== this.revision) {
+      this.analysis.discardDiagnosis(discarded('diagnosis'));
+      return;
+    }
     try {
       const result = await this.engine.call('applyEffect', this.scenario, effect);
+      if (revision !== this.revision) {
+        this.report([`${effect.id} was not added: the scenario changed meanwhile; diagnose again`], true);
+        return;
+      }
       if (!result.ok) {
         this.report([`${effect.id}: ${result.error.message}`], true);
         return;
@@ -284,17 +380,30 @@ export class App {
         : null;
       this.replace(result.scenario, this.measured, true);
     } catch (error) {
-      this.report([message(error)], true);
+      if (revision === this.revision) this.report([message(error)], true);
     }
   }
 
   private persist(): void {
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
-    this.persistence.save(state);
+    const saved = this.persistence.save(state);
+    if (saved.measuredLost && !this.lossReported) {
+      this.lossReported = true;
+      const log = this.uploadLog;
+      log.append(h('li', { 'data-testid': 'measured-not-kept' }, 'The measurement is too large for the link and for this browser\'s storage: a reload will lose it (keep the file to upload it again).'));
+    }
+    if (!saved.measuredLost) this.lossReported = false;
   }
 
   private share(): void {
+    const refused = this.form.pageErrors();
+    if (refused.length) {
+      // The form shows a value the scenario does not hold: no link to a scenario other than the one shown.
+      byTestId<HTMLInputElement>('share-url').hidden = true;
+      byTestId('share-note').textContent = `Not shared: ${refusedText(refused)}. Fix the field first.`;
+      return;
+    }
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
     const { url, measuredIncluded } = this.persistence.link(state);
@@ -310,3 +419,17 @@ export class App {
   }
 }
 
+
+function freeLiftOf(scenario: ScenarioDocument): number | undefined {
+  const value = (scenario.load as Record<string, unknown> | undefined)?.free_lift_fraction;
+  return typeof value === 'number' ? value : undefined;
+}
+
+// "load.payload_mass_kg (Payload): not a number: …; the results are for the last valid values"
+export function refusedText(refused: PageError[]): string {
+  return `${refused.map((e) => `${e.path} (${e.label}): ${e.message}`).join('; ')} — the results shown are for the previous value${refused.length > 1 ? 's' : ''}`;
+}
+
+function discarded(what: string): string {
+  return `The ${what} was discarded: the scenario changed while it ran (it was for the scenario before the change). Run it again.`;
+}

@@ -10,6 +10,10 @@ export interface NumberField {
   quantity: Quantity;
   hint?: string;
   optional?: boolean;
+  // The range the core accepts (SI), where it is a fixed one; the form uses it
+  // only to word a value too large for a number ("out of range"): the core
+  // still checks every value. tests/web/app-logic.test.ts checks each against the core.
+  range?: readonly [number, number];
 }
 export interface TextField {
   kind: 'text';
@@ -80,24 +84,24 @@ export const fieldGroups: FieldGroup[] = [
     id: 'balloon',
     title: 'Balloon',
     fields: [
-      n('balloon.max_volume_m3', 'Maximum volume', 'volume'),
+      n('balloon.max_volume_m3', 'Maximum volume', 'volume', { range: [10, 5e6] }),
       n('balloon.gore_length_m', 'Gore length', 'length', { hint: '0 = derived' }),
       n('balloon.design_sigma', 'Design sigma', 'dimensionless', { hint: '0 = natural shape' }),
-      n('balloon.film_thickness_m', 'Film thickness', 'thickness'),
+      n('balloon.film_thickness_m', 'Film thickness', 'thickness', { range: [0, 1e-3] }),
       n('balloon.cap_length_m', 'Cap length', 'length'),
-      n('balloon.cap_thickness_m', 'Cap thickness', 'thickness'),
+      n('balloon.cap_thickness_m', 'Cap thickness', 'thickness', { range: [0, 1e-3] }),
       n('balloon.balloon_mass_kg', 'Balloon mass', 'mass', { hint: '0 = derived' }),
-      n('balloon.duct_area_m2', 'Duct area', 'area'),
+      n('balloon.duct_area_m2', 'Duct area', 'area', { range: [0, 1000] }),
     ],
   },
   {
     id: 'load',
     title: 'Load',
     fields: [
-      n('load.payload_mass_kg', 'Payload', 'mass'),
-      n('load.ballast_mass_kg', 'Ballast', 'mass'),
-      n('load.free_lift_fraction', 'Free lift', 'fraction'),
-      n('load.ballast_rate_kgps', 'Ballast rate', 'mass_rate'),
+      n('load.payload_mass_kg', 'Payload', 'mass', { range: [0.01, 50000] }),
+      n('load.ballast_mass_kg', 'Ballast', 'mass', { range: [0, 50000] }),
+      n('load.free_lift_fraction', 'Free lift', 'fraction', { range: [-0.5, 3] }),
+      n('load.ballast_rate_kgps', 'Ballast rate', 'mass_rate', { range: [0, 1000] }),
     ],
   },
   {
@@ -105,22 +109,22 @@ export const fieldGroups: FieldGroup[] = [
     title: 'Launch',
     fields: [
       { kind: 'text', path: 'launch.site', label: 'Site' },
-      n('launch.elevation_m', 'Elevation', 'altitude'),
-      n('launch.pressure_Pa', 'Ground pressure', 'pressure', { optional: true, hint: 'empty = from the atmosphere' }),
-      n('launch.latitude_deg', 'Latitude', 'angle'),
-      n('launch.longitude_deg', 'Longitude', 'angle'),
+      n('launch.elevation_m', 'Elevation', 'altitude', { range: [-500, 6000] }),
+      n('launch.pressure_Pa', 'Ground pressure', 'pressure', { optional: true, hint: 'empty = from the atmosphere', range: [30000, 110000] }),
+      n('launch.latitude_deg', 'Latitude', 'angle', { range: [-90, 90] }),
+      n('launch.longitude_deg', 'Longitude', 'angle', { range: [-360, 360] }),
       { kind: 'text', path: 'launch.time_utc', label: 'Release time (UTC)', hint: 'YYYY-MM-DDThh:mm:ssZ' },
-      n('launch.greenwich_hour_angle_deg', 'Greenwich hour angle', 'angle', { optional: true }),
-      n('launch.declination_deg', 'Solar declination', 'angle', { optional: true }),
-      n('launch.ground_wind_mps', 'Ground wind', 'wind_speed'),
-      n('launch.stabilization_s', 'Stabilisation time', 'time'),
+      n('launch.greenwich_hour_angle_deg', 'Greenwich hour angle', 'angle', { optional: true, range: [-720, 720] }),
+      n('launch.declination_deg', 'Solar declination', 'angle', { optional: true, range: [-23.5, 23.5] }),
+      n('launch.ground_wind_mps', 'Ground wind', 'wind_speed', { range: [0, 60] }),
+      n('launch.stabilization_s', 'Stabilisation time', 'time', { range: [0, 86400] }),
     ],
   },
   {
     id: 'model',
     title: 'Model',
     fields: [
-      n('model.added_mass_coefficient', 'Added-mass coefficient', 'dimensionless'),
+      n('model.added_mass_coefficient', 'Added-mass coefficient', 'dimensionless', { range: [0, 5] }),
       { kind: 'flag', path: 'model.heat_transfer.gas_absorption', label: 'Gas absorbs radiation' },
       {
         kind: 'choice',
@@ -140,7 +144,7 @@ export const fieldGroups: FieldGroup[] = [
         label: 'Nusselt: film to air, forced',
         options: forcedCorrelations,
       },
-      ...correctionFactorPaths.map((path, i) => n(path, `CQ${i + 1}`, 'dimensionless')),
+      ...correctionFactorPaths.map((path, i) => n(path, `CQ${i + 1}`, 'dimensionless', { range: [0, 100] })),
     ],
   },
 ];

@@ -6,8 +6,9 @@ import { fromDisplay, toDisplay, unit, type UnitSystem } from '../lib/units';
 import type { CatalogEffect, ScenarioDocument } from '../engine/types';
 import { h, uniqueId } from './dom';
 import { correctionFactorPaths, fieldGroups, type Field, type NumberField } from './fields';
-import { formatInput, parseNumber } from './numbers';
+import { formatInput, readNumber } from './numbers';
 import { getPath } from './paths';
+import { numberProblem, validityEvent } from './validity';
 import { ControlsEditor } from './controls-editor';
 import { DragEditor } from './drag-editor';
 import { EffectsList } from './effects-list';
@@ -19,10 +20,19 @@ export interface FieldError {
   message: string;
 }
 
+// A value the page itself refuses (it never reaches the scenario).
+export interface PageError {
+  path: string;
+  label: string;
+  message: string;
+}
+
 export class ScenarioForm {
   private readonly inputs = new Map<string, { field: Field; input: HTMLInputElement | HTMLSelectElement }>();
   private readonly errorSlots = new Map<string, HTMLElement>();
   private readonly unitSlots = new Map<string, HTMLElement>();
+  private readonly labels = new Map<string, string>();
+  private coreLines: string[] = [];
   private readonly controls: ControlsEditor;
   private readonly drag: DragEditor;
   private readonly effects: EffectsList;
@@ -32,12 +42,21 @@ export class ScenarioForm {
   private lastTime = '2026-09-15T20:40:00Z';
 
   constructor(
-    root: HTMLElement,
+    private readonly root: HTMLElement,
     private readonly edit: Edit,
     private readonly summary: HTMLElement,
+    // Called when the page starts or stops refusing a typed value.
+    private readonly onValidity: () => void = () => {},
   ) {
     // Tables render their own values: only their error slots are kept here.
-    const slots = (entry: { field: Field; error: HTMLElement }) => this.errorSlots.set(entry.field.path, entry.error);
+    const slots = (entry: { field: Field; error: HTMLElement }) => {
+      this.errorSlots.set(entry.field.path, entry.error);
+      this.labels.set(entry.field.path, entry.field.label);
+    };
+    root.addEventListener(validityEvent, () => {
+      this.renderSummary();
+      this.onValidity();
+    });
     this.controls = new ControlsEditor(edit, slots);
     this.drag = new DragEditor(edit, slots);
     this.effects = new EffectsList(edit, slots);
@@ -63,10 +82,21 @@ export class ScenarioForm {
   }
 
   show(scenario: ScenarioDocument, units: UnitSystem): void {
+    const previous = this.scenario;
+    const shownUnits = this.units;
     this.scenario = scenario;
     this.units = units;
     for (const [path, { field, input }] of this.inputs) {
-      if (document.activeElement === input) continue;
+      // A focused input being typed in keeps its text; one that still shows
+      // the value it was committed with follows the scenario (an upload, a sounding).
+      if (document.activeElement === input) {
+        if (!previous || !(input instanceof HTMLInputElement) || field.kind === 'flag') continue;
+        const units = this.units;
+        this.units = shownUnits;
+        const committed = input.value === this.display(field, getPath(previous, path));
+        this.units = units;
+        if (!committed) continue;
+      }
       if (this.errorSlots.get(path)?.textContent) continue;
       const value = getPath(scenario, path);
       if (field.kind === 'flag' && input instanceof HTMLInputElement) input.checked = value === true;
@@ -107,7 +137,11 @@ export class ScenarioForm {
   }
 
   private showSun(scenario: ScenarioDocument): void {
-    const byTime = getPath(scenario, 'launch.time_utc') !== undefined || getPath(scenario, 'launch.greenwich_hour_angle_deg') === undefined;
+    // By the angles once either is given: clearing one of them keeps the pair
+    // in view, with the core's message on the missing one.
+    const byTime =
+      getPath(scenario, 'launch.time_utc') !== undefined ||
+      (getPath(scenario, 'launch.greenwich_hour_angle_deg') === undefined && getPath(scenario, 'launch.declination_deg') === undefined);
     if (this.sun) this.sun.value = byTime ? 'time' : 'hour_angle';
     const hide = (path: string, hidden: boolean) => {
       const element = this.inputs.get(path)?.input.closest('.field');
@@ -134,6 +168,25 @@ export class ScenarioForm {
       }
       lines.push(error.where ? `${error.where}: ${error.message.replace(`${error.where}: `, '')}` : error.message);
     }
+    this.coreLines = lines;
+    this.renderSummary();
+  }
+
+  // The values the page refuses now (not a number, out of range), in form order.
+  pageErrors(): PageError[] {
+    const out: PageError[] = [];
+    for (const slot of this.root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
+      const path = slot.dataset.errorFor ?? '';
+      if (!slot.isConnected || !slot.textContent) continue;
+      out.push({ path, label: this.labels.get(path) ?? this.inputs.get(path)?.field.label ?? path, message: slot.textContent });
+    }
+    return out;
+  }
+
+  // The summary: the page's own refusals first, then the core's messages.
+  private renderSummary(): void {
+    const page = this.pageErrors().map((e) => `${e.path}: ${e.message} (${e.label}; the last run used the previous value)`);
+    const lines = [...page, ...this.coreLines.filter((line) => !page.some((p) => p.startsWith(line.split(':')[0] + ':')))];
     this.summary.textContent = lines.join('\n');
     this.summary.hidden = lines.length === 0;
   }
@@ -145,8 +198,8 @@ export class ScenarioForm {
       slot.closest('.field')?.classList.remove('invalid');
       this.inputs.get(path)?.input.removeAttribute('aria-invalid');
     }
-    this.summary.textContent = '';
-    this.summary.hidden = true;
+    this.coreLines = [];
+    this.renderSummary();
   }
 
   private slotFor(where: string): HTMLElement | null {
@@ -170,6 +223,7 @@ export class ScenarioForm {
   private register(entry: { field: Field; input: HTMLInputElement | HTMLSelectElement; error: HTMLElement; unit?: HTMLElement }): void {
     this.inputs.set(entry.field.path, { field: entry.field, input: entry.input });
     this.errorSlots.set(entry.field.path, entry.error);
+    this.labels.set(entry.field.path, entry.field.label);
     if (entry.unit) this.unitSlots.set(entry.field.path, entry.unit);
   }
 
@@ -214,21 +268,29 @@ export class ScenarioForm {
       if (timer) clearTimeout(timer);
       timer = null;
       const value = this.parse(field, input.value);
-      if (value === 'invalid') {
-        error.textContent = 'not a number';
+      if (value instanceof Refused) {
+        const changed = error.dataset.source !== 'page' || error.textContent !== value.message;
+        error.textContent = value.message;
         error.dataset.source = 'page';
         error.closest('.field')?.classList.add('invalid');
         input.setAttribute('aria-invalid', 'true');
+        if (changed) input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
         return;
       }
       // The page's own message goes; the core's stays until the next run.
-      if (error.dataset.source === 'page') {
+      const wasRefused = error.dataset.source === 'page';
+      if (wasRefused) {
         error.textContent = '';
         delete error.dataset.source;
         error.closest('.field')?.classList.remove('invalid');
         input.removeAttribute('aria-invalid');
       }
-      if (this.scenario && sameValue(getPath(this.scenario, field.path), value)) return;
+      if (this.scenario && sameValue(getPath(this.scenario, field.path), value)) {
+        // Back to the value the scenario holds: nothing to run, but the page is valid again.
+        if (wasRefused) input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
+        return;
+      }
+      if (wasRefused) this.renderSummary();
       this.edit(field.path, value);
     };
     input.addEventListener('change', commit);
@@ -246,11 +308,15 @@ export class ScenarioForm {
       if (text.trim() === '' && field.path !== 'launch.site') return undefined;
       return text.trim();
     }
-    if (text.trim() === '' && field.optional) return undefined;
-    const shown = parseNumber(text);
-    if (shown === null) return 'invalid';
-    return fromDisplay(field.quantity, shown, this.units);
+    const read = readNumber(text);
+    if (read.kind === 'empty' && field.optional) return undefined;
+    if (read.kind !== 'number') return new Refused(numberProblem(read, field, this.units) ?? 'not a number');
+    return fromDisplay(field.quantity, read.value, this.units);
   }
+}
+
+class Refused {
+  constructor(readonly message: string) {}
 }
 
 function sameValue(current: unknown, next: unknown): boolean {

@@ -8,6 +8,20 @@ export function parseNumber(text: string): number | null {
   return Number.isFinite(value) ? value : null;
 }
 
+// What a typed value is: a finite number, nothing, a number too large for
+// the page (1e400, Infinity: "out of range"), or not a number at all.
+export type ReadNumber = { kind: 'number'; value: number } | { kind: 'empty' } | { kind: 'out_of_range'; negative: boolean } | { kind: 'not_a_number' };
+
+export function readNumber(text: string): ReadNumber {
+  const trimmed = text.trim();
+  if (trimmed === '') return { kind: 'empty' };
+  const value = parseNumber(trimmed);
+  if (value !== null) return { kind: 'number', value };
+  if (/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(trimmed) || /^[-+]?(inf|infinity|∞)$/i.test(trimmed))
+    return { kind: 'out_of_range', negative: trimmed.startsWith('-') };
+  return { kind: 'not_a_number' };
+}
+
 // Enough digits to round-trip what a person typed, without float noise.
 export function formatInput(value: number): string {
   if (!Number.isFinite(value)) return '';

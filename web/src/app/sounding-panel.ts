@@ -10,7 +10,8 @@ import { byTestId, h } from './dom';
 import { getPath } from './paths';
 
 export interface SoundingActions {
-  useSounding(sounding: Sounding, warnings: string[]): void;
+  // Puts the sounding into the scenario; the lines for the upload log.
+  useSounding(sounding: Sounding, warnings: string[]): string[];
   standardAtmosphere(): void;
   problem(message: string): void;
 }
@@ -43,16 +44,18 @@ export class SoundingPanel {
   }
 
   // Parses text as a sounding and hands it on; lists the skipped lines.
-  read(text: string, fileName: string | undefined): void {
+  // Gives the upload log's lines (an error when it was not read).
+  read(text: string, fileName: string | undefined): { ok: boolean; lines: string[] } {
     const parsed = parseSounding(text, fileName);
     if (!parsed.ok) {
+      const line = `${fileName ? `${fileName}: ` : ''}the sounding was not read: ${parsed.error.message}`;
       this.listWarnings([parsed.error.message]);
-      this.actions.problem(`the sounding was not read: ${parsed.error.message}`);
-      return;
+      this.actions.problem(line);
+      return { ok: false, lines: [line] };
     }
     const warnings = parsed.warnings.map((w) => w.message);
     this.listWarnings(warnings);
-    this.actions.useSounding(parsed.sounding, warnings);
+    return { ok: true, lines: this.actions.useSounding(parsed.sounding, warnings) };
   }
 
   listWarnings(messages: string[]): void {

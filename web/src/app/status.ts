@@ -5,17 +5,36 @@
 import type { FlightSummary } from '../generated/ascent.mjs';
 import { unit, type UnitSystem } from '../lib/units';
 
-export function describeSummary(summary: FlightSummary, units: UnitSystem): string {
+// A flight that ends on the ground within this time of release never rose.
+const landedAtRelease_s = 1;
+
+// The summary line; `freeLift` (load.free_lift_fraction) says why a balloon
+// that lands at release did not rise.
+export function describeSummary(summary: FlightSummary, units: UnitSystem, freeLift?: number): string {
   const alt = unit('altitude', units);
   const z = (m: number) => `${alt.toDisplay(m).toFixed(0)} ${alt.symbol}`;
+  if (summary.termination === 'landed' && summary.final_time_s <= landedAtRelease_s && summary.float_altitude_m === null) {
+    const why =
+      freeLift !== undefined && freeLift < 0
+        ? `it is too heavy to rise: the free lift is negative (${formatFraction(freeLift)})`
+        : freeLift === 0
+          ? 'it is too heavy to rise: the free lift is zero'
+          : 'it is too heavy to rise (its lift does not exceed its weight)';
+    return `landed at release, ${z(summary.final_altitude_m)}: ${why}`;
+  }
   if (summary.float_altitude_m !== null && summary.time_to_float_s !== null)
     return `float ${z(summary.float_altitude_m)} after ${(summary.time_to_float_s / 3600).toFixed(2)} h`;
   return `no float by ${(summary.final_time_s / 3600).toFixed(2)} h, highest ${z(summary.max_altitude_m)}`;
 }
 
+function formatFraction(f: number): string {
+  return `${Number((f * 100).toPrecision(4))} %`;
+}
+
 export class RunStatus {
   private count = 0;
-  private lastReady = '';
+  // What the status says once no call is running: the last run's outcome.
+  private settled: { text: string; state: 'ready' | 'error' } | null = null;
 
   constructor(
     private readonly element: HTMLElement,
@@ -23,18 +42,30 @@ export class RunStatus {
   ) {}
 
   ready(text: string, run?: { ms: number }): void {
-    this.lastReady = `ready: ${text}`;
-    this.set(this.lastReady, 'ready');
-    if (run) {
-      this.count += 1;
-      this.element.dataset.runCount = String(this.count);
-      this.element.dataset.runMs = run.ms.toFixed(1);
-    }
+    this.settled = { text: `ready: ${text}`, state: 'ready' };
+    this.set(this.settled.text, 'ready');
+    if (run) this.counted(run);
   }
 
-  // Back to the last ready text after a side call (diagnose, inversion).
+  // The form holds a value the page refuses: an error that names the field,
+  // after a run (counted) or at once.
+  invalid(text: string, run?: { ms: number }): void {
+    this.settled = { text: `error: ${text}`, state: 'error' };
+    this.set(this.settled.text, 'error');
+    if (run) this.counted(run);
+  }
+
+  private counted(run: { ms: number }): void {
+    this.count += 1;
+    this.element.dataset.runCount = String(this.count);
+    this.element.dataset.runMs = run.ms.toFixed(1);
+  }
+
+  // Back to the last outcome after a side call (diagnose, inversion); the note only on a ready one.
   restore(note = ''): void {
-    if (this.lastReady) this.set(note ? `${this.lastReady} — ${note}` : this.lastReady, 'ready');
+    if (!this.settled) return;
+    if (this.settled.state === 'ready') this.set(note ? `${this.settled.text} — ${note}` : this.settled.text, 'ready');
+    else this.set(this.settled.text, 'error');
   }
 
   busy(what: string): void {
@@ -48,7 +79,8 @@ export class RunStatus {
   }
 
   error(text: string): void {
-    this.set(`error: ${text}`, 'error');
+    this.settled = { text: `error: ${text}`, state: 'error' };
+    this.set(this.settled.text, 'error');
   }
 
   private set(text: string, state: 'ready' | 'busy' | 'error'): void {

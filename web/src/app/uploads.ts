@@ -10,7 +10,8 @@ export interface UploadTarget {
   scenario(): ScenarioDocument;
   // Replaces the scenario (and, when given, the measurement).
   replace(scenario: ScenarioDocument, measured?: MeasuredFlight | null): void;
-  sounding(text: string, fileName: string): void;
+  // Reads a sounding into the scenario; the lines for the upload log (what it changed), or an error.
+  sounding(text: string, fileName: string): { ok: boolean; lines: string[] };
   report(lines: string[], isError: boolean): void;
   // The unit to read a log's altitude column in when its header names none
   // ("altitude", "GPS altitude"); undefined: such a log is refused with a message.
@@ -24,6 +25,19 @@ interface Classified {
 }
 
 const order: Classified['kind'][] = ['scenario_json', 'fly', 'rfv', 'cmv', 'gaf', 'sounding', 'measured_csv'];
+
+// An error from importDeck, named by the uploaded file once: the core calls
+// the deck "deck.fly" and puts its place both in `where` and at the front of
+// the message ("deck.fly:20: deck.fly:20: file ends …" before).
+export function deckErrorLine(fileName: string, error: { where?: string; message: string }): string {
+  const where = error.where ?? '';
+  let text = error.message;
+  if (where && text.startsWith(`${where}: `)) text = text.slice(where.length + 2);
+  const rename = (t: string) => t.replaceAll('deck.fly', fileName);
+  const place = rename(where);
+  if (place.startsWith(fileName)) return `${place}: ${rename(text)}`;
+  return `${fileName}: ${place ? `${place}: ` : ''}${rename(text)}`;
+}
 
 // The scenario with its measured block taken out (the page keeps the measurement apart).
 export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioDocument; measured: MeasuredFlight | null } {
@@ -64,7 +78,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
     } else if (item.kind === 'fly') {
       const result = await engine.call('importDeck', item.text, { rfv: companion('rfv'), cmv: companion('cmv'), gaf: companion('gaf') });
       if (!result.ok) {
-        lines.push(`${item.name}: ${result.error.where ? `${result.error.where}: ` : ''}${result.error.message}`);
+        lines.push(deckErrorLine(item.name, result.error));
         failed = true;
         continue;
       }
@@ -86,9 +100,10 @@ export async function applyUploads(files: { name: string; text: string }[], engi
     } else if (item.kind === 'sounding') {
       if (changed) target.replace(scenario, measured);
       changed = false;
-      target.sounding(item.text, item.name);
+      const read = target.sounding(item.text, item.name);
       scenario = target.scenario();
-      lines.push(`${item.name}: sounding`);
+      if (!read.ok) failed = true;
+      lines.push(...(read.lines.length ? read.lines : [`${item.name}: sounding`]));
     } else {
       const unit = target.altitudeUnit?.();
       const result = await engine.call('parseMeasured', item.text, scenario, {

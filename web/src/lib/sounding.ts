@@ -143,3 +143,113 @@ export function soundingToScenario(
   if (s.longitude_deg !== undefined) launch.longitude_deg = s.longitude_deg;
   return { atmosphere, launch };
 }
+
+/** Whether a sounding names its station (a station id, position or elevation);
+ *  plain tables and the standard-atmosphere tables do not. */
+export function hasStationInfo(s: Sounding): boolean {
+  return s.station !== undefined || s.latitude_deg !== undefined || s.longitude_deg !== undefined || s.elevation_m !== undefined;
+}
+
+/** One launch field a sounding changed, for the upload log. */
+export interface LaunchChange {
+  field: string;
+  from: unknown;
+  to: unknown;
+  why: string;
+}
+
+function shown(v: unknown, unit: string): string {
+  if (v === undefined) return 'unset';
+  if (typeof v === 'number') return `${Number(v.toPrecision(8))}${unit ? ` ${unit}` : ''}`;
+  return JSON.stringify(v);
+}
+
+/** "launch.elevation_m: 1260 m → 180 m (…)" */
+export function describeLaunchChange(c: LaunchChange): string {
+  const unit = c.field.endsWith('_m') ? 'm' : c.field.endsWith('_deg') ? '°' : c.field.endsWith('_Pa') ? 'Pa' : '';
+  return `${c.field}: ${shown(c.from, unit)} → ${shown(c.to, unit)} (${c.why})`;
+}
+
+/** The scenario's launch block after a sounding, and what changed in it.
+ *  - The elevation the user gave is kept when the sounding reaches down to it
+ *    (its lowest level at or below it); otherwise a sounding with station
+ *    information moves the launch up to its lowest level (the station).
+ *  - A table without station information (a plain CSV, a standard-atmosphere
+ *    table) never moves the launch.
+ *  - A sounding with the station's position moves the latitude and longitude
+ *    to it, and names the site after the station.
+ *  - A given ground pressure goes when the sounding has pressures: the core
+ *    then takes the ground pressure from the sounding. */
+export function launchFromSounding(
+  s: Sounding,
+  current: Readonly<Record<string, unknown>>,
+  atmosphere: Pick<ScenarioAtmosphere, 'first_level_pressure_Pa'> = {},
+): { launch: Record<string, unknown>; changes: LaunchChange[] } {
+  const launch: Record<string, unknown> = { ...current };
+  const changes: LaunchChange[] = [];
+  const set = (field: string, to: unknown, why: string) => {
+    const from = launch[field];
+    if (from === to || (typeof from === 'number' && typeof to === 'number' && Math.abs(from - to) < 1e-9)) return;
+    if (to === undefined) delete launch[field];
+    else launch[field] = to;
+    changes.push({ field: `launch.${field}`, from, to, why });
+  };
+  const station = hasStationInfo(s);
+  const lowest = s.levels[0]?.geometric_altitude_m;
+  const elevation = typeof current.elevation_m === 'number' ? current.elevation_m : undefined;
+  if (station && lowest !== undefined) {
+    const covered = elevation !== undefined && lowest <= elevation + 0.5;
+    if (!covered) {
+      const to = s.elevation_m !== undefined && s.elevation_m >= lowest - 0.5 ? s.elevation_m : lowest;
+      set('elevation_m', to, `the sounding starts at ${Number(lowest.toPrecision(6))} m, above the launch elevation: the launch moves to its station`);
+    }
+    if (s.latitude_deg !== undefined && s.longitude_deg !== undefined) {
+      const before = changes.length;
+      set('latitude_deg', s.latitude_deg, "the sounding's station");
+      set('longitude_deg', s.longitude_deg, "the sounding's station");
+      if (changes.length > before && s.station) set('site', `${s.station} (the sounding's station)`, 'the position is now the station\'s');
+    }
+  }
+  if ((s.surface_pressure_Pa !== undefined || atmosphere.first_level_pressure_Pa !== undefined) && launch.pressure_Pa !== undefined)
+    set('pressure_Pa', undefined, 'the ground pressure now comes from the sounding');
+  return { launch, changes };
+}
+
+/** The lowest launch elevation the core takes, m. */
+export const LOWEST_LAUNCH_M = -500;
+
+/** A sounding put into a scenario for its launch: the atmosphere block, the
+ *  launch block (launchFromSounding) and lines for the upload log. Levels
+ *  deeper below ground than any launch can be (below -500 m) are left out
+ *  when the sounding still reaches down to the launch without them: a
+ *  standard-atmosphere table that starts 5 km below sea level would
+ *  otherwise give a first-level pressure (178 kPa) beyond what the core takes. */
+export function soundingForLaunch(
+  s: Sounding,
+  current: Readonly<Record<string, unknown>>,
+  options?: { extendToGeopotential_m?: number },
+): { atmosphere: ScenarioAtmosphere; launch: Record<string, unknown>; changes: LaunchChange[]; notes: string[] } {
+  const first = launchFromSounding(s, current, { first_level_pressure_Pa: s.levels[0]?.pressure_Pa });
+  const elevation = typeof first.launch.elevation_m === 'number' ? first.launch.elevation_m : undefined;
+  let levels = s.levels;
+  const notes: string[] = [];
+  if (elevation !== undefined) {
+    const z = (i: number) => levels[i]!.geometric_altitude_m;
+    let below = -1;
+    for (let i = 0; i < levels.length; i++) if (z(i) <= elevation + 0.5) below = i;
+    let base = -1;
+    for (let i = 0; i <= below; i++)
+      if (z(i) >= LOWEST_LAUNCH_M) {
+        base = i;
+        break;
+      }
+    if (base < 0) base = below;
+    if (base > 0 && levels.length - base >= 2) {
+      notes.push(`${base} level${base === 1 ? '' : 's'} below ${LOWEST_LAUNCH_M} m (under any launch) left out: the sounding starts at ${Number(z(base).toPrecision(6))} m`);
+      levels = levels.slice(base);
+    }
+  }
+  const trimmed: Sounding = { ...s, levels };
+  const { atmosphere } = soundingToScenario(trimmed, options);
+  return { atmosphere, launch: first.launch, changes: first.changes, notes };
+}

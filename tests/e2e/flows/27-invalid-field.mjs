@@ -1,0 +1,88 @@
+// A value the page refuses itself (not a number, empty, 1e400) never leaves
+// the last run looking current: the plots fade, the status and the error
+// summary name the field and what it takes, a core message from before is
+// replaced, and Share link refuses to share a scenario that differs from the form.
+import LZString from 'lz-string';
+import { assertNoProblems, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
+
+export const name = 'invalid-field';
+
+const stale = (page) => page.evaluate(() => document.body.classList.contains('stale'));
+const opacity = (page) => page.evaluate(() => Number(getComputedStyle(document.querySelector('[data-testid="altitude-plot"]')).opacity));
+const hashScenario = async (page) =>
+  JSON.parse(LZString.decompressFromEncodedURIComponent((await page.evaluate(() => location.hash)).replace(/^#v1=/, ''))).scenario;
+
+export async function run({ browser, baseUrl, screenshotDir, assert }) {
+  const { context, page, problems } = await openPage(browser, baseUrl);
+  try {
+    await waitReady(page);
+    const payload = page.locator('input[name="load.payload_mass_kg"]');
+    const summary = page.getByTestId('error-summary');
+    for (const [typed, expected] of [['abc', /not a number/], ['', /empty/], ['1e400', /out of range/], ['Infinity', /out of range/]]) {
+      await payload.fill(typed);
+      await payload.press('Enter');
+      await page.waitForFunction(() => /^error/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), undefined, { timeout: 5000 });
+      const status = await statusText(page);
+      assert.match(status, /load\.payload_mass_kg/, `"${typed}": status "${status}"`);
+      assert.match(status, expected, `"${typed}": status "${status}"`);
+      assert.ok(await stale(page), `"${typed}": the results are marked stale`);
+      assert.ok((await opacity(page)) < 0.9, `"${typed}": the plots are faded`);
+      assert.ok(await summary.isVisible(), `"${typed}": the error summary is shown`);
+      const text = (await summary.textContent()) ?? '';
+      assert.match(text, /load\.payload_mass_kg/, `"${typed}": summary "${text}"`);
+      assert.match(text, /0\.01 and 50000 kg/, `"${typed}": the summary says what is allowed: "${text}"`);
+      assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', expected);
+    }
+    await page.screenshot({ path: `${screenshotDir}invalid-field.png`, fullPage: false });
+
+    // Another edit runs, but the results stay stale while the payload is refused.
+    let count = await runCount(page);
+    const lift = page.locator('input[name="load.free_lift_fraction"]');
+    await lift.fill('0.2');
+    await lift.press('Enter');
+    await waitRunAfter(page, count);
+    assert.match(await statusText(page), /^error: load\.payload_mass_kg/, await statusText(page));
+    assert.ok(await stale(page), 'still stale after another edit');
+    assert.equal((await hashScenario(page)).load.free_lift_fraction, 0.2);
+
+    // Share link refuses, naming the field.
+    await page.getByTestId('share-link').click();
+    const note = (await page.getByTestId('share-note').textContent()) ?? '';
+    assert.match(note, /Not shared/, note);
+    assert.match(note, /load\.payload_mass_kg/, note);
+    assert.ok(!(await page.getByTestId('share-url').isVisible()), 'no link is offered');
+
+    // Back to a number: a run, fresh results.
+    count = await runCount(page);
+    await payload.fill('790');
+    await payload.press('Enter');
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.ok(!(await stale(page)));
+    assert.ok(!(await summary.isVisible()), 'the error summary is hidden again');
+
+    // Back to the very value the scenario holds: no edit, yet the page is valid again.
+    await payload.fill('abc');
+    await payload.press('Enter');
+    await page.waitForFunction(() => /^error/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''));
+    count = await runCount(page);
+    await payload.fill('790');
+    await payload.press('Enter');
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.ok(!(await stale(page)));
+
+    // A core error (-5 kg), then abc: the status names the page's refusal, not the old -5 kg message.
+    await payload.fill('-5');
+    await payload.press('Enter');
+    await page.waitForFunction(() => /^error/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''));
+    const coreStatus = await statusText(page);
+    await payload.fill('abc');
+    await payload.press('Enter');
+    await page.waitForFunction((before) => document.querySelector('[data-testid="run-status"]')?.textContent !== before, coreStatus, { timeout: 5000 });
+    const status = await statusText(page);
+    assert.match(status, /not a number/, status);
+    assert.ok(!/got -5/.test(status), `the old core message is gone from the status: "${status}"`);
+    assertNoProblems(assert, problems);
+  } finally {
+    await context.close();
+  }
+}

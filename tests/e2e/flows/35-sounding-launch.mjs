@@ -1,0 +1,94 @@
+// A sounding keeps the launch elevation the user typed when it reaches down
+// to it; a table without station information never moves the launch; and
+// every launch field a sounding does change is named in the upload log,
+// from what to what. Synthetic tables always; the standard-atmosphere tables
+// and the Camborne sounding from ../shared/data when it is there.
+import { existsSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
+
+export const name = 'sounding-launch';
+const shared = (f) => fileURLToPath(new URL(`../../../../shared/data/${f}`, import.meta.url));
+const standard1962 = (h) => (h < 11000 ? 288.15 - 0.0065 * h : h < 20000 ? 216.65 : 216.65 + 0.001 * (h - 20000));
+
+function table(file, from_m) {
+  const rows = ['height_m,temperature_K,pressure_Pa'];
+  for (let h = from_m; h <= 40000; h += 1000) rows.push(`${h},${standard1962(h).toFixed(2)},${(101325 * Math.exp(-h / 7400)).toFixed(0)}`);
+  writeFileSync(file, `${rows.join('\n')}\n`);
+}
+
+const value = (page, field) => page.locator(`input[name="${field}"]`).inputValue();
+
+async function upload(page, file) {
+  const count = await runCount(page);
+  await page.getByTestId('measured-upload').setInputFiles(file);
+  const status = await waitRunAfter(page, count);
+  return { status, log: (await page.getByTestId('upload-log').textContent()) ?? '' };
+}
+
+async function keepsLaunch(page, file, assert, what) {
+  const before = { elevation: await value(page, 'launch.elevation_m'), lat: await value(page, 'launch.latitude_deg'), lon: await value(page, 'launch.longitude_deg') };
+  const { status, log } = await upload(page, file);
+  assert.match(status, /^ready/, `${what}: ${status}`);
+  assert.equal(await value(page, 'launch.elevation_m'), before.elevation, `${what}: the elevation stays (${log})`);
+  assert.equal(await value(page, 'launch.latitude_deg'), before.lat, `${what}: the latitude stays`);
+  assert.equal(await value(page, 'launch.longitude_deg'), before.lon, `${what}: the longitude stays`);
+  assert.match(log, /launch is unchanged/, `${what}: ${log}`);
+  console.log(`  ${what}: ${status.slice(0, 60)}; ${log.slice(0, 110)}`);
+}
+
+export async function run({ browser, baseUrl, screenshotDir, assert }) {
+  const { context, page, problems } = await openPage(browser, baseUrl);
+  try {
+    await waitReady(page);
+    const elevation = page.locator('input[name="launch.elevation_m"]');
+    let count = await runCount(page);
+    await elevation.fill('1260');
+    await elevation.press('Enter');
+    await page.waitForTimeout(200);
+
+    // Tables without a station, from below ground and from sea level.
+    for (const from of [-2000, 0]) {
+      const file = `${screenshotDir}table-from-${from}.csv`;
+      table(file, from);
+      await keepsLaunch(page, file, assert, `table from ${from} m`);
+    }
+    for (const f of ['icao1993_doc7488_table_points.csv', 'pdas_us1976_table_-2to86km_2km_SI.csv', 'ussa1976_table1_points_quoted.csv']) {
+      const file = shared(`standard-atmosphere-tables/${f}`);
+      if (existsSync(file)) await keepsLaunch(page, file, assert, f);
+      else console.log(`  ${f}: skipped (../shared/data is absent)`);
+    }
+
+    // A station sounding above the launch moves the elevation up to it, and says so.
+    count = await runCount(page);
+    await elevation.fill('100');
+    await elevation.press('Enter');
+    await waitRunAfter(page, count);
+    const wyoming = fileURLToPath(new URL('../../fixtures/soundings/wyoming_list.html', import.meta.url));
+    const moved = await upload(page, wyoming);
+    assert.match(moved.status, /^ready/, moved.status);
+    assert.equal(await value(page, "launch.elevation_m"), "180", moved.log + " / " + moved.status + " / " + (await page.getByTestId("error-summary").textContent()));
+    assert.match(moved.log, /launch\.elevation_m: 100 m → 180 m/, moved.log);
+    assert.match(moved.log, /launch\.latitude_deg: 34\.47 ° → 40\.5 °/, moved.log);
+    assert.match(moved.log, /launch\.site/, moved.log);
+    assert.match(await page.locator('input[name="launch.site"]').inputValue(), /sounding's station/);
+    console.log(`  station sounding: ${moved.log.slice(0, 200)}`);
+
+    const camborne = shared('astra-wyoming-camborne/Camborne_03808_2012-06-22_12Z_TEXT-LIST.txt');
+    if (existsSync(camborne)) {
+      await page.getByTestId('reset').click();
+      await page.waitForTimeout(500);
+      await waitReady(page);
+      const { status, log } = await upload(page, camborne);
+      assert.match(status, /^ready/, status);
+      assert.equal(await value(page, 'launch.elevation_m'), '1260', 'Camborne reaches down to 88 m: the elevation stays');
+      assert.match(log, /launch\.latitude_deg: 34\.47 ° → 50\.22 °/, log);
+      assert.match(log, /launch\.longitude_deg: .* → -5\.32 °/, log);
+      assert.match(log, /launch\.site: "Fort Sumner, NM \(CSBF\)" → /, log);
+      console.log(`  Camborne: ${log.slice(0, 240)}`);
+    } else console.log('  Camborne: skipped (../shared/data is absent)');
+    assertNoProblems(assert, problems);
+  } finally {
+    await context.close();
+  }
+}

@@ -1,0 +1,68 @@
+// A measured flight too large for the link (the hash drops it past 16000
+// characters) is kept over a reload: localStorage holds it, and the page
+// reads it there when the hash is one it wrote without the measurement.
+// A synthetic 7000-point flight always; EOSS-340-23 (feet, no unit in its
+// header) from ../shared/data when it is there.
+import { existsSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { assertNoProblems, openPage, rmse, runCount, waitReady, waitRunAfter } from './_support.mjs';
+
+export const name = 'reload-measured';
+const eoss = fileURLToPath(new URL('../../../../shared/data/eoss-latex-flights/EOSS-340-23.csv', import.meta.url));
+
+function syntheticFlight(file) {
+  const rows = ['time_s,altitude_m'];
+  let seed = 7;
+  const noise = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 20;
+  for (let i = 0; i < 7000; ++i) {
+    const t = i * 1.1;
+    rows.push(`${t.toFixed(1)},${(1260 + Math.min(t, 6000) * 4.9 + noise()).toFixed(2)}`);
+  }
+  writeFileSync(file, `${rows.join('\n')}\n`);
+}
+
+async function uploadAndReload(page, file, unit, assert, what) {
+  if (unit) await page.getByTestId('altitude-unit').selectOption(unit);
+  const count = await runCount(page);
+  await page.getByTestId('measured-upload').setInputFiles(file);
+  await waitRunAfter(page, count);
+  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+  const before = await rmse(page);
+  const log = (await page.getByTestId('upload-log').textContent()) ?? '';
+  const points = Number(/(\d+) measured points/.exec(log)?.[1]);
+  assert.ok(points > 5000, `${what}: ${log.slice(0, 100)}`);
+  const hash = await page.evaluate(() => location.hash);
+  assert.ok(hash.length <= 16000, `${what}: the hash (${hash.length} characters) carries the scenario only`);
+  await page.reload();
+  await waitReady(page);
+  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+  assert.equal(await rmse(page), before, `${what}: the same RMSE after the reload`);
+  assert.equal(Number(await page.getByTestId('metric-points').textContent()) > 0, true);
+  const restored = (await page.getByTestId('upload-log').textContent()) ?? '';
+  assert.match(restored, new RegExp(`measurement \\(${points} points\\) was restored`), `${what}: "${restored}"`);
+  console.log(`  ${what}: ${points} points, hash ${hash.length} characters, RMSE ${before} m before and after the reload`);
+}
+
+export async function run({ browser, baseUrl, screenshotDir, assert }) {
+  const { context, page, problems } = await openPage(browser, baseUrl);
+  try {
+    await waitReady(page);
+    const file = `${screenshotDir}large-flight.csv`;
+    syntheticFlight(file);
+    await uploadAndReload(page, file, null, assert, 'synthetic');
+
+    // Removing the measurement is remembered too: it does not come back.
+    let count = await runCount(page);
+    await page.getByTestId('clear-measured').click();
+    await waitRunAfter(page, count);
+    await page.reload();
+    await waitReady(page);
+    assert.equal(await page.getByTestId('metric-rmse-altitude').count(), 0, 'the removed measurement stays removed');
+
+    if (existsSync(eoss)) await uploadAndReload(page, eoss, 'ft', assert, 'EOSS-340-23');
+    else console.log('  EOSS-340-23: skipped (../shared/data is absent)');
+    assertNoProblems(assert, problems);
+  } finally {
+    await context.close();
+  }
+}

@@ -1,0 +1,192 @@
+// Regressions from the QA pass: axis ranges for flat data (a flight that lands
+// at release), the summary of such a flight, the page's own refusals of typed
+// values and the ranges they quote (checked against the core), restoring a
+// measurement too large for the link, the launch fields a sounding may change,
+// and the deck error named by the uploaded file once.
+import { existsSync, readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadAscent } from './load-ascent.js';
+import { flatRange, isFlatRange, safeRange } from '../../web/src/lib/ranges';
+import { describeSummary } from '../../web/src/app/status';
+import { readNumber } from '../../web/src/app/numbers';
+import { numberProblem } from '../../web/src/app/validity';
+import { allFields, type NumberField } from '../../web/src/app/fields';
+import { chooseRestored } from '../../web/src/app/persistence';
+import { encodeShare } from '../../web/src/lib/share';
+import { climbRows } from '../../web/src/app/charts';
+import { deckErrorLine } from '../../web/src/app/uploads';
+import { getPath, setPath } from '../../web/src/app/paths';
+import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
+import type { ScenarioDocument } from '../../web/src/engine/types';
+import type { AscentModule, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
+
+let ascent: AscentModule;
+let scenario: ScenarioDocument;
+const clone = <T>(x: T): T => JSON.parse(JSON.stringify(x)) as T;
+const SHARED = '../shared/data';
+
+beforeAll(async () => {
+  ascent = (await loadAscent()) as AscentModule;
+  scenario = ascent.defaultScenario();
+});
+
+describe('axis ranges for flat data', () => {
+  it('widens a zero-width range and one narrower than a float step can split', () => {
+    expect(isFlatRange(0, 0)).toBe(true);
+    expect(isFlatRange(1260, 1260.0000000000002)).toBe(true);
+    expect(isFlatRange(null, null)).toBe(true);
+    expect(isFlatRange(0, 1e-3)).toBe(false);
+    expect(isFlatRange(1260, 1261)).toBe(false);
+    expect(safeRange(1260, 1260.0000000000002)).toEqual([1134, 1386]);
+    expect(safeRange(0, 0)).toEqual([-1, 1]);
+    expect(safeRange(0, 2.17)).toBe('default');
+    expect(safeRange(null, null)).toBeNull();
+    expect(flatRange(-3, -3)).toEqual([-3.3, -2.7]);
+  });
+  it('widens a log range that rounds to one decade', () => {
+    expect(safeRange(1e5, 1e5, true)).toEqual([1e4, 1e6]);
+    expect(safeRange(2e5, 2e5, true)).toEqual([2e4, 2e6]);
+    expect(safeRange(2e5, 3e5, true)).toBe('default');
+    expect(safeRange(1e3, 1e7, true)).toBe('default');
+    expect(safeRange(null, null, true)).toBeNull();
+  });
+  it('the flight that lands at release gives flat series', () => {
+    const heavy = clone(scenario);
+    setPath(heavy as Record<string, unknown>, 'load.free_lift_fraction', -0.2);
+    const run = ascent.simulate(heavy) as SimulationSuccess;
+    expect(run.ok).toBe(true);
+    const climb = climbRows(run.columns.altitude_m);
+    const x = climb.map((i) => run.columns.altitude_m[i]!);
+    expect(safeRange(Math.min(...x), Math.max(...x))).not.toBe('default');
+    expect(describeSummary(run.summary, 'si', -0.2)).toMatch(/^landed at release, 1260 m: it is too heavy to rise: the free lift is negative \(-20 %\)/);
+    expect(describeSummary(run.summary, 'si')).toMatch(/landed at release.*too heavy to rise/);
+  });
+  it('a flight that floats is described as before', () => {
+    const run = ascent.simulate(scenario) as SimulationSuccess;
+    expect(describeSummary(run.summary, 'si', 0.12)).toMatch(/^float \d+ m after \d\.\d\d h$/);
+  });
+});
+
+describe("the page's refusals of typed values", () => {
+  const payload = allFields.find((f) => f.path === 'load.payload_mass_kg') as NumberField;
+  it('tells a number too large from one that is not a number', () => {
+    expect(readNumber('1e400')).toEqual({ kind: 'out_of_range', negative: false });
+    expect(readNumber('-Infinity')).toEqual({ kind: 'out_of_range', negative: true });
+    expect(readNumber('abc')).toEqual({ kind: 'not_a_number' });
+    expect(readNumber('  ')).toEqual({ kind: 'empty' });
+    expect(readNumber('800')).toEqual({ kind: 'number', value: 800 });
+  });
+  it('says what the field takes, in the units shown', () => {
+    expect(numberProblem(readNumber('1e400'), payload, 'si')).toBe('out of range: beyond the allowed range; enter a number between 0.01 and 50000 kg');
+    expect(numberProblem(readNumber('abc'), payload, 'si')).toMatch(/^not a number: enter a number between 0\.01 and 50000 kg$/);
+    expect(numberProblem(readNumber(''), payload, 'imperial')).toMatch(/^empty: enter a number between 0\.022\d* and 110231\.\d+ lb$/);
+    expect(numberProblem(readNumber('abc'), { quantity: 'mass' }, 'si')).toBe('not a number: enter a finite number');
+    expect(numberProblem(readNumber('5'), payload, 'si')).toBeNull();
+  });
+  it("quotes the core's own ranges", () => {
+    const ranged = allFields.filter((f): f is NumberField & { range: readonly [number, number] } => f.kind === 'number' && f.range !== undefined);
+    expect(ranged.length).toBeGreaterThan(20);
+    for (const field of ranged) {
+      const [lo, hi] = field.range;
+      for (const [value, accepted] of [[lo, true], [hi, true], [lo - Math.max(1e-6, Math.abs(lo) * 0.01), false], [hi + Math.max(1e-6, Math.abs(hi) * 0.01), false]] as const) {
+        const doc = clone(scenario);
+        setPath(doc as Record<string, unknown>, field.path, value);
+        if (field.path.startsWith('launch.greenwich') || field.path.startsWith('launch.declination')) {
+          setPath(doc as Record<string, unknown>, 'launch.time_utc', undefined);
+          if (getPath(doc, 'launch.greenwich_hour_angle_deg') === undefined) setPath(doc as Record<string, unknown>, 'launch.greenwich_hour_angle_deg', 0);
+          if (getPath(doc, 'launch.declination_deg') === undefined) setPath(doc as Record<string, unknown>, 'launch.declination_deg', 0);
+        }
+        setPath(doc as Record<string, unknown>, 'integration.stop_time_s', 60);
+        const result = ascent.simulate(doc);
+        const named = !result.ok && result.error.where === field.path && /between/.test(result.error.message);
+        expect(named, `${field.path} = ${value}: ${result.ok ? 'ok' : result.error.message}`).toBe(!accepted);
+      }
+    }
+  });
+});
+
+describe('a measurement too large for the link', () => {
+  const measured = { time_s: Array.from({ length: 5000 }, (_, i) => i), altitude_m: Array.from({ length: 5000 }, (_, i) => 1260 + i * 5 + Math.sin(i) * 7) };
+  it('comes back from the stored state when the hash was written without it', () => {
+    const state = { scenario: { title: 'x', load: { payload_mass_kg: 800 } }, measured, units: 'si' as const };
+    const { hash, measuredIncluded } = encodeShare(state);
+    expect(measuredIncluded).toBe(false);
+    const restored = chooseRestored(hash, state, hash);
+    expect(restored.measuredFromStorage).toBe(true);
+    expect(restored.state?.measured).toEqual(measured);
+    // Also when the marker is missing but the scenario is the stored one.
+    expect(chooseRestored(hash, state, null).state?.measured).toEqual(measured);
+  });
+  it("leaves another scenario's link alone", () => {
+    const saved = { scenario: { title: 'x' }, measured };
+    const other = encodeShare({ scenario: { title: 'y' } }).hash;
+    const restored = chooseRestored(other, saved, null);
+    expect(restored.state?.measured).toBeUndefined();
+    expect(restored.state?.scenario).toEqual({ title: 'y' });
+    expect(chooseRestored('', saved, null).state).toEqual(saved);
+  });
+});
+
+describe('the launch and a sounding', () => {
+  const launch = { site: 'Fort Sumner, NM (CSBF)', elevation_m: 1260, latitude_deg: 34.47, longitude_deg: -104.24 };
+  const level = (z: number, T: number, p?: number) => ({ geopotential_altitude_m: z, geometric_altitude_m: z, temperature_K: T, ...(p ? { pressure_Pa: p } : {}) });
+  const table: Sounding = { format: 'plain_csv', levels: [level(-5000, 320.7, 177762), level(0, 288.15, 101325), level(11000, 216.65, 22632), level(20000, 216.65, 5475)] };
+  it('a table without a station never moves the launch, and drops levels below any launch', () => {
+    const { launch: l, changes, atmosphere, notes } = soundingForLaunch(table, launch);
+    expect(l).toEqual(launch);
+    expect(changes).toEqual([]);
+    expect(atmosphere.levels[0]).toEqual([0, 288.15]);
+    expect(atmosphere.first_level_pressure_Pa).toBe(101325);
+    expect(notes[0]).toMatch(/1 level below -500 m/);
+    const high = soundingForLaunch({ ...table, levels: table.levels.slice(2) }, launch);
+    expect(high.launch.elevation_m).toBe(1260);
+  });
+  it('keeps the elevation a station sounding covers, moves it when it does not, and names each change', () => {
+    const station: Sounding = { ...table, format: 'wyoming_list', station: '72365 ABQ', latitude_deg: 35.04, longitude_deg: -106.62, elevation_m: 1619, levels: [level(1619, 295), level(5000, 270), level(20000, 216)] };
+    const above = launchFromSounding(station, launch);
+    expect(above.launch.elevation_m).toBe(1619);
+    expect(above.changes.map((c) => [c.field, c.from, c.to])).toEqual([
+      ['launch.elevation_m', 1260, 1619],
+      ['launch.latitude_deg', 34.47, 35.04],
+      ['launch.longitude_deg', -104.24, -106.62],
+      ['launch.site', 'Fort Sumner, NM (CSBF)', "72365 ABQ (the sounding's station)"],
+    ]);
+    const covered = launchFromSounding({ ...station, elevation_m: 1000, levels: [level(1000, 295), level(5000, 270)] }, launch);
+    expect(covered.launch.elevation_m).toBe(1260);
+    expect(covered.changes.map((c) => c.field)).not.toContain('launch.elevation_m');
+    const pressure = launchFromSounding({ ...table }, { ...launch, pressure_Pa: 87000 }, { first_level_pressure_Pa: 101325 });
+    expect(pressure.changes.map((c) => [c.field, c.from, c.to])).toEqual([['launch.pressure_Pa', 87000, undefined]]);
+  });
+  it.skipIf(!existsSync(`${SHARED}/standard-atmosphere-tables`))('the standard-atmosphere tables keep the 1260 m launch and run', () => {
+    for (const f of ['icao1993_doc7488_table_points.csv', 'pdas_us1976_table_-2to86km_2km_SI.csv', 'ussa1976_table1_points_quoted.csv']) {
+      const parsed = parseSounding(readFileSync(`${SHARED}/standard-atmosphere-tables/${f}`, 'utf8'), f);
+      expect(parsed.ok, f).toBe(true);
+      if (!parsed.ok) continue;
+      const { atmosphere, launch: l, changes } = soundingForLaunch(parsed.sounding, launch);
+      expect(changes, f).toEqual([]);
+      const doc = clone(scenario) as Record<string, unknown>;
+      doc.atmosphere = atmosphere;
+      doc.launch = { ...(doc.launch as object), ...l };
+      const result = ascent.simulate(doc as ScenarioDocument, { until_s: 600 });
+      expect(result.ok ? 'ok' : result.error.message, f).toBe('ok');
+    }
+  });
+});
+
+describe('deck errors', () => {
+  it('name the uploaded file once', () => {
+    expect(deckErrorLine('trunc.fly', { where: 'deck.fly:20', message: 'deck.fly:20: file ends before value 20 AGAS (gas absorption 0/1)' })).toBe(
+      'trunc.fly:20: file ends before value 20 AGAS (gas absorption 0/1)',
+    );
+    expect(deckErrorLine('neg.fly', { where: 'deck.fly:3 GL', message: 'deck.fly:3 GL: gore length, ft must be between 3 and 3000 (got -99999)' })).toBe(
+      'neg.fly:3 GL: gore length, ft must be between 3 and 3000 (got -99999)',
+    );
+    expect(deckErrorLine('a.fly', { where: '', message: 'empty' })).toBe('a.fly: empty');
+    expect(deckErrorLine('a.fly', { where: 'companion.rfv:2', message: 'bad' })).toBe('a.fly: companion.rfv:2: bad');
+  });
+  it('from the core, for a truncated deck', () => {
+    const deck = ascent.importDeck('TITLE\n1\n2\n');
+    expect(deck.ok).toBe(false);
+    if (!deck.ok) expect(deckErrorLine('trunc.fly', deck.error)).toMatch(/^trunc\.fly:\d+: (?!deck\.fly)/);
+  });
+});
