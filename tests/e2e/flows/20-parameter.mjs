@@ -1,5 +1,6 @@
 // Changing the free lift re-runs the flight without a reload; the unit
 // toggle shows imperial values; both survive a reload.
+import LZString from 'lz-string';
 import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'parameter';
@@ -68,6 +69,16 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match((await page.locator('label[for]', { has: page.locator('.unit') }).filter({ hasText: 'Payload' }).textContent()) ?? '', /lb/);
     assert.match((await page.getByTestId('run-status').textContent()) ?? '', / ft after/);
     await page.screenshot({ path: `${screenshotDir}imperial.png`, fullPage: false });
+    // The shown value typed again keeps the SI value: 1763.6981 lb once came
+    // back as 800.0000011 kg, a run and a different share link.
+    const runs = await runCount(page);
+    const shown = await payload.inputValue();
+    await payload.fill(shown);
+    await payload.press('Enter');
+    await page.waitForTimeout(600);  // past the input's 400 ms pause
+    assert.equal(await runCount(page), runs, `"${shown}" lb typed again ran the flight`);
+    const held = JSON.parse(LZString.decompressFromEncodedURIComponent((await page.evaluate(() => location.hash)).replace(/^#v1=/, '')));
+    assert.equal(held.scenario.load.payload_mass_kg, 800);
 
     // A reload keeps the entries and the units (hash and localStorage).
     await page.reload();

@@ -267,7 +267,14 @@ export class ScenarioForm {
     const commit = () => {
       if (timer) clearTimeout(timer);
       timer = null;
-      const value = this.parse(field, input.value);
+      // Text that reads as the scenario's value does (a unit conversion
+      // rounded for display, typed again or merely committed) keeps that
+      // value: 800 kg shown as 1763.6981 lb would come back as 800.0000011.
+      const held = this.scenario ? getPath(this.scenario, field.path) : undefined;
+      const value =
+        field.kind === 'number' && typeof held === 'number' && input.value.trim() === this.display(field, held)
+          ? held
+          : this.parse(field, input.value);
       if (value instanceof Refused) {
         const changed = error.dataset.source !== 'page' || error.textContent !== value.message;
         error.textContent = value.message;
