@@ -63,7 +63,22 @@ describe('axis ranges for flat data', () => {
   });
   it('a flight that floats is described as before', () => {
     const run = ascent.simulate(scenario) as SimulationSuccess;
-    expect(describeSummary(run.summary, 'si', 0.12)).toMatch(/^float \d+ m after \d\.\d\d h$/);
+    // It floats, and comes down in the night before the 8 h stop.
+    expect(describeSummary(run.summary, 'si', 0.12)).toMatch(/^float \d+ m after \d\.\d\d h, landed after \d\.\d\d h$/);
+  });
+  it('a flight that lands before the stop time says when', () => {
+    // Found by QA: a short hop (free lift 0) read "no float by 4.42 h", and a
+    // valve left open after float read as floating on.
+    const hop = clone(scenario);
+    setPath(hop as Record<string, unknown>, 'load.free_lift_fraction', 0);
+    const run = ascent.simulate(hop) as SimulationSuccess;
+    expect(run.summary.termination).toBe('landed');
+    expect(describeSummary(run.summary, 'si', 0)).toMatch(/^no float, highest \d+ m, landed after \d+\.\d\d h$/);
+    const valve = clone(scenario) as Record<string, unknown>;
+    valve.controls = [{ kind: 'valve', at_time_s: 30, duration_s: 86400 }];
+    const vented = ascent.simulate(valve) as SimulationSuccess;
+    expect(vented.summary.termination).toBe('landed');
+    expect(describeSummary(vented.summary, 'si', 0.12)).toMatch(/, landed after \d+\.\d\d h$/);
   });
 });
 

@@ -59,6 +59,27 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitReady(page);
     assert.equal(await page.getByTestId('metric-rmse-altitude').count(), 0, 'the removed measurement stays removed');
 
+    // A measurement uploaded while the core refuses a value is kept too, with
+    // the value as typed: the page once saved only after a run that succeeded.
+    const payload = page.locator('input[name="load.payload_mass_kg"]');
+    count = await runCount(page);
+    await payload.fill('-5');
+    await payload.press('Enter');
+    assert.match(await waitRunAfter(page, count), /^error: .*load\.payload_mass_kg/);
+    const small = `${screenshotDir}small-flight.csv`;
+    writeFileSync(small, `time_s,altitude_m\n${Array.from({ length: 60 }, (_, i) => `${i * 60},${1260 + i * 290}`).join('\n')}\n`);
+    await page.getByTestId('measured-upload').setInputFiles(small);
+    await page.waitForFunction(() => /60 measured points/.test(document.querySelector('[data-testid="upload-log"]')?.textContent ?? ''), undefined, { timeout: 15000 });
+    await page.reload();
+    await page.waitForFunction(() => /^error/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), undefined, { timeout: 30000 });
+    assert.equal(await payload.inputValue(), '-5', 'the refused payload comes back as typed');
+    count = await runCount(page);
+    await payload.fill('800');
+    await payload.press('Enter');
+    await page.waitForFunction((n) => Number(document.querySelector('[data-testid="run-status"]')?.getAttribute('data-run-count') ?? '0') > n, count, { timeout: 30000 });
+    await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+    assert.equal(await page.getByTestId('metric-points').textContent(), '60', 'the measurement survived the reload');
+
     if (existsSync(eoss)) await uploadAndReload(page, eoss, 'ft', assert, 'EOSS-340-23');
     else console.log('  EOSS-340-23: skipped (../shared/data is absent)');
     assertNoProblems(assert, problems);

@@ -241,6 +241,9 @@ export class App {
         const refused = this.form.pageErrors();
         this.status.error(refused.length ? `${refusedText(refused)}; ${result.error.message}` : result.error.message);
         document.body.classList.add('stale');
+        // Saved as entered, error and all: a reload must not drop a
+        // measurement uploaded meanwhile, nor revert the user's values.
+        this.persist();
         return;
       }
       let comparison: Comparison | null = null;

@@ -22,9 +22,13 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
           : 'it is too heavy to rise (its lift does not exceed its weight)';
     return `landed at release, ${z(summary.final_altitude_m)}: ${why}`;
   }
+  const hours = (s: number) => `${(s / 3600).toFixed(2)} h`;
+  // A flight that comes down before the stop time says so (a short hop, a valve left open).
+  const landed = summary.termination === 'landed' ? `, landed after ${hours(summary.final_time_s)}` : '';
   if (summary.float_altitude_m !== null && summary.time_to_float_s !== null)
-    return `float ${z(summary.float_altitude_m)} after ${(summary.time_to_float_s / 3600).toFixed(2)} h`;
-  return `no float by ${(summary.final_time_s / 3600).toFixed(2)} h, highest ${z(summary.max_altitude_m)}`;
+    return `float ${z(summary.float_altitude_m)} after ${hours(summary.time_to_float_s)}${landed}`;
+  if (landed) return `no float, highest ${z(summary.max_altitude_m)}${landed}`;
+  return `no float by ${hours(summary.final_time_s)}, highest ${z(summary.max_altitude_m)}`;
 }
 
 function formatFraction(f: number): string {
