@@ -78,6 +78,7 @@ Scenario validated(const Scenario& s) {
   // that pins the balloon at rest, in microsecond steps.
   for (std::size_t i = 0; i < m.drag.terms.size(); ++i) {
     const DragTerm& t = m.drag.terms[i];
+    require_range("model.drag.terms[" + std::to_string(i) + "].coefficient", t.coefficient, -1e6, 1e6);
     const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
     if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
       throw InputError("model.drag.terms[" + std::to_string(i) + "]",
@@ -251,6 +252,15 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   ctx.froude_number = froude;
   double cd = model.drag.coefficient(reynolds, froude, env.fractional_volume);
   for (const auto& p : perturbations_) cd *= p->drag_coefficient_factor(ctx);
+  // A power sum whose terms cancel below zero pushes the balloon along its
+  // motion; the integrator would crawl to a step of 1e-7 s and name nothing.
+  // Only at a fractional volume above 0: a trial step that runs away can
+  // pass through a negative volume, where VB^5 is negative for any terms.
+  if (cd < 0.0 && env.fractional_volume > 0.0)
+    throw InputError("model.drag.terms", "sum to a negative drag coefficient (CD = " + format_number(cd) +
+                                             " at Re = " + format_number(reynolds) + ", Fr = " + format_number(froude) +
+                                             ", VB = " + format_number(env.fractional_volume) +
+                                             "): the terms must give CD >= 0 wherever the flight goes");
 
   // Eq. (1): D[v] = (BUOY - DRAG - WS)/[(WS + CM*BUOY)/G], with DRAG = .5*RO*CD*HC*v*ABS(v).
   const double system_mass = y[kSuspendedMass] + wg + scenario_.balloon.balloon_mass_kg;

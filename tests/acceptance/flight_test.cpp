@@ -176,6 +176,18 @@ TEST(Integration, ADragThatRunsAwayWithinAStepIsHandedToRodas4) {
   EXPECT_NEAR(r.summary.final_altitude_m, flight(3e-8).summary.final_altitude_m, 0.01);
 }
 
+TEST(Integration, DragTermsThatSumBelowZeroAreAnInputError) {
+  // Found on the page: 0.6 - 0.7 (or a lone -1e-6) crawled to "the
+  // integrator's step fell below 1e-07 s", or flew as if without drag.
+  for (const double second : {-0.7, -1e-6}) {
+    Scenario s = default_scenario();
+    s.model.drag = DragModel::power_sum({{second == -0.7 ? 0.6 : 0.0, 0, 0, 0}, {second, 0, 0, 0}});
+    const InputError e = test::input_error([&] { fly(s, 3600.0); });
+    EXPECT_EQ(e.where(), "model.drag.terms") << second;
+    EXPECT_NE(std::string(e.what()).find("negative drag coefficient"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
   // 8 h at 1 ms would be 29 million rows of 48 columns (11 GB); it was a
   // std::bad_alloc after minutes. The message says what interval would do.

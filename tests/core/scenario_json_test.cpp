@@ -386,6 +386,7 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
       {"balloon.design_sigma", [](Scenario& s) { s.balloon.design_sigma = -0.5; }},
       {"balloon.cap_length_m", [](Scenario& s) { s.balloon.cap_length_m = -5.0; }},
       {"balloon.balloon_mass_kg", [](Scenario& s) { s.balloon.balloon_mass_kg = -3.0; }},
+      {"model.drag.terms[0].coefficient", [](Scenario& s) { s.model.drag = DragModel::power_sum({{1e300, 0, 0, 0}}); }},
   };
   for (const Case& c : cases) {
     Scenario s = default_scenario();
