@@ -106,7 +106,9 @@ Atmosphere build_atmosphere(const Scenario& s) {
   if (!a.first_level_pressure_Pa)
     throw InputError("atmosphere.first_level_pressure_Pa",
                      "a sounding needs the pressure at its first level (or give launch.pressure_Pa)");
-  require_range("atmosphere.first_level_pressure_Pa", *a.first_level_pressure_Pa, 100.0, 110000.0, "Pa");
+  // Up to 200 kPa: standard-atmosphere tables start as deep as 5 km below
+  // sea level (178 kPa), under a launch that may itself be below sea level.
+  require_range("atmosphere.first_level_pressure_Pa", *a.first_level_pressure_Pa, 100.0, 200000.0, "Pa");
   return Atmosphere(a.levels, a.levels.front().geopotential_altitude_m, *a.first_level_pressure_Pa, a.tropopause);
 }
 

@@ -188,6 +188,21 @@ TEST(Integration, DragTermsThatSumBelowZeroAreAnInputError) {
   }
 }
 
+TEST(Integration, ASoundingFromFarBelowSeaLevelFliesALaunchBelowIt) {
+  // Found on the page: the ICAO table starts at -2,500 m (135 kPa after the
+  // page drops its -5 km level); a launch at -100 m was refused for a
+  // first-level pressure above 110 kPa, a field the user cannot set.
+  Scenario s = default_scenario();
+  s.launch.elevation_m = -100.0;
+  s.launch.pressure_Pa.reset();
+  s.atmosphere.kind = AtmosphereSpec::Kind::sounding;
+  s.atmosphere.levels = {{-2500.0, 304.4}, {0.0, 288.15}, {11000.0, 216.65}, {20000.0, 216.65}, {32000.0, 228.65}};
+  s.atmosphere.first_level_pressure_Pa = 135205.0;
+  const SimulationResult r = fly(s, 3600.0);
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  EXPECT_GT(r.summary.final_altitude_m, 10000.0);
+}
+
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
   // 8 h at 1 ms would be 29 million rows of 48 columns (11 GB); it was a
   // std::bad_alloc after minutes. The message says what interval would do.

@@ -166,6 +166,10 @@ describe('the launch and a sounding', () => {
       ['launch.longitude_deg', -104.24, -106.62],
       ['launch.site', 'Fort Sumner, NM (CSBF)', "72365 ABQ (the sounding's station)"],
     ]);
+    // A station without a name (a Wyoming CSV) is named by its position: the old site's name would be wrong.
+    const { station: _name, ...unnamed } = station;
+    const moved = launchFromSounding(unnamed, launch);
+    expect(moved.launch.site).toBe("station at 35.04, -106.62 (the sounding's station)");
     const covered = launchFromSounding({ ...station, elevation_m: 1000, levels: [level(1000, 295), level(5000, 270)] }, launch);
     expect(covered.launch.elevation_m).toBe(1260);
     expect(covered.changes.map((c) => c.field)).not.toContain('launch.elevation_m');

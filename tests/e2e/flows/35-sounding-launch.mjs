@@ -58,6 +58,20 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       if (existsSync(file)) await keepsLaunch(page, file, assert, f);
       else console.log(`  ${f}: skipped (../shared/data is absent)`);
     }
+    // Below sea level the table keeps a level under the launch, as deep as
+    // -2,500 m (135 kPa): the core once refused first-level pressures above 110 kPa.
+    count = await runCount(page);
+    await elevation.fill('-100');
+    await elevation.press('Enter');
+    await waitRunAfter(page, count);
+    for (const f of ['icao1993_doc7488_table_points.csv', 'pdas_us1976_table_-2to86km_2km_SI.csv']) {
+      const file = shared(`standard-atmosphere-tables/${f}`);
+      if (existsSync(file)) await keepsLaunch(page, file, assert, `${f} under a launch at -100 m`);
+    }
+    count = await runCount(page);
+    await elevation.fill('1260');
+    await elevation.press('Enter');
+    await waitRunAfter(page, count);
 
     // A station sounding above the launch moves the elevation up to it, and says so.
     count = await runCount(page);

@@ -207,7 +207,9 @@ export function launchFromSounding(
       const before = changes.length;
       set('latitude_deg', s.latitude_deg, "the sounding's station");
       set('longitude_deg', s.longitude_deg, "the sounding's station");
-      if (changes.length > before && s.station) set('site', `${s.station} (the sounding's station)`, 'the position is now the station\'s');
+      // The old site's name would now be wrong: name the station, or its position.
+      const station = s.station ?? `station at ${Number(s.latitude_deg.toFixed(4))}, ${Number(s.longitude_deg.toFixed(4))}`;
+      if (changes.length > before) set('site', `${station} (the sounding's station)`, 'the position is now the station\'s');
     }
   }
   if ((s.surface_pressure_Pa !== undefined || atmosphere.first_level_pressure_Pa !== undefined) && launch.pressure_Pa !== undefined)
