@@ -81,6 +81,14 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const status = await statusText(page);
     assert.match(status, /not a number/, status);
     assert.ok(!/got -5/.test(status), `the old core message is gone from the status: "${status}"`);
+
+    // "Default scenario" replaces what was typed: the refusal goes with it
+    // (the page once stayed in error, "abc" still in the box).
+    await page.getByTestId('reset').click();
+    await page.waitForFunction(() => /^ready/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), undefined, { timeout: 30000 });
+    assert.equal(await payload.inputValue(), '800');
+    assert.ok(!(await stale(page)), 'fresh results after the reset');
+    assert.ok(!(await summary.isVisible()), 'no error summary after the reset');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -113,6 +113,7 @@ export class App {
     byTestId('undo').addEventListener('click', () => this.popUndo());
     byTestId('reset').addEventListener('click', async () => {
       const scenario = await this.engine.call('defaultScenario');
+      this.form.clearRefusals();
       this.replace(scenario, null);
     });
     const upload = byTestId<HTMLInputElement>('measured-upload');
@@ -215,6 +216,7 @@ export class App {
   private popUndo(): void {
     const last = this.undo.pop();
     if (!last) return;
+    this.form.clearRefusals();
     this.newRevision();
     this.scenario = last.scenario;
     this.measured = last.measured;

@@ -183,6 +183,19 @@ export class ScenarioForm {
     return out;
   }
 
+  // Forgets the page's refusals (a reset or an undo replaces what was typed):
+  // the next show() puts the scenario's values back in those inputs.
+  clearRefusals(): void {
+    for (const slot of this.root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
+      const path = slot.dataset.errorFor ?? '';
+      slot.textContent = '';
+      delete slot.dataset.source;
+      slot.closest('.field')?.classList.remove('invalid');
+      this.inputs.get(path)?.input.removeAttribute('aria-invalid');
+    }
+    this.renderSummary();
+  }
+
   // The summary: the page's own refusals first, then the core's messages.
   private renderSummary(): void {
     const page = this.pageErrors().map((e) => `${e.path}: ${e.message} (${e.label}; the last run used the previous value)`);
