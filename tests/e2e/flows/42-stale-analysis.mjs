@@ -59,10 +59,14 @@ export async function run({ browser, baseUrl, assert }) {
     await page.getByTestId('effect-row').first().waitFor({ timeout: 90000 });
     const first = await rmse(page);
     const count2 = await runCount(page);
-    await page.getByTestId('effect-row').first().getByTestId('add-effect').click();
+    // A double click adds it once, and says nothing of a changed scenario.
+    await page.getByTestId('effect-row').first().getByTestId('add-effect').dblclick();
     await waitRunAfter(page, count2);
     const after = await rmse(page);
     assert.ok(after < first, `adding the best effect lowers the RMSE: ${first} -> ${after}`);
+    await page.waitForTimeout(300);
+    const log = (await page.getByTestId('upload-log').textContent()) ?? '';
+    assert.ok(!/was not added/.test(log), `the log: ${log}`);
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

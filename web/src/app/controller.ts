@@ -46,6 +46,8 @@ export class App {
   private compute_ms = 0;
   private runFreeLift: number | undefined;
   private lossReported = false;
+  // An effect being applied (applyEffect in the engine).
+  private adding = false;
 
   private readonly status = new RunStatus(byTestId('run-status'), byTestId<HTMLButtonElement>('cancel'));
   private readonly engine = new EngineClient((busy, method) => (busy ? this.status.busy(method ?? '') : this.status.idle()));
@@ -365,10 +367,14 @@ export class App {
 
   // Adds a diagnosed effect to the scenario it was fitted for, and only to that one.
   private async addEffect(effect: DiagnosedEffect, revision: number): Promise<void> {
+    // A second click while the first is applied (a double click, or another
+    // row) adds nothing: the first one's result is the new scenario.
+    if (this.adding) return;
     if (revision !== this.revision) {
       this.analysis.discardDiagnosis(discarded('diagnosis'));
       return;
     }
+    this.adding = true;
     try {
       const result = await this.engine.call('applyEffect', this.scenario, effect);
       if (revision !== this.revision) {
@@ -386,6 +392,8 @@ export class App {
       this.replace(result.scenario, this.measured, true);
     } catch (error) {
       if (revision === this.revision) this.report([message(error)], true);
+    } finally {
+      this.adding = false;
     }
   }
 
