@@ -108,8 +108,7 @@ export class App {
       this.units = this.units === 'si' ? 'imperial' : 'si';
       this.showUnits();
       this.redraw();
-      if (this.run && !byTestId('run-status').classList.contains('error'))
-        this.status.ready(`${this.describe(this.run)} (${this.compute_ms.toFixed(0)} ms)`);
+      if (this.run) this.status.reword(`${this.describe(this.run)} (${this.compute_ms.toFixed(0)} ms)`);
       this.persist();
     });
     byTestId('undo').addEventListener('click', () => this.popUndo());

@@ -51,6 +51,14 @@ export class RunStatus {
     if (run) this.counted(run);
   }
 
+  // The last run's outcome in new words (the units changed): shown now,
+  // unless a call is running, which shows it when it ends.
+  reword(text: string): void {
+    if (this.settled?.state !== 'ready') return;
+    this.settled = { text: `ready: ${text}`, state: 'ready' };
+    if (!this.element.classList.contains('busy')) this.set(this.settled.text, 'ready');
+  }
+
   // The form holds a value the page refuses: an error that names the field,
   // after a run (counted) or at once.
   invalid(text: string, run?: { ms: number }): void {
