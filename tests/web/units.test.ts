@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { QUANTITIES, formatValue, formatWithUnit, fromDisplay, toDisplay, unit, type UnitSystem } from '../../web/src/lib/units';
+import { QUANTITIES, formatValue, formatWithUnit, fromDisplay, messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../../web/src/lib/units';
 
 describe('units', () => {
   it('uses the exact imperial factors', () => {
@@ -64,5 +64,25 @@ describe('units', () => {
     expect(formatValue('altitude', Number.NaN, 'si')).toBe('');
     expect(formatWithUnit('altitude', 30480, 'imperial')).toBe('100000 ft');
     expect(formatWithUnit('angle', 12.5, 'si')).toBe('12.5000°');
+  });
+});
+
+describe('core messages in display units', () => {
+  it('converts the amounts of the field quantity, and nothing else', () => {
+    const core = 'must be between 0.01 kg and 50000 kg (got -2.26796 kg)';
+    expect(messageInDisplayUnits(core, 'mass', 'si')).toBe(core);
+    expect(messageInDisplayUnits(core, 'mass', 'imperial')).toBe('must be between 0.0220462 lb and 110231 lb (got -5 lb)');
+    expect(messageInDisplayUnits('must be between 0 m and 0.001 m (got -1e-06 m)', 'thickness', 'si')).toBe(
+      'must be between 0 µm and 1000 µm (got -1 µm)',
+    );
+    expect(messageInDisplayUnits('must be between 30000 Pa and 110000 Pa (got -100 Pa)', 'pressure', 'si')).toBe(
+      'must be between 300 hPa and 1100 hPa (got -1 hPa)',
+    );
+    // Metres, not m/s or m3; a rate in kg/s, not kg.
+    expect(messageInDisplayUnits('got 9144 m at 3 m/s, 10 m3', 'altitude', 'imperial')).toBe('got 30000 ft at 3 m/s, 10 m3');
+    expect(messageInDisplayUnits('between 0 kg/s and 1000 kg/s, 5 kg', 'mass_rate', 'imperial')).toBe(
+      'between 0 lb/s and 2204.62 lb/s, 5 kg',
+    );
+    expect(messageInDisplayUnits('must be between 0 and 5 (got 7)', 'dimensionless', 'imperial')).toBe('must be between 0 and 5 (got 7)');
   });
 });

@@ -3,7 +3,7 @@
 // summary name the field and what it takes, a core message from before is
 // replaced, and Share link refuses to share a scenario that differs from the form.
 import LZString from 'lz-string';
-import { assertNoProblems, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'invalid-field';
 
@@ -40,7 +40,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const lift = page.locator('input[name="load.free_lift_fraction"]');
     await lift.fill('0.2');
     await lift.press('Enter');
-    await waitRunAfter(page, count);
+    await waitCountedRun(page, count);
     assert.match(await statusText(page), /^error: load\.payload_mass_kg/, await statusText(page));
     assert.ok(await stale(page), 'still stale after another edit');
     assert.equal((await hashScenario(page)).load.free_lift_fraction, 0.2);
@@ -56,7 +56,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     count = await runCount(page);
     await payload.fill('790');
     await payload.press('Enter');
-    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.match(await waitCountedRun(page, count), /^ready/);
     assert.ok(!(await stale(page)));
     assert.ok(!(await summary.isVisible()), 'the error summary is hidden again');
 
@@ -67,7 +67,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     count = await runCount(page);
     await payload.fill('790');
     await payload.press('Enter');
-    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.match(await waitCountedRun(page, count), /^ready/);
     assert.ok(!(await stale(page)));
 
     // A core error (-5 kg), then abc: the status names the page's refusal, not the old -5 kg message.
@@ -89,6 +89,15 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(await payload.inputValue(), '800');
     assert.ok(!(await stale(page)), 'fresh results after the reset');
     assert.ok(!(await summary.isVisible()), 'no error summary after the reset');
+
+    // The core's range, in the units the field shows: -5 lb, not -2.26796 kg.
+    await page.getByTestId('unit-toggle').click();
+    count = await runCount(page);
+    await payload.fill('-5');
+    await payload.press('Enter');
+    const imperial = await waitRunAfter(page, count);
+    assert.match(imperial, /load\.payload_mass_kg.*\(got -5 lb\)/, imperial);
+    assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', /0\.0220462 lb and 110231 lb \(got -5 lb\)/);
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -45,6 +45,18 @@ export async function waitRunAfter(page, after) {
   return statusText(page);
 }
 
+// Waits for the next counted run only (ready, or refused by the page), for a
+// change made while the status already shows an error, which waitRunAfter
+// would take as its outcome at once.
+export async function waitCountedRun(page, after) {
+  await page.waitForFunction(
+    (n) => Number(document.querySelector('[data-testid="run-status"]')?.getAttribute('data-run-count') ?? '0') > n,
+    after,
+    { timeout: timeout_ms },
+  );
+  return statusText(page);
+}
+
 export async function rmse(page) {
   const text = (await page.getByTestId('metric-rmse-altitude').textContent()) ?? '';
   return Number(text);

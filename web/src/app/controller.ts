@@ -242,7 +242,8 @@ export class App {
         this.form.showErrors([result.error]);
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.listWarnings([result.error.message]);
         const refused = this.form.pageErrors();
-        this.status.error(refused.length ? `${refusedText(refused)}; ${result.error.message}` : result.error.message);
+        const said = this.form.inDisplayUnits(result.error);
+        this.status.error(refused.length ? `${refusedText(refused)}; ${said}` : said);
         document.body.classList.add('stale');
         // Saved as entered, error and all: a reload must not drop a
         // measurement uploaded meanwhile, nor revert the user's values.

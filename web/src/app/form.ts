@@ -2,7 +2,7 @@
 // field's path, value in display units), the controls table, the drag model
 // and the list of applied effects. Edits go out as (path, SI value); the
 // value undefined removes an optional field.
-import { fromDisplay, toDisplay, unit, type UnitSystem } from '../lib/units';
+import { fromDisplay, messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../lib/units';
 import type { CatalogEffect, ScenarioDocument } from '../engine/types';
 import { h, uniqueId } from './dom';
 import { correctionFactorPaths, fieldGroups, type Field, type NumberField } from './fields';
@@ -159,14 +159,15 @@ export class ScenarioForm {
     const lines: string[] = [];
     for (const error of errors) {
       const slot = this.slotFor(error.where);
+      const text = this.inDisplayUnits(error);
       if (slot) {
-        slot.textContent = error.message;
+        slot.textContent = text;
         slot.dataset.source = 'core';
         slot.closest('.field')?.classList.add('invalid');
         const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input;
         input?.setAttribute('aria-invalid', 'true');
       }
-      lines.push(error.where ? `${error.where}: ${error.message.replace(`${error.where}: `, '')}` : error.message);
+      lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
     }
     this.coreLines = lines;
     this.renderSummary();
@@ -213,6 +214,12 @@ export class ScenarioForm {
     }
     this.coreLines = [];
     this.renderSummary();
+  }
+
+  // A core message about a number field, in the units the field shows.
+  inDisplayUnits(error: FieldError): string {
+    const field = this.inputs.get(error.where)?.field;
+    return field?.kind === 'number' ? messageInDisplayUnits(error.message, field.quantity, this.units) : error.message;
   }
 
   private slotFor(where: string): HTMLElement | null {

@@ -110,3 +110,28 @@ export function formatWithUnit(q: Quantity, si: number, system: UnitSystem): str
   if (!u.symbol || !value) return value;
   return u.symbol === '°' ? `${value}°` : `${value} ${u.symbol}`;
 }
+
+/** The unit each quantity's amounts carry in the core's messages (SI, ASCII). */
+const CORE_SYMBOL: Partial<Record<Quantity, string>> = {
+  altitude: 'm',
+  length: 'm',
+  thickness: 'm',
+  area: 'm2',
+  volume: 'm3',
+  mass: 'kg',
+  pressure: 'Pa',
+  ascent_rate: 'm/s',
+  wind_speed: 'm/s',
+  mass_rate: 'kg/s',
+};
+
+/** A core message about a field of quantity q ("must be between 0.01 kg and
+ *  50000 kg (got -2.26796 kg)") with its amounts in the units the field shows
+ *  ("… 0.0220462 lb and 110231 lb (got -5 lb)"). Other text is left alone. */
+export function messageInDisplayUnits(message: string, q: Quantity, system: UnitSystem): string {
+  const core = CORE_SYMBOL[q];
+  const u = unit(q, system);
+  if (!core || u.symbol === core) return message;
+  const amount = new RegExp(`([-+]?(?:\\d+\\.?\\d*|\\.\\d+)(?:e[-+]?\\d+)?) ${core.replace('/', '\\/')}(?![\\w/])`, 'g');
+  return message.replace(amount, (_, value: string) => `${Number(u.toDisplay(Number(value)).toPrecision(6))} ${u.symbol}`);
+}
