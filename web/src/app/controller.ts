@@ -308,19 +308,39 @@ export class App {
     } else void this.rerun();
   }
 
-  // Runs an analysis for the current revision; null when it was for an
-  // earlier one (cancelled or finished after an edit): its results are dropped.
-  private async analyse<T>(call: () => Promise<T>): Promise<{ value: T; revision: number } | { error: unknown; revision: number } | null> {
+  // Runs an analysis (a diagnosis, a drag inversion) for the current
+  // revision and shows its outcome in its panel. One that ends after an edit
+  // (cancelled, or finished for the scenario before) is dropped, and the
+  // panel says so. The result when it was shown, else null.
+  private async analyse<R>(
+    what: string,
+    call: () => Promise<{ ok: true; result: R } | { ok: false; error: { message: string } }>,
+    panel: { clear(text: string): void; discard(text: string): void; show(result: R, revision: number): void },
+  ): Promise<R | null> {
     const revision = this.revision;
     this.analysing += 1;
+    let outcome: { ok: true; result: R } | { ok: false; error: { message: string } } | { thrown: unknown };
     try {
-      const value = await call();
-      return revision === this.revision ? { value, revision } : null;
+      outcome = await call();
     } catch (error) {
-      return revision === this.revision ? { error, revision } : null;
+      outcome = { thrown: error };
     } finally {
       this.analysing -= 1;
     }
+    if (revision !== this.revision) {
+      panel.discard(discarded(what));
+      return null;
+    }
+    if ('thrown' in outcome) {
+      panel.clear(outcome.thrown instanceof CancelledError ? 'cancelled' : `error: ${message(outcome.thrown)}`);
+      return null;
+    }
+    if (!outcome.ok) {
+      panel.clear(`error: ${outcome.error.message}`);
+      return null;
+    }
+    panel.show(outcome.result, revision);
+    return outcome.result;
   }
 
   private async diagnose(): Promise<void> {
@@ -328,22 +348,12 @@ export class App {
     if (!measured) return;
     const scenario = this.scenario;
     this.analysis.clearDiagnosis('Fitting every catalog effect to the measurement…');
-    const outcome = await this.analyse(() => this.engine.call('diagnose', scenario, measured));
-    if (outcome === null) {
-      this.analysis.discardDiagnosis(discarded('diagnosis'));
-      return;
-    }
-    if ('error' in outcome) {
-      this.analysis.clearDiagnosis(outcome.error instanceof CancelledError ? 'cancelled' : `error: ${message(outcome.error)}`);
-      return;
-    }
-    const result = outcome.value;
-    if (!result.ok) {
-      this.analysis.clearDiagnosis(`error: ${result.error.message}`);
-      return;
-    }
-    this.analysis.showDiagnosis(result.result, outcome.revision);
-    this.status.restore(`diagnosis: ${result.result.effects.length} effects ranked`);
+    const shown = await this.analyse('diagnosis', () => this.engine.call('diagnose', scenario, measured), {
+      clear: (text) => this.analysis.clearDiagnosis(text),
+      discard: (text) => this.analysis.discardDiagnosis(text),
+      show: (result, revision) => this.analysis.showDiagnosis(result, revision),
+    });
+    if (shown) this.status.restore(`diagnosis: ${shown.effects.length} effects ranked`);
   }
 
   private async invert(): Promise<void> {
@@ -351,18 +361,11 @@ export class App {
     if (!measured) return;
     const scenario = this.scenario;
     this.analysis.clearInversion('Inverting the drag coefficient interval by interval…');
-    const outcome = await this.analyse(() => this.engine.call('invertDrag', scenario, measured));
-    if (outcome === null) {
-      this.analysis.discardInversion(discarded('drag inversion'));
-      return;
-    }
-    if ('error' in outcome) {
-      this.analysis.clearInversion(outcome.error instanceof CancelledError ? 'cancelled' : `error: ${message(outcome.error)}`);
-      return;
-    }
-    const result = outcome.value;
-    if (!result.ok) this.analysis.clearInversion(`error: ${result.error.message}`);
-    else this.analysis.showInversion(result.result, outcome.revision);
+    await this.analyse('drag inversion', () => this.engine.call('invertDrag', scenario, measured), {
+      clear: (text) => this.analysis.clearInversion(text),
+      discard: (text) => this.analysis.discardInversion(text),
+      show: (result, revision) => this.analysis.showInversion(result, revision),
+    });
   }
 
   // Adds a diagnosed effect to the scenario it was fitted for, and only to that one.
