@@ -395,6 +395,8 @@ export interface FlightSummary {
   final_time_s: number;
   final_altitude_m: number;
   termination: EventKind;
+  // The sun's angles at release (time 0): from launch.time_utc, or as given.
+  sun_at_release: { greenwich_hour_angle_deg: number; declination_deg: number };
   events: FlightEvent[];
   integration: IntegrationStats;
 }

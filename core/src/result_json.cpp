@@ -31,6 +31,9 @@ ordered_json summary_to_json(const SimulationResult& r) {
           {"final_time_s", s.final_time_s},
           {"final_altitude_m", s.final_altitude_m},
           {"termination", s.termination},
+          {"sun_at_release",
+           {{"greenwich_hour_angle_deg", s.sun_at_release.greenwich_hour_angle_deg},
+            {"declination_deg", s.sun_at_release.declination_deg}}},
           {"events", events},
           {"integration",
            {{"steps", r.stats.accepted}, {"rejected_steps", r.stats.rejected}, {"evaluations", r.stats.evaluations}}}};

@@ -168,6 +168,7 @@ class FlightRun::Impl {
     payload_ = model_.payload_mass_kg();
     initial_suspended_ = y[kSuspendedMass];
     summary_.initial_gas_mass_kg = y[kGasMass];
+    summary_.sun_at_release = {model_.solar_clock().greenwich_hour_angle_deg, model_.solar_clock().declination_deg};
     summary_.max_altitude_m = y[kAltitude];
     build_samples(t);
     restart(t, y);

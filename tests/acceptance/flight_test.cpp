@@ -7,8 +7,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ascent/deck_io.hpp"
+#include "ascent/result_json.hpp"
+#include "ascent/sun.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/units.hpp"
 #include "core/oracle_units.hpp"
@@ -216,6 +219,26 @@ TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
   o.record = false;
   o.stop_time_s = 600.0;
   EXPECT_NO_THROW(simulate(FlightModel(s), o));
+}
+
+// The page fills the hour-angle fields from these when the user switches from the release time.
+TEST(Launch, TheSummaryGivesTheSunAtReleaseFromTheTimeOrAsGiven) {
+  Scenario s = default_scenario();
+  ASSERT_TRUE(s.launch.time_utc.has_value());
+  const SunAngles expected = sun_angles_at(unix_seconds_from_iso8601(*s.launch.time_utc, "t"));
+  const SunAngles by_time = fly(s, 60.0).summary.sun_at_release;
+  EXPECT_EQ(by_time.greenwich_hour_angle_deg, expected.greenwich_hour_angle_deg);
+  EXPECT_EQ(by_time.declination_deg, expected.declination_deg);
+
+  s.launch.time_utc.reset();
+  s.launch.greenwich_hour_angle_deg = 123.25;
+  s.launch.declination_deg = -7.5;
+  const SimulationResult by_angles = fly(s, 60.0);
+  EXPECT_EQ(by_angles.summary.sun_at_release.greenwich_hour_angle_deg, 123.25);
+  EXPECT_EQ(by_angles.summary.sun_at_release.declination_deg, -7.5);
+  const auto json = summary_to_json(by_angles);
+  EXPECT_EQ(json.at("sun_at_release").at("greenwich_hour_angle_deg").get<double>(), 123.25);
+  EXPECT_EQ(json.at("sun_at_release").at("declination_deg").get<double>(), -7.5);
 }
 
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {

@@ -38,6 +38,7 @@ struct FlightSummary {
   double final_time_s = 0.0;
   double final_altitude_m = 0.0;
   std::string termination;               // event name that ended the run
+  SunAngles sun_at_release{};            // from launch.time_utc, or the angles as given
 };
 
 struct SimulationOptions {

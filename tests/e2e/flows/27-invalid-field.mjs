@@ -98,6 +98,40 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const imperial = await waitRunAfter(page, count);
     assert.match(imperial, /load\.payload_mass_kg.*\(got -5 lb\)/, imperial);
     assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', /0\.0220462 lb and 110231 lb \(got -5 lb\)/);
+
+    // Toggled back, the core's message and the status follow the units (they kept lb).
+    await page.getByTestId('unit-toggle').click();
+    assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', /0\.01 kg and 50000 kg \(got -2\.26796 kg\)/);
+    assert.match(await statusText(page), /^error: .*\(got -2\.26796 kg\)/, await statusText(page));
+
+    // The page's refusal follows a unit toggle too: its range in lb.
+    await payload.fill('abc');
+    await payload.press('Enter');
+    await page.waitForFunction(() => /not a number/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), undefined, { timeout: 5000 });
+    await page.getByTestId('unit-toggle').click();
+    assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', /0\.022046226 and 110231\.13 lb/);
+    assert.match(await statusText(page), /^error: .*load\.payload_mass_kg.*0\.022046226 and 110231\.13 lb/, await statusText(page));
+    assert.equal(await payload.inputValue(), 'abc', 'the refused text stays in the box');
+    count = await runCount(page);
+    await payload.fill('1763.6981');
+    await payload.press('Enter');
+    assert.match(await waitCountedRun(page, count), /^ready/);
+
+    // A refused table cell keeps its text and its refusal over a unit toggle
+    // (the table is drawn again in the new units), with the range it takes.
+    count = await runCount(page);
+    await page.getByRole('button', { name: 'Add ballast drop' }).click();
+    await waitCountedRun(page, count);
+    const rate = page.locator('input[name="controls[0].rate_kgps"]');
+    await rate.fill('fast');
+    await rate.press('Enter');
+    const rateError = page.locator('[data-error-for="controls[0].rate_kgps"]');
+    assert.match((await rateError.textContent()) ?? '', /not a number: enter a number between 0 and 2204\.6226 lb\/s/);
+    await page.getByTestId('unit-toggle').click();
+    assert.equal(await rate.inputValue(), 'fast', 'the refused cell keeps its text');
+    assert.match((await rateError.textContent()) ?? '', /between 0 and 1000 kg\/s/);
+    assert.match(await statusText(page), /^error: .*controls\[0\]\.rate_kgps/, await statusText(page));
+    assert.ok(await stale(page), 'still stale after the toggle');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -1,6 +1,7 @@
 // The sun's position at release comes from the release time or from the hour
 // angle with the declination. Clearing the one in use is an error that names
 // it; it once flew silently at GHA 0 (noon at Greenwich), declination 0.
+// Switching to the angles starts from those of the release time.
 import { assertNoProblems, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'sun-position';
@@ -28,11 +29,19 @@ export async function run({ browser, baseUrl, assert }) {
     await time.press('Enter');
     await waitStatus(page, /^ready/);
 
-    // By the angles: clearing the hour angle keeps the pair in view and names it.
+    // Switching to the angles fills them from the release time just flown,
+    // so the flight stays the same (it once started at GHA 0, declination 0).
+    const flight = (text) => text.replace(/ \(\d+ ms\)$/, '');
+    const byTime = flight(await statusText(page));
     count = await runCount(page);
     const sun = page.locator('select[name="sun_position"]');
     await sun.selectOption('hour_angle');
-    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.equal(flight(await waitRunAfter(page, count)), byTime);
+    const angles = await Promise.all(['greenwich_hour_angle_deg', 'declination_deg'].map(
+      (name) => page.locator(`input[name="launch.${name}"]`).inputValue().then(Number)));
+    assert.ok(angles[0] > 0 && angles[0] < 360 && angles[1] !== 0, `angles of the release time: ${angles}`);
+
+    // By the angles: clearing the hour angle keeps the pair in view and names it.
     for (const [field, value] of [['launch.greenwich_hour_angle_deg', '45'], ['launch.declination_deg', '3']]) {
       count = await runCount(page);
       await page.locator(`input[name="${field}"]`).fill(value);

@@ -22,6 +22,8 @@ export function numberCell(
   units: UnitSystem,
   commit: (si: number) => void,
   register: Register,
+  // The core's allowed range in SI, for the page's message on a refused value.
+  range?: readonly [number, number],
 ): HTMLElement {
   const id = uniqueId('cell');
   const symbol = unit(quantity, units).symbol;
@@ -37,7 +39,7 @@ export function numberCell(
   const error = h('span', { class: 'field-error', 'data-error-for': path, id: `${id}-error`, role: 'alert' });
   input.addEventListener('change', () => {
     const read = readNumber(input.value);
-    const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity }, units) ?? 'not a number');
+    const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity, range }, units) ?? 'not a number');
     const wasRefused = error.dataset.source === 'page';
     if (problem !== null) {
       error.textContent = problem;
@@ -52,7 +54,7 @@ export function numberCell(
     if (wasRefused) input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
     if (read.kind === 'number') commit(fromDisplay(quantity, read.value, units));
   });
-  register({ field: { kind: 'number', path, label, quantity }, input, error });
+  register({ field: { kind: 'number', path, label, quantity, range }, input, error });
   return h(
     'td',
     { class: 'field' },
@@ -84,11 +86,29 @@ export function headerRow(...labels: string[]): HTMLTableRowElement {
   return h('tr', {}, ...labels.map((label) => h('th', { scope: 'col' }, label)));
 }
 
-// Re-renders inside root and gives the focus back to the input of the same name.
+// Re-renders inside root and gives the focus back to the input of the same
+// name. While the same inputs come back (a unit toggle, an edit of another
+// cell), a value the page refused keeps its text and is checked again, in
+// the units now shown; a row added or removed drops it, as the edit re-runs.
 export function keepFocus(root: HTMLElement, render: () => void): void {
   const active = document.activeElement;
   const name = active instanceof HTMLInputElement || active instanceof HTMLSelectElement ? active.name : '';
   const inside = active !== null && root.contains(active);
+  const names = () => [...root.querySelectorAll<HTMLInputElement | HTMLSelectElement>('input[name], select[name]')].map((e) => e.name).join('\n');
+  const before = names();
+  const refused = new Map<string, string>();
+  for (const slot of root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
+    const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(slot.dataset.errorFor ?? '')}"]`);
+    if (input && slot.textContent) refused.set(input.name, input.value);
+  }
   render();
+  if (refused.size && names() === before) {
+    for (const [path, text] of refused) {
+      const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(path)}"]`);
+      if (!input) continue;
+      input.value = text;
+      input.dispatchEvent(new Event('change'));
+    }
+  }
   if (inside && name) root.querySelector<HTMLElement>(`[name="${CSS.escape(name)}"]`)?.focus();
 }

@@ -14,7 +14,7 @@ import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding 
 import type { UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { byTestId, h, message } from './dom';
-import { ScenarioForm, type PageError } from './form';
+import { ScenarioForm, type FieldError, type PageError } from './form';
 import { clone, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
@@ -36,6 +36,8 @@ export class App {
   private readonly undo: Snapshot[] = [];
   private run: SimulationSuccess | null = null;
   private comparison: Comparison | null = null;
+  // The core's refusal of the last run, if it refused it.
+  private failure: FieldError | null = null;
   private before: { time_s: Float64Array; altitude_m: Float64Array; rmse: number | null } | null = null;
   private seq = 0;
   // The scenario and measurement's revision; analyses carry the one they ran for.
@@ -108,7 +110,7 @@ export class App {
       this.units = this.units === 'si' ? 'imperial' : 'si';
       this.showUnits();
       this.redraw();
-      if (this.run) this.status.reword(`${this.describe(this.run)} (${this.compute_ms.toFixed(0)} ms)`);
+      this.rewordStatus();
       this.persist();
     });
     byTestId('undo').addEventListener('click', () => this.popUndo());
@@ -241,9 +243,8 @@ export class App {
       if (!result.ok) {
         this.form.showErrors([result.error]);
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.listWarnings([result.error.message]);
-        const refused = this.form.pageErrors();
-        const said = this.form.inDisplayUnits(result.error);
-        this.status.error(refused.length ? `${refusedText(refused)}; ${said}` : said);
+        this.failure = result.error;
+        this.status.error(this.failureText(result.error));
         document.body.classList.add('stale');
         // Saved as entered, error and all: a reload must not drop a
         // measurement uploaded meanwhile, nor revert the user's values.
@@ -263,7 +264,9 @@ export class App {
       // Inputs left alone while they showed the core's message take the scenario's values again.
       this.form.show(scenario, this.units);
       this.run = result;
+      this.failure = null;
       this.runFreeLift = freeLiftOf(scenario);
+      this.form.rememberSun(scenario, result.summary.sun_at_release);
       this.comparison = comparison;
       this.analysis.enable(measured !== null);
       this.redraw();
@@ -275,6 +278,7 @@ export class App {
       this.persist();
     } catch (error) {
       if (seq !== this.seq) return;
+      this.failure = null;
       if (error instanceof CancelledError) this.status.error('cancelled; change a value to run again');
       else this.status.error(message(error));
     }
@@ -295,6 +299,22 @@ export class App {
     this.form.show(this.scenario, this.units);
   }
 
+  // The core's refusal of the last run, with the page's own refusals first.
+  private failureText(error: FieldError): string {
+    const refused = this.form.pageErrors();
+    const said = this.form.inDisplayUnits(error);
+    return refused.length ? `${refusedText(refused)}; ${said}` : said;
+  }
+
+  // The last outcome in the units now shown: a flight, the core's refusal,
+  // or the page's; a cancel or a crash keeps its words.
+  private rewordStatus(): void {
+    const refused = this.form.pageErrors();
+    if (this.failure) this.status.reword(this.failureText(this.failure), 'error');
+    else if (refused.length) this.status.reword(refusedText(refused), 'error');
+    else if (this.run) this.status.reword(`${this.describe(this.run)} (${this.compute_ms.toFixed(0)} ms)`);
+  }
+
   private describe(run: SimulationSuccess): string {
     return describeSummary(run.summary, this.units, this.runFreeLift);
   }
@@ -304,6 +324,8 @@ export class App {
     const refused = this.form.pageErrors();
     if (refused.length) {
       document.body.classList.add('stale');
+      // The status names the refusal alone now, and so does its rewording.
+      this.failure = null;
       this.status.invalid(refusedText(refused));
     } else void this.rerun();
   }

@@ -6,6 +6,9 @@ import { button, h } from './dom';
 import { choiceCell, headerRow, keepFocus, numberCell, type Register } from './cells';
 import type { Edit } from './form';
 
+// The core's limit on flight times (max_stop_time_s in simulation.hpp): 30 days.
+const maxStopTime_s = 30 * 86400;
+
 export interface Control {
   kind: 'ballast' | 'valve';
   at_time_s?: number;
@@ -113,7 +116,7 @@ export class ControlsEditor {
       choiceCell(`${p}.trigger`, `Control ${i + 1} trigger`, [['time', 'time'], ['altitude', 'altitude']], byAltitude ? 'altitude' : 'time', (v) => this.change(i, retrigger(control, v as 'time' | 'altitude')), r),
       byAltitude
         ? numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r)
-        : numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r),
+        : numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r, [0, maxStopTime_s]),
       byAltitude
         ? choiceCell(`${p}.when`, `Control ${i + 1} when`, [['ascending', 'rising'], ['descending', 'falling']], control.when ?? 'ascending', (v) => this.change(i, { ...control, when: v as Control['when'] }), r)
         : h('td', {}, '—'),
@@ -121,7 +124,7 @@ export class ControlsEditor {
     if (control.kind === 'ballast') {
       cells.push(
         numberCell(`${p}.mass_kg`, `Control ${i + 1} mass`, 'mass', control.mass_kg ?? 0, this.units, (v) => this.change(i, { ...control, mass_kg: v }), r),
-        numberCell(`${p}.rate_kgps`, `Control ${i + 1} rate`, 'mass_rate', control.rate_kgps ?? 0, this.units, (v) => this.change(i, { ...control, rate_kgps: v }), r),
+        numberCell(`${p}.rate_kgps`, `Control ${i + 1} rate`, 'mass_rate', control.rate_kgps ?? 0, this.units, (v) => this.change(i, { ...control, rate_kgps: v }), r, [0, 1000]),
       );
     } else {
       cells.push(

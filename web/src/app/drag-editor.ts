@@ -75,13 +75,13 @@ export class DragEditor {
     if (drag.kind === 'sphere') return [h('p', { class: 'hint' }, 'CD of a smooth sphere as a function of Re.')];
     if (drag.kind === 'constant') {
       const row = h('table', { class: 'rows' }, h('tbody', {}, h('tr', {}, h('th', { scope: 'row' }, 'CD'),
-        numberCell('model.drag.drag_coefficient', 'Drag coefficient', 'dimensionless', drag.drag_coefficient, 'si', (v) => this.edit('model.drag', { kind: 'constant', drag_coefficient: v }), this.register))));
+        numberCell('model.drag.drag_coefficient', 'Drag coefficient', 'dimensionless', drag.drag_coefficient, 'si', (v) => this.edit('model.drag', { kind: 'constant', drag_coefficient: v }), this.register, [0, 10]))));
       return [row];
     }
     const body = h('tbody');
     drag.terms.forEach((term, i) => {
       const cells = termKeys.map((key, k) =>
-        numberCell(`model.drag.terms[${i}].${key}`, `Term ${i + 1} ${termLabels[k]}`, 'dimensionless', term[key] ?? 0, 'si', (v) => this.setTerm(i, key, v), this.register),
+        numberCell(`model.drag.terms[${i}].${key}`, `Term ${i + 1} ${termLabels[k]}`, 'dimensionless', term[key] ?? 0, 'si', (v) => this.setTerm(i, key, v), this.register, key === 'coefficient' ? [-1e6, 1e6] : undefined),
       );
       const remove = button('Remove', () => this.setTerms(drag.terms.filter((_, j) => j !== i)), { 'aria-label': `Remove drag term ${i + 1}`, disabled: drag.terms.length <= 1 });
       body.append(h('tr', {}, ...cells, h('td', {}, remove)));

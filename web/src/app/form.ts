@@ -33,6 +33,7 @@ export class ScenarioForm {
   private readonly unitSlots = new Map<string, HTMLElement>();
   private readonly labels = new Map<string, string>();
   private coreLines: string[] = [];
+  private coreErrors: FieldError[] = [];
   private readonly controls: ControlsEditor;
   private readonly drag: DragEditor;
   private readonly effects: EffectsList;
@@ -40,6 +41,8 @@ export class ScenarioForm {
   private scenario: ScenarioDocument | null = null;
   private sun: HTMLSelectElement | null = null;
   private lastTime = '2026-09-15T20:40:00Z';
+  // The sun's angles at the last run's release time, for the switch to angles.
+  private sunAtTime: { time_utc: string; greenwich_hour_angle_deg: number; declination_deg: number } | null = null;
 
   constructor(
     private readonly root: HTMLElement,
@@ -86,6 +89,7 @@ export class ScenarioForm {
     const shownUnits = this.units;
     this.scenario = scenario;
     this.units = units;
+    if (units !== shownUnits) this.rewordMessages();
     for (const [path, { field, input }] of this.inputs) {
       // A focused input being typed in keeps its text; one that still shows
       // the value it was committed with follows the scenario (an upload, a sounding).
@@ -125,15 +129,24 @@ export class ScenarioForm {
         delete launch.declination_deg;
         launch.time_utc = this.lastTime;
       } else {
+        // The angles of the release time just shown, so that the flight stays
+        // the same; 0 and 0 only when that time has not been flown.
+        const known = this.sunAtTime !== null && this.sunAtTime.time_utc === launch.time_utc ? this.sunAtTime : null;
         if (typeof launch.time_utc === 'string') this.lastTime = launch.time_utc;
         delete launch.time_utc;
-        launch.greenwich_hour_angle_deg = 0;
-        launch.declination_deg = 0;
+        launch.greenwich_hour_angle_deg = known ? roundAngle(known.greenwich_hour_angle_deg) : 0;
+        launch.declination_deg = known ? roundAngle(known.declination_deg) : 0;
       }
       this.edit('launch', launch);
     });
     this.sun = select;
     return h('div', { class: 'field field-choice' }, h('label', { for: id }, 'Sun position from'), select);
+  }
+
+  // A finished run's sun at release, kept when the scenario gave the time.
+  rememberSun(scenario: ScenarioDocument, sun: { greenwich_hour_angle_deg: number; declination_deg: number }): void {
+    const time = getPath(scenario, 'launch.time_utc');
+    if (typeof time === 'string') this.sunAtTime = { time_utc: time, ...sun };
   }
 
   private showSun(scenario: ScenarioDocument): void {
@@ -160,7 +173,8 @@ export class ScenarioForm {
     for (const error of errors) {
       const slot = this.slotFor(error.where);
       const text = this.inDisplayUnits(error);
-      if (slot) {
+      // A value the page refuses keeps its own message: the core's is about the value before.
+      if (slot && slot.dataset.source !== 'page') {
         slot.textContent = text;
         slot.dataset.source = 'core';
         slot.closest('.field')?.classList.add('invalid');
@@ -170,7 +184,21 @@ export class ScenarioForm {
       lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
     }
     this.coreLines = lines;
+    this.coreErrors = errors;
     this.renderSummary();
+  }
+
+  // After a unit toggle: the page's refusals and the core's messages in the
+  // units the fields show now (a range in lb, not the kg it was written in).
+  private rewordMessages(): void {
+    for (const [path, { field, input }] of this.inputs) {
+      const slot = this.errorSlots.get(path);
+      if (slot?.dataset.source !== 'page' || !(input instanceof HTMLInputElement)) continue;
+      const again = this.parse(field, input.value);
+      if (again instanceof Refused) slot.textContent = again.message;
+    }
+    if (this.coreErrors.length) this.showErrors(this.coreErrors);
+    else this.renderSummary();
   }
 
   // The values the page refuses now (not a number, out of range), in form order.
@@ -213,6 +241,7 @@ export class ScenarioForm {
       this.inputs.get(path)?.input.removeAttribute('aria-invalid');
     }
     this.coreLines = [];
+    this.coreErrors = [];
     this.renderSummary();
   }
 
@@ -355,4 +384,10 @@ function sameValue(current: unknown, next: unknown): boolean {
 export function unitLabel(field: NumberField, units: UnitSystem): string {
   const symbol = unit(field.quantity, units).symbol;
   return symbol ? `(${symbol})` : '';
+}
+
+// Angles to 0.0001° (the sun's hour angle moves that far in 0.024 s), so the
+// fields show a short number and the flight stays the one just shown.
+function roundAngle(deg: number): number {
+  return Math.round(deg * 1e4) / 1e4;
 }

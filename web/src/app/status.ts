@@ -51,12 +51,12 @@ export class RunStatus {
     if (run) this.counted(run);
   }
 
-  // The last run's outcome in new words (the units changed): shown now,
-  // unless a call is running, which shows it when it ends.
-  reword(text: string): void {
-    if (this.settled?.state !== 'ready') return;
-    this.settled = { text: `ready: ${text}`, state: 'ready' };
-    if (!this.element.classList.contains('busy')) this.set(this.settled.text, 'ready');
+  // The last run's outcome in new words (the units changed), if it was of
+  // this state: shown now, unless a call is running, which shows it when it ends.
+  reword(text: string, state: 'ready' | 'error' = 'ready'): void {
+    if (this.settled?.state !== state) return;
+    this.settled = { text: `${state}: ${text}`, state };
+    if (!this.element.classList.contains('busy')) this.set(this.settled.text, state);
   }
 
   // The form holds a value the page refuses: an error that names the field,
