@@ -40,6 +40,8 @@ async function uploadAndReload(page, file, unit, assert, what) {
   assert.equal(Number(await page.getByTestId('metric-points').textContent()) > 0, true);
   const restored = (await page.getByTestId('upload-log').textContent()) ?? '';
   assert.match(restored, new RegExp(`measurement \\(${points} points\\) was restored`), `${what}: "${restored}"`);
+  // The unit chosen for logs without one is kept too (it once fell back to "refuse").
+  if (unit) assert.equal(await page.getByTestId('altitude-unit').inputValue(), unit, `${what}: the altitude unit after the reload`);
   console.log(`  ${what}: ${points} points, hash ${hash.length} characters, RMSE ${before} m before and after the reload`);
 }
 

@@ -135,6 +135,10 @@ export class App {
       }
     });
     byTestId('clear-measured').addEventListener('click', () => this.replace(this.scenario, null));
+    const altitudeUnit = byTestId<HTMLSelectElement>('altitude-unit');
+    const savedUnit = this.persistence.preference('altitude-unit');
+    if (savedUnit === 'm' || savedUnit === 'ft') altitudeUnit.value = savedUnit;
+    altitudeUnit.addEventListener('change', () => this.persistence.setPreference('altitude-unit', altitudeUnit.value));
     byTestId('share-link').addEventListener('click', () => this.share());
   }
 

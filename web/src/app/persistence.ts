@@ -86,6 +86,20 @@ export class Persistence {
     return { measuredLost: state.measured !== undefined && !measuredIncluded && !stored };
   }
 
+  // A page preference kept in this browser only (not in the scenario or the
+  // link): the altitude unit for logs that name none.
+  preference(name: string): string | null {
+    return read(storage(), `${STATE_KEY}.${name}`);
+  }
+
+  setPreference(name: string, value: string): void {
+    try {
+      storage()?.setItem(`${STATE_KEY}.${name}`, value);
+    } catch {
+      // Storage full or disabled: the choice lasts until the page closes.
+    }
+  }
+
   link(state: PageState): { url: string; measuredIncluded: boolean } {
     const { hash, measuredIncluded } = encodeShare(state);
     return { url: `${window.location.origin}${window.location.pathname}${hash}`, measuredIncluded };
