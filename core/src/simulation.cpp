@@ -115,6 +115,9 @@ class FlightRun::Impl {
   struct PendingControl {
     const Control* control;
     bool fired;
+    // A command on the way down waits until the balloon has been above its
+    // altitude: below it at release, it would otherwise fire on the pad.
+    bool above = false;
   };
 
  public:
@@ -300,6 +303,7 @@ class FlightRun::Impl {
     StepMethod method;  // Dormand-Prince or Rodas4, for the slack balloon
     double storm_start;
     int storm_events;
+    std::vector<bool> above;
   };
 
   Progress progress() const {
@@ -308,15 +312,21 @@ class FlightRun::Impl {
                summary_,           ballast_target_,  valve_close_at_,         armed_after_,
                forced_direction_,  last_event_time_, last_event_id_,          released_,
                fast_,              window_started_,  finished_,               termination_,
-               integrator_.method(), storm_start_s_,  storm_events_};
-    for (const auto& c : controls_) p.fired.push_back(c.fired);
+               integrator_.method(), storm_start_s_,  storm_events_, {}};
+    for (const auto& c : controls_) {
+      p.fired.push_back(c.fired);
+      p.above.push_back(c.above);
+    }
     return p;
   }
 
   void restore(const Progress& p) {
     mode_ = p.mode;
     next_sample_ = p.next_sample;
-    for (std::size_t i = 0; i < controls_.size(); ++i) controls_[i].fired = p.fired[i];
+    for (std::size_t i = 0; i < controls_.size(); ++i) {
+      controls_[i].fired = p.fired[i];
+      controls_[i].above = p.above[i];
+    }
     events_.resize(p.events);
     trajectory_.truncate(p.rows);
     summary_ = p.summary;
@@ -589,8 +599,8 @@ class FlightRun::Impl {
       case TriggerId::ceiling: return y[kVelocity];
       case TriggerId::landed: return y[kAltitude] - tr.param;
       case TriggerId::control_base: {
-        const Control& c = *controls_[static_cast<std::size_t>(tr.id - static_cast<int>(TriggerId::control_base))].control;
-        return c.when_descending ? tr.param - y[kAltitude] : y[kAltitude] - tr.param;
+        const PendingControl& pc = controls_[static_cast<std::size_t>(tr.id - static_cast<int>(TriggerId::control_base))];
+        return pc.control->when_descending && pc.above ? tr.param - y[kAltitude] : y[kAltitude] - tr.param;
       }
     }
     return 0.0;
@@ -637,6 +647,11 @@ class FlightRun::Impl {
       case TriggerId::control_base: break;
     }
     PendingControl& pc = controls_[static_cast<std::size_t>(id - static_cast<int>(TriggerId::control_base))];
+    if (pc.control->when_descending && !pc.above) {
+      // Up through the altitude: from here the command waits for the way down.
+      pc.above = true;
+      return false;
+    }
     restart(t, y);
     start_control(pc, t);
     y = integrator_.y();

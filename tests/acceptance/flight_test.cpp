@@ -368,6 +368,44 @@ TEST(Controls, BallastDropPoursTheGivenMassAtTheGivenRate) {
   EXPECT_LT(*r.summary.time_to_float_s, *plain.summary.time_to_float_s - 30.0);
 }
 
+// A command on the way down through 25 km waits for the descent after sunset;
+// it once fired on the pad, where the balloon is below 25 km too.
+TEST(Controls, ACommandOnTheWayDownWaitsUntilTheBalloonComesDownThroughItsAltitude) {
+  Scenario s = default_scenario();
+  Control drop;
+  drop.kind = Control::Kind::ballast;
+  drop.at_altitude_m = 25000.0;
+  drop.when_descending = true;
+  drop.mass_kg = 100.0;
+  drop.rate_kgps = 0.5;
+  s.controls.push_back(drop);
+  Control valve;
+  valve.kind = Control::Kind::valve;
+  valve.at_altitude_m = 31000.0;
+  valve.when_descending = true;
+  valve.duration_s = 60.0;
+  s.controls.push_back(valve);
+  SimulationOptions o;
+  o.stop_time_s = 30000.0;
+  o.record = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  const auto first = [&](FlightEvent::Kind kind) {
+    return std::find_if(r.events.begin(), r.events.end(), [&](const FlightEvent& e) { return e.kind == kind; });
+  };
+  const auto ballast = first(FlightEvent::Kind::ballast_start);
+  const auto valve_open = first(FlightEvent::Kind::valve_open);
+  ASSERT_NE(ballast, r.events.end());
+  ASSERT_NE(valve_open, r.events.end());
+  ASSERT_TRUE(r.summary.time_to_float_s.has_value());
+  // Measured: the valve at 14,536 s as the float sinks through 31 km after
+  // sunset, the ballast at 16,717 s further down.
+  EXPECT_GT(valve_open->time_s, *r.summary.time_to_float_s);
+  EXPECT_GT(ballast->time_s, valve_open->time_s);
+  EXPECT_NEAR(valve_open->altitude_m, 31000.0, 0.01);
+  EXPECT_NEAR(ballast->altitude_m, 25000.0, 0.01);
+  EXPECT_NEAR(r.summary.ballast_used_kg, 100.0, 1e-6);
+}
+
 TEST(Controls, ABallastRateOutsideZeroTo1000KgPerSecondIsAnInputError) {
   // A negative rate was taken as the load's without a word; 1e30 kg/s ended
   // in "the integrator's step fell below 1e-07 s", which named no field.
