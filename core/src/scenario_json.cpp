@@ -146,10 +146,12 @@ void read_load(Node n, LoadSpec& l) {
 
 void read_launch(Node n, LaunchSpec& l) {
   l.site = n.text("site", "");
-  l.elevation_m = n.number("elevation_m", 0.0);
+  // Where the balloon goes up sets the ground, the sun and the albedo: no
+  // default (a missing block once launched from 0 m at 0°N 0°E).
+  l.elevation_m = n.number("elevation_m");
   l.pressure_Pa = n.optional_number("pressure_Pa");
-  l.latitude_deg = n.number("latitude_deg", 0.0);
-  l.longitude_deg = n.number("longitude_deg", 0.0);
+  l.latitude_deg = n.number("latitude_deg");
+  l.longitude_deg = n.number("longitude_deg");
   if (n.has("time_utc")) {
     l.time_utc = n.text("time_utc", "");
     if (n.has("greenwich_hour_angle_deg") || n.has("declination_deg"))
@@ -451,7 +453,8 @@ Scenario scenario_from_json(const json& document) {
   read_balloon(n.child("balloon"), s.balloon);
   if (!n.has("load")) throw InputError("load", "is required");
   read_load(n.child("load"), s.load);
-  if (n.has("launch")) read_launch(n.child("launch"), s.launch);
+  if (!n.has("launch")) throw InputError("launch", "is required (elevation_m, latitude_deg, longitude_deg, and time_utc or the sun's angles)");
+  read_launch(n.child("launch"), s.launch);
   if (n.has("atmosphere")) read_atmosphere(n.child("atmosphere"), s.atmosphere);
   s.model = n.has("model") ? read_model(n.child("model")) : calibrated_model();
   if (n.has("controls")) {

@@ -279,11 +279,31 @@ TEST(ScenarioJson, MissingRequiredFieldIsReportedWithItsPath) {
 
 TEST(ScenarioJson, MinimalDocumentGetsTheDefaults) {
   const Scenario s = scenario_from_json_text(
-      R"({"balloon": {"max_volume_m3": 100000, "film_thickness_m": 2.032e-5}, "load": {"payload_mass_kg": 500}})");
+      R"({"balloon": {"max_volume_m3": 100000, "film_thickness_m": 2.032e-5}, "load": {"payload_mass_kg": 500},
+          "launch": {"elevation_m": 1000, "latitude_deg": 34, "longitude_deg": -104, "time_utc": "2026-06-01T12:00:00Z"}})");
   EXPECT_EQ(s.balloon.max_volume_m3, 100000.0);
   EXPECT_EQ(s.load.ballast_mass_kg, 0.0);
   EXPECT_EQ(s.atmosphere.kind, AtmosphereSpec::Kind::us_standard_1962);
+  EXPECT_EQ(s.launch.ground_wind_mps, 0.0);
+  EXPECT_EQ(s.launch.stabilization_s, 0.0);
   expect_same_model(s.model, calibrated_model());  // new scenarios start from the calibrated preset
+}
+
+// Found by trying the CLI: without its launch block a scenario flew from 0 m
+// at 0°N 0°E, at GHA 0, and said nothing.
+TEST(ScenarioJson, TheLaunchSiteIsRequired) {
+  json d = document_of(default_scenario());
+  d.erase("launch");
+  InputError e = read_error(d);
+  EXPECT_EQ(e.where(), "launch");
+  EXPECT_NE(std::string(e.what()).find("is required"), std::string::npos) << e.what();
+  for (const char* key : {"elevation_m", "latitude_deg", "longitude_deg"}) {
+    d = document_of(default_scenario());
+    d["launch"].erase(key);
+    e = read_error(d);
+    EXPECT_EQ(e.where(), std::string("launch.") + key);
+    EXPECT_NE(std::string(e.what()).find("is required (a number)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScenarioJson, VersionAndFormatMismatch) {
