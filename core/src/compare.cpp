@@ -106,11 +106,15 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   for (std::size_t k = 0; k < n; ++k) c.altitude_error_m.push_back(c.model_altitude_m[k] - c.measured_altitude_m[k]);
 
   // Ascent rates: the same local regression on both altitude series, so the
-  // rate error is the derivative of the altitude error (unless measured directly).
-  c.model_rate_mps = smoothed_derivative(c.time_s, c.model_altitude_m, o.rate_half_window_s);
+  // rate error is the derivative of the altitude error. A rate measured
+  // directly is an instant's, and meets the model's own vertical velocity
+  // (the regression once smoothed the model's side only: 0.84 m/s rms
+  // against the model's own exact rates).
   if (!m.ascent_rate_mps.empty()) {
+    c.model_rate_mps = padded(tr.column(Channel::velocity_mps), n);
     for (std::size_t i : idx) c.measured_rate_mps.push_back(m.ascent_rate_mps[i]);
   } else {
+    c.model_rate_mps = smoothed_derivative(c.time_s, c.model_altitude_m, o.rate_half_window_s);
     c.measured_rate_mps = smoothed_derivative(c.time_s, c.measured_altitude_m, o.rate_half_window_s);
   }
   std::vector<double> rate_errors;
