@@ -64,6 +64,9 @@ export interface MeasuredParse {
   measured: MeasuredFlight;
   // "line N: ..." for every row that was skipped or merged.
   warnings: string[];
+  // How the times were placed: the release found on the ground, the clock
+  // counted from launch.time_utc, a ground far from the launch site's.
+  notes: string[];
   // Seconds removed from the record's clock so that time 0 is release.
   launch_offset_s: number;
   // The column the altitudes came from (altitude_m, altitude_ft, pressure_Pa, ...).

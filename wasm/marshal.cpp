@@ -337,6 +337,8 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
     const Atmosphere atmosphere = build_atmosphere(scenario);
     MeasuredReadOptions o;
     o.atmosphere = &atmosphere;
+    o.launch_elevation_m = scenario.launch.elevation_m;
+    if (scenario.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*scenario.launch.time_utc, "launch.time_utc");
     const json options = object_argument(options_value, "options");
     only_known(options, {"file_name", "altitude_unit", "altitude_column"});
     const auto text_option = [&](const char* key) {
@@ -352,6 +354,7 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
     const MeasuredReadReport report = read_measured_csv(text_argument(csv_text, name), name, o);
     ordered_json result = {{"measured", measured_to_json(report.flight)},
                            {"warnings", report.warnings},
+                           {"notes", report.notes},
                            {"launch_offset_s", report.launch_offset_s},
                            {"altitude_source", report.altitude_source}};
     return success("result", result);

@@ -188,8 +188,11 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
     }
     if (auto c = a.options.find("--altitude-column"); c != a.options.end()) o.altitude_column = c->second;
     o.atmosphere = &atmosphere;
+    o.launch_elevation_m = s.launch.elevation_m;
+    if (s.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*s.launch.time_utc, "launch.time_utc");
     const MeasuredReadReport report = read_measured_csv_file(it->second, o);
     for (const std::string& w : report.warnings) std::cerr << "ascent: " << it->second << ": " << w << '\n';
+    for (const std::string& n : report.notes) std::cerr << "ascent: " << it->second << ": note: " << n << '\n';
     return report.flight;
   }
   if (!s.measured)

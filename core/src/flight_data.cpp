@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "ascent/atmosphere.hpp"
@@ -16,6 +17,66 @@
 namespace ascent {
 
 namespace {
+
+// ISO timestamps this close to launch.time_utc count from it.
+constexpr double release_window_s = 12.0 * 3600.0;
+
+// Release in a record that sits on the ground before it (DATAFORM takes the
+// launch time from the flight log): the start of the first sustained climb,
+// where a line through its first airborne points meets the ground level.
+// GPS altitudes wander by ten metres or so on the pad (EOSS-323 jumps 33 m
+// for a few seconds), so the climb is one that passes 100 m above the lowest
+// of the first ten rows and stays above 50 m; it starts after the last row
+// within 30 m of that ground. The rows before must stay below 60 m and have
+// no trend (under 1 m/s), unlike a record that starts in the climb. Times in
+// seconds of the record's clock, sorted; nullopt when the record does not
+// start on the ground.
+struct Release {
+  double time_s;
+  double ground_altitude_m;
+};
+std::optional<Release> release_time(const std::vector<double>& t, const std::vector<double>& z) {
+  const std::size_t n = t.size();
+  if (n < 4) return std::nullopt;
+  const double base = *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, n)));
+  std::size_t climb = n;  // first row 100 m up, with the next three rows above 50 m
+  for (std::size_t k = 1; k < n && climb == n; ++k) {
+    if (!(z[k] > base + 100.0)) continue;
+    bool stays = true;
+    for (std::size_t j = k + 1; j < std::min(n, k + 4); ++j) stays = stays && z[j] > base + 50.0;
+    if (stays) climb = k;
+  }
+  if (climb == n) return std::nullopt;
+  std::size_t last_ground = climb;  // the last row within 30 m of the ground before the climb
+  while (last_ground > 0 && !(z[last_ground - 1] <= base + 30.0)) --last_ground;
+  if (last_ground < 2) return std::nullopt;  // fewer than two ground rows
+  --last_ground;
+  for (std::size_t j = 0; j <= last_ground; ++j)
+    if (z[j] > base + 60.0) return std::nullopt;  // not one stretch on the ground
+  // Least-squares line z = a + b t through rows [from, to].
+  const auto line = [&](std::size_t from, std::size_t to) {
+    double st = 0, sz = 0, stt = 0, stz = 0;
+    const double m = static_cast<double>(to - from + 1);
+    for (std::size_t j = from; j <= to; ++j) st += t[j], sz += z[j], stt += t[j] * t[j], stz += t[j] * z[j];
+    const double d = m * stt - st * st;
+    const double b = d > 0.0 ? (m * stz - st * sz) / d : 0.0;
+    return std::pair<double, double>{(sz - b * st) / m, b};
+  };
+  if (t[last_ground] > t[0] && std::abs(line(0, last_ground).second) >= 1.0) return std::nullopt;  // a climb, not the pad
+  std::vector<double> ground(z.begin() + static_cast<long>(last_ground >= 9 ? last_ground - 9 : 0),
+                             z.begin() + static_cast<long>(last_ground) + 1);
+  std::nth_element(ground.begin(), ground.begin() + static_cast<long>(ground.size() / 2), ground.end());
+  const double ground_z = ground[ground.size() / 2];
+  // The early climb: the airborne rows up to 100 m, and one more if that is a single row.
+  const std::size_t to = std::max(climb, std::min(n - 1, last_ground + 2));
+  const auto [a, b] = line(last_ground + 1, to);
+  double release = t[last_ground + 1];
+  // Across a gap of more than an hour (SHAB7V: four fixes, then 34 h of
+  // nothing) the ground rows say little of when the climb began: it is taken
+  // to start at the first row after the gap.
+  if (b > 0.0 && t[last_ground + 1] - t[last_ground] <= 3600.0) release = (ground_z - a) / b;
+  return Release{std::clamp(release, t[0], t[last_ground + 1]), ground_z};
+}
 
 std::string trim(std::string s) {
   const auto not_space = [](unsigned char c) { return !std::isspace(c) && c != '"' && c != '\''; };
@@ -207,6 +268,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     if (report.warnings.size() < 50) report.warnings.push_back("line " + std::to_string(ln) + ": " + what);
   };
   double t_origin = std::nan("");
+  bool clock_from_release = false;  // ISO timestamps counted from launch.time_utc
   double day_offset_s = 0.0;
   double previous_clock_s = 0.0;
   while (std::getline(in, line)) {
@@ -238,7 +300,20 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       } else {
         try {
           const double u = unix_seconds_from_iso8601(stamp, label);
-          if (std::isnan(t_origin)) t_origin = u;
+          if (std::isnan(t_origin)) {
+            t_origin = u;
+            if (options.release_unix_s) {
+              const double from_release_s = u - *options.release_unix_s;
+              if (std::abs(from_release_s) <= release_window_s) {
+                t_origin = *options.release_unix_s;
+                clock_from_release = true;
+              } else {
+                report.notes.push_back("the first timestamp (line " + std::to_string(line_number) + ") is " +
+                                       format_number(from_release_s / 3600.0) +
+                                       " h from launch.time_utc; times count from that row");
+              }
+            }
+          }
           r.t = u - t_origin;
         } catch (const InputError& e) {
           warn(line_number, e.what());
@@ -293,23 +368,35 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     clean.push_back(r);
   }
 
-  // Release: the last point on the ground before the first sustained climb.
   double offset = 0.0;
-  if (options.detect_release && clean.size() > 5) {
-    std::vector<double> ground;
-    for (std::size_t i = 0; i < std::min<std::size_t>(10, clean.size()); ++i) ground.push_back(clean[i].z);
-    const double base = *std::min_element(ground.begin(), ground.end());
-    if (clean.front().z - base < 50.0) {
-      for (std::size_t i = 0; i + 3 < clean.size(); ++i) {
-        const bool climbing = clean[i + 1].z > base + 10.0 && clean[i + 2].z > clean[i + 1].z &&
-                              clean[i + 3].z > clean[i + 2].z;
-        if (climbing) {
-          offset = clean[i].t;
-          clean.erase(clean.begin(), clean.begin() + static_cast<long>(i));
-          break;
-        }
-      }
+  std::optional<double> ground_m;  // the record's ground level, when it starts there
+  if (options.detect_release) {
+    std::vector<double> t, z;
+    for (const Row& r : clean) t.push_back(r.t), z.push_back(r.z);
+    if (const std::optional<Release> release = release_time(t, z)) {
+      offset = release->time_s;
+      ground_m = release->ground_altitude_m;
+      const auto first_kept = std::find_if(clean.begin(), clean.end(), [&](const Row& r) { return r.t >= offset; });
+      const double ground_s = offset - clean.front().t;
+      clean.erase(clean.begin(), first_kept);
+      report.notes.push_back("release found at " + format_number(offset) + " s of the record's clock, " +
+                             format_number(ground_s) + " s after its first row, on the ground; times count from it" +
+                             (clock_from_release ? " (" + format_number(offset) + " s after launch.time_utc)" : ""));
     }
+  }
+  if (clock_from_release && offset == 0.0) report.notes.push_back("times count from launch.time_utc");
+  if (options.launch_elevation_m && !clean.empty()) {
+    const double site_m = *options.launch_elevation_m;
+    if (ground_m && std::abs(*ground_m - site_m) > 100.0)
+      report.notes.push_back("the record's ground is at " + format_number(*ground_m) + " m, " +
+                             format_number(std::abs(*ground_m - site_m)) + " m " +
+                             (*ground_m > site_m ? "above" : "below") + " launch.elevation_m (" +
+                             format_number(site_m) + " m): is it the same site?");
+    else if (!ground_m && clean.front().z > site_m + 100.0)
+      report.notes.push_back("the record starts at " + format_number(clean.front().z) + " m, " +
+                             format_number(clean.front().z - site_m) +
+                             " m above launch.elevation_m, with no time on the ground: it is taken to start "
+                             "after release, at its first time (" + format_number(clean.front().t) + " s)");
   }
   report.launch_offset_s = offset;
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include "ascent/drag_regression.hpp"
 #include "ascent/error.hpp"
 #include "ascent/flight_data.hpp"
+#include "ascent/sun.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
 
@@ -56,6 +58,70 @@ TEST(MeasuredCsv, FindsReleaseInARecordThatStartsOnTheGround) {
   EXPECT_NEAR(r.launch_offset_s, 200.0, 10.0);
   EXPECT_NEAR(r.flight.time_s.front(), 0.0, 1e-9);
   EXPECT_NEAR(r.flight.altitude_m.front(), 1250.0, 1e-9);
+}
+
+// A 1 Hz pad log with GPS wander (about 10 m, and one 33 m jump for a few
+// seconds, as EOSS-323 has): release is the start of the sustained climb, not
+// the first three rising rows on the pad (which once put t = 0 minutes early).
+TEST(MeasuredCsv, FindsReleaseAtTheSustainedClimbDespiteGpsWanderOnThePad) {
+  std::string csv = "time_s,altitude_m\n";
+  unsigned seed = 11;
+  const auto wander = [&] { return (static_cast<double>((seed = seed * 1103515245u + 12345u) >> 16 & 0x7fff) / 32767.0 - 0.5) * 20.0; };
+  for (int i = 0; i < 1500; ++i) {
+    const double t = i;
+    double z = 1600.0 + wander();
+    if (t >= 300.0 && t < 304.0) z += 33.0;
+    if (t > 700.0) z = 1600.0 + 5.0 * (t - 700.0) + wander() * 0.2;
+    csv += std::to_string(t) + "," + std::to_string(z) + "\n";
+  }
+  const MeasuredReadReport r = read_measured_csv(csv, "pad.csv");
+  EXPECT_NEAR(r.launch_offset_s, 700.0, 3.0);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("release found at"), std::string::npos) << r.notes.front();
+  EXPECT_GE(r.flight.time_s.front(), 0.0);
+  EXPECT_LT(r.flight.time_s.front(), 1.0);
+}
+
+// A record that starts in the climb, after release, keeps its times: they are
+// seconds from release (it was once shifted to start at t = 0).
+TEST(MeasuredCsv, ARecordThatStartsInTheClimbKeepsItsTimes) {
+  for (const double step_s : {1.0, 300.0}) {
+    std::string csv = "time_s,altitude_m\n";
+    for (double t = 1200.0; t <= 4800.0; t += step_s) csv += std::to_string(t) + "," + std::to_string(1260.0 + 4.0 * t) + "\n";
+    MeasuredReadOptions o;
+    o.launch_elevation_m = 1260.0;
+    const MeasuredReadReport r = read_measured_csv(csv, "late.csv", o);
+    EXPECT_EQ(r.launch_offset_s, 0.0) << step_s;
+    EXPECT_EQ(r.flight.time_s.front(), 1200.0) << step_s;
+    ASSERT_EQ(r.notes.size(), 1u) << step_s;
+    EXPECT_NE(r.notes[0].find("4800 m above launch.elevation_m, with no time on the ground"), std::string::npos) << r.notes[0];
+  }
+}
+
+// Timestamps count from launch.time_utc when they start within 12 h of it: a
+// record from 20 min after release keeps its place, and one that sits on the
+// pad until 2 min after the planned time has release found there.
+TEST(MeasuredCsv, TimestampsNearTheLaunchTimeCountFromIt) {
+  const double launch = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  const auto record = [&](double from_s, double to_s, double release_s) {
+    std::string csv = "time_utc,altitude_m\n";
+    for (double t = from_s; t <= to_s; t += 10.0)
+      csv += iso8601_from_unix_seconds(launch + t) + "," + std::to_string(1260.0 + 5.0 * std::max(0.0, t - release_s)) + "\n";
+    return csv;
+  };
+  MeasuredReadOptions o;
+  o.release_unix_s = launch;
+  const MeasuredReadReport late = read_measured_csv(record(1200.0, 4800.0, 0.0), "late.csv", o);
+  EXPECT_NEAR(late.flight.time_s.front(), 1200.0, 1e-6);
+  EXPECT_EQ(late.launch_offset_s, 0.0);
+  const MeasuredReadReport pad = read_measured_csv(record(-600.0, 3600.0, 120.0), "pad.csv", o);
+  EXPECT_NEAR(pad.launch_offset_s, 120.0, 1e-6);
+  EXPECT_NEAR(pad.flight.time_s.front(), 0.0, 1e-6);
+  ASSERT_FALSE(pad.notes.empty());
+  EXPECT_NE(pad.notes.front().find("(120 s after launch.time_utc)"), std::string::npos) << pad.notes.front();
+  // A day away from the launch time, the first row is the clock's zero, as before.
+  o.release_unix_s = launch - 86400.0;
+  EXPECT_NEAR(read_measured_csv(record(1200.0, 4800.0, 0.0), "other-day.csv", o).flight.time_s.front(), 0.0, 1e-6);
 }
 
 TEST(MeasuredCsv, TurnsPressuresIntoAltitudesInTheFlightsAtmosphere) {
@@ -155,7 +221,14 @@ TEST(MeasuredCsv, ReadsPublishedFlightLogs) {
     }
     EXPECT_GE(top, log.lowest_top_m) << log.path;
     EXPECT_LE(top, log.highest_top_m) << log.path;
-    EXPECT_NEAR(r.flight.time_s.front(), 0.0, 1e-9) << log.path;
+    // Release falls between two rows (1 Hz here), where the climb's line meets the ground.
+    EXPECT_GE(r.flight.time_s.front(), 0.0) << log.path;
+    EXPECT_LT(r.flight.time_s.front(), 1.5) << log.path;
+    if (log.path.find("EOSS-322") != std::string::npos) {
+      // Found at 886 s: the log sits on the pad for nearly 15 minutes (the
+      // first three rising rows of the pad's GPS wander once gave 17 s).
+      EXPECT_NEAR(r.launch_offset_s, 886.4, 1.0);
+    }
   }
   if (read == 0) GTEST_SKIP() << "no published flight logs under " << dir;
 }
@@ -187,6 +260,25 @@ TEST(Measured, ComparisonBreaksTheErrorDownAndFindsWhereItExceedsTheNoise) {
   const Comparison self = compare_flight(FlightModel(s), test::synthesize(s, 5.0, 6));
   EXPECT_LT(self.metrics.rmse_altitude_m, 6.0);
   EXPECT_LT(std::abs(*self.metrics.time_to_float_error_s), 120.0);
+}
+
+// A measured ascent rate is an instant's, and meets the model's vertical
+// velocity: the model's own rates every 300 s once gave 0.84 m/s rms, the
+// regression having smoothed the model's side alone.
+TEST(Measured, AMeasuredAscentRateMeetsTheModelsOwnVelocity) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 10800.0;
+  SimulationOptions o;
+  o.sample_interval_s = 300.0;
+  o.include_prelaunch = false;
+  const SimulationResult truth = simulate(FlightModel(s), o);
+  MeasuredFlight m;
+  m.time_s = truth.trajectory.column(Channel::time_s);
+  m.altitude_m = truth.trajectory.column(Channel::altitude_m);
+  m.ascent_rate_mps = truth.trajectory.column(Channel::velocity_mps);
+  const Comparison c = compare_flight(FlightModel(s), m);
+  EXPECT_LT(c.metrics.rmse_altitude_m, 1e-6);
+  EXPECT_LT(c.metrics.rmse_ascent_rate_mps, 1e-6);  // 2.7e-5 m/s through a CSV with rates to 0.1 mm/s
 }
 
 TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {

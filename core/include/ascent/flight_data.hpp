@@ -4,6 +4,7 @@
 // record, and a noise-robust ascent rate.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,22 @@ class Atmosphere;
 struct MeasuredReadReport {
   MeasuredFlight flight;
   std::vector<std::string> warnings;  // "line 17: ..." for rows that were skipped or merged
+  std::vector<std::string> notes;     // how the times were placed: the release found, the clock used
   double launch_offset_s = 0.0;       // subtracted from the file's times so that release is t = 0
   std::string altitude_source;        // "altitude_m", "altitude_ft", "pressure" ...
 };
 
 struct MeasuredReadOptions {
-  // When the file's clock does not start at release, find release as the
-  // first rise above the first altitude and shift the times.
+  // When the record sits on the ground before its first sustained climb,
+  // find release there and count the times from it.
   bool detect_release = true;
+  // The launch site's elevation, if known: a record that starts well above
+  // it started after release, and a note says so.
+  std::optional<double> launch_elevation_m;
+  // The scenario's release instant (launch.time_utc), if it has one: ISO 8601
+  // timestamps that start within 12 h of it count from it, so that a record
+  // which starts after release keeps its place in the flight.
+  std::optional<double> release_unix_s;
   // Atmosphere used to turn pressures into altitudes when no altitude column exists.
   const Atmosphere* atmosphere = nullptr;
   // For logs whose altitude column carries no unit ("altitude", "alt",

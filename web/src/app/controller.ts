@@ -175,7 +175,7 @@ export class App {
     });
     const name = sounding.file_name ? `${sounding.file_name}: ` : '';
     const lines = [
-      `${name}sounding: ${sounding.levels.length} levels (${sounding.format})${warnings.length ? `, ${warnings.length} lines skipped` : ''}`,
+      `${name}sounding: ${sounding.levels.length} levels (${sounding.format})${warnings.length ? `, ${warnings.length} warning${warnings.length === 1 ? '' : 's'}` : ''}`,
       ...notes,
       ...(changes.length
         ? changes.map((c) => `the sounding changed ${describeLaunchChange(c)}`)

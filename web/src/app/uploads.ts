@@ -122,8 +122,12 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       measured = result.result.measured;
       changed = true;
-      const warnings = result.result.warnings;
-      lines.push(`${item.name}: ${measured.time_s.length} measured points${warnings.length ? `, ${warnings.length} lines skipped` : ''}`, ...warnings.slice(0, 20));
+      const { warnings, notes } = result.result;
+      lines.push(
+        `${item.name}: ${measured.time_s.length} measured points${warnings.length ? `, ${warnings.length} lines skipped or merged` : ''}`,
+        ...notes.map((note) => `${item.name}: ${note}`),
+        ...warnings.slice(0, 20),
+      );
     }
   }
   if (changed) target.replace(scenario, measured);
