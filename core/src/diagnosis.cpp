@@ -12,6 +12,8 @@ namespace ascent {
 
 namespace {
 
+// LM runs from this many of an effect's best starting points.
+constexpr std::size_t fits_from_starts = 3;
 
 std::string fixed(double v, int digits) {
   char buffer[64];
@@ -128,23 +130,31 @@ class Diagnoser {
     return d;
   }
 
-  // The best of the nominal start and the effect's own starting points, then LM from it.
+  // From the nominal start, or from the best few of the effect's own starting
+  // points: LM from each, and the best fit. One start was not enough for a
+  // vertical wind of 1 m/s and 30 min, whose best grid point (at 0.3 m/s)
+  // lay in the valley of a 62 min wave: 157 m left where the truth gives 9.8 m.
   EffectDiagnosis fit_single(const Effect& e, double rss_before, std::size_t n) {
     const Candidate c = candidate_of({&e}, nominal_);
-    std::vector<double> best;
-    for (const EffectParameter& q : c.params) best.push_back(q.nominal);
+    std::vector<double> nominal;
+    for (const EffectParameter& q : c.params) nominal.push_back(q.nominal);
     const std::vector<std::vector<double>> starts = e.starting_points(nominal_);
-    if (!starts.empty()) {
-      double best_rss = std::numeric_limits<double>::infinity();
-      std::vector<double> r;
-      for (const auto& s : starts) {
-        if (residuals(c, s, r) && sum_of_squares(r) < best_rss) {
-          best_rss = sum_of_squares(r);
-          best = s;
-        }
-      }
+    if (starts.empty()) return fit(c, nominal, rss_before, n);
+    std::vector<std::pair<double, std::size_t>> ranked;
+    std::vector<double> r;
+    for (std::size_t i = 0; i < starts.size(); ++i)
+      if (residuals(c, starts[i], r)) ranked.push_back({sum_of_squares(r), i});
+    if (ranked.empty()) return fit(c, nominal, rss_before, n);
+    const std::size_t tries = std::min<std::size_t>(fits_from_starts, ranked.size());
+    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(tries), ranked.end());
+    const int before = simulations_;
+    EffectDiagnosis best = fit(c, starts[ranked[0].second], rss_before, n);
+    for (std::size_t k = 1; k < tries; ++k) {
+      EffectDiagnosis d = fit(c, starts[ranked[k].second], rss_before, n);
+      if (d.rmse_after_m < best.rmse_after_m) best = std::move(d);
     }
-    return fit(c, best, rss_before, n);
+    best.simulations = simulations_ - before;
+    return best;
   }
 
   Diagnosis run() {

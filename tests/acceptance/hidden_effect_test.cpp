@@ -87,7 +87,11 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"free_lift", "free_lift", {{"free_lift_change", -0.03}}},
                       SyntheticCase{"gas_leak", "gas_leak", {{"leak_fraction_per_hour", 0.02}}},
                       SyntheticCase{"vertical_air_motion", "vertical_air_motion",
-                                    {{"amplitude_mps", 0.8}, {"period_s", 900.0}, {"phase_rad", 0.5}}}),
+                                    {{"amplitude_mps", 0.8}, {"period_s", 900.0}, {"phase_rad", 0.5}}},
+                      // Found by trying the CLI: LM from the single best start ended in a 62 min
+                      // wave of 0.33 m/s (157 m left), ranked 19th.
+                      SyntheticCase{"vertical_air_motion_30_min", "vertical_air_motion",
+                                    {{"amplitude_mps", 1.0}, {"period_s", 1800.0}, {"phase_rad", 0.5}}}),
     [](const ::testing::TestParamInfo<SyntheticCase>& info) { return std::string(info.param.name); });
 
 // The oracle's case (a) night flight, the first 90 minutes (the ascent, where
