@@ -96,6 +96,46 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
+// The options each command reads: any other is an error, not ignored (a
+// script that passes --until to compare must learn that it has no effect).
+void check_options(const Arguments& a) {
+  const std::vector<std::string> model = {"--rfv", "--cmv", "--gaf", "--agas"};
+  const std::vector<std::string> measured = {"--measured", "--altitude-unit", "--altitude-column"};
+  const auto join = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  const std::map<std::string, std::vector<std::string>> allowed = {
+      {"simulate", join(model, {"--until", "--out", "--json"})},
+      {"compare", join(join(model, measured), {"--noise", "--json"})},
+      {"invert-drag", join(join(model, measured), {"--json"})},
+      {"diagnose", join(join(model, measured), {"--noise", "--effects", "--apply", "--out", "--json"})},
+      {"synthesize", join(model, {"--effect", "--noise", "--interval", "--until", "--seed", "--out"})},
+      {"effects", join(model, {"--json"})},
+      {"convert", join(model, {"--to"})},
+      {"example", {"--to"}},
+  };
+  const auto it = allowed.find(a.command);
+  if (it == allowed.end()) return;  // an unknown command is reported as such
+  const auto takes = [&](const std::string& option) {
+    return std::find(it->second.begin(), it->second.end(), option) != it->second.end();
+  };
+  const auto refuse = [&](const std::string& option) {
+    std::string list;
+    for (const std::string& o : it->second) list += (list.empty() ? "" : ", ") + o;
+    throw InputError(option, "is not an option of " + a.command + " (it takes " + list + ")");
+  };
+  for (const auto& [option, value] : a.options)
+    if (!takes(option)) refuse(option);
+  if (a.json && !takes("--json")) refuse("--json");
+  if (a.positional.size() > 1)
+    throw InputError(a.positional[1], "is a second FILE: " + a.command + " reads one");
+  if (a.command == "diagnose" && a.options.count("--out") && !a.options.count("--apply"))
+    throw InputError("--out", "writes the scenario with an effect added: give --apply ID with it");
+  if (a.command == "simulate" && a.json && a.options.count("--out") && a.options.at("--out") == "-")
+    throw InputError("--out", "\"-\" and --json would both write to standard output: give --out a file");
+}
+
 std::string read_all(std::istream& in) {
   std::stringstream s;
   s << in.rdbuf();
@@ -216,8 +256,10 @@ std::optional<double> noise_option(const Arguments& a) {
   const std::string& text = a.options.at("--noise");
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(v > 0.0))
-    throw InputError("--noise", "must be a positive number of metres (got \"" + text + "\")");
+  // Up to 10 km: a noisier altitude record says nothing (1e300 wrote
+  // 300-digit altitudes that no reader takes).
+  if (end == text.c_str() || *end != '\0' || !(v > 0.0) || !(v <= 10000.0))
+    throw InputError("--noise", "must be a number of metres above 0 and at most 10000 (got \"" + text + "\")");
   return v;
 }
 
@@ -420,6 +462,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const Arguments a = parse(argc, argv);
+    check_options(a);
     if (a.command == "simulate") return simulate_command(a);
     if (a.command == "convert") return convert_command(a);
     if (a.command == "compare") return compare_command(a);

@@ -247,4 +247,28 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
+// An option the command does not read was once ignored without a word.
+TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
+  const struct {
+    std::string args;
+    std::string named;
+  } cases[] = {
+      {"compare '" + day_deck + "' --until 600", "--until: is not an option of compare (it takes --rfv"},
+      {"simulate '" + day_deck + "' --measured x.csv", "--measured: is not an option of simulate"},
+      {"convert '" + day_deck + "' --until 600 --to '" + path("s.json") + "'", "--until: is not an option of convert"},
+      {"example --json", "--json: is not an option of example (it takes --to)"},
+      {"simulate '" + day_deck + "' '" + day_deck + "'", ": is a second FILE: simulate reads one"},
+      {"diagnose '" + day_deck + "' --out '" + path("s.json") + "'", "--out: writes the scenario with an effect added"},
+      {"simulate '" + day_deck + "' --out - --json", "--out: \"-\" and --json would both write to standard output"},
+      {"synthesize '" + day_deck + "' --noise 1e300 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = ascent(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("s.json")));
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
 }  // namespace
