@@ -181,7 +181,14 @@ std::vector<double> smoothed_derivative(const std::vector<double>& t, const std:
 MeasuredReadReport read_measured_csv(const std::string& text, const std::string& name,
                                      const MeasuredReadOptions& options) {
   MeasuredReadReport report;
-  std::istringstream in(text);
+  // Old Mac line endings (CR alone) end lines too: the file was once one line.
+  std::istringstream in(text.find('\n') == std::string::npos && text.find('\r') != std::string::npos
+                            ? [&] {
+                                std::string lf = text;
+                                std::replace(lf.begin(), lf.end(), '\r', '\n');
+                                return lf;
+                              }()
+                            : text);
   std::string line;
   int line_number = 0;
   std::vector<std::string> header;
@@ -199,16 +206,25 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   if (header.front().rfind(utf8_bom, 0) == 0) header.front().erase(0, utf8_bom.size());
   for (std::string& h : header) h = trim(h);
   std::map<std::string, int> column;
+  std::map<std::string, int> repeated;  // a name given twice: its first column
   for (std::size_t i = 0; i < header.size(); ++i) {
     std::string key = header[i];
     std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
-    column[key] = static_cast<int>(i);
+    if (auto it = column.find(key); it != column.end()) repeated.emplace(key, it->second);
+    else column[key] = static_cast<int>(i);
   }
+  // A column read by name must be the only one of that name (the last of two
+  // altitude_m columns was once read without a word).
   const auto find = [&](std::initializer_list<const char*> names) {
     for (const char* n : names) {
       std::string key = n;
       std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
-      if (auto it = column.find(key); it != column.end()) return it->second;
+      if (auto it = column.find(key); it != column.end()) {
+        if (repeated.count(key))
+          throw InputError(name, "has more than one column named \"" + header[static_cast<std::size_t>(it->second)] +
+                                     "\": rename the one not to read");
+        return it->second;
+      }
     }
     return -1;
   };
@@ -276,6 +292,13 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const std::vector<std::string> cells = split(line, delimiter);
+    // More fields than the header names: the columns cannot be told apart.
+    if (cells.size() > header.size() &&
+        std::any_of(cells.begin() + static_cast<long>(header.size()), cells.end(), [](const std::string& c) { return !trim(c).empty(); })) {
+      warn(line_number, "has " + std::to_string(cells.size()) + " fields where the header names " +
+                            std::to_string(header.size()) + "; row skipped");
+      continue;
+    }
     const auto cell = [&](int c) { return c >= 0 && c < static_cast<int>(cells.size()) ? cells[static_cast<std::size_t>(c)] : std::string(); };
     const auto number = [&](int c, double& out) { return c >= 0 && parse_number(cell(c), out); };
     Row r{line_number, 0, 0, std::nan(""), std::nan(""), std::nan(""), std::nan("")};

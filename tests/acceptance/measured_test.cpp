@@ -1,5 +1,6 @@
 // Measured flights: the CSV reader, the noise estimate, the comparison and
 // its segments, and the drag inversion against the seed's own FINDCD.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include "ascent/error.hpp"
 #include "ascent/flight_data.hpp"
 #include "ascent/sun.hpp"
+#include "core/oracle_units.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
 
@@ -43,6 +45,26 @@ TEST(MeasuredCsv, ReadsFeetSkipsBadRowsByLineAndAveragesRepeatedTimes) {
   EXPECT_EQ(r.warnings[1].rfind("line 5:", 0), 0u) << r.warnings[1];
   EXPECT_EQ(r.warnings[2].rfind("line 7:", 0), 0u) << r.warnings[2];
   EXPECT_EQ(r.flight.gas_temperature_K.size(), 4u);
+}
+
+// Found by trying the CLI: a row with extra fields was read as if its columns
+// lined up, the last of two altitude_m columns was read without a word, and
+// a file with CR-only line endings (old Mac) was one line.
+TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const std::string rows = "0,1260\n60,1560\n120,1860\n180,2160\n";
+  const MeasuredReadReport extra = read_measured_csv("time_s,altitude_m\n" + rows + "240,1,2,3\n300,2760,\n", "extra.csv", o);
+  EXPECT_EQ(extra.flight.time_s.size(), 5u);  // the trailing empty field of line 7 is harmless
+  ASSERT_EQ(extra.warnings.size(), 1u);
+  EXPECT_EQ(extra.warnings[0], "line 6: has 4 fields where the header names 2; row skipped");
+  const InputError twice = test::input_error([&] { read_measured_csv("time_s,altitude_m,altitude_m\n0,1260,5\n", "twice.csv", o); });
+  EXPECT_NE(std::string(twice.what()).find("has more than one column named \"altitude_m\""), std::string::npos) << twice.what();
+  // A repeated column that is not read is no matter.
+  EXPECT_EQ(read_measured_csv("time_s,altitude_m,note,note\n" + rows, "notes.csv", o).flight.time_s.size(), 4u);
+  std::string cr = "time_s,altitude_m\n" + rows;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  EXPECT_EQ(read_measured_csv(cr, "mac.csv", o).flight.altitude_m.back(), 2160.0);
 }
 
 TEST(MeasuredCsv, FindsReleaseInARecordThatStartsOnTheGround) {
