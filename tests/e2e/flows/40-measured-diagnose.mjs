@@ -32,15 +32,26 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('effect-list').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}diagnosis.png`, fullPage: false });
 
+    // Added from the keyboard, the focus goes to Undo (it once fell to the page's body).
     count = await runCount(page);
-    await rows.first().getByTestId('add-effect').click();
+    await rows.first().getByTestId('add-effect').focus();
+    await page.keyboard.press('Enter');
     await waitRunAfter(page, count);
+    assert.equal(await page.evaluate(() => document.activeElement?.getAttribute('data-testid')), 'undo', 'the focus is on Undo after Add');
     const after = await rmse(page);
     assert.ok(after < first, `RMSE ${first} -> ${after}`);
     assert.ok(after < 30, `the Froude effect explains the flight: RMSE ${after} m`);
     assert.match((await page.getByTestId('rmse-change').textContent()) ?? '', /→/);
     assert.ok((await page.getByTestId('model-effects').textContent())?.includes('drag.froude'));
     console.log(`  altitude RMSE ${first} m -> ${after} m after adding drag.froude`);
+
+    // In imperial units the metrics give feet as well; the RMSE hook stays metres (a contract).
+    await page.getByTestId('unit-toggle').click();
+    const metrics = (await page.getByTestId('metrics').textContent()) ?? '';
+    assert.match(metrics, /Altitude RMSE[\d.]+ m \(\d+ ft\)/, metrics);
+    assert.equal(await rmse(page), after, 'metric-rmse-altitude is metres in either unit system');
+    assert.match((await page.getByTestId('rmse-change').textContent()) ?? '', / m → [\d.]+ m \(\d+ → \d+ ft\)/);
+    await page.getByTestId('unit-toggle').click();
     await page.getByTestId('altitude-plot').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}effect-added.png`, fullPage: false });
 
@@ -56,6 +67,11 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     console.log(`  drag inversion: ${await page.getByTestId('inversion-table').locator('tbody tr').count()} intervals; ${await page.getByTestId('inversion-note').textContent()}`);
     await page.getByTestId('inversion-note').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}inversion.png`, fullPage: false });
+    // At 1024 x 768 the CD charts wrap instead of running off the right edge.
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await page.waitForTimeout(300);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.ok(overflow <= 0, `the page scrolls sideways by ${overflow} px at 1024 px`);
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

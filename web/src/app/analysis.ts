@@ -6,6 +6,15 @@ import { formatNumber, type Chart, type ChartSpec } from '../plots';
 import { figureChart } from './plots-board';
 import { button, byTestId, h } from './dom';
 import { fixed } from './numbers';
+import { unit, type Quantity, type UnitSystem } from '../lib/units';
+
+// " (1446 ft)" after a metric given in SI, when the page shows imperial units;
+// the SI number itself stays (metric-rmse-altitude is metres by contract).
+function alsoIn(q: Quantity, si: number | null | undefined, units: UnitSystem, digits: number): string {
+  if (units === 'si' || si === null || si === undefined || !Number.isFinite(si)) return '';
+  const u = unit(q, units);
+  return ` (${u.toDisplay(si).toFixed(digits)} ${u.symbol})`;
+}
 
 export interface AnalysisActions {
   diagnose(): void;
@@ -35,25 +44,25 @@ export class AnalysisPanel {
     byTestId('analysis').classList.toggle('no-measurement', !measured);
   }
 
-  showComparison(comparison: Comparison | null): void {
+  showComparison(comparison: Comparison | null, units: UnitSystem = 'si'): void {
     if (!comparison) {
       this.metrics.replaceChildren(h('p', { class: 'hint' }, 'Load a measured flight to compare the model with it.'));
       this.segments.replaceChildren();
       return;
     }
     const m = comparison.metrics;
-    const item = (testid: string, name: string, value: string, unitText: string) =>
-      h('div', { class: 'metric' }, h('dt', {}, name), h('dd', {}, h('span', { 'data-testid': testid }, value), ` ${unitText}`));
+    const item = (testid: string, name: string, value: string, unitText: string, imperial = '') =>
+      h('div', { class: 'metric' }, h('dt', {}, name), h('dd', {}, h('span', { 'data-testid': testid }, value), ` ${unitText}${imperial}`));
     this.metrics.replaceChildren(
       h(
         'dl',
         { class: 'metrics' },
-        item('metric-rmse-altitude', 'Altitude RMSE', fixed(m.rmse_altitude_m, 1), 'm'),
-        item('metric-max-error', 'Max altitude error', fixed(m.max_abs_altitude_error_m, 1), 'm'),
-        item('metric-rmse-rate', 'Ascent-rate RMSE', fixed(m.rmse_ascent_rate_mps, 3), 'm/s'),
-        item('metric-float-altitude-error', 'Float altitude error', fixed(m.float_altitude_error_m, 1), 'm'),
+        item('metric-rmse-altitude', 'Altitude RMSE', fixed(m.rmse_altitude_m, 1), 'm', alsoIn('altitude', m.rmse_altitude_m, units, 0)),
+        item('metric-max-error', 'Max altitude error', fixed(m.max_abs_altitude_error_m, 1), 'm', alsoIn('altitude', m.max_abs_altitude_error_m, units, 0)),
+        item('metric-rmse-rate', 'Ascent-rate RMSE', fixed(m.rmse_ascent_rate_mps, 3), 'm/s', alsoIn('ascent_rate', m.rmse_ascent_rate_mps, units, 1)),
+        item('metric-float-altitude-error', 'Float altitude error', fixed(m.float_altitude_error_m, 1), 'm', alsoIn('altitude', m.float_altitude_error_m, units, 0)),
         item('metric-float-time-error', 'Time-to-float error', fixed(m.time_to_float_error_s, 0), 's'),
-        item('metric-noise', 'Noise', fixed(comparison.noise_m, 1), 'm'),
+        item('metric-noise', 'Noise', fixed(comparison.noise_m, 1), 'm', alsoIn('altitude', comparison.noise_m, units, 0)),
         item('metric-points', 'Points', String(m.points), ''),
       ),
     );
@@ -67,8 +76,9 @@ export class AnalysisPanel {
     );
   }
 
-  showChange(before: number | null, after: number | null): void {
-    this.change.textContent = before !== null && after !== null ? `Altitude RMSE ${fixed(before, 1)} m → ${fixed(after, 1)} m` : '';
+  showChange(before: number | null, after: number | null, units: UnitSystem = 'si'): void {
+    const ft = units === 'si' || before === null || after === null ? '' : ` (${unit('altitude', units).toDisplay(before).toFixed(0)} → ${unit('altitude', units).toDisplay(after).toFixed(0)} ${unit('altitude', units).symbol})`;
+    this.change.textContent = before !== null && after !== null ? `Altitude RMSE ${fixed(before, 1)} m → ${fixed(after, 1)} m${ft}` : '';
   }
 
   clearDiagnosis(text = ''): void {

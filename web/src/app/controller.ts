@@ -110,6 +110,8 @@ export class App {
       this.units = this.units === 'si' ? 'imperial' : 'si';
       this.showUnits();
       this.redraw();
+      // The sounding's chart and warnings follow at once, not at the next run.
+      this.soundingPanel.show(this.scenario, this.units);
       this.rewordStatus();
       this.persist();
     });
@@ -292,8 +294,8 @@ export class App {
     if (!this.run) return;
     this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison });
     this.summary.textContent = this.describe(this.run);
-    this.analysis.showComparison(this.comparison);
-    this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null);
+    this.analysis.showComparison(this.comparison, this.units);
+    this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null, this.units);
   }
 
   private showUnits(): void {
@@ -418,7 +420,11 @@ export class App {
       this.before = run
         ? { time_s: run.columns.time_s.slice(), altitude_m: run.columns.altitude_m.slice(), rmse: this.comparison?.metrics.rmse_altitude_m ?? null }
         : null;
+      // The list the Add button was in goes with the scenario it was for:
+      // the keyboard's focus goes to Undo, the next thing to try.
+      const wasFocused = document.activeElement instanceof HTMLElement && document.activeElement.dataset.testid === 'add-effect';
       this.replace(result.scenario, this.measured, true);
+      if (wasFocused) byTestId<HTMLButtonElement>('undo').focus();
     } catch (error) {
       if (revision === this.revision) this.report([message(error)], true);
     } finally {
