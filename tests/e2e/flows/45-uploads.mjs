@@ -44,6 +44,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.waitForFunction(() => /without a unit/.test(document.querySelector('[data-testid="upload-log"]')?.textContent ?? ''));
     const refused = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(refused, /Altitude of logs without a unit/, refused);
+    assert.match(refused, /m or ft: choose the unit/, `no stray " : " where the CLI hint was: ${refused}`);
     await page.getByTestId('altitude-unit').selectOption('m');
     count = await runCount(page);
     await page.getByTestId('measured-upload').setInputFiles([]);

@@ -114,7 +114,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         const unitless = /without a unit/.test(result.error.message);
         lines.push(
           unitless
-            ? `${result.error.message.replace(/\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
+            ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
             : `${item.name}: ${result.error.message}`,
         );
         failed = true;
