@@ -68,6 +68,19 @@ Scenario validated(const Scenario& s) {
   require_range("model.heat_transfer.nusselt_factors.film_air_forced", m.heat.film_air_forced_nusselt_factor, 0.0,
                 100.0);
   require_range("model.heat_transfer.air_prandtl_number", m.heat.air_prandtl_number, 0.1, 10.0);
+  // FROUDE's film optics (AYV + RYV + TYV, AYR + RYR + TYR): the film absorbs,
+  // reflects or lets through what falls on it, no more (0.5 + 0.5 + 0.5 once
+  // flew). Within 0.03: the calibrated preset before 2026-12-12 raised the
+  // absorptivities alone, to sums of 1.019 and 1.029, and shared links carry them.
+  const auto all_the_light = [](const std::string& band, double a, double r, double t) {
+    if (!(a + r + t <= 1.03))
+      throw InputError("model.film." + band + "_absorptivity",
+                       band + " absorptivity + reflectivity + transmissivity must be at most 1, within 0.03 (got " +
+                           format_number(a) + " + " + format_number(r) + " + " + format_number(t) + " = " +
+                           format_number(a + r + t) + ")");
+  };
+  all_the_light("solar", m.film.solar_absorptivity, m.film.solar_reflectivity, m.film.solar_transmissivity);
+  all_the_light("ir", m.film.ir_absorptivity, m.film.ir_reflectivity, m.film.ir_transmissivity);
   if (m.drag.kind == DragModel::Kind::constant)
     require_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
   if (m.drag.kind == DragModel::Kind::power_sum && (m.drag.terms.empty() || m.drag.terms.size() > 20))

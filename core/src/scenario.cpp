@@ -64,9 +64,13 @@ ModelSpec calibrated_model() {
   m.heat.gas_film = nusselt_preset(ConvectionKind::gas_film_free, "carlson_horn_1981", "");
   // Optical properties of 0.8 mil polyethylene: solar absorptivity 0.02 and IR
   // emissivity 0.06 (Carlson and Horn; Kreith and Kreider), against FROUDE's 0.001 and 0.031.
+  // FROUDE's reflectivities stay, and the transmissivities give up what the film
+  // now absorbs, so that a + r + t = 1 as in the seed's own values.
   m.film.solar_absorptivity = 0.02;
+  m.film.solar_transmissivity = 1.0 - m.film.solar_absorptivity - m.film.solar_reflectivity;  // 0.866
   m.film.ir_absorptivity = 0.06;
   m.film.ir_emissivity = 0.06;
+  m.film.ir_transmissivity = 1.0 - m.film.ir_absorptivity - m.film.ir_reflectivity;  // 0.813
   m.readings.reflected_solar_at_night = false;
   m.readings.venting_heats_gas = false;
   m.readings.air_mass_from_launch_site = false;

@@ -69,8 +69,8 @@ TEST(Integration, TighteningTheToleranceHundredfoldMovesAltitudeLessThanOneMetre
 TEST(Integration, TheAscentsLooserToleranceMovesTheFlightLittle) {
   // The ascent is flown at ten times the tolerance (IntegrationSpec): its
   // errors are forgotten at float. Against the same flights with the ascent
-  // held to the tolerance itself, over 3 h: 0.16 m (default) and 0.04 m
-  // (oracle case a) measured, against 0.36 m and 0.12 m that the tolerance
+  // held to the tolerance itself, over 3 h: 0.13 m (default) and 0.04 m
+  // (oracle case a) measured, against 0.20 m and 0.15 m that the tolerance
   // itself leaves (the convergence test above). Held to 0.3 m.
   for (Scenario s : {default_scenario(), oracle_case_a()}) {
     ASSERT_EQ(s.integration.ascent_tolerance_factor, 10.0);

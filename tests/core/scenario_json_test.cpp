@@ -289,6 +289,28 @@ TEST(ScenarioJson, MinimalDocumentGetsTheDefaults) {
   expect_same_model(s.model, calibrated_model());  // new scenarios start from the calibrated preset
 }
 
+// The film absorbs, reflects or lets through the light that falls on it, no
+// more: 0.5 + 0.5 + 0.5 once flew. Both presets sum to 1.
+TEST(ScenarioJson, FilmOpticsThatMakeLightAreAnInputError) {
+  for (const ModelSpec& m : {seed_1985_model(), calibrated_model()}) {
+    EXPECT_NEAR(m.film.solar_absorptivity + m.film.solar_reflectivity + m.film.solar_transmissivity, 1.0, 1e-12) << m.preset;
+    EXPECT_NEAR(m.film.ir_absorptivity + m.film.ir_reflectivity + m.film.ir_transmissivity, 1.0, 1e-12) << m.preset;
+  }
+  Scenario s = default_scenario();
+  s.model.film.solar_absorptivity = s.model.film.solar_reflectivity = s.model.film.solar_transmissivity = 0.5;
+  InputError e = model_error(s);
+  EXPECT_EQ(e.where(), "model.film.solar_absorptivity");
+  EXPECT_NE(std::string(e.what()).find("= 1.5)"), std::string::npos) << e.what();
+  s = default_scenario();
+  s.model.film.ir_transmissivity = 0.9;  // 0.06 + 0.127 + 0.9
+  EXPECT_EQ(model_error(s).where(), "model.film.ir_absorptivity");
+  // What the calibrated preset wrote before it was made to sum to 1 still flies (old links carry it).
+  s = default_scenario();
+  s.model.film.solar_transmissivity = 0.885;
+  s.model.film.ir_transmissivity = 0.842;
+  EXPECT_NO_THROW(FlightModel{s});
+}
+
 // Found by trying the CLI: without its launch block a scenario flew from 0 m
 // at 0°N 0°E, at GHA 0, and said nothing.
 TEST(ScenarioJson, TheLaunchSiteIsRequired) {

@@ -11,7 +11,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     let count = await runCount(page);
     await page.getByTestId('load-example').click();
     await waitRunAfter(page, count);
-    assert.match((await page.getByTestId('upload-log').textContent()) ?? '', /measured-flight\.csv: 406 measured points/);
+    assert.match((await page.getByTestId('upload-log').textContent()) ?? '', /measured-flight\.csv: 405 measured points/);
     await page.getByTestId('diagnose').click();
     await page.getByTestId('cancel').waitFor({ state: 'visible', timeout: 5000 });
     await page.getByTestId('cancel').click();
