@@ -691,14 +691,16 @@ class FlightRun::Impl {
     if (!mode_.launched) return;
     const double v = y[kVelocity];
     if (v > 1.0) fast_ = true;
-    if (t >= ascent_window_start_s && !summary_.time_to_float_s) {
-      if (!window_started_) {
-        summary_.max_ascent_rate_mps = summary_.min_ascent_rate_mps = v;
-        window_started_ = true;
-      }
-      summary_.max_ascent_rate_mps = std::max(summary_.max_ascent_rate_mps, v);
-      summary_.min_ascent_rate_mps = std::min(summary_.min_ascent_rate_mps, v);
+    if (summary_.time_to_float_s) return;
+    // The rates from 120 s after release, past the launch transient; until
+    // then those since release, which a flight stopped sooner keeps (it once
+    // reported 0 to 0 m/s for a balloon 380 m up after 100 s).
+    if (t >= ascent_window_start_s && !window_started_) {
+      summary_.max_ascent_rate_mps = summary_.min_ascent_rate_mps = v;
+      window_started_ = true;
     }
+    summary_.max_ascent_rate_mps = std::max(summary_.max_ascent_rate_mps, v);
+    summary_.min_ascent_rate_mps = std::min(summary_.min_ascent_rate_mps, v);
   }
 
   void check_finite(double t, const StateVector& y) const {

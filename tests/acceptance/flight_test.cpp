@@ -221,6 +221,17 @@ TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
   EXPECT_NO_THROW(simulate(FlightModel(s), o));
 }
 
+// A flight stopped before the rate window opens (120 s after release) keeps
+// the rates since release: it once reported 0 to 0 m/s, 380 m up after 100 s.
+TEST(Launch, AFlightStoppedWithinTwoMinutesReportsItsRatesSinceRelease) {
+  const SimulationResult r = fly(default_scenario(), 100.0);
+  EXPECT_GT(r.summary.final_altitude_m, default_scenario().launch.elevation_m + 300.0);
+  EXPECT_GT(r.summary.max_ascent_rate_mps, 3.0);  // 3.98 m/s measured
+  EXPECT_EQ(r.summary.min_ascent_rate_mps, 0.0);  // at rest at release
+  const SimulationResult whole = fly(default_scenario(), 10800.0);
+  EXPECT_GT(whole.summary.min_ascent_rate_mps, 3.0);  // 3.65 m/s: the window still starts at 120 s
+}
+
 // The page fills the hour-angle fields from these when the user switches from the release time.
 TEST(Launch, TheSummaryGivesTheSunAtReleaseFromTheTimeOrAsGiven) {
   Scenario s = default_scenario();
