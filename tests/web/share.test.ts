@@ -1,5 +1,5 @@
 import LZString from 'lz-string';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { SHARE_VERSION, STATE_KEY, clearState, decodeShare, encodeShare, loadState, saveState, type KeyValueStore, type SharedState } from '../../web/src/lib/share';
 
 const scenario = {
@@ -61,6 +61,26 @@ describe('share links', () => {
     const state: SharedState = { scenario: { a: 1 } };
     expect(encodeShare(state).hash).toBe(`#v1=${LZString.compressToEncodedURIComponent(JSON.stringify(state))}`);
     expect(encodeShare(state).measuredIncluded).toBe(false);
+  });
+
+  it('compresses a measured flight too large for the link once, not at every save', () => {
+    // The page saves on every edit and unit toggle; with a 10,000-point log
+    // each save once spent 140 ms compressing it again.
+    const measured = measuredFlight(5000);
+    const spy = vi.spyOn(LZString, 'compressToEncodedURIComponent');
+    try {
+      const first = encodeShare({ scenario, measured, units: 'si' });
+      const calls = spy.mock.calls.length;
+      const again = encodeShare({ scenario: { ...scenario, title: 'edited' }, measured, units: 'imperial' });
+      expect(first.measuredIncluded).toBe(false);
+      expect(again.measuredIncluded).toBe(false);
+      // The second save compresses the scenario alone: one short string.
+      expect(spy.mock.calls.length - calls).toBe(1);
+      expect((spy.mock.calls.at(-1)?.[0] ?? '').length).toBeLessThan(2000);
+      expect(decodeShare(again.hash)).toEqual({ ok: true, state: { scenario: { ...scenario, title: 'edited' }, units: 'imperial' } });
+    } finally {
+      spy.mockRestore();
+    }
   });
 
   it('drops a huge measured flight to keep the link short', () => {

@@ -29,6 +29,20 @@ function withoutMeasured(state: SharedState): SharedState {
   return rest;
 }
 
+// The compressed length of each measured flight seen, by identity: the page
+// saves its state on every edit and unit toggle, and compressing a 10,000-point
+// log once more each time held the page for 140 ms.
+const measuredLength = new WeakMap<object, number>();
+
+function compressedLength(measured: object): number {
+  let length = measuredLength.get(measured);
+  if (length === undefined) {
+    length = LZString.compressToEncodedURIComponent(JSON.stringify(measured)).length;
+    measuredLength.set(measured, length);
+  }
+  return length;
+}
+
 /** Encodes the state as "#v1=<lz-string>". The measured flight is dropped (measuredIncluded false)
  *  when the hash would be longer than maxLength; measuredIncluded is also false when there is none.
  *  `length` is the hash length and `tooLong` says the hash exceeds maxLength even without it. */
@@ -37,8 +51,13 @@ export function encodeShare(
   options?: { maxLength?: number },
 ): { hash: string; measuredIncluded: boolean; length: number; tooLong: boolean } {
   const maxLength = options?.maxLength ?? DEFAULT_MAX_HASH_LENGTH;
-  let hash = hashOf(state);
   let measuredIncluded = state.measured !== undefined;
+  // A measurement that alone compresses past the limit cannot be in the link.
+  if (state.measured !== undefined && compressedLength(state.measured) > maxLength) {
+    const hash = hashOf(withoutMeasured(state));
+    return { hash, measuredIncluded: false, length: hash.length, tooLong: hash.length > maxLength };
+  }
+  let hash = hashOf(state);
   if (hash.length > maxLength && measuredIncluded) {
     hash = hashOf(withoutMeasured(state));
     measuredIncluded = false;
