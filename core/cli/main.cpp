@@ -366,7 +366,10 @@ AppliedEffect parse_effect(const std::string& text) {
   AppliedEffect e;
   e.id = text.substr(0, colon);
   find_effect(e.id, "--effect");
-  if (colon == std::string::npos) return e;
+  // An effect at its nominal values changes nothing: a forgotten value must not pass as one.
+  if (colon == std::string::npos || colon + 1 == text.size())
+    throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE] (got \"" + text +
+                                     "\": without a value the effect would change nothing)");
   std::stringstream params(text.substr(colon + 1));
   std::string item;
   while (std::getline(params, item, ',')) {

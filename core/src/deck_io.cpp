@@ -9,6 +9,7 @@
 
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
+#include "ascent/flight_data.hpp"
 #include "ascent/sun.hpp"
 #include "ascent/text_file.hpp"
 #include "ascent/units.hpp"
@@ -188,8 +189,18 @@ Scenario read_fly(std::istream& in, const std::string& name) {
         throw InputError(name + ":" + std::to_string(r.line()),
                          "flight point times must not decrease (got " + format_number(p[0]) + " s after " +
                              format_number(m.time_s.back()) + " s)");
+      const double altitude_m = p[1] * units::m_per_ft;
+      if (!(altitude_m >= min_measured_altitude_m && altitude_m <= max_measured_altitude_m))
+        throw InputError(name + ":" + std::to_string(r.line()),
+                         "flight point " + std::to_string(i + 1) + ": altitude " + format_number(p[1]) +
+                             " ft is outside " + format_number(min_measured_altitude_m / units::m_per_ft) + " to " +
+                             format_number(max_measured_altitude_m / units::m_per_ft) + " ft (-1 to 100 km)");
+      if (!(p[0] >= -86400.0 && p[0] <= 30.0 * 86400.0))
+        throw InputError(name + ":" + std::to_string(r.line()),
+                         "flight point " + std::to_string(i + 1) + ": time " + format_number(p[0]) +
+                             " s is outside -86400 to 2592000 s (a day before release to 30 days after)");
       m.time_s.push_back(p[0]);
-      m.altitude_m.push_back(p[1] * units::m_per_ft);
+      m.altitude_m.push_back(altitude_m);
     }
     s.measured = std::move(m);
   }

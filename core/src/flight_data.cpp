@@ -94,8 +94,9 @@ std::vector<std::string> split(const std::string& line, char delimiter) {
   return cells;
 }
 
+// A decimal number: strtod alone also reads hexadecimal ("0x16FF"), "inf" and "nan".
 bool parse_number(const std::string& text, double& out) {
-  if (text.empty()) return false;
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   char* end = nullptr;
   out = std::strtod(text.c_str(), &end);
   return end != text.c_str() && *end == '\0' && std::isfinite(out);
@@ -361,7 +362,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       have_altitude = std::isfinite(pressure) && pressure > 0.0;
       if (have_altitude) r.z = altitude_for_pressure_m(pressure, *options.atmosphere);
     }
-    if (!have_altitude || r.z < -1000.0 || r.z > 100000.0) {
+    if (!have_altitude || r.z < min_measured_altitude_m || r.z > max_measured_altitude_m) {
       warn(line_number, "no usable altitude (\"" + cell(alt_m >= 0 ? alt_m : alt_ft >= 0 ? alt_ft : palt_ft >= 0 ? palt_ft : palt_m >= 0 ? palt_m : p_pa >= 0 ? p_pa : p_hpa) + "\")");
       continue;
     }

@@ -8,6 +8,7 @@
 
 #include "ascent/deck_io.hpp"
 #include "ascent/error.hpp"
+#include "ascent/flight_data.hpp"
 #include "ascent/heat_transfer.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/text_file.hpp"
@@ -395,6 +396,9 @@ MeasuredFlight read_measured(Node n) {
   for (std::size_t i = 0; i < m.time_s.size(); ++i)
     if (!std::isfinite(m.time_s[i]) || !std::isfinite(m.altitude_m[i]))
       throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "time and altitude must be numbers");
+  for (std::size_t i = 0; i < m.altitude_m.size(); ++i)
+    require_range(n.at("altitude_m") + "[" + std::to_string(i) + "]", m.altitude_m[i], min_measured_altitude_m,
+                  max_measured_altitude_m, "m");
   for (std::size_t i = 1; i < m.time_s.size(); ++i)
     if (!(m.time_s[i] > m.time_s[i - 1]))
       throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "times must increase");

@@ -146,6 +146,7 @@ class FlightRun::Impl {
       if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
         throw InputError(where, "needs exactly one of at_time_s and at_altitude_m");
       if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
+      if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
       if (c.kind == Control::Kind::ballast) {
         require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
         // 0 takes the load's rate, as a negative one never did silently.
@@ -155,6 +156,7 @@ class FlightRun::Impl {
           throw InputError(where + ".rate_kgps", "must be greater than 0 kg/s (or set load.ballast_rate_kgps)");
       } else {
         require_above(where + ".duration_s", c.duration_s, 0.0, "s");
+        require_range(where + ".duration_s", c.duration_s, 0.0, max_stop_time_s, "s");
       }
       controls_.push_back({&c, false});
     }

@@ -261,6 +261,7 @@ TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
       {"diagnose '" + day_deck + "' --out '" + path("s.json") + "'", "--out: writes the scenario with an effect added"},
       {"simulate '" + day_deck + "' --out - --json", "--out: \"-\" and --json would both write to standard output"},
       {"synthesize '" + day_deck + "' --noise 1e300 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000"},
+      {"synthesize '" + day_deck + "' --effect drag.scale --out '" + path("m.csv") + "'", "without a value the effect would change nothing"},
   };
   for (const auto& c : cases) {
     const Outcome r = ascent(c.args);

@@ -433,6 +433,20 @@ TEST(Controls, ABallastRateOutsideZeroTo1000KgPerSecondIsAnInputError) {
   }
 }
 
+// An altitude command at -1e9 m and a valve open for 1e300 s were accepted.
+TEST(Controls, AltitudesAndDurationsOutsideAFlightAreInputErrors) {
+  Scenario s = default_scenario();
+  Control valve;
+  valve.kind = Control::Kind::valve;
+  valve.at_altitude_m = -1e9;
+  valve.duration_s = 60.0;
+  s.controls = {valve};
+  EXPECT_EQ(test::input_error([&] { simulate(FlightModel(s), {}); }).where(), "controls[0].at_altitude_m");
+  s.controls[0].at_altitude_m = 30000.0;
+  s.controls[0].duration_s = 1e300;
+  EXPECT_EQ(test::input_error([&] { simulate(FlightModel(s), {}); }).where(), "controls[0].duration_s");
+}
+
 TEST(Controls, ValveOpensForItsDurationAndVents) {
   Scenario s = oracle_case_a();
   Control valve;

@@ -62,6 +62,11 @@ TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
   EXPECT_NE(std::string(twice.what()).find("has more than one column named \"altitude_m\""), std::string::npos) << twice.what();
   // A repeated column that is not read is no matter.
   EXPECT_EQ(read_measured_csv("time_s,altitude_m,note,note\n" + rows, "notes.csv", o).flight.time_s.size(), 4u);
+  // Decimal numbers only: strtod alone read "0x16FF" as 5887.
+  const MeasuredReadReport hex = read_measured_csv("time_s,altitude_m\n" + rows + "240,0x16FF\n", "hex.csv", o);
+  EXPECT_EQ(hex.flight.time_s.size(), 4u);
+  ASSERT_EQ(hex.warnings.size(), 1u);
+  EXPECT_EQ(hex.warnings[0], "line 6: no usable altitude (\"0x16FF\")");
   std::string cr = "time_s,altitude_m\n" + rows;
   std::replace(cr.begin(), cr.end(), '\n', '\r');
   EXPECT_EQ(read_measured_csv(cr, "mac.csv", o).flight.altitude_m.back(), 2160.0);

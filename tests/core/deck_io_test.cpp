@@ -121,6 +121,12 @@ TEST(DeckIo, ReadsFlightPointsOfAFindcdDeck) {
   lines.back() = "80 7702";
   const InputError e = fly_error(joined(lines), "findcd.fly");
   EXPECT_EQ(e.where(), "findcd.fly:62");
+  // Altitudes from 1 km below sea level to 100 km (1e30 ft once compared, at 3.6e28 m rms).
+  lines.back() = "180 1e30";
+  const InputError huge = fly_error(joined(lines), "findcd.fly");
+  EXPECT_EQ(huge.where(), "findcd.fly:62");
+  EXPECT_NE(std::string(huge.what()).find("flight point 3: altitude 1e+30 ft is outside -3280.84 to 328084 ft"),
+            std::string::npos) << huge.what();
 }
 
 TEST(DeckIo, GarbledValueNamesFileLineAndField) {

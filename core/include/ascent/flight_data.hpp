@@ -12,6 +12,11 @@
 
 namespace ascent {
 
+// The altitudes a measured flight may hold, from any source (CSV, a deck's
+// flight points, the scenario's measured block): 1 km below sea level to 100 km.
+constexpr double min_measured_altitude_m = -1000.0;
+constexpr double max_measured_altitude_m = 100000.0;
+
 class Atmosphere;
 
 struct MeasuredReadReport {
