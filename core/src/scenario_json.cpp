@@ -493,9 +493,42 @@ Scenario scenario_from_json(const json& document) {
 }
 
 Scenario scenario_from_json_text(const std::string& text) {
+  // A key given twice in one object: nlohmann-json keeps the last without a
+  // word (payload_mass_kg 800, then 500, flew with 500). Named by its path.
+  struct Frame {
+    std::string path;
+    bool object;
+    std::set<std::string> keys;
+    std::string key;
+  };
+  std::vector<Frame> frames;
+  const auto child_path = [&] {
+    if (frames.empty()) return std::string();
+    const Frame& f = frames.back();
+    if (!f.object) return f.path + "[]";
+    return f.path.empty() ? f.key : f.path + "." + f.key;
+  };
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: frames.push_back({child_path(), true, {}, {}}); break;
+      case json::parse_event_t::array_start: frames.push_back({child_path(), false, {}, {}}); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: frames.pop_back(); break;
+      case json::parse_event_t::key: {
+        Frame& f = frames.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          throw InputError(f.path.empty() ? f.key : f.path + "." + f.key,
+                           "is given twice; the document would keep only the last: keep one");
+        break;
+      }
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  };
   json document;
   try {
-    document = json::parse(text);
+    document = json::parse(text, check);
   } catch (const json::out_of_range& e) {
     // nlohmann-json reports a number beyond double's range (1E400) this way.
     throw InputError("document", "holds a number beyond the range of a double (about 1.8E308): " +

@@ -289,6 +289,21 @@ TEST(ScenarioJson, MinimalDocumentGetsTheDefaults) {
   expect_same_model(s.model, calibrated_model());  // new scenarios start from the calibrated preset
 }
 
+// nlohmann-json keeps the last of two equal keys: 800 kg, then 500 kg, flew with 500.
+TEST(ScenarioJson, AKeyGivenTwiceIsAnInputErrorNamedByItsPath) {
+  std::string text = scenario_to_json(default_scenario()).dump();
+  const std::string payload = "\"payload_mass_kg\":800.0";
+  ASSERT_NE(text.find(payload), std::string::npos) << text.substr(0, 400);
+  text.replace(text.find(payload), payload.size(), payload + ",\"payload_mass_kg\":500");
+  const InputError e = input_error([&] { scenario_from_json_text(text); });
+  EXPECT_EQ(e.where(), "load.payload_mass_kg");
+  EXPECT_NE(std::string(e.what()).find("is given twice"), std::string::npos) << e.what();
+  // The same name in two objects, and in the objects of an array, is no matter.
+  EXPECT_NO_THROW(scenario_from_json_text(scenario_to_json(default_scenario()).dump()));
+  const InputError top = input_error([] { scenario_from_json_text(R"({"title": "a", "title": "b"})"); });
+  EXPECT_EQ(top.where(), "title");
+}
+
 // The film absorbs, reflects or lets through the light that falls on it, no
 // more: 0.5 + 0.5 + 0.5 once flew. Both presets sum to 1.
 TEST(ScenarioJson, FilmOpticsThatMakeLightAreAnInputError) {

@@ -182,7 +182,8 @@ describe('bad input comes back as a failure result, never as an exception', () =
       else expect(result.error.message).not.toMatch(/step fell below/);
       answers[result.error.code]++;
     }
-    // Measured with this seed: 258 flights, 742 input errors, no model error.
+    // Measured with this seed: 239 flights, 761 input errors, no model error
+    // (258 and 742 before a missing launch elevation or position became an error).
     // The bounds only make sure the walk exercises both outcomes.
     expect(answers.flight).toBeGreaterThan(100);
     expect(answers.input).toBeGreaterThan(100);
