@@ -183,7 +183,8 @@ describe('bad input comes back as a failure result, never as an exception', () =
       answers[result.error.code]++;
     }
     // Measured with this seed: 239 flights, 761 input errors, no model error
-    // (258 and 742 before a missing launch elevation or position became an error).
+    // (258 and 742 before the checks added on 2026-12-12: the launch position
+    // required, film optics, control altitudes and durations).
     // The bounds only make sure the walk exercises both outcomes.
     expect(answers.flight).toBeGreaterThan(100);
     expect(answers.input).toBeGreaterThan(100);
