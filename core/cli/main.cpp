@@ -130,6 +130,8 @@ void check_options(const Arguments& a) {
   if (a.json && !takes("--json")) refuse("--json");
   if (a.positional.size() > 1)
     throw InputError(a.positional[1], "is a second FILE: " + a.command + " reads one");
+  if (a.options.count("--measured") && a.options.at("--measured") == "-" && !a.positional.empty() && a.positional[0] == "-")
+    throw InputError("--measured", "\"-\" (standard input) is already FILE: give one of them a file");
   if (a.command == "diagnose" && a.options.count("--out") && !a.options.count("--apply"))
     throw InputError("--out", "writes the scenario with an effect added: give --apply ID with it");
   if (a.command == "simulate" && a.json && a.options.count("--out") && a.options.at("--out") == "-")
@@ -230,7 +232,8 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
     o.atmosphere = &atmosphere;
     o.launch_elevation_m = s.launch.elevation_m;
     if (s.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*s.launch.time_utc, "launch.time_utc");
-    const MeasuredReadReport report = read_measured_csv_file(it->second, o);
+    const MeasuredReadReport report =
+        it->second == "-" ? read_measured_csv(read_all(std::cin), "stdin", o) : read_measured_csv_file(it->second, o);
     for (const std::string& w : report.warnings) std::cerr << "ascent: " << it->second << ": " << w << '\n';
     for (const std::string& n : report.notes) std::cerr << "ascent: " << it->second << ": note: " << n << '\n';
     return report.flight;

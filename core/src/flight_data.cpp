@@ -18,6 +18,8 @@ namespace ascent {
 
 namespace {
 
+constexpr double max_record_span_s = 30.0 * 86400.0;
+
 // ISO timestamps this close to launch.time_utc count from it.
 constexpr double release_window_s = 12.0 * 3600.0;
 
@@ -344,6 +346,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
           continue;
         }
       }
+    }
+    // A flight lasts at most 30 days (the longest stop time): a time beyond
+    // that was reported as integration.stop_time_s.
+    if (!(std::abs(r.t) <= max_record_span_s)) {
+      warn(line_number, "time " + format_number(r.t) + " s is more than 30 days from the record's start or release");
+      continue;
     }
     double pressure = std::nan("");
     double value = 0.0;

@@ -396,9 +396,11 @@ MeasuredFlight read_measured(Node n) {
   for (std::size_t i = 0; i < m.time_s.size(); ++i)
     if (!std::isfinite(m.time_s[i]) || !std::isfinite(m.altitude_m[i]))
       throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "time and altitude must be numbers");
-  for (std::size_t i = 0; i < m.altitude_m.size(); ++i)
+  for (std::size_t i = 0; i < m.altitude_m.size(); ++i) {
     require_range(n.at("altitude_m") + "[" + std::to_string(i) + "]", m.altitude_m[i], min_measured_altitude_m,
                   max_measured_altitude_m, "m");
+    require_range(n.at("time_s") + "[" + std::to_string(i) + "]", m.time_s[i], -2592000.0, 2592000.0, "s");
+  }
   for (std::size_t i = 1; i < m.time_s.size(); ++i)
     if (!(m.time_s[i] > m.time_s[i - 1]))
       throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "times must increase");
@@ -663,7 +665,8 @@ ordered_json measured_to_json(const MeasuredFlight& mf) {
 Scenario read_scenario_text(const std::string& text, const std::string& name) {
   const std::size_t start = text.rfind(utf8_bom, 0) == 0 ? utf8_bom.size() : 0;
   const std::size_t first = text.find_first_not_of(" \t\r\n", start);
-  if (first != std::string::npos && text[first] == '{') {
+  // JSON starts with an object; an array (or a stray "[") is JSON too, and is told it is not one.
+  if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
     try {
       return scenario_from_json_text(text);  // nlohmann-json skips the mark itself
     } catch (const InputError& e) {

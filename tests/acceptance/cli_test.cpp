@@ -247,6 +247,27 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
+// "--measured -" reads the record from standard input ("-: cannot be opened" before).
+TEST_F(Cli, TheMeasuredFlightMayComeFromStandardInput) {
+  {
+    std::ofstream csv(path("m.csv"));
+    csv << "time_s,altitude_m\n";
+    for (int t = 0; t <= 1200; t += 60) csv << t << "," << 1260 + 4 * t << "\n";
+  }
+  const Outcome piped = ascent("compare '" + day_deck + "' --measured - --json < '" + path("m.csv") + "'");
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  const Outcome from_file = ascent("compare '" + day_deck + "' --measured '" + path("m.csv") + "' --json");
+  EXPECT_EQ(json::parse(piped.out)["metrics"], json::parse(from_file.out)["metrics"]);
+  const Outcome both = ascent("compare - --measured - < '" + path("m.csv") + "'");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--measured: \"-\" (standard input) is already FILE"), std::string::npos) << both.err;
+  // A JSON array is JSON, not a deck whose first value is missing.
+  { std::ofstream(path("array.json")) << "[1, 2, 3]\n"; }
+  const Outcome array = ascent("simulate '" + path("array.json") + "'");
+  EXPECT_EQ(array.exit_code, 2);
+  EXPECT_NE(array.err.find("document: must be a JSON object"), std::string::npos) << array.err;
+}
+
 // An option the command does not read was once ignored without a word.
 TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
   const struct {

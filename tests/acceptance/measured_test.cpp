@@ -67,6 +67,11 @@ TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
   EXPECT_EQ(hex.flight.time_s.size(), 4u);
   ASSERT_EQ(hex.warnings.size(), 1u);
   EXPECT_EQ(hex.warnings[0], "line 6: no usable altitude (\"0x16FF\")");
+  // A time beyond 30 days is a bad row (it was reported as integration.stop_time_s).
+  const MeasuredReadReport far = read_measured_csv("time_s,altitude_m\n" + rows + "1e12,2760\n", "far.csv", o);
+  EXPECT_EQ(far.flight.time_s.size(), 4u);
+  ASSERT_EQ(far.warnings.size(), 1u);
+  EXPECT_EQ(far.warnings[0], "line 6: time 1e+12 s is more than 30 days from the record's start or release");
   std::string cr = "time_s,altitude_m\n" + rows;
   std::replace(cr.begin(), cr.end(), '\n', '\r');
   EXPECT_EQ(read_measured_csv(cr, "mac.csv", o).flight.altitude_m.back(), 2160.0);
