@@ -155,6 +155,13 @@ Scenario load(const Arguments& a) {
     if (it->second != "0" && it->second != "1") throw InputError("--agas", "must be 0 or 1 (got " + it->second + ")");
     s.model.heat.gas_absorption = it->second == "1";
   }
+  // The model's own checks (ranges, the sounding, the optics), with the file
+  // they came from: a deck's values are named by their scenario fields, in SI.
+  try {
+    const FlightModel checked(s);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
+  }
   return s;
 }
 

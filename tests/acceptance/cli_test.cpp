@@ -201,7 +201,8 @@ TEST_F(Cli, BadInputExitsWithCodeTwoAndNamesTheField) {
   std::ofstream(path("bad.json")) << scenario.dump();
   const Outcome bad = ascent("simulate '" + path("bad.json") + "' --json");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("load.payload_mass_kg"), std::string::npos) << bad.err;
+  // With the file it came from (a deck's range errors once named no file).
+  EXPECT_NE(bad.err.find("ascent: " + path("bad.json") + ": load.payload_mass_kg: must be between"), std::string::npos) << bad.err;
   EXPECT_TRUE(bad.out.empty());
 
   const Outcome missing = ascent("simulate '" + path("nowhere.json") + "'");
