@@ -67,6 +67,9 @@ export interface MeasuredParse {
   // How the times were placed: the release found on the ground, the clock
   // counted from launch.time_utc, a ground far from the launch site's.
   notes: string[];
+  // The record's release instant (ISO 8601 UTC) when its clock is UTC
+  // timestamps, else null: the launch.time_utc that flies under its sun.
+  release_utc: string | null;
   // Seconds removed from the record's clock so that time 0 is release.
   launch_offset_s: number;
   // The column the altitudes came from (altitude_m, altitude_ft, pressure_Pa, ...).

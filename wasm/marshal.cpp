@@ -355,6 +355,7 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
     ordered_json result = {{"measured", measured_to_json(report.flight)},
                            {"warnings", report.warnings},
                            {"notes", report.notes},
+                           {"release_utc", report.release_utc ? ordered_json(*report.release_utc) : ordered_json(nullptr)},
                            {"launch_offset_s", report.launch_offset_s},
                            {"altitude_source", report.altitude_source}};
     return success("result", result);

@@ -288,6 +288,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   };
   double t_origin = std::nan("");
   bool clock_from_release = false;  // ISO timestamps counted from launch.time_utc
+  bool utc_clock = false;           // ISO timestamps (t_origin in Unix seconds)
   double day_offset_s = 0.0;
   double previous_clock_s = 0.0;
   while (std::getline(in, line)) {
@@ -328,6 +329,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
           const double u = unix_seconds_from_iso8601(stamp, label);
           if (std::isnan(t_origin)) {
             t_origin = u;
+            utc_clock = true;
             if (options.release_unix_s) {
               const double from_release_s = u - *options.release_unix_s;
               if (std::abs(from_release_s) <= release_window_s) {
@@ -417,6 +419,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     }
   }
   if (clock_from_release && offset == 0.0) report.notes.push_back("times count from launch.time_utc");
+  if (utc_clock) {
+    report.release_utc = iso8601_from_unix_seconds(std::round(t_origin + offset));
+    if (!clock_from_release)
+      report.notes.push_back("its release is at " + *report.release_utc +
+                             ", not at launch.time_utc: set launch.time_utc to it to fly under the record's sun");
+  }
   if (options.launch_elevation_m && !clean.empty()) {
     const double site_m = *options.launch_elevation_m;
     if (ground_m && std::abs(*ground_m - site_m) > 100.0)

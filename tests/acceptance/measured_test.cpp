@@ -151,9 +151,20 @@ TEST(MeasuredCsv, TimestampsNearTheLaunchTimeCountFromIt) {
   EXPECT_NEAR(pad.flight.time_s.front(), 0.0, 1e-6);
   ASSERT_FALSE(pad.notes.empty());
   EXPECT_NE(pad.notes.front().find("(120 s after launch.time_utc)"), std::string::npos) << pad.notes.front();
-  // A day away from the launch time, the first row is the clock's zero, as before.
+  ASSERT_TRUE(pad.release_utc.has_value());
+  EXPECT_EQ(*pad.release_utc, "2026-09-15T20:42:00Z");
+  // A day away from the launch time, the first row is the clock's zero, as
+  // before, and a note gives the record's own release to fly at.
   o.release_unix_s = launch - 86400.0;
-  EXPECT_NEAR(read_measured_csv(record(1200.0, 4800.0, 0.0), "other-day.csv", o).flight.time_s.front(), 0.0, 1e-6);
+  const MeasuredReadReport other = read_measured_csv(record(-600.0, 3600.0, 120.0), "other-day.csv", o);
+  EXPECT_NEAR(other.launch_offset_s, 720.0, 1e-6);
+  EXPECT_NEAR(other.flight.time_s.front(), 0.0, 1e-6);
+  ASSERT_TRUE(other.release_utc.has_value());
+  EXPECT_EQ(*other.release_utc, "2026-09-15T20:42:00Z");
+  EXPECT_NE(other.notes.back().find("its release is at 2026-09-15T20:42:00Z, not at launch.time_utc"), std::string::npos)
+      << other.notes.back();
+  // Seconds from release carry no instant.
+  EXPECT_FALSE(read_measured_csv("time_s,altitude_m\n0,1260\n60,1560\n", "s.csv", o).release_utc.has_value());
 }
 
 TEST(MeasuredCsv, TurnsPressuresIntoAltitudesInTheFlightsAtmosphere) {

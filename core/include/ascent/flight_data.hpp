@@ -24,6 +24,9 @@ struct MeasuredReadReport {
   std::vector<std::string> warnings;  // "line 17: ..." for rows that were skipped or merged
   std::vector<std::string> notes;     // how the times were placed: the release found, the clock used
   double launch_offset_s = 0.0;       // subtracted from the file's times so that release is t = 0
+  // The record's release instant (ISO 8601, to the second), when its clock is
+  // UTC timestamps: what launch.time_utc should be to fly under its sun.
+  std::optional<std::string> release_utc;
   std::string altitude_source;        // "altitude_m", "altitude_ft", "pressure" ...
 };
 

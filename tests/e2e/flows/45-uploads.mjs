@@ -53,6 +53,28 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const accepted = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(accepted, /aprs-log\.csv: 31 measured points/, accepted);
     console.log(`  unit-less log: refused, then read in metres (${accepted.slice(0, 60)})`);
+    assert.equal(await page.getByTestId('use-record-time').count(), 0, 'a log released at the scenario\'s time needs no offer');
+
+    // A log from another day: the page offers to fly at its release time (the
+    // sun of the scenario's day once went unremarked).
+    const otherDay = `${screenshotDir}other-day.csv`;
+    const day = ['time_utc,altitude_m'];
+    for (let i = 0; i <= 60; ++i) {
+      const t = new Date(Date.UTC(2022, 7, 22, 14, 0, 0) + i * 30000).toISOString().replace('.000', '');
+      day.push(`${t},${i <= 10 ? 1560 : 1560 + 150 * (i - 10)}`);
+    }
+    writeFileSync(otherDay, `${day.join('\n')}\n`);
+    count = await runCount(page);
+    await page.getByTestId('measured-upload').setInputFiles(otherDay);
+    await waitRunAfter(page, count);
+    const offer = page.getByTestId('use-record-time');
+    await offer.waitFor({ timeout: 5000 });
+    assert.match((await offer.textContent()) ?? '', /Fly at its release time, 2022-08-22T14:05:00Z/);
+    count = await runCount(page);
+    await offer.click();
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.equal(await page.locator('input[name="launch.time_utc"]').inputValue(), '2022-08-22T14:05:00Z');
+    assert.match((await page.getByTestId('upload-log').textContent()) ?? '', /launch\.time_utc set to 2022-08-22T14:05:00Z/);
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

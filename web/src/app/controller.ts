@@ -13,7 +13,7 @@ import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
 import type { UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
-import { byTestId, h, message } from './dom';
+import { button, byTestId, h, message } from './dom';
 import { ScenarioForm, type FieldError, type PageError } from './form';
 import { clone, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
@@ -151,6 +151,19 @@ export class App {
         replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(lines, isError),
+        offerReleaseTime: (time, name) => {
+          const use = button(`Fly at its release time, ${time}`, () => {
+            this.change((d) => {
+              const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
+              delete launch.greenwich_hour_angle_deg;
+              delete launch.declination_deg;
+              launch.time_utc = time;
+              d.launch = launch;
+            });
+            this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
+          }, { 'data-testid': 'use-record-time' });
+          this.uploadLog.append(h('li', {}, `${name} was released at ${time}, another time than the scenario's release: `, use));
+        },
         altitudeUnit: () => {
           const chosen = document.querySelector<HTMLSelectElement>('[data-testid="altitude-unit"]')?.value;
           return chosen === 'm' || chosen === 'ft' ? chosen : undefined;

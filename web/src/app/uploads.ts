@@ -16,6 +16,18 @@ export interface UploadTarget {
   // The unit to read a log's altitude column in when its header names none
   // ("altitude", "GPS altitude"); undefined: such a log is refused with a message.
   altitudeUnit?(): 'm' | 'ft' | undefined;
+  // A record with UTC timestamps released at another time than the
+  // scenario's: offer to fly at its release time (under its sun).
+  offerReleaseTime?(releaseUtc: string, fileName: string): void;
+}
+
+// Whether a record's release differs from the scenario's release time by
+// more than a minute (or the scenario gives the sun by its angles).
+export function releaseDiffers(scenario: ScenarioDocument, releaseUtc: string): boolean {
+  const launch = scenario.launch as { time_utc?: unknown } | undefined;
+  if (typeof launch?.time_utc !== 'string') return true;
+  const difference_ms = Math.abs(Date.parse(releaseUtc) - Date.parse(launch.time_utc));
+  return !(difference_ms <= 60000);
 }
 
 interface Classified {
@@ -48,6 +60,7 @@ export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioD
 export async function applyUploads(files: { name: string; text: string }[], engine: EngineClient, target: UploadTarget): Promise<boolean> {
   const lines: string[] = [];
   let failed = false;
+  let offer: { time: string; name: string } | null = null;
   const items: Classified[] = [];
   for (const file of files) {
     const kind = classifyUpload(file.name, file.text);
@@ -122,7 +135,8 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       measured = result.result.measured;
       changed = true;
-      const { warnings, notes } = result.result;
+      const { warnings, notes, release_utc } = result.result;
+      offer = release_utc !== null && releaseDiffers(scenario, release_utc) ? { time: release_utc, name: item.name } : null;
       lines.push(
         `${item.name}: ${measured.time_s.length} measured points${warnings.length ? `, ${warnings.length} lines skipped or merged` : ''}`,
         ...notes.map((note) => `${item.name}: ${note}`),
@@ -132,5 +146,6 @@ export async function applyUploads(files: { name: string; text: string }[], engi
   }
   if (changed) target.replace(scenario, measured);
   target.report(lines, failed);
+  if (offer) target.offerReleaseTime?.(offer.time, offer.name);
   return changed;
 }
