@@ -173,6 +173,8 @@ Scenario read_fly(std::istream& in, const std::string& name) {
     const std::string at = name + ":" + std::to_string(r.line());
     if (!(level[1] > 100.0 && level[1] < 400.0))
       throw InputError(at, "sounding temperature must be between 100 and 400 K (got " + format_number(level[1]) + ")");
+    if (!(level[0] >= -5.0 && level[0] <= 120.0))
+      throw InputError(at, "sounding altitude must be between -5 and 120 geopotential km (got " + format_number(level[0]) + ")");
     if (!s.atmosphere.levels.empty() && !(level[0] * 1000.0 > s.atmosphere.levels.back().geopotential_altitude_m))
       throw InputError(at, "sounding altitudes must increase (got " + format_number(level[0]) + " gkm after " +
                                format_number(s.atmosphere.levels.back().geopotential_altitude_m / 1000.0) + ")");

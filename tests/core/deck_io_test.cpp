@@ -188,6 +188,11 @@ TEST(DeckIo, NonIncreasingLevelsAreRejected) {
   const InputError e = fly_error(joined(lines), "levels.fly");
   EXPECT_EQ(e.where(), "levels.fly:34");
   EXPECT_NE(std::string(e.what()).find("increase"), std::string::npos) << e.what();
+  // In the deck's own units and line (once "atmosphere.levels[4] ... 500000 m").
+  lines[33] = "   500.00000  255.6500";
+  const InputError high = fly_error(joined(lines), "levels.fly");
+  EXPECT_EQ(high.where(), "levels.fly:34");
+  EXPECT_NE(std::string(high.what()).find("between -5 and 120 geopotential km (got 500)"), std::string::npos) << high.what();
 }
 
 TEST(DeckIo, ValuesMayCarryFortranExponentsAndComments) {
