@@ -1,5 +1,6 @@
 #include "ascent/scenario_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -497,31 +498,33 @@ Scenario scenario_from_json(const json& document) {
 Scenario scenario_from_json_text(const std::string& text) {
   // A key given twice in one object: nlohmann-json keeps the last without a
   // word (payload_mass_kg 800, then 500, flew with 500). Named by its path.
+  // Each open object's keys so far (a scenario's objects hold a few dozen);
+  // the path is spelled only for the error.
   struct Frame {
-    std::string path;
     bool object;
-    std::set<std::string> keys;
-    std::string key;
+    std::vector<std::string> keys;
   };
   std::vector<Frame> frames;
-  const auto child_path = [&] {
-    if (frames.empty()) return std::string();
-    const Frame& f = frames.back();
-    if (!f.object) return f.path + "[]";
-    return f.path.empty() ? f.key : f.path + "." + f.key;
+  const auto path_to = [&](const std::string& key) {
+    std::string path;
+    for (const Frame& f : frames) {
+      if (&f == &frames.back()) break;
+      path += f.object ? (path.empty() ? "" : ".") + f.keys.back() : "[]";
+    }
+    return path.empty() ? key : path + "." + key;
   };
   const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
-      case json::parse_event_t::object_start: frames.push_back({child_path(), true, {}, {}}); break;
-      case json::parse_event_t::array_start: frames.push_back({child_path(), false, {}, {}}); break;
+      case json::parse_event_t::object_start: frames.push_back({true, {}}); break;
+      case json::parse_event_t::array_start: frames.push_back({false, {}}); break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end: frames.pop_back(); break;
       case json::parse_event_t::key: {
-        Frame& f = frames.back();
-        f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw InputError(f.path.empty() ? f.key : f.path + "." + f.key,
-                           "is given twice; the document would keep only the last: keep one");
+        std::vector<std::string>& keys = frames.back().keys;
+        const std::string& key = parsed.get_ref<const std::string&>();
+        if (std::find(keys.begin(), keys.end(), key) != keys.end())
+          throw InputError(path_to(key), "is given twice; the document would keep only the last: keep one");
+        keys.push_back(key);
         break;
       }
       case json::parse_event_t::value: break;
