@@ -26,13 +26,19 @@ constexpr double release_window_s = 12.0 * 3600.0;
 // Release in a record that sits on the ground before it (DATAFORM takes the
 // launch time from the flight log): the start of the first sustained climb,
 // where a line through its first airborne points meets the ground level.
-// GPS altitudes wander by ten metres or so on the pad (EOSS-323 jumps 33 m
-// for a few seconds), so the climb is one that passes 100 m above the lowest
-// of the first ten rows and stays above 50 m; it starts after the last row
-// within 30 m of that ground. The rows before must stay below 60 m and have
-// no trend (under 1 m/s), unlike a record that starts in the climb. Times in
-// seconds of the record's clock, sorted; nullopt when the record does not
-// start on the ground.
+// - The climb passes 100 m above the lowest of the first ten rows and stays
+//   above 50 m for three rows: GPS wander on the pad (EOSS-323 jumps 33 m for
+//   a few seconds, other logs spike higher for a row or two) is not one.
+// - The ground rows before it lie within max(30 m, 4 sigma of the pad's
+//   wander) of the pad's median, bar a few spikes (at most 5, or 10 %), and
+//   have no trend (under 1 m/s, and not rising out of that band over the
+//   stretch), unlike a record that starts in the climb.
+//   The ground level is their median.
+// - The early climb is fitted from the last row within half that band (10 m
+//   at least) of the ground to the row 100 m up: on a slow climb or a 1 Hz
+//   log the first tens of metres are climb, not ground.
+// Times in seconds of the record's clock, sorted; nullopt when the record
+// does not start on the ground.
 struct Release {
   double time_s;
   double ground_altitude_m;
@@ -41,7 +47,7 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   const std::size_t n = t.size();
   if (n < 4) return std::nullopt;
   const double base = *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, n)));
-  std::size_t climb = n;  // first row 100 m up, with the next three rows above 50 m
+  std::size_t climb = n;
   for (std::size_t k = 1; k < n && climb == n; ++k) {
     if (!(z[k] > base + 100.0)) continue;
     bool stays = true;
@@ -49,35 +55,71 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
     if (stays) climb = k;
   }
   if (climb == n) return std::nullopt;
-  std::size_t last_ground = climb;  // the last row within 30 m of the ground before the climb
-  while (last_ground > 0 && !(z[last_ground - 1] <= base + 30.0)) --last_ground;
-  if (last_ground < 2) return std::nullopt;  // fewer than two ground rows
-  --last_ground;
-  for (std::size_t j = 0; j <= last_ground; ++j)
-    if (z[j] > base + 60.0) return std::nullopt;  // not one stretch on the ground
-  // Least-squares line z = a + b t through rows [from, to].
-  const auto line = [&](std::size_t from, std::size_t to) {
+  // Least-squares line z = a + b t through the given rows.
+  const auto line = [&](const std::vector<std::size_t>& rows) {
     double st = 0, sz = 0, stt = 0, stz = 0;
-    const double m = static_cast<double>(to - from + 1);
-    for (std::size_t j = from; j <= to; ++j) st += t[j], sz += z[j], stt += t[j] * t[j], stz += t[j] * z[j];
+    const double m = static_cast<double>(rows.size());
+    for (std::size_t j : rows) st += t[j], sz += z[j], stt += t[j] * t[j], stz += t[j] * z[j];
     const double d = m * stt - st * st;
     const double b = d > 0.0 ? (m * stz - st * sz) / d : 0.0;
     return std::pair<double, double>{(sz - b * st) / m, b};
   };
-  if (t[last_ground] > t[0] && std::abs(line(0, last_ground).second) >= 1.0) return std::nullopt;  // a climb, not the pad
-  std::vector<double> ground(z.begin() + static_cast<long>(last_ground >= 9 ? last_ground - 9 : 0),
-                             z.begin() + static_cast<long>(last_ground) + 1);
-  std::nth_element(ground.begin(), ground.begin() + static_cast<long>(ground.size() / 2), ground.end());
-  const double ground_z = ground[ground.size() / 2];
-  // The early climb: the airborne rows up to 100 m, and one more if that is a single row.
-  const std::size_t to = std::max(climb, std::min(n - 1, last_ground + 2));
-  const auto [a, b] = line(last_ground + 1, to);
-  double release = t[last_ground + 1];
-  // Across a gap of more than an hour (SHAB7V: four fixes, then 34 h of
-  // nothing) the ground rows say little of when the climb began: it is taken
-  // to start at the first row after the gap.
-  if (b > 0.0 && t[last_ground + 1] - t[last_ground] <= 3600.0) release = (ground_z - a) / b;
-  return Release{std::clamp(release, t[0], t[last_ground + 1]), ground_z};
+  const auto median_of = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  // The pad's level and wander, from the rows before the climb: their median,
+  // and 1.4826 median absolute deviations about a line through them (so that
+  // a slow climb is not taken for wide wander). Rows within max(30 m, 4 sigma)
+  // of the level are on the ground.
+  std::vector<std::size_t> before_rows;
+  for (std::size_t j = 0; j < climb; ++j)
+    if (z[j] <= base + 100.0) before_rows.push_back(j);
+  std::vector<double> before;
+  for (std::size_t j : before_rows) before.push_back(z[j]);
+  const double pad = median_of(before);
+  const auto [a0, b0] = line(before_rows);
+  std::vector<double> residuals;
+  for (std::size_t j : before_rows) residuals.push_back(std::abs(z[j] - (a0 + b0 * t[j])));
+  const double band = std::max(30.0, 4.0 * 1.4826 * median_of(residuals));
+  std::size_t last_ground = climb;  // one past the last ground row before the climb
+  while (last_ground > 0 && !(z[last_ground - 1] <= pad + band)) --last_ground;
+  if (last_ground < 2) return std::nullopt;  // fewer than two ground rows
+  --last_ground;
+  std::vector<std::size_t> ground_rows;
+  for (std::size_t j = 0; j <= last_ground; ++j)
+    if (std::abs(z[j] - pad) <= band) ground_rows.push_back(j);
+  const std::size_t spikes = last_ground + 1 - ground_rows.size();
+  // The record starts on the pad, which holds three rows at least, bar a few spikes.
+  if (ground_rows.size() < 3 || ground_rows.front() != 0) return std::nullopt;
+  if (spikes > std::max<std::size_t>(5, (last_ground + 1) / 10)) return std::nullopt;  // not one stretch on the ground
+  std::vector<double> ground;
+  for (std::size_t j : ground_rows) ground.push_back(z[j]);
+  const double ground_z = median_of(ground);
+  std::size_t still = climb - 1;  // the last row within the pad's wander (10 m at least) before the climb
+  while (still > 0 && !(z[still] <= ground_z + std::max(10.0, band / 2.0))) --still;
+  // A climb, not the pad: faster than 1 m/s, or rising out of the band over
+  // the stretch up to that row (SHAB7V's first four minutes after its gap
+  // rise 95 m at 0.4 m/s).
+  std::vector<std::size_t> sitting;
+  for (std::size_t j : ground_rows)
+    if (j <= still) sitting.push_back(j);
+  if (sitting.size() < 3) return std::nullopt;
+  const double trend = std::abs(line(sitting).second);
+  const double stretch_s = t[sitting.back()] - t[0];
+  if (stretch_s > 0.0 && (trend >= 1.0 || trend * stretch_s > std::max(30.0, band / 2.0))) return std::nullopt;
+  std::vector<std::size_t> early;
+  for (std::size_t j = still + 1; j <= std::max(climb, std::min(n - 1, still + 2)); ++j) early.push_back(j);
+  const auto [a, b] = line(early);
+  const double release = b > 0.0 ? (ground_z - a) / b : t[still + 1];
+  return Release{std::clamp(release, t[0], t[still + 1]), ground_z};
+}
+
+// Hours as a reader takes them in: "3.5 h", or "1774.7 days" past two days.
+std::string duration_text(double seconds) {
+  const double a = std::abs(seconds);
+  return a >= 2.0 * 86400.0 ? format_number(std::round(a / 8640.0) / 10.0) + " days"
+                            : format_number(std::round(a / 360.0) / 10.0) + " h";
 }
 
 std::string trim(std::string s) {
@@ -337,8 +379,8 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                 clock_from_release = true;
               } else {
                 report.notes.push_back("the first timestamp (line " + std::to_string(line_number) + ") is " +
-                                       format_number(from_release_s / 3600.0) +
-                                       " h from launch.time_utc; times count from that row");
+                                       duration_text(from_release_s) + (from_release_s < 0.0 ? " before" : " after") +
+                                       " launch.time_utc; times count from that row");
               }
             }
           }
@@ -402,20 +444,53 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     clean.push_back(r);
   }
 
+  // Where time 0 is. time_s counts from release; ISO timestamps near
+  // launch.time_utc count from it; other clocks from the record's first row.
+  const bool clock_from_first_row = time_col < 0 && !clock_from_release;
   double offset = 0.0;
   std::optional<double> ground_m;  // the record's ground level, when it starts there
-  if (options.detect_release) {
+  if (options.detect_release && !clean.empty()) {
+    // Rows before a gap of more than an hour that precedes the flight are
+    // another day or another site (SHAB7V: four fixes, then 34 h of nothing):
+    // the flight is the first stretch between such gaps that climbs 100 m.
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < clean.size();) {
+      std::size_t j = i + 1;
+      while (j < clean.size() && clean[j].t - clean[j - 1].t <= 3600.0) ++j;
+      double low = clean[i].z, high = clean[i].z;
+      for (std::size_t k = i; k < j; ++k) low = std::min(low, k < i + 10 ? clean[k].z : low), high = std::max(high, clean[k].z);
+      if (high > low + 100.0) {
+        from = i;
+        break;
+      }
+      i = j;
+    }
+    if (from > 0) {
+      report.notes.push_back(std::to_string(from) + " rows before line " + std::to_string(clean[from].line) +
+                             " are left out: a gap of " + duration_text(clean[from].t - clean[from - 1].t) +
+                             " comes before the flight");
+      clean.erase(clean.begin(), clean.begin() + static_cast<long>(from));
+      if (clock_from_first_row) offset = clean.front().t;
+    }
     std::vector<double> t, z;
     for (const Row& r : clean) t.push_back(r.t), z.push_back(r.z);
     if (const std::optional<Release> release = release_time(t, z)) {
       offset = release->time_s;
       ground_m = release->ground_altitude_m;
-      const auto first_kept = std::find_if(clean.begin(), clean.end(), [&](const Row& r) { return r.t >= offset; });
       const double ground_s = offset - clean.front().t;
+      const auto first_kept = std::find_if(clean.begin(), clean.end(), [&](const Row& r) { return r.t >= offset; });
       clean.erase(clean.begin(), first_kept);
-      report.notes.push_back("release found at " + format_number(offset) + " s of the record's clock, " +
-                             format_number(ground_s) + " s after its first row, on the ground; times count from it" +
-                             (clock_from_release ? " (" + format_number(offset) + " s after launch.time_utc)" : ""));
+      std::string where = format_number(ground_s) + " s after its first row";
+      if (clock_from_release)
+        where += ", " + format_number(std::abs(offset)) + " s " + (offset >= 0.0 ? "after" : "before") + " launch.time_utc";
+      report.notes.push_back("release found " + where + " (on the ground until then, at " + format_number(*ground_m) +
+                             " m); times count from it");
+    } else if (clock_from_release && clean.front().t < 0.0) {
+      // Airborne before the scenario's release time: that time is not the record's.
+      offset = clean.front().t;
+      report.notes.push_back("the record climbs from " + format_number(-offset) +
+                             " s before launch.time_utc with no time on the ground: its times count from its first row");
+      clock_from_release = false;
     }
   }
   if (clock_from_release && offset == 0.0) report.notes.push_back("times count from launch.time_utc");
@@ -436,7 +511,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       report.notes.push_back("the record starts at " + format_number(clean.front().z) + " m, " +
                              format_number(clean.front().z - site_m) +
                              " m above launch.elevation_m, with no time on the ground: it is taken to start "
-                             "after release, at its first time (" + format_number(clean.front().t) + " s)");
+                             "after release, at " + format_number(clean.front().t - offset) + " s");
   }
   report.launch_offset_s = offset;
 

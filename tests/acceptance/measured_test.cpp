@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -109,9 +110,70 @@ TEST(MeasuredCsv, FindsReleaseAtTheSustainedClimbDespiteGpsWanderOnThePad) {
   const MeasuredReadReport r = read_measured_csv(csv, "pad.csv");
   EXPECT_NEAR(r.launch_offset_s, 700.0, 3.0);
   ASSERT_FALSE(r.notes.empty());
-  EXPECT_NE(r.notes.front().find("release found at"), std::string::npos) << r.notes.front();
+  EXPECT_NE(r.notes.front().find("release found 699."), std::string::npos) << r.notes.front();
   EXPECT_GE(r.flight.time_s.front(), 0.0);
   EXPECT_LT(r.flight.time_s.front(), 1.0);
+}
+
+// Found in QA: a pad before a gap of hours (another day, another site) set
+// release and the ground there; one GPS spike 80 m up on the pad, or four at
+// 70 m, turned the detection off; a slow climb was found 40 s late, its ground
+// 12 m high. A 10 s log: pad at 1260 m until 600 s, then the climb.
+TEST(MeasuredCsv, ReleaseSurvivesGapsSpikesAndSlowClimbs) {
+  const auto record = [](double rate_mps, const std::map<int, double>& spikes, bool early_site) {
+    std::string csv = "time_s,altitude_m\n";
+    if (early_site)
+      for (int i = 0; i < 10; ++i) csv += std::to_string(i * 10 - 8000) + ",780\n";
+    for (int t = 0; t <= 3000; t += 10) {
+      double z = 1260.0 + (t > 600 ? rate_mps * (t - 600) : 0.0);
+      if (auto it = spikes.find(t); it != spikes.end()) z += it->second;
+      csv += std::to_string(t) + "," + std::to_string(z) + "\n";
+    }
+    return csv;
+  };
+  struct Case {
+    const char* what;
+    std::string csv;
+  };
+  const Case cases[] = {
+      {"plain", record(5.0, {}, false)},
+      {"spike of 80 m", record(5.0, {{300, 80.0}}, false)},
+      {"four spikes of 70 m", record(5.0, {{300, 70.0}, {310, 70.0}, {320, 70.0}, {330, 70.0}}, false)},
+      {"slow climb", record(0.3, {}, false)},
+      {"a pad at another site before a gap of 2.2 h", record(5.0, {}, true)},
+  };
+  for (const Case& c : cases) {
+    MeasuredReadOptions o;
+    o.launch_elevation_m = 1260.0;
+    const MeasuredReadReport r = read_measured_csv(c.csv, "log.csv", o);
+    EXPECT_NEAR(r.launch_offset_s, 600.0, 2.0) << c.what;
+    std::string notes;
+    for (const std::string& n : r.notes) notes += n + "\n";
+    EXPECT_NE(notes.find("(on the ground until then, at 1260 m)"), std::string::npos) << c.what << "\n" << notes;
+    EXPECT_EQ(notes.find("is it the same site?"), std::string::npos) << c.what << "\n" << notes;
+  }
+  const MeasuredReadReport gap = read_measured_csv(cases[4].csv, "log.csv");
+  EXPECT_NE(gap.notes.front().find("10 rows before line 12 are left out: a gap of 2.2 h comes before the flight"),
+            std::string::npos) << gap.notes.front();
+}
+
+// A UTC record that climbs from before launch.time_utc: its times count from
+// its first row, not from a release time it contradicts (its first 31
+// minutes were negative times, dropped by the comparison without a word).
+TEST(MeasuredCsv, AUtcRecordAirborneBeforeTheLaunchTimeCountsFromItsFirstRow) {
+  const double launch = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  std::string csv = "time_utc,altitude_m\n";
+  for (double t = -1890.0; t <= 3000.0; t += 30.0)
+    csv += iso8601_from_unix_seconds(launch + t) + "," + std::to_string(3810.0 + 5.0 * (t + 1890.0)) + "\n";
+  MeasuredReadOptions o;
+  o.release_unix_s = launch;
+  const MeasuredReadReport r = read_measured_csv(csv, "early.csv", o);
+  EXPECT_EQ(r.flight.time_s.front(), 0.0);
+  EXPECT_NEAR(r.launch_offset_s, -1890.0, 1e-6);
+  ASSERT_TRUE(r.release_utc.has_value());
+  EXPECT_EQ(*r.release_utc, "2026-09-15T20:08:30Z");
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("climbs from 1890 s before launch.time_utc"), std::string::npos) << r.notes.front();
 }
 
 // A record that starts in the climb, after release, keeps its times: they are
@@ -150,7 +212,8 @@ TEST(MeasuredCsv, TimestampsNearTheLaunchTimeCountFromIt) {
   EXPECT_NEAR(pad.launch_offset_s, 120.0, 1e-6);
   EXPECT_NEAR(pad.flight.time_s.front(), 0.0, 1e-6);
   ASSERT_FALSE(pad.notes.empty());
-  EXPECT_NE(pad.notes.front().find("(120 s after launch.time_utc)"), std::string::npos) << pad.notes.front();
+  EXPECT_NE(pad.notes.front().find(", 120 s after launch.time_utc (on the ground until then, at 1260 m)"), std::string::npos)
+      << pad.notes.front();
   ASSERT_TRUE(pad.release_utc.has_value());
   EXPECT_EQ(*pad.release_utc, "2026-09-15T20:42:00Z");
   // A day away from the launch time, the first row is the clock's zero, as
@@ -268,10 +331,25 @@ TEST(MeasuredCsv, ReadsPublishedFlightLogs) {
     EXPECT_GE(r.flight.time_s.front(), 0.0) << log.path;
     EXPECT_LT(r.flight.time_s.front(), 1.5) << log.path;
     if (log.path.find("EOSS-322") != std::string::npos) {
-      // Found at 886 s: the log sits on the pad for nearly 15 minutes (the
-      // first three rising rows of the pad's GPS wander once gave 17 s).
-      EXPECT_NEAR(r.launch_offset_s, 886.4, 1.0);
+      // The log sits on the pad for nearly 15 minutes (the first three rising
+      // rows of the pad's GPS wander once gave 17 s) and lifts off between
+      // 883 s (1588.9 m) and 884 s (1592.6 m); found at 884.6 s.
+      EXPECT_NEAR(r.launch_offset_s, 884.0, 1.0);
     }
+  }
+  // SHAB7V: four fixes at another site, 34.5 h of nothing, then the flight,
+  // which climbs from its first row after the gap (its pad and its release
+  // were once put at the fixes before the gap).
+  const std::string shab7 = dir + "earthshab-solar-balloon-flights/SHAB7V-APRS.csv";
+  if (std::ifstream(shab7)) {
+    MeasuredReadOptions o;
+    o.altitude_unit = "m";
+    const MeasuredReadReport r = read_measured_csv_file(shab7, o);
+    ASSERT_TRUE(r.release_utc.has_value());
+    EXPECT_EQ(*r.release_utc, "2021-11-07T15:09:51Z");
+    EXPECT_NEAR(r.flight.altitude_m.front(), 1277.72, 1e-9);
+    EXPECT_EQ(r.flight.time_s.front(), 0.0);
+    EXPECT_NE(r.notes.front().find("4 rows before line 6 are left out: a gap of 34.5 h"), std::string::npos) << r.notes.front();
   }
   if (read == 0) GTEST_SKIP() << "no published flight logs under " << dir;
 }
