@@ -241,8 +241,9 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
     if (s.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*s.launch.time_utc, "launch.time_utc");
     const MeasuredReadReport report =
         it->second == "-" ? read_measured_csv(read_all(std::cin), "stdin", o) : read_measured_csv_file(it->second, o);
-    for (const std::string& w : report.warnings) std::cerr << "ascent: " << it->second << ": " << w << '\n';
-    for (const std::string& n : report.notes) std::cerr << "ascent: " << it->second << ": note: " << n << '\n';
+    const std::string shown = it->second == "-" ? "stdin" : it->second;  // as its errors name it
+    for (const std::string& w : report.warnings) std::cerr << "ascent: " << shown << ": " << w << '\n';
+    for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
     return report.flight;
   }
   if (!s.measured)

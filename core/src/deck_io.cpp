@@ -306,6 +306,17 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
       throw InputError(name + ":" + std::to_string(r.line()) + " " + ids[i],
                        positive ? "must be greater than 0 (got " + format_number(x[i]) + ")"
                                 : "must be between 0 and 1 (got " + format_number(x[i]) + ")");
+    // The film absorbs, reflects or lets through what falls on it, no more:
+    // checked here, at TYV and TYR, so that the message names this file (the
+    // model's own check, within the same 0.03, named the deck).
+    if (i == 8 || i == 12) {
+      const double sum = x[i - 2] + x[i - 1] + x[i];
+      if (!(sum <= 1.03))
+        throw InputError(name + ":" + std::to_string(r.line()) + " " + ids[i],
+                         std::string(ids[i - 2]) + " + " + ids[i - 1] + " + " + ids[i] + " must be at most 1, within 0.03 (got " +
+                             format_number(x[i - 2]) + " + " + format_number(x[i - 1]) + " + " + format_number(x[i]) +
+                             " = " + format_number(sum) + ")");
+    }
   }
   m.gas.viscosity_exponent = x[1];
   m.gas.viscosity_coefficient = x[0] * units::Pa_s_per_lbm_ft_s * std::pow(1.8, x[1]);

@@ -366,6 +366,9 @@ Control read_control(Node n) {
   if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
     throw InputError(n.at("at_time_s"), "give exactly one of at_time_s and at_altitude_m");
   c.when_descending = n.choice("when", "ascending", {"ascending", "descending"}) == "descending";
+  // "when" picks the crossing of an altitude; at a time it would do nothing, silently.
+  if (c.at_time_s && n.has("when"))
+    throw InputError(n.at("when"), "applies to at_altitude_m only (this control is at_time_s)");
   if (c.kind == Control::Kind::ballast) {
     c.mass_kg = n.number("mass_kg");
     c.rate_kgps = n.number("rate_kgps", 0.0);

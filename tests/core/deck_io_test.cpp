@@ -412,6 +412,14 @@ TEST(DeckIo, GafRejectsOpticalValuesOutsideZeroToOne) {
   std::istringstream in(joined(lines));
   ModelSpec m = seed_1985_model();
   EXPECT_EQ(input_error([&] { read_gaf(in, "bad.gaf", m); }).where(), "bad.gaf:9 RYV");
+  // Each within 0 to 1, but together more than all the light: named at TYV,
+  // in this file (it was named against the deck, as a scenario field).
+  lines[8] = "0.9";
+  std::istringstream sum(joined(lines));
+  const InputError e = input_error([&] { read_gaf(sum, "big.gaf", m); });
+  EXPECT_EQ(e.where(), "big.gaf:10 TYV");
+  EXPECT_NE(std::string(e.what()).find("AYV + RYV + TYV must be at most 1, within 0.03 (got 0.001 + 0.9 + 0.885 = 1.786)"),
+            std::string::npos) << e.what();
 }
 
 }  // namespace

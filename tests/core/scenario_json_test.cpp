@@ -289,6 +289,18 @@ TEST(ScenarioJson, MinimalDocumentGetsTheDefaults) {
   expect_same_model(s.model, calibrated_model());  // new scenarios start from the calibrated preset
 }
 
+// "when" at a time did nothing, silently.
+TEST(ScenarioJson, WhenAppliesToAnAltitudeCommandOnly) {
+  json d = document_of(default_scenario());
+  d["controls"] = json::array({{{"kind", "valve"}, {"at_time_s", 3600}, {"when", "descending"}, {"duration_s", 60}}});
+  const InputError e = read_error(d);
+  EXPECT_EQ(e.where(), "controls[0].when");
+  EXPECT_NE(std::string(e.what()).find("applies to at_altitude_m only"), std::string::npos) << e.what();
+  d["controls"][0].erase("at_time_s");
+  d["controls"][0]["at_altitude_m"] = 30000;
+  EXPECT_TRUE(scenario_from_json(d).controls.at(0).when_descending);
+}
+
 // nlohmann-json keeps the last of two equal keys: 800 kg, then 500 kg, flew with 500.
 TEST(ScenarioJson, AKeyGivenTwiceIsAnInputErrorNamedByItsPath) {
   std::string text = scenario_to_json(default_scenario()).dump();

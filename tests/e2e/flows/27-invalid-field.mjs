@@ -103,6 +103,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('unit-toggle').click();
     assert.match((await page.locator('[data-error-for="load.payload_mass_kg"]').textContent()) ?? '', /0\.01 kg and 50000 kg \(got -2\.26796 kg\)/);
     assert.match(await statusText(page), /^error: .*\(got -2\.26796 kg\)/, await statusText(page));
+    // The box follows too: -5 lb is shown as kg (it once stayed "-5", to be read as -5 kg).
+    assert.equal(await payload.inputValue(), '-2.2679619');
 
     // The page's refusal follows a unit toggle too: its range in lb.
     await payload.fill('abc');
@@ -132,6 +134,23 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match((await rateError.textContent()) ?? '', /between 0 and 1000 kg\/s/);
     assert.match(await statusText(page), /^error: .*controls\[0\]\.rate_kgps/, await statusText(page));
     assert.ok(await stale(page), 'still stale after the toggle');
+
+    // Another row added keeps it too; removing the row above a refused cell
+    // moves the refusal up with its row (both once went back to the old value).
+    count = await runCount(page);
+    await page.getByRole('button', { name: 'Add ballast drop' }).click();
+    await waitCountedRun(page, count);
+    assert.equal(await rate.inputValue(), 'fast', 'a row added keeps the refused cell');
+    const mass1 = page.locator('input[name="controls[1].mass_kg"]');
+    await mass1.fill('heavy');
+    await mass1.press('Enter');
+    count = await runCount(page);
+    await page.getByRole('button', { name: 'Remove control 1' }).click();
+    await waitCountedRun(page, count);
+    assert.equal(await page.locator('input[name="controls[0].mass_kg"]').inputValue(), 'heavy', 'the refusal moved up with its row');
+    assert.match((await page.locator('[data-error-for="controls[0].mass_kg"]').textContent()) ?? '', /not a number/);
+    assert.equal(await page.locator('input[name="controls[1].mass_kg"]').count(), 0);
+    assert.match(await statusText(page), /^error: .*controls\[0\]\.mass_kg/, await statusText(page));
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

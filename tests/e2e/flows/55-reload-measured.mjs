@@ -32,7 +32,7 @@ async function uploadAndReload(page, file, unit, assert, what) {
   const points = Number(/(\d+) measured points/.exec(log)?.[1]);
   assert.ok(points > 5000, `${what}: ${log.slice(0, 100)}`);
   // A pad log: the upload says where release was found (it once put t = 0 17 s into the pad time, silently).
-  if (what.startsWith('EOSS')) assert.match(log, /release found at 163(\.\d+)? s of the record's clock/, log);
+  if (what.startsWith('EOSS')) assert.match(log, /release found 161(\.\d+)? s after its first row \(on the ground until then/, log);
   const hash = await page.evaluate(() => location.hash);
   assert.ok(hash.length <= 16000, `${what}: the hash (${hash.length} characters) carries the scenario only`);
   await page.reload();

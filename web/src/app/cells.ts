@@ -86,29 +86,42 @@ export function headerRow(...labels: string[]): HTMLTableRowElement {
   return h('tr', {}, ...labels.map((label) => h('th', { scope: 'col' }, label)));
 }
 
+// Where a row's inputs go when the table is drawn again: the same name, or
+// another (a row above was removed), or nowhere (the row itself was removed).
+export type Rename = (name: string) => string | null;
+
+// After removing row `removed` of the list at `prefix` ("controls"): the rows
+// below move up one.
+export function afterRemoval(prefix: string, removed: number): Rename {
+  return (name) => {
+    const match = name.startsWith(`${prefix}[`) ? /^\[(\d+)\](.*)$/.exec(name.slice(prefix.length)) : null;
+    if (!match) return name;
+    const row = Number(match[1]);
+    return row === removed ? null : `${prefix}[${row > removed ? row - 1 : row}]${match[2]}`;
+  };
+}
+
 // Re-renders inside root and gives the focus back to the input of the same
-// name. While the same inputs come back (a unit toggle, an edit of another
-// cell), a value the page refused keeps its text and is checked again, in
-// the units now shown; a row added or removed drops it, as the edit re-runs.
-export function keepFocus(root: HTMLElement, render: () => void): void {
+// name. A value the page refused keeps its text and is checked again, in the
+// units now shown (a unit toggle, an edit of another cell, a row added or
+// removed above it; it once went back to the old value without a word).
+export function keepFocus(root: HTMLElement, render: () => void, rename: Rename = (name) => name): void {
   const active = document.activeElement;
   const name = active instanceof HTMLInputElement || active instanceof HTMLSelectElement ? active.name : '';
   const inside = active !== null && root.contains(active);
-  const names = () => [...root.querySelectorAll<HTMLInputElement | HTMLSelectElement>('input[name], select[name]')].map((e) => e.name).join('\n');
-  const before = names();
   const refused = new Map<string, string>();
   for (const slot of root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
     const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(slot.dataset.errorFor ?? '')}"]`);
-    if (input && slot.textContent) refused.set(input.name, input.value);
+    const target = input && slot.textContent ? rename(input.name) : null;
+    if (input && target) refused.set(target, input.value);
   }
   render();
-  if (refused.size && names() === before) {
-    for (const [path, text] of refused) {
-      const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(path)}"]`);
-      if (!input) continue;
-      input.value = text;
-      input.dispatchEvent(new Event('change'));
-    }
+  for (const [path, text] of refused) {
+    const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(path)}"]`);
+    if (!input) continue;
+    input.value = text;
+    input.dispatchEvent(new Event('change'));
   }
-  if (inside && name) root.querySelector<HTMLElement>(`[name="${CSS.escape(name)}"]`)?.focus();
+  const focus = name ? rename(name) : null;
+  if (inside && focus) root.querySelector<HTMLElement>(`[name="${CSS.escape(focus)}"]`)?.focus();
 }

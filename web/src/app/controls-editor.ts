@@ -3,7 +3,7 @@
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ScenarioDocument } from '../engine/types';
 import { button, h } from './dom';
-import { choiceCell, headerRow, keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, choiceCell, headerRow, keepFocus, numberCell, type Register } from './cells';
 import type { Edit } from './form';
 
 // The core's limit on flight times (max_stop_time_s in simulation.hpp): 30 days.
@@ -76,6 +76,8 @@ export class ControlsEditor {
 
   private list: Control[] = [];
   private units: UnitSystem = 'si';
+  // The row a Remove button took out, until the table is drawn without it.
+  private removed: number | null = null;
 
   show(scenario: ScenarioDocument, units: UnitSystem): void {
     const list = controlsOf(scenario);
@@ -86,11 +88,13 @@ export class ControlsEditor {
     this.units = units;
     const u = (q: Quantity) => unit(q, units).symbol;
     this.head.replaceChildren(headerRow('Action', 'Trigger', `At (${u('time')} | ${u('altitude')})`, 'When', `Mass (${u('mass')}) | time (${u('time')})`, `Rate (${u('mass_rate')})`, ''));
+    const removed = this.removed;
+    this.removed = null;
     keepFocus(this.body, () => {
       this.body.replaceChildren(...list.map((control, i) => this.row(control, i)));
       if (!list.length)
         this.body.append(h('tr', {}, h('td', { colspan: 7, class: 'empty' }, 'No controls: the flight runs on its free lift alone.')));
-    });
+    }, removed === null ? undefined : afterRemoval('controls', removed));
   }
 
   private commit(list: Control[]): void {
@@ -132,7 +136,10 @@ export class ControlsEditor {
         h('td', {}, '—'),
       );
     }
-    cells.push(h('td', {}, button('Remove', () => this.commit(this.list.filter((_, j) => j !== i)), { 'aria-label': `Remove control ${i + 1}` })));
+    cells.push(h('td', {}, button('Remove', () => {
+      this.removed = i;
+      this.commit(this.list.filter((_, j) => j !== i));
+    }, { 'aria-label': `Remove control ${i + 1}` })));
     return h('tr', {}, ...cells);
   }
 }

@@ -2,7 +2,7 @@
 // (a terms table) or the sphere curve.
 import type { ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { headerRow, keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, headerRow, keepFocus, numberCell, type Register } from './cells';
 import type { Edit } from './form';
 import { getPath } from './paths';
 
@@ -40,6 +40,8 @@ export class DragEditor {
   private readonly detail: HTMLElement;
   private drag: DragModel = { kind: 'constant', drag_coefficient: 0.6 };
   private rendered = '';
+  // The term a Remove button took out, until the table is drawn without it.
+  private removed: number | null = null;
 
   constructor(
     private readonly edit: Edit,
@@ -67,7 +69,9 @@ export class DragEditor {
     if (key === this.rendered) return;
     this.rendered = key;
     this.select.value = this.drag.kind;
-    keepFocus(this.detail, () => this.detail.replaceChildren(...this.render()));
+    const removed = this.removed;
+    this.removed = null;
+    keepFocus(this.detail, () => this.detail.replaceChildren(...this.render()), removed === null ? undefined : afterRemoval('model.drag.terms', removed));
   }
 
   private render(): HTMLElement[] {
@@ -83,7 +87,10 @@ export class DragEditor {
       const cells = termKeys.map((key, k) =>
         numberCell(`model.drag.terms[${i}].${key}`, `Term ${i + 1} ${termLabels[k]}`, 'dimensionless', term[key] ?? 0, 'si', (v) => this.setTerm(i, key, v), this.register, key === 'coefficient' ? [-1e6, 1e6] : undefined),
       );
-      const remove = button('Remove', () => this.setTerms(drag.terms.filter((_, j) => j !== i)), { 'aria-label': `Remove drag term ${i + 1}`, disabled: drag.terms.length <= 1 });
+      const remove = button('Remove', () => {
+        this.removed = i;
+        this.setTerms(drag.terms.filter((_, j) => j !== i));
+      }, { 'aria-label': `Remove drag term ${i + 1}`, disabled: drag.terms.length <= 1 });
       body.append(h('tr', {}, ...cells, h('td', {}, remove)));
     });
     const table = h('table', { class: 'rows' }, h('thead', {}, headerRow(...termLabels, '')), body);

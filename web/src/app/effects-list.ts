@@ -3,7 +3,7 @@
 // one at its nominal values (no change until a parameter is edited).
 import type { AppliedEffect, CatalogEffect, ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, keepFocus, numberCell, type Register } from './cells';
 import type { Edit } from './form';
 import { getPath } from './paths';
 
@@ -24,6 +24,8 @@ export class EffectsList {
   private catalog: CatalogEffect[] = [];
   private effects: AppliedEffect[] = [];
   private rendered = '';
+  // The effect a Remove button took out, until the list is drawn without it.
+  private removed: number | null = null;
 
   constructor(
     private readonly edit: Edit,
@@ -57,7 +59,9 @@ export class EffectsList {
     const key = JSON.stringify(this.effects);
     if (key === this.rendered) return;
     this.rendered = key;
-    keepFocus(this.list, () => this.render());
+    const removed = this.removed;
+    this.removed = null;
+    keepFocus(this.list, () => this.render(), removed === null ? undefined : afterRemoval('model.effects', removed));
   }
 
   private render(): void {
@@ -74,7 +78,10 @@ export class EffectsList {
         return h(
           'li',
           { 'data-effect-id': effect.id },
-          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, effect.id), button('Remove', () => this.edit('model.effects', this.effects.filter((_, j) => j !== i)), { 'aria-label': `Remove effect ${effect.id}` })),
+          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, effect.id), button('Remove', () => {
+            this.removed = i;
+            this.edit('model.effects', this.effects.filter((_, j) => j !== i));
+          }, { 'aria-label': `Remove effect ${effect.id}` })),
           h('table', { class: 'rows' }, h('tbody', {}, ...params)),
         );
       }),

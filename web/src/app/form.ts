@@ -101,7 +101,11 @@ export class ScenarioForm {
         this.units = units;
         if (!committed) continue;
       }
-      if (this.errorSlots.get(path)?.textContent) continue;
+      // An input the page refused keeps its text; one the core refused keeps
+      // it too, but in new units shows the scenario's value converted (-5 kg
+      // once stayed "-5" under "lb", to be read as -5 lb).
+      const slot = this.errorSlots.get(path);
+      if (slot?.textContent && (slot.dataset.source === 'page' || units === shownUnits)) continue;
       const value = getPath(scenario, path);
       if (field.kind === 'flag' && input instanceof HTMLInputElement) input.checked = value === true;
       else input.value = this.display(field, value);
