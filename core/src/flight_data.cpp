@@ -75,6 +75,7 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   std::vector<std::size_t> before_rows;
   for (std::size_t j = 0; j < climb; ++j)
     if (z[j] <= base + 100.0) before_rows.push_back(j);
+  if (before_rows.size() < 3) return std::nullopt;  // no pad of three rows (found by fuzzing: none at all)
   std::vector<double> before;
   for (std::size_t j : before_rows) before.push_back(z[j]);
   const double pad = median_of(before);

@@ -157,6 +157,15 @@ TEST(MeasuredCsv, ReleaseSurvivesGapsSpikesAndSlowClimbs) {
             std::string::npos) << gap.notes.front();
 }
 
+// Found by fuzzing: a record whose first rows are all far above its lowest
+// early row has no rows before its climb, and the pad's median was taken of none.
+TEST(MeasuredCsv, ARecordWithNoRowsBeforeItsClimbHasNoReleaseFound) {
+  const std::string csv = "time_s,altitude_m\n0.0,1260.39\n60,1470\n120.0,1702.53\n240.,265.38\n540.0,3229.24\n720.0,2.04\n";
+  const MeasuredReadReport r = read_measured_csv(csv, "fuzz.csv");
+  EXPECT_EQ(r.launch_offset_s, 0.0);
+  EXPECT_EQ(r.flight.time_s.size(), 6u);
+}
+
 // A UTC record that climbs from before launch.time_utc: its times count from
 // its first row, not from a release time it contradicts (its first 31
 // minutes were negative times, dropped by the comparison without a word).
