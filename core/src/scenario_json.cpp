@@ -480,7 +480,9 @@ Scenario scenario_from_json(const json& document) {
     s.integration.output_interval_s = i.number("output_interval_s", s.integration.output_interval_s);
     s.integration.stop_time_s = i.number("stop_time_s", s.integration.stop_time_s);
     s.integration.stop_altitude_m = i.optional_number("stop_altitude_m");
-    require_range(i.at("relative_tolerance"), s.integration.relative_tolerance, 1e-12, 1e-2);
+    // 1e-10 at the tightest: at 1e-12 a fuzzed flight ran 2,000,000 steps in
+    // 7.6 s before release (the convergence test and the reference flights use 3e-8 and 1e-10).
+    require_range(i.at("relative_tolerance"), s.integration.relative_tolerance, 1e-10, 1e-2);
     require_range(i.at("ascent_tolerance_factor"), s.integration.ascent_tolerance_factor, 1.0, 1000.0);
     require_range(i.at("output_interval_s"), s.integration.output_interval_s, 1e-3, 86400.0, "s");
     require_range(i.at("stop_time_s"), s.integration.stop_time_s, 1.0, max_stop_time_s, "s");

@@ -129,7 +129,7 @@ class FlightRun::Impl {
         integrator_(FlightSystem{&model, &mode_}, integrator_options(model)) {
     stop_time_ = options.stop_time_s.value_or(scenario_.integration.stop_time_s);
     require_range("integration.stop_time_s", stop_time_, 1.0, max_stop_time_s, "s");
-    require_range("integration.relative_tolerance", scenario_.integration.relative_tolerance, 1e-12, 1e-2);
+    require_range("integration.relative_tolerance", scenario_.integration.relative_tolerance, 1e-10, 1e-2);
     require_range("integration.ascent_tolerance_factor", scenario_.integration.ascent_tolerance_factor, 1.0, 1000.0);
     const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
     require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");

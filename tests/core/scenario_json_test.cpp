@@ -465,6 +465,12 @@ TEST(ScenarioJson, OutOfRangeValuesAreReportedByFlightModelWithTheFieldPath) {
     EXPECT_EQ(e.where(), c.path);
     EXPECT_NE(std::string(e.what()).find("must"), std::string::npos) << e.what();
   }
+  // Found by fuzzing: at 1e-12 a flight ran 2,000,000 steps before release.
+  json tight = document_of(default_scenario());
+  tight["integration"]["relative_tolerance"] = 1e-12;
+  EXPECT_EQ(read_error(tight).where(), "integration.relative_tolerance");
+  tight["integration"]["relative_tolerance"] = 1e-10;
+  EXPECT_NO_THROW(scenario_from_json(tight));
   // Optical coefficients are checked as the document is read.
   json d = document_of(default_scenario());
   d["model"]["film"]["ir_emissivity"] = 1.5;
