@@ -23,6 +23,13 @@ constexpr double max_record_span_s = 30.0 * 86400.0;
 // ISO timestamps this close to launch.time_utc count from it.
 constexpr double release_window_s = 12.0 * 3600.0;
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(mid), v.end());
+  return v[mid];
+}
+
 // Release in a record that sits on the ground before it (DATAFORM takes the
 // launch time from the flight log): the start of the first sustained climb,
 // where a line through its first airborne points meets the ground level.
@@ -64,10 +71,6 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
     const double b = d > 0.0 ? (m * stz - st * sz) / d : 0.0;
     return std::pair<double, double>{(sz - b * st) / m, b};
   };
-  const auto median_of = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   // The pad's level and wander, from the rows before the climb: their median,
   // and 1.4826 median absolute deviations about a line through them (so that
   // a slow climb is not taken for wide wander). Rows within max(30 m, 4 sigma)
@@ -78,11 +81,11 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   if (before_rows.size() < 3) return std::nullopt;  // no pad of three rows (found by fuzzing: none at all)
   std::vector<double> before;
   for (std::size_t j : before_rows) before.push_back(z[j]);
-  const double pad = median_of(before);
+  const double pad = median(before);
   const auto [a0, b0] = line(before_rows);
   std::vector<double> residuals;
   for (std::size_t j : before_rows) residuals.push_back(std::abs(z[j] - (a0 + b0 * t[j])));
-  const double band = std::max(30.0, 4.0 * 1.4826 * median_of(residuals));
+  const double band = std::max(30.0, 4.0 * 1.4826 * median(residuals));
   std::size_t last_ground = climb;  // one past the last ground row before the climb
   while (last_ground > 0 && !(z[last_ground - 1] <= pad + band)) --last_ground;
   if (last_ground < 2) return std::nullopt;  // fewer than two ground rows
@@ -96,7 +99,7 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   if (spikes > std::max<std::size_t>(5, (last_ground + 1) / 10)) return std::nullopt;  // not one stretch on the ground
   std::vector<double> ground;
   for (std::size_t j : ground_rows) ground.push_back(z[j]);
-  const double ground_z = median_of(ground);
+  const double ground_z = median(ground);
   std::size_t still = climb - 1;  // the last row within the pad's wander (10 m at least) before the climb
   while (still > 0 && !(z[still] <= ground_z + std::max(10.0, band / 2.0))) --still;
   // A climb, not the pad: faster than 1 m/s, or rising out of the band over
@@ -156,13 +159,6 @@ bool clock_seconds(const std::string& text, double& out) {
   if (hour < 0 || hour > 23 || minute < 0 || minute > 59 || second < 0.0 || second >= 61.0) return false;
   out = hour * 3600.0 + minute * 60.0 + second;
   return true;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(mid), v.end());
-  return v[mid];
 }
 
 }  // namespace

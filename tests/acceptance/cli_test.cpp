@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +62,20 @@ class Cli : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
 };
+
+// A command line the CLI must refuse: exit code 2, and the error names this.
+struct Refusal {
+  std::string args;
+  std::string named;
+};
+
+void expect_refused(const std::vector<Refusal>& cases) {
+  for (const Refusal& c : cases) {
+    const Outcome r = ascent(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
 
 const std::string day_deck = fixtures + "/oracle/day.fly";
 // A deck with measured flight points (the FINDCD case).
@@ -224,10 +239,7 @@ TEST_F(Cli, BadInputExitsWithCodeTwoAndNamesTheField) {
 
 TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
   // Each was once a crash, an internal error or a run that would not end.
-  const struct {
-    std::string args;
-    std::string named;
-  } cases[] = {
+  expect_refused({
       {"simulate '" + day_deck + "' --until inf", "--until: must be a positive number"},
       {"simulate '" + day_deck + "' --until 1e400", "--until: must be a positive number"},
       {"simulate '" + day_deck + "' --until 0.5", "--until: must be between 1 s and"},
@@ -239,12 +251,7 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
       // A folder opened as a file read as empty: "expected a title line".
       {"simulate '" + dir_.string() + "'", dir_.string() + ": is a folder, not a file"},
       {"simulate '" + day_deck + "' --rfv '" + dir_.string() + "'", ": is a folder, not a file"},
-  };
-  for (const auto& c : cases) {
-    const Outcome r = ascent(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.args << "\n" << r.err;
-  }
+  });
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
@@ -271,10 +278,7 @@ TEST_F(Cli, TheMeasuredFlightMayComeFromStandardInput) {
 
 // An option the command does not read was once ignored without a word.
 TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
-  const struct {
-    std::string args;
-    std::string named;
-  } cases[] = {
+  expect_refused({
       {"compare '" + day_deck + "' --until 600", "--until: is not an option of compare (it takes --rfv"},
       {"simulate '" + day_deck + "' --measured x.csv", "--measured: is not an option of simulate"},
       {"convert '" + day_deck + "' --until 600 --to '" + path("s.json") + "'", "--until: is not an option of convert"},
@@ -284,12 +288,7 @@ TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
       {"simulate '" + day_deck + "' --out - --json", "--out: \"-\" and --json would both write to standard output"},
       {"synthesize '" + day_deck + "' --noise 1e300 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000"},
       {"synthesize '" + day_deck + "' --effect drag.scale --out '" + path("m.csv") + "'", "without a value the effect would change nothing"},
-  };
-  for (const auto& c : cases) {
-    const Outcome r = ascent(c.args);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.named), std::string::npos) << c.args << "\n" << r.err;
-  }
+  });
   EXPECT_FALSE(fs::exists(path("s.json")));
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
