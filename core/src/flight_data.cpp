@@ -446,6 +446,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   const bool clock_from_first_row = time_col < 0 && !clock_from_release;
   double offset = 0.0;
   std::optional<double> ground_m;  // the record's ground level, when it starts there
+  bool clock_from_release_noted = false;
   if (options.detect_release && !clean.empty()) {
     // Rows before a gap of more than an hour that precedes the flight are
     // another day or another site (SHAB7V: four fixes, then 34 h of nothing):
@@ -488,9 +489,17 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       report.notes.push_back("the record climbs from " + format_number(-offset) +
                              " s before launch.time_utc with no time on the ground: its times count from its first row");
       clock_from_release = false;
+    } else if (!z.empty() && *std::max_element(z.begin(), z.end()) <=
+                                 *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) + 100.0) {
+      // No climb at all (a float segment, or the pad): say where its times count from.
+      const std::string clock = clock_from_release     ? "times count from launch.time_utc"
+                          : clock_from_first_row ? "times count from its first row"
+                                                 : "its times are taken as they are, as time since release";
+      report.notes.push_back("the record never climbs 100 m above its first rows, so no release is found: " + clock);
+      if (clock_from_release) clock_from_release_noted = true;
     }
   }
-  if (clock_from_release && offset == 0.0) report.notes.push_back("times count from launch.time_utc");
+  if (clock_from_release && offset == 0.0 && !clock_from_release_noted) report.notes.push_back("times count from launch.time_utc");
   if (utc_clock) {
     report.release_utc = iso8601_from_unix_seconds(std::round(t_origin + offset));
     if (!clock_from_release)

@@ -185,11 +185,18 @@ class FlightRun::Impl {
   void advance_to(double t_target) {
     while (!finished_ && integrator_.t() < t_target) {
       if (++steps_taken_ > max_steps) {
-        // Say where it stalled (a balloon pinned by a steep drag, say).
+        // Say where it stalled, and what to look at there: a balloon pinned
+        // by a steep drag moves, one held on the pad or at rest does not.
         const StateVector& y = integrator_.y();
+        const char* hint = !mode_.launched ? "during the pre-launch stabilisation; check the gas and film properties, "
+                                             "or loosen integration.relative_tolerance"
+                           : std::abs(y[kVelocity]) < 0.1 ? "with the balloon nearly at rest; check the gas and film "
+                                                            "properties, or loosen integration.relative_tolerance"
+                                                          : "check model.drag";
         throw ModelError("the flight needed more than 2,000,000 steps by t = " + format_number(integrator_.t()) +
-                         " s, at altitude " + format_number(y[kAltitude]) + " m and speed " +
-                         format_number(y[kVelocity]) + " m/s (check model.drag)");
+                         " s (last step " + format_number(integrator_.step_size()) + " s), at altitude " +
+                         format_number(y[kAltitude]) + " m and speed " + format_number(y[kVelocity]) + " m/s (" +
+                         hint + ")");
       }
       const double t_start = integrator_.t();
       if (t_start >= stop_time_) {

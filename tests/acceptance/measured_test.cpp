@@ -166,6 +166,25 @@ TEST(MeasuredCsv, ARecordWithNoRowsBeforeItsClimbHasNoReleaseFound) {
   EXPECT_EQ(r.flight.time_s.size(), 6u);
 }
 
+// A record that never climbs 100 m (a float segment) has no release to find,
+// and its note says so and where its times count from (it used to say nothing).
+TEST(MeasuredCsv, ARecordThatNeverClimbsSaysWhereItsTimesCountFrom) {
+  const double start = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  std::string csv = "time_utc,altitude_m\n";
+  for (int k = 0; k < 60; ++k)
+    csv += iso8601_from_unix_seconds(start + 60.0 * k) + "," + std::to_string(32000.0 + 40.0 * std::sin(0.1 * k)) + "\n";
+  const MeasuredReadReport from_rows = read_measured_csv(csv, "float.csv");
+  EXPECT_EQ(from_rows.launch_offset_s, 0.0);
+  ASSERT_FALSE(from_rows.notes.empty());
+  EXPECT_NE(from_rows.notes[0].find("never climbs 100 m"), std::string::npos) << from_rows.notes[0];
+  EXPECT_NE(from_rows.notes[0].find("from its first row"), std::string::npos) << from_rows.notes[0];
+
+  const MeasuredReadReport as_given = read_measured_csv("time_s,altitude_m\n600,32000\n660,32010\n720,31990\n780,32005\n", "f.csv");
+  ASSERT_EQ(as_given.notes.size(), 1u);
+  EXPECT_NE(as_given.notes[0].find("as time since release"), std::string::npos) << as_given.notes[0];
+  EXPECT_EQ(as_given.flight.time_s.front(), 600.0);
+}
+
 // A UTC record that climbs from before launch.time_utc: its times count from
 // its first row, not from a release time it contradicts (its first 31
 // minutes were negative times, dropped by the comparison without a word).

@@ -75,6 +75,16 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(await waitRunAfter(page, count), /^ready/);
     assert.equal(await page.locator('input[name="launch.time_utc"]').inputValue(), '2022-08-22T14:05:00Z');
     assert.match((await page.getByTestId('upload-log').textContent()) ?? '', /launch\.time_utc set to 2022-08-22T14:05:00Z/);
+    // Undo takes the time back, and the log says so and offers it again (it
+    // used to go on saying the time was set).
+    const setTime = await page.locator('input[name="launch.time_utc"]').inputValue();
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    assert.notEqual(await page.locator('input[name="launch.time_utc"]').inputValue(), setTime);
+    const undone = (await page.getByTestId('upload-log').textContent()) ?? '';
+    assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
+    assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

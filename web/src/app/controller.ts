@@ -34,6 +34,9 @@ export class App {
   private measured: MeasuredFlight | null = null;
   private units: UnitSystem = 'si';
   private readonly undo: Snapshot[] = [];
+  // What the upload log says after an action Undo takes back (the snapshot
+  // count just after it), and how the log then reads.
+  private onUndo: { depth: number; restore: () => void } | null = null;
   private run: SimulationSuccess | null = null;
   private comparison: Comparison | null = null;
   // The core's refusal of the last run, if it refused it.
@@ -152,17 +155,29 @@ export class App {
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(lines, isError),
         offerReleaseTime: (time, name) => {
-          const use = button(`Fly at its release time, ${time}`, () => {
-            this.change((d) => {
-              const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
-              delete launch.greenwich_hour_angle_deg;
-              delete launch.declination_deg;
-              launch.time_utc = time;
-              d.launch = launch;
-            });
-            this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
-          }, { 'data-testid': 'use-record-time' });
-          this.uploadLog.append(h('li', {}, `${name} was released at ${time}, another time than the scenario's release: `, use));
+          const offer = (): void => {
+            const use = button(`Fly at its release time, ${time}`, () => {
+              const before = launchTimeText(this.scenario.launch as Record<string, unknown> | undefined);
+              this.change((d) => {
+                const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
+                delete launch.greenwich_hour_angle_deg;
+                delete launch.declination_deg;
+                launch.time_utc = time;
+                d.launch = launch;
+              });
+              this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
+              // Undo puts the time back, and the log and the offer with it.
+              this.onUndo = {
+                depth: this.undo.length,
+                restore: () => {
+                  this.report([`undone: the launch is back at ${before}`], false);
+                  offer();
+                },
+              };
+            }, { 'data-testid': 'use-record-time' });
+            this.uploadLog.append(h('li', {}, `${name} was released at ${time}, another time than the scenario's release: `, use));
+          };
+          offer();
         },
         altitudeUnit: () => {
           const chosen = document.querySelector<HTMLSelectElement>('[data-testid="altitude-unit"]')?.value;
@@ -175,6 +190,7 @@ export class App {
   }
 
   private report(lines: string[], isError: boolean): void {
+    this.onUndo = null;
     this.uploadLog.replaceChildren(...lines.map((line) => h('li', {}, line)));
     this.uploadLog.classList.toggle('error', isError);
   }
@@ -227,7 +243,10 @@ export class App {
   private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false): void {
     this.newRevision();
     this.undo.push({ scenario: this.scenario, measured: this.measured });
-    if (this.undo.length > undoDepth) this.undo.shift();
+    if (this.undo.length > undoDepth) {
+      this.undo.shift();
+      if (this.onUndo) this.onUndo.depth -= 1;
+    }
     const split = splitMeasured(scenario);
     this.scenario = split.scenario;
     this.measured = split.measured ?? measured;
@@ -243,6 +262,7 @@ export class App {
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
+    if (this.onUndo && this.undo.length < this.onUndo.depth) this.onUndo.restore();
     void this.rerun();
   }
 
@@ -480,6 +500,15 @@ export class App {
   }
 }
 
+
+// The launch's time as the log names it: its UTC time, or its sun's angles.
+function launchTimeText(launch: Record<string, unknown> | undefined): string {
+  if (typeof launch?.time_utc === 'string') return `launch.time_utc ${launch.time_utc}`;
+  const gha = launch?.greenwich_hour_angle_deg;
+  const dec = launch?.declination_deg;
+  if (typeof gha === 'number' && typeof dec === 'number') return `hour angle ${gha}° and declination ${dec}°`;
+  return 'its earlier time';
+}
 
 function freeLiftOf(scenario: ScenarioDocument): number | undefined {
   const value = (scenario.load as Record<string, unknown> | undefined)?.free_lift_fraction;
