@@ -62,8 +62,11 @@ export interface MeasuredOptions {
 
 export interface MeasuredParse {
   measured: MeasuredFlight;
-  // "line N: ..." for every row that was skipped or merged.
+  // "line N: ..." for the rows that were skipped or merged, the first 50.
   warnings: string[];
+  // How many rows were skipped (bad values) and merged (a repeated time), all of them.
+  skipped_rows: number;
+  merged_rows: number;
   // How the times were placed: the release found on the ground, the clock
   // counted from launch.time_utc, a ground far from the launch site's.
   notes: string[];

@@ -335,10 +335,7 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
                                   ? ascent::default_scenario()
                                   : scenario_argument(scenario_value);
     const Atmosphere atmosphere = build_atmosphere(scenario);
-    MeasuredReadOptions o;
-    o.atmosphere = &atmosphere;
-    o.launch_elevation_m = scenario.launch.elevation_m;
-    if (scenario.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*scenario.launch.time_utc, "launch.time_utc");
+    MeasuredReadOptions o = read_options_for(scenario, atmosphere);
     const json options = object_argument(options_value, "options");
     only_known(options, {"file_name", "altitude_unit", "altitude_column"});
     const auto text_option = [&](const char* key) {
@@ -354,6 +351,8 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
     const MeasuredReadReport report = read_measured_csv(text_argument(csv_text, name), name, o);
     ordered_json result = {{"measured", measured_to_json(report.flight)},
                            {"warnings", report.warnings},
+                           {"skipped_rows", report.skipped_rows},
+                           {"merged_rows", report.merged_rows},
                            {"notes", report.notes},
                            {"release_utc", report.release_utc ? ordered_json(*report.release_utc) : ordered_json(nullptr)},
                            {"launch_offset_s", report.launch_offset_s},

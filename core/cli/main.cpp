@@ -229,20 +229,20 @@ int simulate_command(const Arguments& a) {
 MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
   if (auto it = a.options.find("--measured"); it != a.options.end()) {
     const Atmosphere atmosphere = build_atmosphere(s);
-    MeasuredReadOptions o;
+    MeasuredReadOptions o = read_options_for(s, atmosphere);
     if (auto u = a.options.find("--altitude-unit"); u != a.options.end()) {
       if (u->second != "m" && u->second != "ft")
         throw InputError("--altitude-unit", "must be m or ft (got \"" + u->second + "\")");
       o.altitude_unit = u->second;
     }
     if (auto c = a.options.find("--altitude-column"); c != a.options.end()) o.altitude_column = c->second;
-    o.atmosphere = &atmosphere;
-    o.launch_elevation_m = s.launch.elevation_m;
-    if (s.launch.time_utc) o.release_unix_s = unix_seconds_from_iso8601(*s.launch.time_utc, "launch.time_utc");
     const MeasuredReadReport report =
         it->second == "-" ? read_measured_csv(read_all(std::cin), "stdin", o) : read_measured_csv_file(it->second, o);
     const std::string shown = it->second == "-" ? "stdin" : it->second;  // as its errors name it
     for (const std::string& w : report.warnings) std::cerr << "ascent: " << shown << ": " << w << '\n';
+    if (const int unlisted = report.skipped_rows + report.merged_rows - static_cast<int>(report.warnings.size()); unlisted > 0)
+      std::cerr << "ascent: " << shown << ": " << unlisted << " more rows skipped or merged, not listed ("
+                << report.skipped_rows << " skipped, " << report.merged_rows << " merged in all)\n";
     for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
     return report.flight;
   }

@@ -193,6 +193,17 @@ StateVector FlightModel::initial_state() const {
   return y;
 }
 
+double FlightModel::release_acceleration_mps2() const {
+  // Eq. (1) with v = 0 at the launch state, the balloon just released.
+  const StateVector y = initial_state();
+  FlightMode mode;
+  mode.launched = true;
+  mode.free_convection = convection_switch(0.0, y, true) < 0.0;
+  StateVector dy;
+  derivatives(0.0, y, mode, dy);
+  return dy[kVelocity];
+}
+
 double FlightModel::max_volume_m3(double suspended_mass_kg) const {
   // VT changes only when ballast is dropped: remember the last one.
   if (suspended_mass_kg != cached_suspended_kg_) {

@@ -8,7 +8,10 @@
 #include <optional>
 #include <sstream>
 
+#include <Eigen/Dense>
+
 #include "ascent/atmosphere.hpp"
+#include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
 #include "ascent/sun.hpp"
 #include "ascent/text_file.hpp"
@@ -50,7 +53,49 @@ struct Release {
   double time_s;
   double ground_altitude_m;
 };
-std::optional<Release> release_time(const std::vector<double>& t, const std::vector<double>& z) {
+// The release time of rows (t_j, z_j - ground) on a climb from rest at
+// acceleration a0 to a speed v against a quadratic drag, the speed drifting
+// by c per second after: dz = (v^2/a0) ln cosh(a0 s/v) + c s^2/2 with
+// s = t - t_r, by Gauss-Newton in t_r, v and c (c only with five rows or
+// more) from a line's intercept less (v/a0) ln 2, its lag on the asymptote.
+// nullopt when it does not converge.
+std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, const std::vector<double>& dz,
+                                                 double intercept_s, double slope_mps, double a0) {
+  double tr = intercept_s - slope_mps / a0 * std::log(2.0);
+  double v = slope_mps, c = 0.0;
+  const int n = t.size() >= 5 ? 3 : 2;
+  const auto ln_cosh = [](double u) { return u + std::log1p(std::exp(-2.0 * u)) - std::log(2.0); };
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      const double s = t[j] - tr;
+      if (s <= 0.0) {
+        continue;  // on the ground: no slope in any parameter
+      }
+      const double u = a0 * s / v;
+      const double l = ln_cosh(u), th = std::tanh(u);
+      const Eigen::Vector3d g(-v * th - c * s, 2.0 * v / a0 * l - s * th, 0.5 * s * s);  // d dz / d (t_r, v, c)
+      jtj += g * g.transpose();
+      jtr += g * (dz[j] - v * v / a0 * l - 0.5 * c * s * s);
+    }
+    const Eigen::MatrixXd m = jtj.topLeftCorner(n, n);
+    if (std::abs(m.determinant()) < 1e-12 * (1.0 + m.squaredNorm())) return std::nullopt;
+    const Eigen::VectorXd step = m.ldlt().solve(jtr.head(n));
+    // Damped: at most 2 s and a quarter of v a step.
+    const double damp = std::min({1.0, 2.0 / std::max(std::abs(step[0]), 1e-300),
+                                  0.25 * v / std::max(std::abs(step[1]), 1e-300)});
+    tr += damp * step[0];
+    v += damp * step[1];
+    if (n == 3) c += damp * step[2];
+    if (!std::isfinite(tr) || !std::isfinite(v) || v <= 0.0) return std::nullopt;
+    if (damp == 1.0 && std::abs(step[0]) < 1e-6 && std::abs(step[1]) < 1e-9 * v) return tr;
+  }
+  return std::nullopt;
+}
+
+std::optional<Release> release_time(const std::vector<double>& t, const std::vector<double>& z,
+                                    std::optional<double> acceleration_mps2) {
   const std::size_t n = t.size();
   if (n < 4) return std::nullopt;
   const double base = *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, n)));
@@ -115,7 +160,23 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   std::vector<std::size_t> early;
   for (std::size_t j = still + 1; j <= std::max(climb, std::min(n - 1, still + 2)); ++j) early.push_back(j);
   const auto [a, b] = line(early);
-  const double release = b > 0.0 ? (ground_z - a) / b : t[still + 1];
+  double release = b > 0.0 ? (ground_z - a) / b : t[still + 1];
+  if (b > 0.0 && acceleration_mps2 && *acceleration_mps2 > 0.0) {
+    // The climb from rest: the line meets the ground late. Fitted through
+    // the first 1000 m, with the climbing speed's drift, so that noisy rows
+    // average out (a 10 m noise on the two rows of a 60 s record put it 4 s
+    // late); with fewer than five rows there, through the first 600 m
+    // without it.
+    std::vector<double> te, dz;
+    for (const double top_m : {1000.0, 600.0}) {
+      te.clear(), dz.clear();
+      for (std::size_t j = early.front(); j < n && (j <= early.back() || z[j] < ground_z + top_m); ++j)
+        te.push_back(t[j]), dz.push_back(z[j] - ground_z);
+      if (te.size() >= 5) break;
+    }
+    const std::optional<double> fitted = release_on_climb_from_rest(te, dz, release, b, *acceleration_mps2);
+    release = fitted ? *fitted : release - b / *acceleration_mps2 * std::log(2.0);
+  }
   return Release{std::clamp(release, t[0], t[still + 1]), ground_z};
 }
 
@@ -218,6 +279,21 @@ std::vector<double> smoothed_derivative(const std::vector<double>& t, const std:
     d[i] = denominator > 0.0 ? (count * stz - st * sz) / denominator : 0.0;
   }
   return d;
+}
+
+MeasuredReadOptions read_options_for(const Scenario& scenario, const Atmosphere& atmosphere) {
+  MeasuredReadOptions o;
+  o.atmosphere = &atmosphere;
+  o.launch_elevation_m = scenario.launch.elevation_m;
+  if (scenario.launch.time_utc)
+    o.release_unix_s = unix_seconds_from_iso8601(*scenario.launch.time_utc, "launch.time_utc");
+  try {
+    o.release_acceleration_mps2 = FlightModel(scenario).release_acceleration_mps2();
+  } catch (const InputError&) {
+    // A value the model refuses (it says so when it runs): times from a line.
+  } catch (const ModelError&) {
+  }
+  return o;
 }
 
 MeasuredReadReport read_measured_csv(const std::string& text, const std::string& name,
@@ -323,7 +399,8 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   int bad = 0;
   const auto warn = [&](int ln, const std::string& what) {
     ++bad;
-    if (report.warnings.size() < 50) report.warnings.push_back("line " + std::to_string(ln) + ": " + what);
+    ++report.skipped_rows;
+    if (report.warnings.size() < max_measured_warnings) report.warnings.push_back("line " + std::to_string(ln) + ": " + what);
   };
   double t_origin = std::nan("");
   bool clock_from_release = false;  // ISO timestamps counted from launch.time_utc
@@ -425,19 +502,33 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     throw InputError(name, std::to_string(bad) + " bad rows against " + std::to_string(rows.size()) + " good ones; first: " +
                                report.warnings.front());
 
-  // Time order: rows that step back in time are dropped, repeated times averaged.
+  // Time order: rows out of order (packets relayed late) are sorted, with a
+  // note; rows of one time are averaged.
+  std::size_t out_of_order = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) out_of_order += rows[k].t < rows[k - 1].t;
+  if (out_of_order > 0) {
+    std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.t < b.t; });
+    report.notes.push_back(std::to_string(out_of_order) + (out_of_order == 1 ? " row steps" : " rows step") +
+                           " back in time: the rows are read in time order");
+  }
   std::vector<Row> clean;
+  int repeats = 1;  // rows averaged into clean.back()
   for (const Row& r : rows) {
-    if (!clean.empty() && r.t < clean.back().t) {
-      warn(r.line, "time " + format_number(r.t) + " s goes back (previous " + format_number(clean.back().t) + " s); row skipped");
-      continue;
-    }
     if (!clean.empty() && r.t == clean.back().t) {
       Row& prev = clean.back();
-      prev.z = 0.5 * (prev.z + r.z);
-      if (report.warnings.size() < 50) report.warnings.push_back("line " + std::to_string(r.line) + ": repeats time " + format_number(r.t) + " s; averaged with line " + std::to_string(prev.line));
+      ++repeats;
+      prev.z += (r.z - prev.z) / repeats;
+      if (!std::isfinite(prev.gas)) prev.gas = r.gas;
+      if (!std::isfinite(prev.film)) prev.film = r.film;
+      if (!std::isfinite(prev.p)) prev.p = r.p;
+      if (!std::isfinite(prev.rate)) prev.rate = r.rate;
+      ++report.merged_rows;
+      if (report.warnings.size() < max_measured_warnings)
+        report.warnings.push_back("line " + std::to_string(r.line) + ": repeats time " + format_number(r.t) +
+                                  " s; averaged with line " + std::to_string(prev.line));
       continue;
     }
+    repeats = 1;
     clean.push_back(r);
   }
 
@@ -472,7 +563,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     }
     std::vector<double> t, z;
     for (const Row& r : clean) t.push_back(r.t), z.push_back(r.z);
-    if (const std::optional<Release> release = release_time(t, z)) {
+    if (const std::optional<Release> release = release_time(t, z, options.release_acceleration_mps2)) {
       offset = release->time_s;
       ground_m = release->ground_altitude_m;
       const double ground_s = offset - clean.front().t;
@@ -488,6 +579,19 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       offset = clean.front().t;
       report.notes.push_back("the record climbs from " + format_number(-offset) +
                              " s before launch.time_utc with no time on the ground: its times count from its first row");
+      clock_from_release = false;
+    } else if (clock_from_release && clean.front().t > 0.0 && options.launch_elevation_m &&
+               std::abs(clean.front().z - *options.launch_elevation_m) <= 30.0 &&
+               *std::max_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) >
+                   clean.front().z + 100.0) {
+      // It starts on the ground at the launch site, after launch.time_utc, and
+      // climbs at once: released at its first row, not at the scenario's time.
+      offset = clean.front().t;
+      ground_m = clean.front().z;
+      report.notes.push_back("the record starts on the ground at the launch site, " +
+                             (offset >= 3600.0 ? duration_text(offset) : format_number(offset) + " s") +
+                             " after launch.time_utc, and climbs at once: release is taken at its first row, and "
+                             "times count from it");
       clock_from_release = false;
     } else if (!z.empty() && *std::max_element(z.begin(), z.end()) <=
                                  *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) + 100.0) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "ascent/drag_regression.hpp"
 #include "ascent/error.hpp"
 #include "ascent/flight_data.hpp"
+#include "ascent/simulation.hpp"
 #include "ascent/sun.hpp"
 #include "core/oracle_units.hpp"
 #include "hidden_flight.hpp"
@@ -32,20 +34,48 @@ TEST(MeasuredCsv, ReadsFeetSkipsBadRowsByLineAndAveragesRepeatedTimes) {
       "10,4300,279.5\n"
       "10,4310,\n"      // line 5: the same time again
       "20,oops,279\n"   // line 6: not a number
-      "5,4400,279\n"    // line 7: goes back in time
+      "5,4400,279\n"    // line 7: goes back in time, read in its place
+      "10,4320,\n"      // line 8: the time of lines 4 and 5 again
       "30,4700,278.9\n"
       "40,4900,278.5\n";
   MeasuredReadOptions o;
   o.detect_release = false;
   const MeasuredReadReport r = read_measured_csv(csv, "flight.csv", o);
-  ASSERT_EQ(r.flight.time_s.size(), 4u);
+  ASSERT_EQ(r.flight.time_s.size(), 5u);
   EXPECT_NEAR(r.flight.altitude_m[0], 4100 * 0.3048, 1e-9);
-  EXPECT_NEAR(r.flight.altitude_m[1], 4305 * 0.3048, 1e-9);  // the two rows at t = 10 s averaged
+  EXPECT_EQ(r.flight.time_s[1], 5.0);
+  EXPECT_NEAR(r.flight.altitude_m[1], 4400 * 0.3048, 1e-9);
+  EXPECT_NEAR(r.flight.altitude_m[2], 4310 * 0.3048, 1e-9);  // the three rows at t = 10 s averaged
+  EXPECT_NEAR(r.flight.gas_temperature_K[2], 279.5, 1e-12);
   ASSERT_EQ(r.warnings.size(), 3u);
   EXPECT_EQ(r.warnings[0].rfind("line 6:", 0), 0u) << r.warnings[0];
   EXPECT_EQ(r.warnings[1].rfind("line 5:", 0), 0u) << r.warnings[1];
-  EXPECT_EQ(r.warnings[2].rfind("line 7:", 0), 0u) << r.warnings[2];
-  EXPECT_EQ(r.flight.gas_temperature_K.size(), 4u);
+  EXPECT_EQ(r.warnings[2].rfind("line 8:", 0), 0u) << r.warnings[2];
+  EXPECT_EQ(r.skipped_rows, 1);
+  EXPECT_EQ(r.merged_rows, 2);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("1 row steps back in time"), std::string::npos) << r.notes[0];
+  EXPECT_EQ(r.flight.gas_temperature_K.size(), 5u);
+}
+
+// Found by QA: a shuffled record (packets relayed out of order) kept only the
+// rows that happened to rise in time (6 of 481), and the count of rows left
+// out stopped at the 50 warnings listed.
+TEST(MeasuredCsv, AShuffledRecordIsReadInTimeOrderAndEveryRowLeftOutIsCounted) {
+  std::vector<std::string> lines;
+  for (int k = 0; k < 481; ++k) lines.push_back(std::to_string(30 * k) + "," + std::to_string(1260 + 5 * 30 * k));
+  std::mt19937 engine(7);
+  std::shuffle(lines.begin(), lines.end(), engine);
+  std::string csv = "time_s,altitude_m\n";
+  for (const std::string& l : lines) csv += l + "\n";
+  for (int k = 0; k < 80; ++k) csv += "x,1\n";  // 80 bad rows
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const MeasuredReadReport r = read_measured_csv(csv, "shuffled.csv", o);
+  ASSERT_EQ(r.flight.time_s.size(), 481u);
+  for (std::size_t k = 0; k < 481; ++k) EXPECT_EQ(r.flight.time_s[k], 30.0 * static_cast<double>(k));
+  EXPECT_EQ(r.skipped_rows, 80);
+  EXPECT_EQ(r.warnings.size(), max_measured_warnings);
 }
 
 // Found by trying the CLI: a row with extra fields was read as if its columns
@@ -91,6 +121,54 @@ TEST(MeasuredCsv, FindsReleaseInARecordThatStartsOnTheGround) {
   EXPECT_NEAR(r.launch_offset_s, 200.0, 10.0);
   EXPECT_NEAR(r.flight.time_s.front(), 0.0, 1e-9);
   EXPECT_NEAR(r.flight.altitude_m.front(), 1250.0, 1e-9);
+}
+
+// Found by QA: release found on the pad came 3 to 9 s late, because a line
+// through the first airborne rows ignores the climb's first seconds from rest,
+// and a record with nothing hidden in it left 11 to 13 m rms without noise
+// (and a "significant" drag effect with noise). With the balloon's
+// acceleration at release the climb from rest is fitted instead.
+TEST(MeasuredCsv, ReleaseOnThePadIsFittedToTheClimbFromRest) {
+  const Scenario s = default_scenario();
+  const FlightModel model(s);
+  for (const double interval_s : {1.0, 10.0, 60.0}) {
+    SimulationOptions so;
+    for (double t = 0.0; t <= 1800.0; t += interval_s) so.sample_times_s.push_back(t);
+    so.diagnostics = false;
+    so.stop_time_s = 1800.0;
+    const SimulationResult flight = simulate(model, so);
+    const std::vector<double>& z = flight.trajectory.column(Channel::altitude_m);
+    std::string csv = "time_s,altitude_m\n";
+    for (double t = 0.0; t < 1200.0; t += interval_s) csv += format_number(t) + "," + format_number(z.front()) + "\n";
+    for (std::size_t k = 1; k < z.size(); ++k) csv += format_number(1200.0 + so.sample_times_s[k]) + "," + format_number(z[k]) + "\n";
+    const MeasuredReadReport fitted = read_measured_csv(csv, "pad.csv", read_options_for(s, model.atmosphere()));
+    EXPECT_NEAR(fitted.launch_offset_s, 1200.0, 1.0) << interval_s << " s rows";
+    const MeasuredReadReport line_only = read_measured_csv(csv, "pad.csv");
+    EXPECT_GT(line_only.launch_offset_s, 1202.5) << interval_s << " s rows: the line's lag this test is about";
+  }
+}
+
+// Found by QA: a UTC record that starts on the ground at the launch site an
+// hour after launch.time_utc, and climbs at once, was counted from
+// launch.time_utc (9,328 m rms against the model).
+TEST(MeasuredCsv, AUtcRecordStartingOnThePadAfterTheLaunchTimeIsReleasedAtItsFirstRow) {
+  const double launch = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  std::string csv = "time_utc,altitude_m\n";
+  for (double t = 0.0; t <= 3000.0; t += 30.0)
+    csv += iso8601_from_unix_seconds(launch + 3600.0 + t) + "," + std::to_string(1262.0 + 5.0 * t) + "\n";
+  MeasuredReadOptions o;
+  o.release_unix_s = launch;
+  o.launch_elevation_m = 1260.0;
+  const MeasuredReadReport r = read_measured_csv(csv, "late.csv", o);
+  EXPECT_EQ(r.launch_offset_s, 3600.0);
+  EXPECT_EQ(r.flight.time_s.front(), 0.0);
+  ASSERT_TRUE(r.release_utc.has_value());
+  EXPECT_EQ(*r.release_utc, "2026-09-15T21:40:00Z");
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes[0].find("starts on the ground at the launch site, 1 h after"), std::string::npos) << r.notes[0];
+  // 200 m above the site it is a record that started after release, and keeps its times.
+  o.launch_elevation_m = 1060.0;
+  EXPECT_EQ(read_measured_csv(csv, "late.csv", o).launch_offset_s, 0.0);
 }
 
 // A 1 Hz pad log with GPS wander (about 10 m, and one 33 m jump for a few

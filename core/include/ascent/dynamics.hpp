@@ -95,6 +95,9 @@ class FlightModel {
   double launch_pressure_Pa() const { return launch_pressure_Pa_; }
   double payload_mass_kg() const { return scenario_.load.payload_mass_kg; }
   double initial_gas_mass_kg() const { return initial_state()[kGasMass]; }
+  // Eq. (1) at release from rest: dv/dt at the launch state (what sets how
+  // long the balloon takes to reach its climbing speed).
+  double release_acceleration_mps2() const;
 
   void add_perturbation(std::shared_ptr<const Perturbation> p) { perturbations_.push_back(std::move(p)); }
 

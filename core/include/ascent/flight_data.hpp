@@ -19,9 +19,14 @@ constexpr double max_measured_altitude_m = 100000.0;
 
 class Atmosphere;
 
+// The measured reader lists at most this many skipped or merged rows.
+constexpr std::size_t max_measured_warnings = 50;
+
 struct MeasuredReadReport {
   MeasuredFlight flight;
-  std::vector<std::string> warnings;  // "line 17: ..." for rows that were skipped or merged
+  std::vector<std::string> warnings;  // "line 17: ..." for rows that were skipped or merged, the first max_measured_warnings
+  int skipped_rows = 0;               // rows left out (bad values, times beyond 30 days), all of them
+  int merged_rows = 0;                // rows averaged into another of the same time
   std::vector<std::string> notes;     // how the times were placed: the release found, the clock used
   double launch_offset_s = 0.0;       // subtracted from the file's times so that release is t = 0
   // The record's release instant (ISO 8601, to the second), when its clock is
@@ -37,6 +42,12 @@ struct MeasuredReadOptions {
   // The launch site's elevation, if known: a record that starts well above
   // it started after release, and a note says so.
   std::optional<double> launch_elevation_m;
+  // The balloon's acceleration at release (FlightModel::release_acceleration_mps2),
+  // if known: the first seconds of the climb curve upwards, and a line through
+  // the first airborne rows meets the ground late by about ln 2 times the
+  // time to reach the climbing speed. With it the release is fitted to that
+  // curve instead (3 to 9 s earlier for the default balloon).
+  std::optional<double> release_acceleration_mps2;
   // The scenario's release instant (launch.time_utc), if it has one: ISO 8601
   // timestamps that start within 12 h of it count from it, so that a record
   // which starts after release keeps its place in the flight.
@@ -50,6 +61,13 @@ struct MeasuredReadOptions {
   // Read altitudes from this column (case-insensitive) instead of searching.
   std::string altitude_column;
 };
+
+class Atmosphere;
+// What a scenario tells the reader: its launch site and time, its atmosphere
+// (for pressures; it must outlive the options) and, when the model takes the
+// scenario, the balloon's acceleration at release. A measurement is read
+// even while the scenario holds a value the model refuses.
+MeasuredReadOptions read_options_for(const Scenario& scenario, const Atmosphere& atmosphere);
 
 // Columns (header names carry units): time_s or a UTC timestamp column
 // (time_utc / timestamp / datetime / time: ISO 8601 with T or a space, or a

@@ -69,12 +69,17 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitRunAfter(page, count);
     const offer = page.getByTestId('use-record-time');
     await offer.waitFor({ timeout: 5000 });
-    assert.match((await offer.textContent()) ?? '', /Fly at its release time, 2022-08-22T14:05:00Z/);
+    // The record climbs at once from 14:05:00; the climb from rest fitted to
+    // it (the default balloon takes seconds to reach its speed) puts the
+    // release a few seconds before.
+    const offered = /Fly at its release time, (\S+Z)/.exec((await offer.textContent()) ?? '')?.[1] ?? '';
+    const early_s = (Date.parse('2022-08-22T14:05:00Z') - Date.parse(offered)) / 1000;
+    assert.ok(early_s >= 0 && early_s <= 8, `release offered at ${offered}`);
     count = await runCount(page);
     await offer.click();
     assert.match(await waitRunAfter(page, count), /^ready/);
-    assert.equal(await page.locator('input[name="launch.time_utc"]').inputValue(), '2022-08-22T14:05:00Z');
-    assert.match((await page.getByTestId('upload-log').textContent()) ?? '', /launch\.time_utc set to 2022-08-22T14:05:00Z/);
+    assert.equal(await page.locator('input[name="launch.time_utc"]').inputValue(), offered);
+    assert.match((await page.getByTestId('upload-log').textContent()) ?? '', new RegExp(`launch\\.time_utc set to ${offered}`));
     // Undo takes the time back, and the log says so and offers it again (it
     // used to go on saying the time was set).
     const setTime = await page.locator('input[name="launch.time_utc"]').inputValue();

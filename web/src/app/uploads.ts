@@ -30,6 +30,16 @@ export function releaseDiffers(scenario: ScenarioDocument, releaseUtc: string): 
   return !(difference_ms <= 60000);
 }
 
+// ", 475 rows skipped, 2 merged": every row left out or averaged, counted
+// (the warnings list only the first 50; the count once stopped there too).
+export function rowsLeftOut(skipped: number, merged: number): string {
+  const parts = [
+    ...(skipped ? [`${skipped} row${skipped === 1 ? '' : 's'} skipped`] : []),
+    ...(merged ? [`${merged} merged (a repeated time)`] : []),
+  ];
+  return parts.length ? `, ${parts.join(', ')}` : '';
+}
+
 interface Classified {
   name: string;
   text: string;
@@ -135,10 +145,10 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       measured = result.result.measured;
       changed = true;
-      const { warnings, notes, release_utc } = result.result;
+      const { warnings, notes, release_utc, skipped_rows, merged_rows } = result.result;
       offer = release_utc !== null && releaseDiffers(scenario, release_utc) ? { time: release_utc, name: item.name } : null;
       lines.push(
-        `${item.name}: ${measured.time_s.length} measured points${warnings.length ? `, ${warnings.length} lines skipped or merged` : ''}`,
+        `${item.name}: ${measured.time_s.length} measured points${rowsLeftOut(skipped_rows, merged_rows)}`,
         ...notes.map((note) => `${item.name}: ${note}`),
         ...warnings.slice(0, 20),
       );
