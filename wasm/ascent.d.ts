@@ -233,6 +233,8 @@ export interface Diagnosis {
   effects: DiagnosedEffect[];
   // The best-ranked effect that is significant and explains the residual.
   explained_by: string | null;
+  // Others that explain it as well (BIC within 10 of its): the record cannot tell them apart.
+  also_explained_by: string[];
   why: string;
   correlations: ResidualCorrelation[];
   simulations: number;

@@ -15,6 +15,16 @@ namespace {
 // LM runs from this many of an effect's best starting points.
 constexpr std::size_t fits_from_starts = 3;
 
+// "a, b and c", or "a, b, c, d and 3 more".
+std::string listed(const std::vector<std::string>& ids) {
+  const std::size_t shown = ids.size() > 5 ? 4 : ids.size();
+  std::string out;
+  for (std::size_t i = 0; i < shown; ++i)
+    out += (i == 0 ? "" : i + 1 == shown && shown == ids.size() ? " and " : ", ") + ids[i];
+  if (shown < ids.size()) out += " and " + std::to_string(ids.size() - shown) + " more";
+  return out;
+}
+
 std::string fixed(double v, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
@@ -115,8 +125,14 @@ class Diagnoser {
       d.title += (d.title.empty() ? "" : " + ") + e->title();
       d.physics += (d.physics.empty() ? "" : " ") + e->physics();
     }
-    const double rss_after = std::isfinite(f.rss) ? std::min(f.rss, rss_before) : rss_before;
-    const std::vector<double> x = rss_after < rss_before ? f.parameters : start;
+    // A fit that does not beat the nominal model reports the nominal model:
+    // no change, and no error bars (it once reported its starting point with
+    // the nominal rmse, and Add applied that start: 10.0 m became 17.6 m).
+    const bool improved = std::isfinite(f.rss) && f.rss < rss_before;
+    const double rss_after = improved ? f.rss : rss_before;
+    std::vector<double> x;
+    for (const EffectParameter& q : c.params) x.push_back(q.nominal);
+    if (improved) x = f.parameters;
     d.rmse_before_m = std::sqrt(rss_before / static_cast<double>(n));
     d.rmse_after_m = std::sqrt(rss_after / static_cast<double>(n));
     d.reduction = d.rmse_before_m > 0 ? 1.0 - d.rmse_after_m / d.rmse_before_m : 0.0;
@@ -124,7 +140,8 @@ class Diagnoser {
                   bayesian_information_criterion(rss_before, n, 0);
     for (std::size_t j = 0; j < c.params.size(); ++j)
       d.params.push_back({c.params[j].name, c.params[j].unit, x[j],
-                          j < f.standard_errors.size() ? f.standard_errors[j] : 0.0, c.params[j].nominal});
+                          improved && j < f.standard_errors.size() ? f.standard_errors[j] : std::nan(""),
+                          c.params[j].nominal});
     d.applied = applied_of(c, x);
     d.simulations = simulations_ - before;
     return d;
@@ -202,10 +219,25 @@ class Diagnoser {
       d.explains_residual = d.rmse_after_m <= explained_at;
       d.significant = anything_to_explain && d.bic_delta < -o_.significance_bic && d.reduction > 0.05;
     }
+    const EffectDiagnosis* best = nullptr;
     for (const EffectDiagnosis& d : out.effects)
       if (d.significant && d.explains_residual) {
+        best = &d;
         out.explained_by = d.id;
         break;
+      }
+    // A small residual that many effects can take up (QA: twelve of fourteen
+    // "explained" 21 m against 12 m of noise, the truth tenth) is no answer:
+    // name the others that do as well.
+    if (best)
+      for (const EffectDiagnosis& d : out.effects) {
+        const bool shares_effect =
+            std::any_of(d.members.begin(), d.members.end(), [&](const std::string& m) {
+              return std::find(best->members.begin(), best->members.end(), m) != best->members.end();
+            });
+        if (&d != best && !shares_effect && d.significant && d.explains_residual &&
+            d.bic_delta - best->bic_delta < o_.ambiguity_bic)
+          out.also_explained_by.push_back(d.id);
       }
     correlate(out);
     for (EffectDiagnosis& d : out.effects) d.reason = reason_for(d, out);
@@ -274,7 +306,13 @@ class Diagnoser {
     // bubble size all grow together); the fits decide between them.
     if (base.metrics.rmse_altitude_m > o_.unexplained_noise_factor * d.noise_m && !d.effects.empty()) {
       const EffectDiagnosis& best = d.effects.front();
-      if (d.explained_by)
+      if (d.explained_by && !d.also_explained_by.empty())
+        why += " Fitting every effect: " + best.title + " (" + best.id + ") explains the residual, " +
+               fixed(best.rmse_before_m, 1) + " m -> " + fixed(best.rmse_after_m, 1) + " m rms, but so do " +
+               listed(d.also_explained_by) + " about as well (BIC within " + fixed(o_.ambiguity_bic, 0) +
+               " of it): this record cannot tell them apart. A longer record, one across sunset, or the gas "
+               "temperature may.";
+      else if (d.explained_by)
         why += " Fitting every effect decides between such hints: " + best.title + " (" + best.id +
                ") explains the residual, " + fixed(best.rmse_before_m, 1) + " m -> " + fixed(best.rmse_after_m, 1) +
                " m rms.";
@@ -291,10 +329,15 @@ class Diagnoser {
   std::string reason_for(const EffectDiagnosis& e, const Diagnosis& d) const {
     std::string params;
     for (const FittedParameter& p : e.params)
-      params += (params.empty() ? "" : ", ") + p.name + " = " + format_number(p.value) + " +- " +
-                format_number(p.sigma) + (p.unit.empty() ? "" : " " + p.unit);
+      params += (params.empty() ? "" : ", ") + p.name + " = " + format_number(p.value) +
+                (std::isnan(p.sigma) ? std::string(" (error undetermined)") : " +- " + format_number(p.sigma)) +
+                (p.unit.empty() ? "" : " " + p.unit);
     std::string verdict;
-    if (e.significant && e.explains_residual)
+    if (e.significant && e.explains_residual && d.explained_by == e.id && !d.also_explained_by.empty())
+      verdict = "It explains the residual, within " + fixed(o_.explained_noise_factor, 0) + "x the noise, but " +
+                std::to_string(d.also_explained_by.size()) + " other" +
+                (d.also_explained_by.size() == 1 ? " explains" : "s explain") + " it about as well.";
+    else if (e.significant && e.explains_residual)
       verdict = "It explains the residual: what remains is within " + fixed(o_.explained_noise_factor, 0) +
                 "x the noise.";
     else if (e.significant)
@@ -303,7 +346,6 @@ class Diagnoser {
       verdict = "The improvement does not earn its parameters (BIC change " + fixed(e.bic_delta, 1) + ").";
     else
       verdict = "There was no error worth explaining.";
-    (void)d;
     return e.title + ": rmse " + fixed(e.rmse_before_m, 1) + " m -> " + fixed(e.rmse_after_m, 1) + " m (" +
            fixed(100.0 * e.reduction, 0) + " % less) with " + params + ". " + verdict;
   }

@@ -95,12 +95,17 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   out.rss = rss;
   const Eigen::MatrixXd jtj = jac.transpose() * jac;
   const double sigma2 = n > k ? rss / static_cast<double>(n - k) : rss;
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(static_cast<long>(k), static_cast<long>(k));
+  // A singular J^T J (a parameter the residuals do not see, or two that move
+  // them alike) leaves the errors undetermined: NaN, not the zero that read
+  // as perfect certainty.
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(static_cast<long>(k), static_cast<long>(k), std::nan(""));
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
   if (lu.isInvertible()) cov = sigma2 * lu.inverse();
   out.covariance = cov;
-  for (std::size_t j = 0; j < k; ++j)
-    out.standard_errors.push_back(std::sqrt(std::max(cov(static_cast<long>(j), static_cast<long>(j)), 0.0)));
+  for (std::size_t j = 0; j < k; ++j) {
+    const double variance = cov(static_cast<long>(j), static_cast<long>(j));
+    out.standard_errors.push_back(std::isnan(variance) ? variance : std::sqrt(std::max(variance, 0.0)));
+  }
   return out;
 }
 

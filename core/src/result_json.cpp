@@ -165,6 +165,7 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
           {"noise_m", d.noise_m},
           {"effects", effects},
           {"explained_by", d.explained_by ? ordered_json(*d.explained_by) : ordered_json(nullptr)},
+          {"also_explained_by", d.also_explained_by},
           {"why", d.why},
           {"correlations", correlations},
           {"simulations", d.simulations}};

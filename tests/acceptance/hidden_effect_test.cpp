@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/diagnosis.hpp"
 #include "hidden_flight.hpp"
@@ -30,6 +31,7 @@ void print_ranking(const std::string& name, const Diagnosis& d) {
     std::printf("    %zu. %-30s rmse %.1f -> %.1f m, BIC %+.1f%s\n", i + 1, d.effects[i].id.c_str(),
                 d.effects[i].rmse_before_m, d.effects[i].rmse_after_m, d.effects[i].bic_delta,
                 d.effects[i].significant ? " significant" : "");
+  for (const std::string& id : d.also_explained_by) std::printf("    as well: %s\n", id.c_str());
 }
 
 void expect_found(const Diagnosis& d, const std::string& id, double sigma) {
@@ -152,6 +154,20 @@ TEST(HiddenEffect, NoEffectIsClaimedWhenNothingIsHidden) {
     EXPECT_FALSE(d->explained_by.has_value());
     for (const EffectDiagnosis& e : d->effects) EXPECT_FALSE(e.significant) << e.id;
   }
+  // What Add applies is what the row reports (found by QA: a fit that did not
+  // improve reported the nominal rmse with its starting point, 10.0 m, and
+  // applying that start gave 17.6 m). A fit that does not improve is no change.
+  const MeasuredFlight measured = test::synthesize(nominal, sigma_m, 7);
+  for (const EffectDiagnosis& e : ours.effects) {
+    if (e.members.size() != 1) continue;
+    const Comparison after = compare_flight(FlightModel(apply_diagnosed_effect(nominal, e)), measured);
+    EXPECT_NEAR(after.metrics.rmse_altitude_m, e.rmse_after_m, 1e-9 * e.rmse_after_m) << e.id;
+    if (e.rmse_after_m == e.rmse_before_m)
+      for (const FittedParameter& p : e.params) {
+        EXPECT_EQ(p.value, p.nominal) << e.id << " " << p.name;
+        EXPECT_TRUE(std::isnan(p.sigma)) << e.id << " " << p.name;
+      }
+  }
 }
 
 TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
@@ -167,6 +183,27 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
   ASSERT_TRUE(d.explained_by.has_value());
   EXPECT_TRUE(*d.explained_by == "drag.froude+gas_leak" || *d.explained_by == "gas_leak+drag.froude")
       << *d.explained_by;
+}
+
+// Found by QA: a residual not far above the noise (added mass raised by 1.0,
+// 21 m against 12 m of noise) is taken up by many effects, and the diagnosis
+// named one of them (drag.scale, the truth tenth) as the explanation. The
+// others that do as well are named with it, and the why says the record
+// cannot tell them apart.
+TEST(HiddenEffect, EffectsThatExplainASmallResidualAlikeAreNamedTogether) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 10800.0;
+  const Scenario truth = test::with_effect(nominal, "added_mass", {{"added_mass_change", 1.0}});
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 1, 181));
+  print_ranking("added mass +1.0", d);
+  ASSERT_TRUE(d.explained_by.has_value());
+  EXPECT_GE(d.also_explained_by.size(), 2u);
+  EXPECT_NE(d.why.find("cannot tell them apart"), std::string::npos) << d.why;
+  for (const std::string& id : d.also_explained_by) {
+    EXPECT_NE(id, *d.explained_by);
+    EXPECT_NE(d.why.find(id), std::string::npos) << id;
+  }
+  EXPECT_NE(d.effects.front().reason.find("about as well"), std::string::npos) << d.effects.front().reason;
 }
 
 TEST(HiddenEffect, AddedMassMovesAltitudeLessThanTheNoiseAndIsNotClaimed) {

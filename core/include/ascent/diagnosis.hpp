@@ -21,6 +21,7 @@ struct DiagnosisOptions {
   double significance_bic = 10.0;       // an effect must lower BIC by more than this ("very strong")
   double unexplained_noise_factor = 1.2;// nothing to explain when the baseline rmse is within this * noise
   double explained_noise_factor = 2.0;  // an effect explains the residual when rmse_after <= this * noise
+  double ambiguity_bic = 10.0;          // others that explain it with a BIC within this of the best's are as good
   bool try_pairs = true;
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
@@ -69,6 +70,10 @@ struct Diagnosis {
   std::vector<ResidualCorrelation> correlations;
   std::string why;                       // the strongest correlations, in words
   std::optional<std::string> explained_by;
+  // Other effects (or pairs without explained_by's effect) that explain the
+  // residual as well, their BIC within ambiguity_bic of its: the record
+  // cannot tell them apart.
+  std::vector<std::string> also_explained_by;
   int simulations = 0;
 };
 
