@@ -123,7 +123,12 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
     if (std::isfinite(c.rate_error_mps.back())) rate_errors.push_back(c.rate_error_mps.back());
   }
 
-  c.noise_m = o.noise_m.value_or(estimate_noise(c.time_s, c.measured_altitude_m));
+  // The noise from the scatter about neighbours, of the record itself or of
+  // its residual against the model, whichever is less: on a sparse record
+  // the flight's own curvature passes for scatter (10 m of noise every 600 s
+  // read as 60 m, and hid a 44 m misfit), and the residual takes it out.
+  c.noise_m = o.noise_m.value_or(
+      std::min(estimate_noise(c.time_s, c.measured_altitude_m), estimate_noise(c.time_s, c.altitude_error_m)));
   ComparisonMetrics& mt = c.metrics;
   mt.points = n;
   mt.rmse_altitude_m = rms(c.altitude_error_m);

@@ -467,6 +467,19 @@ TEST(Measured, NoiseEstimateRecoversTheNoiseOfASmoothRecord) {
   EXPECT_NEAR(estimate_noise(m.time_s, m.altitude_m), 15.0, 15.0 * 0.2);
 }
 
+// Found by QA: on a record every 10 minutes the flight's own curvature passed
+// for scatter (10 m of noise read as 60 m), and a 44 m misfit was called
+// "within the noise". The comparison takes the scatter of the residual when
+// it is less.
+TEST(Measured, TheComparisonsNoiseOfASparseRecordIsNotTheFlightsCurvature) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 6.0 * 3600.0;
+  const MeasuredFlight m = test::synthesize(s, 10.0, 5, 37, 6.0 * 3600.0);  // every 600 s
+  EXPECT_GT(estimate_noise(m.time_s, m.altitude_m), 30.0) << "the record's own scatter this test is about";
+  // 35 second differences: a median estimate within about 35 % (it gives 6.6 m).
+  EXPECT_NEAR(compare_flight(FlightModel(s), m).noise_m, 10.0, 3.5);
+}
+
 TEST(Measured, ComparisonBreaksTheErrorDownAndFindsWhereItExceedsTheNoise) {
   Scenario s = default_scenario();
   s.integration.stop_time_s = 10800.0;
