@@ -155,7 +155,8 @@ class Diagnoser {
     const Candidate c = candidate_of({&e}, nominal_);
     std::vector<double> nominal;
     for (const EffectParameter& q : c.params) nominal.push_back(q.nominal);
-    const std::vector<std::vector<double>> starts = e.starting_points(nominal_);
+    const std::vector<std::vector<double>> starts =
+        e.starting_points(nominal_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m});
     if (starts.empty()) return fit(c, nominal, rss_before, n);
     std::vector<std::pair<double, std::size_t>> ranked;
     std::vector<double> r;
@@ -178,6 +179,7 @@ class Diagnoser {
     Diagnosis out;
     const FlightModel base(nominal_);
     out.baseline = compare_flight(base, measured_, o_.comparison);
+    baseline_ = &out.baseline;
     ++simulations_;
     out.noise_m = out.baseline.noise_m;
     const std::size_t n = out.baseline.altitude_error_m.size();
@@ -354,6 +356,7 @@ class Diagnoser {
   const MeasuredFlight& measured_;
   const DiagnosisOptions& o_;
   int simulations_ = 0;
+  const Comparison* baseline_ = nullptr;  // the nominal model against the record
 };
 
 }  // namespace

@@ -185,6 +185,21 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
       << *d.explained_by;
 }
 
+// Found by QA: on records longer than 3 h a vertical wind was not found (5 h:
+// fitted as a 63 min wave, 130 m left of 10 m of noise; the whole flight: a
+// 6 min one). The fit now starts from the residual's strongest periods too,
+// and steps the period finely enough for many cycles.
+TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 18000.0;
+  const Scenario truth = test::with_effect(
+      nominal, "vertical_air_motion", {{"amplitude_mps", 1.0}, {"period_s", 1800.0}, {"phase_rad", 0.5}});
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 3, 301, 18000.0));
+  print_ranking("vertical wind, 5 h", d);
+  expect_found(d, "vertical_air_motion", sigma_m);
+  EXPECT_NEAR(d.effects.front().params[1].value, 1800.0, 5.0);
+}
+
 // Found by QA: a residual not far above the noise (added mass raised by 1.0,
 // 21 m against 12 m of noise) is taken up by many effects, and the diagnosis
 // named one of them (drag.scale, the truth tenth) as the explanation. The

@@ -30,6 +30,13 @@ struct EffectParameter {
   std::string meaning;
 };
 
+// The measured record's residual against the nominal model, for effects that
+// start their fits from its shape.
+struct RecordResidual {
+  const std::vector<double>& time_s;
+  const std::vector<double>& altitude_error_m;  // model minus measured
+};
+
 class Effect {
  public:
   virtual ~Effect() = default;
@@ -39,8 +46,11 @@ class Effect {
   virtual std::string physics() const = 0;
   // The free parameters for this scenario (nominal values may depend on it).
   virtual std::vector<EffectParameter> parameters(const Scenario& scenario) const = 0;
-  // Starting points for a fit beyond the nominal one (multimodal effects).
-  virtual std::vector<std::vector<double>> starting_points(const Scenario&) const { return {}; }
+  // Starting points for a fit beyond the nominal one (multimodal effects),
+  // which may read the record's residual against the nominal model.
+  virtual std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const {
+    return {};
+  }
   // Changes the scenario's model for these parameter values (in parameters() order).
   virtual void configure(const std::vector<double>& values, Scenario& scenario) const;
   // Physics the seed lacks, for these parameter values.
