@@ -142,6 +142,28 @@ describe('a measurement too large for the link', () => {
   });
 });
 
+describe('restoring with several tabs and links', () => {
+  const measured = { time_s: Array.from({ length: 5000 }, (_, i) => i), altitude_m: Array.from({ length: 5000 }, (_, i) => 1260 + i * 5), source: 'big.csv' };
+  const mine = { scenario: { title: 'mine' }, units: 'si' as const };
+  const hash = encodeShare({ ...mine, measured }).hash;
+  const kept = (ids: Record<string, object>, tab: { hash: string; local: boolean; measured?: { id: string; points: number; source?: string } } | null) => ({
+    tab,
+    load: (id: string) => ids[id] ?? null,
+    idForHash: () => null,
+  });
+  it("brings this tab's measurement back after another tab saved its own state", () => {
+    const otherTab = { scenario: { title: 'other' }, units: 'si' as const };
+    const restored = chooseRestored(hash, otherTab, null, kept({ m1: measured }, { hash, local: true, measured: { id: 'm1', points: 5000 } }));
+    expect(restored.state).toEqual({ ...mine, measured });
+    expect(restored.measuredFromStorage).toBe(true);
+  });
+  it('says so when the measurement is gone', () => {
+    const restored = chooseRestored(hash, null, null, kept({}, { hash, local: true, measured: { id: 'm1', points: 5000, source: 'big.csv' } }));
+    expect(restored.state).toEqual(mine);
+    expect(restored.measuredMissing).toEqual({ id: 'm1', points: 5000, source: 'big.csv' });
+  });
+});
+
 describe('the launch and a sounding', () => {
   const launch = { site: 'Fort Sumner, NM (CSBF)', elevation_m: 1260, latitude_deg: 34.47, longitude_deg: -104.24 };
   const level = (z: number, T: number, p?: number) => ({ geopotential_altitude_m: z, geometric_altitude_m: z, temperature_K: T, ...(p ? { pressure_Pa: p } : {}) });

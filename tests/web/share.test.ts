@@ -1,6 +1,7 @@
 import LZString from 'lz-string';
 import { describe, expect, it, vi } from 'vitest';
-import { SHARE_VERSION, STATE_KEY, clearState, decodeShare, encodeShare, loadState, saveState, type KeyValueStore, type SharedState } from '../../web/src/lib/share';
+import { SHARE_VERSION, STATE_KEY, clearState, decodeShare, encodeShare, loadSaved, loadState, saveState, type KeyValueStore, type SharedState } from '../../web/src/lib/share';
+import { MAX_KEPT_MEASURED, idForHash, keepMeasured, keptIndex, loadMeasured } from '../../web/src/lib/measured-store';
 
 const scenario = {
   balloon: { volume_m3: 145600.123456789, film_thickness_m: 20.32e-6, gores: 96 },
@@ -152,5 +153,68 @@ describe('saved state', () => {
     expect(loadState(throwing)).toBeNull();
     expect(saveState(throwing, { scenario }).ok).toBe(false);
     expect(() => clearState(throwing)).not.toThrow();
+  });
+});
+
+// A store whose quota counts every value together, as a browser's does.
+class QuotaStore extends MemoryStore {
+  constructor(private readonly quota: number) {
+    super();
+  }
+  override setItem(k: string, v: string): void {
+    const used = [...this.data].reduce((n, [key, value]) => n + (key === k ? 0 : value.length), 0);
+    if (used + v.length > this.quota) {
+      const e = new Error('The quota has been exceeded.');
+      e.name = 'QuotaExceededError';
+      throw e;
+    }
+    this.data.set(k, v);
+  }
+}
+
+describe('measurements kept apart (too large for the link)', () => {
+  it('keeps one entry per measurement, so that two tabs do not overwrite each other', () => {
+    const store = new MemoryStore();
+    const a = measuredFlight(3000);
+    const b = measuredFlight(10);
+    const idA = keepMeasured(store, a, '#v1=a', 1);
+    const idB = keepMeasured(store, b, '#v1=b', 2);
+    expect(idA).not.toBeNull();
+    expect(idB).not.toBe(idA);
+    // Tab B saving its own state leaves tab A's measurement alone.
+    saveState(store, { scenario: { b: 1 } });
+    expect(loadMeasured(store, idA!)).toEqual(a);
+    expect(idForHash(store, '#v1=a')).toBe(idA);
+    expect(keptIndex(store).map((e) => e.id)).toEqual([idB, idA]);
+    // The same content has the same id, and saving it again only touches it.
+    expect(keepMeasured(store, structuredClone(a), '#v1=a2', 3)).toBe(idA);
+    expect(keptIndex(store)[0]).toMatchObject({ id: idA, hash: '#v1=a2', points: 3000, source: 'synthetic', used: 3 });
+  });
+
+  it(`keeps at most ${MAX_KEPT_MEASURED}, dropping the least recently used, and makes room when storage is full`, () => {
+    const store = new MemoryStore();
+    const ids = Array.from({ length: MAX_KEPT_MEASURED + 1 }, (_, i) => keepMeasured(store, { ...measuredFlight(5), source: `f${i}` }, `#v1=${i}`, i)!);
+    expect(loadMeasured(store, ids[0])).toBeNull();
+    expect(loadMeasured(store, ids[1])).not.toBeNull();
+    expect(keptIndex(store)).toHaveLength(MAX_KEPT_MEASURED);
+    // A store that holds one large entry at a time: the older goes, the newer stays.
+    const small = new QuotaStore(60000);
+    const first = keepMeasured(small, measuredFlight(1500), '#v1=x', 1);
+    const second = keepMeasured(small, { ...measuredFlight(1500), source: 'other' }, '#v1=y', 2);
+    expect(first).not.toBeNull();
+    expect(second).not.toBeNull();
+    expect(loadMeasured(small, first!)).toBeNull();
+    expect(loadMeasured(small, second!)).not.toBeNull();
+    // One it cannot hold at all: null, and nothing of it left behind.
+    const tiny = new QuotaStore(100);
+    expect(keepMeasured(tiny, measuredFlight(1500), '#v1=z')).toBeNull();
+    expect([...tiny.data.keys()]).toEqual([]);
+  });
+
+  it('saves the state with a reference to a kept measurement', () => {
+    const store = new MemoryStore();
+    expect(saveState(store, { scenario }, { id: 'abc', points: 7000, source: 'f.csv' }).ok).toBe(true);
+    expect(loadSaved(store)).toEqual({ state: { scenario }, measuredRef: { id: 'abc', points: 7000, source: 'f.csv' } });
+    expect(loadState(store)).toEqual({ scenario });
   });
 });

@@ -90,13 +90,16 @@ export class App {
   async start(): Promise<void> {
     try {
       const restored = this.persistence.restore();
-      if (restored.error) this.report([`the shared link was not read: ${restored.error}`], true);
       const state = restored.state;
+      const lines: (string | HTMLElement)[] = [];
+      if (restored.error) lines.push(`the shared link was not read: ${restored.error}`);
       if (restored.measuredFromStorage && state?.measured)
-        this.report([`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`], false);
+        lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
+      if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
       this.scenario = state?.scenario ?? (await this.engine.call('defaultScenario'));
       this.measured = state?.measured ?? null;
       this.units = state?.units ?? 'si';
+      this.reportItems(lines, Boolean(restored.error || restored.measuredMissing));
       this.showUnits();
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
@@ -190,8 +193,13 @@ export class App {
   }
 
   private report(lines: string[], isError: boolean): void {
+    this.reportItems(lines, isError);
+  }
+
+  // The log's lines; an element is a list item of its own (with its test id).
+  private reportItems(lines: (string | HTMLElement)[], isError: boolean): void {
     this.onUndo = null;
-    this.uploadLog.replaceChildren(...lines.map((line) => h('li', {}, line)));
+    this.uploadLog.replaceChildren(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
     this.uploadLog.classList.toggle('error', isError);
   }
 
@@ -500,6 +508,13 @@ export class App {
   }
 }
 
+
+// A measurement this page kept in the browser's storage (too large for the
+// link) that is gone: said in the log, never dropped silently.
+function missingText(ref: { points: number; source?: string }): string {
+  const what = ref.source ? `${ref.source}, ${ref.points} points` : `${ref.points} points`;
+  return `The measurement this page held (${what}) could not be restored: it is too large for the link, and this browser's storage no longer holds it (other tabs' measurements took its place, or the storage was cleared). Upload the file again.`;
+}
 
 // The launch's time as the log names it: its UTC time, or its sun's angles.
 function launchTimeText(launch: Record<string, unknown> | undefined): string {

@@ -1,9 +1,23 @@
 // The page state in the URL hash (share.ts's #v1=… link) and in
-// localStorage; the link wins over the stored state when both are present,
-// except where the hash is one this page wrote without the measurement
-// (too long for a link): then the stored state, which holds it, is read.
+// localStorage; the link wins over the stored state when both are present.
+// A measurement too large for the link is kept apart under its content's id
+// (measured-store.ts), and each tab records in sessionStorage (its own, kept
+// over a reload) the hash it wrote and the measurement that goes with it:
+// a second tab's edits once overwrote the one stored measurement, and the
+// first tab's reload lost it without a word.
 import type { MeasuredFlight, ScenarioDocument } from '../engine/types';
-import { decodeShare, encodeShare, loadState, saveState, STATE_KEY, type KeyValueStore, type SharedState } from '../lib/share';
+import { evictOldest, idForHash, keepMeasured, loadMeasured } from '../lib/measured-store';
+import {
+  decodeShare,
+  encodeShare,
+  loadSaved,
+  saveState,
+  STATE_KEY,
+  withoutMeasured,
+  type KeyValueStore,
+  type MeasuredRef,
+  type SharedState,
+} from '../lib/share';
 import type { UnitSystem } from '../lib/units';
 
 export interface PageState {
@@ -12,12 +26,20 @@ export interface PageState {
   units?: UnitSystem;
 }
 
-/** localStorage key of the hash this page last wrote without the measurement. */
+/** localStorage key of the hash an earlier version of the page last wrote without the measurement (read only). */
 export const TRIMMED_HASH_KEY = `${STATE_KEY}.trimmed-hash`;
+/** sessionStorage key of what this tab last wrote. */
+export const TAB_KEY = `${STATE_KEY}.tab`;
 
-function storage(): Storage | null {
+/** What a tab last wrote: its hash and its measurement kept apart, if any. */
+export interface TabRecord {
+  hash: string;
+  measured?: MeasuredRef;
+}
+
+function storage(kind: 'localStorage' | 'sessionStorage' = 'localStorage'): Storage | null {
   try {
-    return window.localStorage;
+    return window[kind];
   } catch {
     return null;
   }
@@ -31,27 +53,83 @@ function read(store: KeyValueStore | null, key: string): string | null {
   }
 }
 
+function readTab(store: KeyValueStore | null): TabRecord | null {
+  try {
+    const tab = JSON.parse(read(store, TAB_KEY) ?? 'null') as TabRecord | null;
+    return tab && typeof tab.hash === 'string' ? tab : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Where restore() looks for a measurement the link cannot carry. */
+export interface KeptMeasurements {
+  // What this tab wrote before the reload (sessionStorage).
+  tab: TabRecord | null;
+  // The saved state's measurement, kept apart.
+  savedRef?: MeasuredRef;
+  load(id: string): object | null;
+  idForHash(hash: string): string | null;
+}
+
+export interface Restored {
+  state: SharedState | null;
+  error?: string;
+  measuredFromStorage?: boolean;
+  // A measurement that was kept for this page but is no longer in storage.
+  measuredMissing?: MeasuredRef;
+}
+
+const noneKept: KeptMeasurements = { tab: null, load: () => null, idForHash: () => null };
+
 /** What to restore from a location hash and the stored state (pure). A hash
- *  without a measurement that this page wrote itself, trimmed from the saved
- *  state (`trimmedHash`), or whose scenario is the saved one, gets the saved
- *  measurement back. */
-export function chooseRestored(
-  hash: string,
-  saved: SharedState | null,
-  trimmedHash: string | null,
-): { state: SharedState | null; error?: string; measuredFromStorage?: boolean } {
+ *  without a measurement gets one back from, in turn: this tab's own record
+ *  (the hash it wrote), the kept measurement last saved with this hash, the
+ *  saved state's when its scenario is the link's (or `trimmedHash`, an
+ *  earlier version's marker, is this hash). */
+export function chooseRestored(hash: string, saved: SharedState | null, trimmedHash: string | null, kept: KeptMeasurements = noneKept): Restored {
+  let savedMissing: MeasuredRef | undefined;
+  if (saved && saved.measured === undefined && kept.savedRef) {
+    const measured = kept.load(kept.savedRef.id);
+    if (measured) saved = { ...saved, measured };
+    else savedMissing = kept.savedRef;
+  }
   const decoded = decodeShare(hash);
   if (decoded && decoded.ok) {
     const fromLink = decoded.state;
-    if (fromLink.measured === undefined && saved?.measured !== undefined) {
-      const written = trimmedHash !== null && trimmedHash === hash;
-      const same = JSON.stringify(saved.scenario) === JSON.stringify(fromLink.scenario);
-      if (written || same) return { state: { ...fromLink, measured: saved.measured }, measuredFromStorage: true };
-    }
-    return { state: fromLink };
+    const tab = kept.tab && kept.tab.hash === hash ? kept.tab : null;
+    return restoreMeasured(fromLink, hash, saved, trimmedHash, tab, kept);
   }
-  if (decoded && !decoded.ok) return { state: saved, error: String(decoded.error) };
-  return { state: saved };
+  const missing = savedMissing ? { measuredMissing: savedMissing } : {};
+  const restoredSaved = saved?.measured !== undefined && kept.savedRef ? { measuredFromStorage: true } : {};
+  if (decoded && !decoded.ok) return { state: saved, error: String(decoded.error), ...missing, ...restoredSaved };
+  return { state: saved, ...missing, ...restoredSaved };
+}
+
+function restoreMeasured(
+  fromLink: SharedState,
+  hash: string,
+  saved: SharedState | null,
+  trimmedHash: string | null,
+  tab: TabRecord | null,
+  kept: KeptMeasurements,
+): Restored & { state: SharedState } {
+  if (fromLink.measured !== undefined) return { state: fromLink };
+  const found = (measured: object) => ({ state: { ...fromLink, measured }, measuredFromStorage: true });
+  if (tab?.measured) {
+    const measured = kept.load(tab.measured.id);
+    return measured ? found(measured) : { state: fromLink, measuredMissing: tab.measured };
+  }
+  if (tab) return { state: fromLink };
+  const id = kept.idForHash(hash);
+  const byHash = id ? kept.load(id) : null;
+  if (byHash) return found(byHash);
+  if (saved?.measured !== undefined) {
+    const written = trimmedHash !== null && trimmedHash === hash;
+    const same = JSON.stringify(saved.scenario) === JSON.stringify(fromLink.scenario);
+    if (written || same) return found(saved.measured);
+  }
+  return { state: fromLink };
 }
 
 export interface SaveReport {
@@ -60,30 +138,45 @@ export interface SaveReport {
 }
 
 export class Persistence {
-  restore(): { state: PageState | null; error?: string; measuredFromStorage?: boolean } {
+  restore(): Restored & { state: PageState | null } {
     const store = storage();
-    const saved = store ? (loadState(store) as PageState | null) : null;
-    const chosen = chooseRestored(window.location.hash, saved, read(store, TRIMMED_HASH_KEY));
-    return { state: chosen.state as PageState | null, error: chosen.error, measuredFromStorage: chosen.measuredFromStorage };
+    const saved = store ? loadSaved(store) : null;
+    const restored = chooseRestored(window.location.hash, saved?.state ?? null, read(store, TRIMMED_HASH_KEY), {
+      tab: readTab(storage('sessionStorage')),
+      savedRef: saved?.measuredRef,
+      load: (id) => (store ? loadMeasured(store, id) : null),
+      idForHash: (hash) => (store ? idForHash(store, hash) : null),
+    });
+    return restored as Restored & { state: PageState | null };
   }
 
-  // Keeps the hash and the stored state in step with the page.
+  // Keeps the hash, this tab's record and the stored state in step with the page.
   save(state: PageState): SaveReport {
     const { hash, measuredIncluded } = encodeShare(state);
     if (window.location.hash !== hash) history.replaceState(null, '', hash);
     const store = storage();
-    let stored = false;
+    let kept: MeasuredRef | undefined;
+    if (store && state.measured !== undefined && !measuredIncluded) {
+      const id = keepMeasured(store, state.measured, hash);
+      if (id) kept = { id, points: state.measured.time_s?.length ?? 0, ...(state.measured.source ? { source: state.measured.source } : {}) };
+    }
+    const tab: TabRecord = { hash, ...(kept ? { measured: kept } : {}) };
+    try {
+      storage('sessionStorage')?.setItem(TAB_KEY, JSON.stringify(tab));
+    } catch {
+      // No record for this tab: a reload finds its measurement by the hash.
+    }
     if (store) {
-      const result = saveState(store, state);
-      stored = result.ok && result.measuredIncluded;
+      // The measurement in the link goes in the state too; one kept apart by reference.
+      const saved = measuredIncluded ? state : withoutMeasured(state);
+      while (!saveState(store, saved, kept).ok && evictOldest(store, kept?.id ?? null));
       try {
-        if (state.measured !== undefined && !measuredIncluded && stored) store.setItem(TRIMMED_HASH_KEY, hash);
-        else store.removeItem(TRIMMED_HASH_KEY);
+        store.removeItem(TRIMMED_HASH_KEY);
       } catch {
-        // Storage full or disabled: the stored state decides alone.
+        // An earlier version's marker, read only when its hash comes back.
       }
     }
-    return { measuredLost: state.measured !== undefined && !measuredIncluded && !stored };
+    return { measuredLost: state.measured !== undefined && !measuredIncluded && !kept };
   }
 
   // A page preference kept in this browser only (not in the scenario or the

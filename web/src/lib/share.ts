@@ -13,6 +13,13 @@ export interface SharedState {
   units?: 'si' | 'imperial';
 }
 
+/** A measurement kept apart from the saved state (measured-store.ts): its id, and what the page says of it when it is gone. */
+export interface MeasuredRef {
+  id: string;
+  points: number;
+  source?: string;
+}
+
 export interface KeyValueStore {
   getItem(k: string): string | null;
   setItem(k: string, v: string): void;
@@ -24,7 +31,7 @@ function hashOf(state: SharedState): string {
 }
 
 /** The state without its measured flight. */
-function withoutMeasured(state: SharedState): SharedState {
+export function withoutMeasured(state: SharedState): SharedState {
   const { measured: _measured, ...rest } = state;
   return rest;
 }
@@ -110,9 +117,14 @@ function describeStorageError(e: unknown): string {
 }
 
 /** Saves the state under 'ascent.state.v1'; when storage is full, retries without the measured
- *  flight (measuredIncluded false). Never throws. */
-export function saveState(store: KeyValueStore, state: SharedState): { ok: true; measuredIncluded: boolean } | { ok: false; error: string } {
-  const write = (s: SharedState) => store.setItem(STATE_KEY, JSON.stringify({ v: SHARE_VERSION, state: s }));
+ *  flight (measuredIncluded false). `measuredRef` names a measurement kept apart
+ *  (measured-store.ts) instead of one in the state. Never throws. */
+export function saveState(
+  store: KeyValueStore,
+  state: SharedState,
+  measuredRef?: MeasuredRef,
+): { ok: true; measuredIncluded: boolean } | { ok: false; error: string } {
+  const write = (s: SharedState) => store.setItem(STATE_KEY, JSON.stringify({ v: SHARE_VERSION, state: s, ...(measuredRef ? { measured_ref: measuredRef } : {}) }));
   try {
     write(state);
     return { ok: true, measuredIncluded: state.measured !== undefined };
@@ -131,13 +143,22 @@ export function saveState(store: KeyValueStore, state: SharedState): { ok: true;
 
 /** The saved state, or null when there is none or it cannot be read. Never throws. */
 export function loadState(store: KeyValueStore): SharedState | null {
+  return loadSaved(store)?.state ?? null;
+}
+
+/** The saved state and the id of the measurement kept apart for it, if any. Never throws. */
+export function loadSaved(store: KeyValueStore): { state: SharedState; measuredRef?: MeasuredRef } | null {
   try {
     const text = store.getItem(STATE_KEY);
     if (text === null) return null;
     const saved: unknown = JSON.parse(text);
     if (!isPlainObject(saved) || saved.v !== SHARE_VERSION) return null;
     const checked = validateSharedState(saved.state);
-    return checked.ok ? checked.state : null;
+    if (!checked.ok) return null;
+    const ref = saved.measured_ref as Partial<MeasuredRef> | undefined;
+    if (isPlainObject(ref) && typeof ref.id === 'string' && typeof ref.points === 'number')
+      return { state: checked.state, measuredRef: { id: ref.id, points: ref.points, ...(typeof ref.source === 'string' ? { source: ref.source } : {}) } };
+    return { state: checked.state };
   } catch {
     return null;
   }
