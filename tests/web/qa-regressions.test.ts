@@ -156,11 +156,20 @@ describe('restoring with several tabs and links', () => {
     const restored = chooseRestored(hash, otherTab, null, kept({ m1: measured }, { hash, local: true, measured: { id: 'm1', points: 5000 } }));
     expect(restored.state).toEqual({ ...mine, measured });
     expect(restored.measuredFromStorage).toBe(true);
+    // This tab's own reload is no link opened over the other tab's work.
+    expect(restored.replacedWork).toBeUndefined();
   });
   it('says so when the measurement is gone', () => {
     const restored = chooseRestored(hash, null, null, kept({}, { hash, local: true, measured: { id: 'm1', points: 5000, source: 'big.csv' } }));
     expect(restored.state).toEqual(mine);
     expect(restored.measuredMissing).toEqual({ id: 'm1', points: 5000, source: 'big.csv' });
+  });
+  it('a link opened over other saved work gives that work back, and a link of the same work does not', () => {
+    const link = encodeShare({ scenario: { title: 'colleague' } }).hash;
+    expect(chooseRestored(link, mine, null).replacedWork).toEqual(mine);
+    expect(chooseRestored(encodeShare(mine).hash, mine, null).replacedWork).toBeUndefined();
+    // Reloading a tab that shows a link not yet changed offers the work again.
+    expect(chooseRestored(link, mine, null, kept({}, { hash: link, local: false })).replacedWork).toEqual(mine);
   });
 });
 

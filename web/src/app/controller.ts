@@ -51,6 +51,9 @@ export class App {
   private compute_ms = 0;
   private runFreeLift: number | undefined;
   private lossReported = false;
+  // The page shows a link opened over other saved work, not yet changed:
+  // the hash follows it, the saved work is left alone.
+  private viewingLink = false;
   // An effect being applied (applyEffect in the engine).
   private adding = false;
 
@@ -99,7 +102,10 @@ export class App {
       this.scenario = state?.scenario ?? (await this.engine.call('defaultScenario'));
       this.measured = state?.measured ?? null;
       this.units = state?.units ?? 'si';
+      if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork));
       this.reportItems(lines, Boolean(restored.error || restored.measuredMissing));
+      if (restored.replacedWork)
+        this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
       this.showUnits();
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
@@ -114,6 +120,7 @@ export class App {
     byTestId('cancel').addEventListener('click', () => this.engine.cancel());
     byTestId('unit-toggle').addEventListener('click', () => {
       this.units = this.units === 'si' ? 'imperial' : 'si';
+      this.viewingLink = false;
       this.showUnits();
       this.redraw();
       // The sounding's chart and warnings follow at once, not at the next run.
@@ -203,6 +210,17 @@ export class App {
     this.uploadLog.classList.toggle('error', isError);
   }
 
+  // A link opened over other work saved in this browser: that work becomes
+  // the Undo step, and stays the saved work until the link's scenario is
+  // changed (a link merely looked at once replaced it, with no way back).
+  private offerReplacedWork(work: PageState): HTMLElement {
+    this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null });
+    this.viewingLink = true;
+    const title = typeof work.scenario.title === 'string' && work.scenario.title ? ` ("${work.scenario.title}")` : '';
+    const item = h('li', { 'data-testid': 'link-replaced-work' }, `The link replaced your earlier work${title}; Undo brings it back. It stays saved in this browser until you change the link's scenario.`);
+    return item;
+  }
+
   // The sounding becomes the atmosphere; the launch moves only as
   // soundingForLaunch says, and every launch field it changes is logged.
   private useSounding(sounding: Sounding, warnings: string[]): string[] {
@@ -250,6 +268,7 @@ export class App {
 
   private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false): void {
     this.newRevision();
+    this.viewingLink = false;
     this.undo.push({ scenario: this.scenario, measured: this.measured });
     if (this.undo.length > undoDepth) {
       this.undo.shift();
@@ -267,6 +286,7 @@ export class App {
     if (!last) return;
     this.form.clearRefusals();
     this.newRevision();
+    this.viewingLink = false;
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
@@ -476,7 +496,7 @@ export class App {
   private persist(): void {
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
-    const saved = this.persistence.save(state);
+    const saved = this.persistence.save(state, !this.viewingLink);
     if (saved.measuredLost && !this.lossReported) {
       this.lossReported = true;
       const log = this.uploadLog;

@@ -4,9 +4,11 @@
 // (measured-store.ts), and each tab records in sessionStorage (its own, kept
 // over a reload) the hash it wrote and the measurement that goes with it:
 // a second tab's edits once overwrote the one stored measurement, and the
-// first tab's reload lost it without a word.
+// first tab's reload lost it without a word. A link opened over different
+// work saved in this browser does not overwrite that work until it is
+// changed, and the page offers the work back (Undo).
 import type { MeasuredFlight, ScenarioDocument } from '../engine/types';
-import { evictOldest, idForHash, keepMeasured, loadMeasured } from '../lib/measured-store';
+import { evictOldest, idForHash, keepMeasured, loadMeasured, measuredId } from '../lib/measured-store';
 import {
   decodeShare,
   encodeShare,
@@ -31,9 +33,12 @@ export const TRIMMED_HASH_KEY = `${STATE_KEY}.trimmed-hash`;
 /** sessionStorage key of what this tab last wrote. */
 export const TAB_KEY = `${STATE_KEY}.tab`;
 
-/** What a tab last wrote: its hash and its measurement kept apart, if any. */
+/** What a tab last wrote: its hash, whether that is also the work saved in
+ *  this browser (false while it shows a link not yet changed), and its
+ *  measurement kept apart, if any. */
 export interface TabRecord {
   hash: string;
+  local: boolean;
   measured?: MeasuredRef;
 }
 
@@ -78,9 +83,16 @@ export interface Restored {
   measuredFromStorage?: boolean;
   // A measurement that was kept for this page but is no longer in storage.
   measuredMissing?: MeasuredRef;
+  // The link replaced this work saved in the browser (it differs from the link's).
+  replacedWork?: SharedState;
 }
 
 const noneKept: KeptMeasurements = { tab: null, load: () => null, idForHash: () => null };
+
+function sameWork(a: SharedState, b: SharedState): boolean {
+  const m = (s: SharedState) => (s.measured === undefined ? '' : measuredId(s.measured));
+  return JSON.stringify(a.scenario) === JSON.stringify(b.scenario) && m(a) === m(b);
+}
 
 /** What to restore from a location hash and the stored state (pure). A hash
  *  without a measurement gets one back from, in turn: this tab's own record
@@ -98,7 +110,11 @@ export function chooseRestored(hash: string, saved: SharedState | null, trimmedH
   if (decoded && decoded.ok) {
     const fromLink = decoded.state;
     const tab = kept.tab && kept.tab.hash === hash ? kept.tab : null;
-    return restoreMeasured(fromLink, hash, saved, trimmedHash, tab, kept);
+    const restored = restoreMeasured(fromLink, hash, saved, trimmedHash, tab, kept);
+    // A reload of this tab's own saved work is no link opened over it.
+    const opened = !(tab && tab.local);
+    if (opened && saved && !sameWork(saved, restored.state)) restored.replacedWork = saved;
+    return restored;
   }
   const missing = savedMissing ? { measuredMissing: savedMissing } : {};
   const restoredSaved = saved?.measured !== undefined && kept.savedRef ? { measuredFromStorage: true } : {};
@@ -138,7 +154,7 @@ export interface SaveReport {
 }
 
 export class Persistence {
-  restore(): Restored & { state: PageState | null } {
+  restore(): Restored & { state: PageState | null; replacedWork?: PageState } {
     const store = storage();
     const saved = store ? loadSaved(store) : null;
     const restored = chooseRestored(window.location.hash, saved?.state ?? null, read(store, TRIMMED_HASH_KEY), {
@@ -147,11 +163,12 @@ export class Persistence {
       load: (id) => (store ? loadMeasured(store, id) : null),
       idForHash: (hash) => (store ? idForHash(store, hash) : null),
     });
-    return restored as Restored & { state: PageState | null };
+    return restored as Restored & { state: PageState | null; replacedWork?: PageState };
   }
 
-  // Keeps the hash, this tab's record and the stored state in step with the page.
-  save(state: PageState): SaveReport {
+  // Keeps the hash, this tab's record and (when `local`: the state is the
+  // user's work, not a link merely looked at) the stored state in step with the page.
+  save(state: PageState, local = true): SaveReport {
     const { hash, measuredIncluded } = encodeShare(state);
     if (window.location.hash !== hash) history.replaceState(null, '', hash);
     const store = storage();
@@ -160,13 +177,13 @@ export class Persistence {
       const id = keepMeasured(store, state.measured, hash);
       if (id) kept = { id, points: state.measured.time_s?.length ?? 0, ...(state.measured.source ? { source: state.measured.source } : {}) };
     }
-    const tab: TabRecord = { hash, ...(kept ? { measured: kept } : {}) };
+    const tab: TabRecord = { hash, local, ...(kept ? { measured: kept } : {}) };
     try {
       storage('sessionStorage')?.setItem(TAB_KEY, JSON.stringify(tab));
     } catch {
       // No record for this tab: a reload finds its measurement by the hash.
     }
-    if (store) {
+    if (store && local) {
       // The measurement in the link goes in the state too; one kept apart by reference.
       const saved = measuredIncluded ? state : withoutMeasured(state);
       while (!saveState(store, saved, kept).ok && evictOldest(store, kept?.id ?? null));
