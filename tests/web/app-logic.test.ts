@@ -7,7 +7,7 @@ import { getPath, parsePath, setPath } from '../../web/src/app/paths';
 import { formatInput, parseNumber } from '../../web/src/app/numbers';
 import { allFields } from '../../web/src/app/fields';
 import { newControl, rekind, retrigger } from '../../web/src/app/controls-editor';
-import { convertDrag, type DragModel } from '../../web/src/app/drag-editor';
+import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
 import { climbRows, soundingChart, trajectoryCsv } from '../../web/src/app/charts';
 import { splitMeasured } from '../../web/src/app/uploads';
 import type { ScenarioDocument } from '../../web/src/engine/types';
@@ -103,6 +103,13 @@ describe('controls and drag edits', () => {
       setPath(doc, 'model.drag', drag);
       expect(runs(doc as ScenarioDocument)).toBe('ok');
     }
+  });
+  it('converts a malformed power sum (terms not a list, a null term) without throwing', () => {
+    const notList = { kind: 'power_sum', terms: 5 } as unknown as DragModel;
+    expect(convertDrag(notList, 'constant')).toEqual({ kind: 'constant', drag_coefficient: 0.6 });
+    expect(convertDrag(notList, 'power_sum')).toEqual({ kind: 'power_sum', terms: [{ coefficient: 0.6 }] });
+    expect(convertDrag({ kind: 'power_sum', terms: [null] } as unknown as DragModel, 'constant')).toEqual({ kind: 'constant', drag_coefficient: 0.6 });
+    expect(termsOf(notList)).toEqual([]);
   });
 });
 

@@ -4,11 +4,13 @@ import { fromDisplay, toDisplay, unit, type Quantity, type UnitSystem } from '..
 import { h, uniqueId } from './dom';
 import type { Field } from './fields';
 import { formatInput, readNumber } from './numbers';
+import { describeValue } from './paths';
 import { numberProblem, validityEvent } from './validity';
 
 export interface Registered {
   field: Field;
-  input: HTMLInputElement | HTMLSelectElement;
+  // None for an entry shown only as malformed (its error slot alone).
+  input?: HTMLInputElement | HTMLSelectElement;
   error: HTMLElement;
 }
 export type Register = (entry: Registered) => void;
@@ -80,6 +82,16 @@ export function choiceCell(
   const error = h('span', { class: 'field-error', 'data-error-for': path, role: 'alert' });
   register({ field: { kind: 'choice', path, label, options: options.map(([v]) => v) }, input: select, error });
   return h('td', { class: 'field' }, h('label', { for: id, class: 'sr-only' }, label), select, error);
+}
+
+// An entry that is not what its list holds (null, a number, a list in a
+// link or an uploaded file): said in place, with a slot for the core's
+// message about it, so that the rest of the form still shows and the entry
+// can be removed. Such an entry once threw and left a broken form.
+export function malformedCell(path: string, what: string, value: unknown, colspan: number, register: Register): HTMLElement {
+  const error = h('span', { class: 'field-error', 'data-error-for': path, role: 'alert' });
+  register({ field: { kind: 'choice', path, label: path, options: [] }, error });
+  return h('td', { class: 'field malformed', colspan }, h('span', {}, `${path} is not ${what} (it holds ${describeValue(value)})`), error);
 }
 
 export function headerRow(...labels: string[]): HTMLTableRowElement {

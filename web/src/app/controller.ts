@@ -51,6 +51,8 @@ export class App {
   private compute_ms = 0;
   private runFreeLift: number | undefined;
   private lossReported = false;
+  // The run now under way (an upload waits for it to say whether the core took the scenario).
+  private running: Promise<void> = Promise.resolve();
   // The page shows a link opened over other saved work, not yet changed:
   // the hash follows it, the saved work is left alone.
   private viewingLink = false;
@@ -159,7 +161,7 @@ export class App {
 
   private async upload(files: { name: string; text: string }[]): Promise<void> {
     try {
-      await applyUploads(files, this.engine, {
+      const changed = await applyUploads(files, this.engine, {
         scenario: () => this.scenario,
         replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
         sounding: (text, name) => this.soundingPanel.read(text, name),
@@ -194,9 +196,19 @@ export class App {
           return chosen === 'm' || chosen === 'ft' ? chosen : undefined;
         },
       });
+      if (changed) await this.sayIfRefused();
     } catch (error) {
       this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
     }
+  }
+
+  // After an upload: the log says "scenario loaded", and when the core
+  // refuses what was loaded, it says so too, naming the field.
+  private async sayIfRefused(): Promise<void> {
+    await this.running;
+    if (!this.failure) return;
+    this.uploadLog.append(h('li', { 'data-testid': 'upload-refused' }, `The core refuses the scenario now: ${this.form.inDisplayUnits(this.failure)}. The results shown (faded) are for the one before; fix the field or Undo.`));
+    this.uploadLog.classList.add('error');
   }
 
   private report(lines: string[], isError: boolean): void {
@@ -294,14 +306,33 @@ export class App {
     void this.rerun();
   }
 
-  private async rerun(): Promise<void> {
+  // The form, the sounding and the title for the scenario; what went wrong
+  // if a part could not be drawn. The run goes ahead either way, so that the
+  // core's own message about a malformed scenario shows (a renderer that
+  // threw once left the last run on screen looking current).
+  private showScenario(scenario: ScenarioDocument, formOnly = false): string | null {
+    try {
+      this.form.show(scenario, this.units);
+      if (formOnly) return null;
+      this.soundingPanel.show(scenario, this.units);
+      this.title.textContent = typeof scenario.title === 'string' && scenario.title ? scenario.title : 'Untitled scenario';
+      return null;
+    } catch (error) {
+      return message(error);
+    }
+  }
+
+  private rerun(): Promise<void> {
+    this.running = this.runScenario();
+    return this.running;
+  }
+
+  private async runScenario(): Promise<void> {
     const seq = ++this.seq;
     this.changedAt = performance.now();
     const scenario = this.scenario;
     const measured = this.measured;
-    this.form.show(scenario, this.units);
-    this.soundingPanel.show(scenario, this.units);
-    this.title.textContent = typeof scenario.title === 'string' && scenario.title ? scenario.title : 'Untitled scenario';
+    const drawn = this.showScenario(scenario);
     byTestId<HTMLButtonElement>('undo').disabled = this.undo.length === 0;
     try {
       const started = performance.now();
@@ -329,7 +360,13 @@ export class App {
       this.compute_ms = compute_ms;
       this.form.clearErrors();
       // Inputs left alone while they showed the core's message take the scenario's values again.
-      this.form.show(scenario, this.units);
+      const redrawn = drawn ?? this.showScenario(scenario, true);
+      if (redrawn !== null) {
+        document.body.classList.add('stale');
+        this.status.error(`the page could not show this scenario's inputs (${redrawn}); the results shown are for the one before`);
+        this.persist();
+        return;
+      }
       this.run = result;
       this.failure = null;
       this.runFreeLift = freeLiftOf(scenario);

@@ -3,8 +3,9 @@
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ScenarioDocument } from '../engine/types';
 import { button, h } from './dom';
-import { afterRemoval, choiceCell, headerRow, keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, choiceCell, headerRow, keepFocus, malformedCell, numberCell, type Register } from './cells';
 import type { Edit } from './form';
+import { isRecord } from './paths';
 
 // The core's limit on flight times (max_stop_time_s in simulation.hpp): 30 days.
 const maxStopTime_s = 30 * 86400;
@@ -111,9 +112,17 @@ export class ControlsEditor {
     this.commit(list);
   }
 
+  private removeButton(i: number): HTMLElement {
+    return h('td', {}, button('Remove', () => {
+      this.removed = i;
+      this.commit(this.list.filter((_, j) => j !== i));
+    }, { 'aria-label': `Remove control ${i + 1}` }));
+  }
+
   private row(control: Control, i: number): HTMLTableRowElement {
     const p = `controls[${i}]`;
     const r = this.register;
+    if (!isRecord(control)) return h('tr', {}, malformedCell(p, 'a control', control, 6, r), this.removeButton(i));
     const byAltitude = control.at_altitude_m !== undefined;
     const cells: HTMLElement[] = [
       choiceCell(`${p}.kind`, `Control ${i + 1} action`, [['ballast', 'ballast'], ['valve', 'valve']], control.kind, (v) => this.change(i, rekind(control, v as Control['kind'])), r),
@@ -136,10 +145,7 @@ export class ControlsEditor {
         h('td', {}, '—'),
       );
     }
-    cells.push(h('td', {}, button('Remove', () => {
-      this.removed = i;
-      this.commit(this.list.filter((_, j) => j !== i));
-    }, { 'aria-label': `Remove control ${i + 1}` })));
+    cells.push(this.removeButton(i));
     return h('tr', {}, ...cells);
   }
 }

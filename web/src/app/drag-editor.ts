@@ -2,9 +2,9 @@
 // (a terms table) or the sphere curve.
 import type { ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { afterRemoval, headerRow, keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, headerRow, keepFocus, malformedCell, numberCell, type Register } from './cells';
 import type { Edit } from './form';
-import { getPath } from './paths';
+import { describeValue, getPath, isRecord } from './paths';
 
 export interface DragTerm {
   coefficient: number;
@@ -26,11 +26,18 @@ export function dragOf(scenario: ScenarioDocument): DragModel {
   return drag ? structuredClone(drag) : { kind: 'constant', drag_coefficient: 0.6 };
 }
 
+// The terms of a power sum as far as they are a list (a link or a file may hold anything there).
+export function termsOf(drag: DragModel): DragTerm[] {
+  return drag.kind === 'power_sum' && Array.isArray(drag.terms) ? drag.terms : [];
+}
+
 // The same drag as nearly as the other kind can carry it.
 export function convertDrag(drag: DragModel, kind: DragModel['kind']): DragModel {
-  const level = drag.kind === 'constant' ? drag.drag_coefficient : drag.kind === 'power_sum' ? (drag.terms[0]?.coefficient ?? 0.6) : 0.6;
+  const first: unknown = termsOf(drag)[0];
+  const firstCoefficient = isRecord(first) && typeof first.coefficient === 'number' ? first.coefficient : 0.6;
+  const level = drag.kind === 'constant' && typeof drag.drag_coefficient === 'number' ? drag.drag_coefficient : drag.kind === 'power_sum' ? firstCoefficient : 0.6;
   if (kind === 'constant') return { kind, drag_coefficient: level };
-  if (kind === 'power_sum') return drag.kind === 'power_sum' ? drag : { kind, terms: [{ coefficient: level }] };
+  if (kind === 'power_sum') return drag.kind === 'power_sum' && Array.isArray(drag.terms) ? drag : { kind, terms: [{ coefficient: level }] };
   return { kind: 'sphere' };
 }
 
@@ -76,6 +83,11 @@ export class DragEditor {
 
   private render(): HTMLElement[] {
     const drag = this.drag;
+    // Not a model the page knows: said, and the menu above chooses one.
+    const held: unknown = drag;
+    if (!isRecord(held)) return [h('p', { class: 'hint malformed' }, `model.drag is not a drag model (it holds ${describeValue(held)}); choose one above.`)];
+    if (held.kind !== 'sphere' && held.kind !== 'constant' && held.kind !== 'power_sum')
+      return [h('p', { class: 'hint malformed' }, `model.drag.kind ${describeValue(held.kind)} is not a drag model this page knows; choose one above.`)];
     if (drag.kind === 'sphere') return [h('p', { class: 'hint' }, 'CD of a smooth sphere as a function of Re.')];
     if (drag.kind === 'constant') {
       const row = h('table', { class: 'rows' }, h('tbody', {}, h('tr', {}, h('th', { scope: 'row' }, 'CD'),
@@ -83,27 +95,36 @@ export class DragEditor {
       return [row];
     }
     const body = h('tbody');
-    drag.terms.forEach((term, i) => {
+    const terms = termsOf(drag);
+    const removeTerm = (i: number) => button('Remove', () => {
+      this.removed = i;
+      this.setTerms(terms.filter((_, j) => j !== i));
+    }, { 'aria-label': `Remove drag term ${i + 1}`, disabled: terms.length <= 1 });
+    terms.forEach((term, i) => {
+      if (!isRecord(term)) {
+        body.append(h('tr', {}, malformedCell(`model.drag.terms[${i}]`, 'a drag term', term, termKeys.length, this.register), h('td', {}, removeTerm(i))));
+        return;
+      }
       const cells = termKeys.map((key, k) =>
         numberCell(`model.drag.terms[${i}].${key}`, `Term ${i + 1} ${termLabels[k]}`, 'dimensionless', term[key] ?? 0, 'si', (v) => this.setTerm(i, key, v), this.register, key === 'coefficient' ? [-1e6, 1e6] : undefined),
       );
-      const remove = button('Remove', () => {
-        this.removed = i;
-        this.setTerms(drag.terms.filter((_, j) => j !== i));
-      }, { 'aria-label': `Remove drag term ${i + 1}`, disabled: drag.terms.length <= 1 });
-      body.append(h('tr', {}, ...cells, h('td', {}, remove)));
+      body.append(h('tr', {}, ...cells, h('td', {}, removeTerm(i))));
     });
     const table = h('table', { class: 'rows' }, h('thead', {}, headerRow(...termLabels, '')), body);
+    const notList = Array.isArray(drag.terms)
+      ? []
+      : [h('p', { class: 'hint malformed' }, `model.drag.terms is not a list of terms (it holds ${describeValue(drag.terms)}); Add term starts one.`)];
     return [
       h('p', { class: 'hint' }, 'CD = Σ coefficient · Re^a · Fr^b · VB^c'),
+      ...notList,
       table,
-      h('div', { class: 'row-buttons' }, button('Add term', () => this.setTerms([...drag.terms, { coefficient: 0.1 }]), { disabled: drag.terms.length >= 20 })),
+      h('div', { class: 'row-buttons' }, button('Add term', () => this.setTerms([...terms, { coefficient: 0.1 }]), { disabled: terms.length >= 20 })),
     ];
   }
 
   private setTerm(i: number, key: (typeof termKeys)[number], value: number): void {
     if (this.drag.kind !== 'power_sum') return;
-    const terms = this.drag.terms.map((t) => ({ ...t }));
+    const terms = termsOf(this.drag).map((t) => (isRecord(t) ? { ...t } : t));
     terms[i][key] = value;
     this.setTerms(terms);
   }

@@ -5,7 +5,7 @@ import type { AppliedEffect, CatalogEffect, ScenarioDocument } from '../engine/t
 import { button, h, uniqueId } from './dom';
 import { afterRemoval, keepFocus, numberCell, type Register } from './cells';
 import type { Edit } from './form';
-import { getPath } from './paths';
+import { describeValue, getPath, isRecord } from './paths';
 
 export function effectsOf(scenario: ScenarioDocument): AppliedEffect[] {
   const list = getPath(scenario, 'model.effects');
@@ -69,19 +69,28 @@ export class EffectsList {
       this.list.replaceChildren(h('li', { class: 'empty' }, 'none: add one from the catalog or the diagnosis'));
       return;
     }
+    const remove = (i: number, name: string) => button('Remove', () => {
+      this.removed = i;
+      this.edit('model.effects', this.effects.filter((_, j) => j !== i));
+    }, { 'aria-label': `Remove effect ${name}` });
     this.list.replaceChildren(
       ...this.effects.map((effect, i) => {
-        const title = this.catalog.find((e) => e.id === effect.id)?.title ?? effect.id;
-        const params = Object.entries(effect.params ?? {}).map(([name, value]) =>
+        // Not an effect (null, a number in a link or a file): said, with its slot for the core's message, and removable.
+        if (!isRecord(effect)) {
+          const path = `model.effects[${i}]`;
+          const error = h('span', { class: 'field-error', 'data-error-for': path, role: 'alert' });
+          this.register({ field: { kind: 'choice', path, label: path, options: [] }, error });
+          return h('li', { class: 'malformed' }, h('div', { class: 'effect-head' }, h('span', {}, `${path} is not an effect (it holds ${describeValue(effect)})`), remove(i, String(i + 1))), error);
+        }
+        const id = String(effect.id);
+        const title = this.catalog.find((e) => e.id === effect.id)?.title ?? id;
+        const params = Object.entries(isRecord(effect.params) ? effect.params : {}).map(([name, value]) =>
           h('tr', {}, h('th', { scope: 'row' }, name), numberCell(`model.effects[${i}].params.${name}`, `${effect.id} ${name}`, 'dimensionless', value, 'si', (v) => this.setParam(i, name, v), this.register)),
         );
         return h(
           'li',
-          { 'data-effect-id': effect.id },
-          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, effect.id), button('Remove', () => {
-            this.removed = i;
-            this.edit('model.effects', this.effects.filter((_, j) => j !== i));
-          }, { 'aria-label': `Remove effect ${effect.id}` })),
+          { 'data-effect-id': id },
+          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, id), remove(i, id)),
           h('table', { class: 'rows' }, h('tbody', {}, ...params)),
         );
       }),
@@ -89,8 +98,10 @@ export class EffectsList {
   }
 
   private setParam(i: number, name: string, value: number): void {
-    const effects = this.effects.map((e) => ({ ...e, params: { ...(e.params ?? {}) } }));
-    effects[i].params[name] = value;
+    const effects = this.effects.map((e) => (isRecord(e) ? { ...e, params: { ...(isRecord(e.params) ? e.params : {}) } } : e));
+    const target = effects[i];
+    if (!isRecord(target)) return;
+    target.params = { ...target.params, [name]: value };
     this.edit('model.effects', effects);
   }
 }

@@ -46,6 +46,21 @@ export function setPath(document: Record<string, unknown>, path: string, value: 
   }
 }
 
+// A JSON object (not null, not a list): what a table row, a drag term or an
+// effect must be. A link or an upload may hold anything in its place.
+export function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+// A value as a message shows it: null, a list, "text", 5.
+export function describeValue(value: unknown): string {
+  if (value === null) return 'null';
+  if (Array.isArray(value)) return 'a list';
+  if (typeof value === 'string') return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
+  if (typeof value === 'object') return 'an object';
+  return String(value);
+}
+
 export function clone<T>(value: T): T {
   return structuredClone(value);
 }
