@@ -117,7 +117,8 @@ export class DragEditor {
     return [
       h('p', { class: 'hint' }, 'CD = Σ coefficient · Re^a · Fr^b · VB^c'),
       ...notList,
-      table,
+      // Its own sideways scroll, as the controls table has: at 390 px it once pushed the page wider, Remove off-screen.
+      h('div', { class: 'scroll-x' }, table),
       h('div', { class: 'row-buttons' }, button('Add term', () => this.setTerms([...terms, { coefficient: 0.1 }]), { disabled: terms.length >= 20 })),
     ];
   }
