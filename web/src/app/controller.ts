@@ -557,10 +557,14 @@ export class App {
     field.value = url;
     field.hidden = false;
     field.select();
-    byTestId('share-note').textContent =
-      this.measured && !measuredIncluded ? 'The measurement is too large for a link; the link carries the scenario only.' : 'Link copied.';
+    // What the link leaves out stays said whatever the clipboard does: a
+    // refusal once replaced the note on the measurement.
+    const notes: string[] = [];
+    if (this.measured && !measuredIncluded) notes.push('The measurement is too large for a link; the link carries the scenario only.');
+    const note = byTestId('share-note');
+    note.textContent = notes.length ? notes.join(' ') : 'Link copied.';
     navigator.clipboard?.writeText(url).catch(() => {
-      byTestId('share-note').textContent = 'Copy the link from the field.';
+      note.textContent = [...notes, 'Copy the link from the field.'].join(' ');
     });
   }
 }
