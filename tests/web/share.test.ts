@@ -1,6 +1,6 @@
 import LZString from 'lz-string';
 import { describe, expect, it, vi } from 'vitest';
-import { SHARE_VERSION, STATE_KEY, clearState, decodeShare, encodeShare, loadSaved, loadState, saveState, type KeyValueStore, type SharedState } from '../../web/src/lib/share';
+import { SHARE_VERSION, STATE_KEY, clearState, decodeShare, encodeShare, loadSaved, longestPart, loadState, saveState, type KeyValueStore, type SharedState } from '../../web/src/lib/share';
 import { MAX_KEPT_MEASURED, idForHash, keepMeasured, keptIndex, loadMeasured } from '../../web/src/lib/measured-store';
 
 const scenario = {
@@ -216,5 +216,15 @@ describe('measurements kept apart (too large for the link)', () => {
     expect(saveState(store, { scenario }, { id: 'abc', points: 7000, source: 'f.csv' }).ok).toBe(true);
     expect(loadSaved(store)).toEqual({ state: { scenario }, measuredRef: { id: 'abc', points: 7000, source: 'f.csv' } });
     expect(loadState(store)).toEqual({ scenario });
+  });
+});
+
+describe('what makes a link long', () => {
+  it('names the largest section, a sounding by its levels', () => {
+    const levels = Array.from({ length: 5000 }, (_, i) => [i * 6, 288 - i * 0.01]);
+    expect(longestPart({ title: 't', atmosphere: { kind: 'sounding', levels } })).toMatch(/^the sounding \(atmosphere\.levels, 5,000 levels\): (99|100) % of the scenario$/);
+    const controls = Array.from({ length: 400 }, (_, i) => ({ kind: 'ballast', at_time_s: i, mass_kg: 1 }));
+    expect(longestPart({ title: 't', controls })).toMatch(/^the controls, 400 commands: \d+ % of the scenario$/);
+    expect(longestPart({ title: 'x'.repeat(1000), load: {} })).toMatch(/^title: \d+ % of the scenario$/);
   });
 });

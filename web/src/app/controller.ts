@@ -10,6 +10,7 @@
 import { CancelledError, EngineClient } from '../engine/client';
 import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
+import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
 import type { UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
@@ -552,15 +553,19 @@ export class App {
     }
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
-    const { url, measuredIncluded } = this.persistence.link(state);
+    const { url, measuredIncluded, tooLong } = this.persistence.link(state);
     const field = byTestId<HTMLInputElement>('share-url');
     field.value = url;
     field.hidden = false;
     field.select();
-    // What the link leaves out stays said whatever the clipboard does: a
-    // refusal once replaced the note on the measurement.
+    // What the link leaves out or cannot do stays said whatever the clipboard
+    // does: a refusal once replaced the note on the measurement.
     const notes: string[] = [];
     if (this.measured && !measuredIncluded) notes.push('The measurement is too large for a link; the link carries the scenario only.');
+    if (tooLong)
+      notes.push(
+        `The link is ${url.length.toLocaleString('en-US')} characters long, over the ${DEFAULT_MAX_HASH_LENGTH.toLocaleString('en-US')} that mail and chat tools keep reliably, so it may arrive cut short; ${longestPart(this.scenario)}.`,
+      );
     const note = byTestId('share-note');
     note.textContent = notes.length ? notes.join(' ') : 'Link copied.';
     navigator.clipboard?.writeText(url).catch(() => {

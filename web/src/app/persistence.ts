@@ -210,8 +210,8 @@ export class Persistence {
     }
   }
 
-  link(state: PageState): { url: string; measuredIncluded: boolean } {
-    const { hash, measuredIncluded } = encodeShare(state);
-    return { url: `${window.location.origin}${window.location.pathname}${hash}`, measuredIncluded };
+  link(state: PageState): { url: string; measuredIncluded: boolean; tooLong: boolean } {
+    const { hash, measuredIncluded, tooLong } = encodeShare(state);
+    return { url: `${window.location.origin}${window.location.pathname}${hash}`, measuredIncluded, tooLong };
   }
 }

@@ -72,6 +72,28 @@ export function encodeShare(
   return { hash, measuredIncluded, length: hash.length, tooLong: hash.length > maxLength };
 }
 
+/** What makes a scenario's link long: its largest section, with its share of
+ *  the scenario's JSON, e.g. "the sounding (atmosphere.levels, 50,000 levels):
+ *  99 % of the scenario". */
+export function longestPart(scenario: object): string {
+  const total = JSON.stringify(scenario).length;
+  let name = '';
+  let size = -1;
+  for (const [key, value] of Object.entries(scenario)) {
+    const length = JSON.stringify(value ?? null).length;
+    if (length > size) [name, size] = [key, length];
+  }
+  const value = (scenario as Record<string, unknown>)[name];
+  const count = (list: unknown, what: string) => (Array.isArray(list) ? `, ${list.length.toLocaleString('en-US')} ${what}` : '');
+  const described =
+    name === 'atmosphere' && isPlainObject(value) && Array.isArray(value.levels)
+      ? `the sounding (atmosphere.levels${count(value.levels, 'levels')})`
+      : name === 'controls'
+        ? `the controls${count(value, 'commands')}`
+        : `${name}`;
+  return `${described}: ${Math.round((100 * size) / Math.max(total, 1))} % of the scenario`;
+}
+
 function isPlainObject(x: unknown): x is Record<string, unknown> {
   return typeof x === 'object' && x !== null && !Array.isArray(x);
 }
