@@ -14,7 +14,7 @@ import { allFields, type NumberField } from '../../web/src/app/fields';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { encodeShare } from '../../web/src/lib/share';
 import { climbRows } from '../../web/src/app/charts';
-import { deckErrorLine } from '../../web/src/app/uploads';
+import { deckErrorLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
 import type { ScenarioDocument } from '../../web/src/engine/types';
@@ -238,5 +238,14 @@ describe('deck errors', () => {
     const deck = ascent.importDeck('TITLE\n1\n2\n');
     expect(deck.ok).toBe(false);
     if (!deck.ok) expect(deckErrorLine('trunc.fly', deck.error)).toMatch(/^trunc\.fly:\d+: (?!deck\.fly)/);
+  });
+  it("give the deck's sounding and flight points the uploaded file's name", () => {
+    const fly = readFileSync(new URL('../fixtures/oracle/findcd_c.fly', import.meta.url), 'utf8');
+    const deck = ascent.importDeck(fly);
+    expect(deck.ok).toBe(true);
+    if (!deck.ok) return;
+    const named = namedDeck(deck.scenario, 'findcd_c.fly') as { atmosphere: { source: string }; measured?: { source: string } };
+    expect(named.atmosphere.source).toBe('findcd_c.fly (30-level sounding)');
+    if (named.measured) expect(named.measured.source).toBe('findcd_c.fly');
   });
 });

@@ -19,6 +19,10 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(status, /^ready/, status);
     const log = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(log, /findcd_c\.fly: deck imported/, log);
+    // The companions applied are named, and the atmosphere by the deck's own name (it once read "deck.fly").
+    assert.match(log, /with cd_frv\.rfv \(RFV\), default\.gaf \(GAF\) applied/, log);
+    const source = (await page.getByTestId('sounding-source').textContent()) ?? '';
+    assert.match(source, /^Sounding: findcd_c\.fly \(30-level sounding\)/, source);
     assert.match(await page.locator('select[name="model.drag.kind"]').inputValue(), /power_sum|constant|sphere/);
     const deckRmse = await rmse(page);
     assert.ok(Number.isFinite(deckRmse), `the deck's flight points are compared: ${deckRmse}`);
@@ -90,6 +94,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const undone = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
     assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
+
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -61,6 +61,17 @@ export function deckErrorLine(fileName: string, error: { where?: string; message
   return `${fileName}: ${place ? `${place}: ` : ''}${rename(text)}`;
 }
 
+// A deck's scenario with the uploaded file's name where the core wrote its
+// own "deck.fly": the atmosphere line once read "Sounding: deck.fly
+// (30-level sounding)" whatever the file was called.
+export function namedDeck(scenario: ScenarioDocument, fileName: string): ScenarioDocument {
+  const out = structuredClone(scenario) as ScenarioDocument & { atmosphere?: { source?: unknown }; measured?: { source?: unknown } };
+  const rename = (text: unknown) => (typeof text === 'string' ? text.replaceAll('deck.fly', fileName) : text);
+  if (out.atmosphere && typeof out.atmosphere === 'object' && 'source' in out.atmosphere) out.atmosphere.source = rename(out.atmosphere.source);
+  if (out.measured && typeof out.measured === 'object' && 'source' in out.measured) out.measured.source = rename(out.measured.source);
+  return out;
+}
+
 // The scenario with its measured block taken out (the page keeps the measurement apart).
 export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioDocument; measured: MeasuredFlight | null } {
   const { measured, ...rest } = scenario as ScenarioDocument & { measured?: MeasuredFlight };
@@ -105,11 +116,18 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         failed = true;
         continue;
       }
-      const parsed = splitMeasured(result.scenario);
+      const parsed = splitMeasured(namedDeck(result.scenario, item.name));
       scenario = parsed.scenario;
       measured = parsed.measured;
       changed = true;
-      lines.push(`${item.name}: deck imported${parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}`);
+      // The companions applied with it, by name (the log once named the deck alone).
+      const applied = (['rfv', 'cmv', 'gaf'] as const).flatMap((k) => {
+        const file = items.find((i) => i.kind === k);
+        return file ? [`${file.name} (${k.toUpperCase()})`] : [];
+      });
+      lines.push(
+        `${item.name}: deck imported${parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}`,
+      );
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
       if (!result.ok) {
