@@ -14,7 +14,7 @@ import { allFields, type NumberField } from '../../web/src/app/fields';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { encodeShare } from '../../web/src/lib/share';
 import { climbRows } from '../../web/src/app/charts';
-import { deckErrorLine, namedDeck } from '../../web/src/app/uploads';
+import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
 import type { ScenarioDocument } from '../../web/src/engine/types';
@@ -220,6 +220,29 @@ describe('the launch and a sounding', () => {
       const result = ascent.simulate(doc as ScenarioDocument, { until_s: 600 });
       expect(result.ok ? 'ok' : result.error.message, f).toBe('ok');
     }
+  });
+});
+
+describe('upload messages', () => {
+  it('name the file once', () => {
+    expect(fileLine('empty.csv', 'empty.csv is empty')).toBe('empty.csv is empty');
+    expect(fileLine('m.csv', 'm.csv: has no usable rows')).toBe('m.csv: has no usable rows');
+    expect(fileLine('m.csv', 'not JSON: x')).toBe('m.csv: not JSON: x');
+    // Another file's name at the front is not this one's.
+    expect(fileLine('m.csv', 'm.csv.bak: x')).toBe('m.csv: m.csv.bak: x');
+  });
+  it('say that decimals take a point where a decimal comma was refused', () => {
+    expect(fileLine('c.csv', 'c.csv: has no usable rows (line 2: no usable altitude ("1254,5"))')).toBe(
+      'c.csv: has no usable rows (line 2: no usable altitude ("1254,5")); decimals take a point (1254.5), not a comma',
+    );
+    expect(decimalCommaHint('line 3: no usable altitude ("1,254")')).toMatch(/decimals take a point \(1\.254\), not a comma, and thousands no separator \(1254\)/);
+    expect(decimalCommaHint('line 3: no usable altitude ("abc")')).toBe('');
+  });
+  it('from the core, for a log with decimal commas', () => {
+    const csv = `time_s;altitude_m\n${Array.from({ length: 10 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`;
+    const parsed = ascent.parseMeasured(csv, ascent.defaultScenario(), { file_name: 'c.csv' });
+    expect(parsed.ok).toBe(false);
+    if (!parsed.ok) expect(fileLine('c.csv', parsed.error.message)).toMatch(/^c\.csv: has no usable rows .*; decimals take a point \(1254\.5\), not a comma$/);
   });
 });
 

@@ -95,6 +95,21 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
     assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
 
+    // Refusals name the file once ("empty.csv: empty.csv is empty" before), and a decimal comma is called one.
+    const empty = `${screenshotDir}empty.csv`;
+    writeFileSync(empty, '');
+    const comma = `${screenshotDir}commadec.csv`;
+    writeFileSync(comma, `time_s;altitude_m\n${Array.from({ length: 20 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`);
+    for (const [file, expected] of [
+      [empty, /^empty\.csv is empty$/],
+      [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude \("1254,5"\)\); decimals take a point \(1254\.5\), not a comma$/],
+    ]) {
+      await page.evaluate(() => document.querySelector('[data-testid="upload-log"]').replaceChildren());
+      await page.getByTestId('measured-upload').setInputFiles(file);
+      await page.waitForFunction(() => (document.querySelector('[data-testid="upload-log"]')?.textContent ?? '') !== '', undefined, { timeout: 15000 });
+      const said = (await page.getByTestId('upload-log').textContent()) ?? '';
+      assert.match(said, expected, said);
+    }
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -72,6 +72,24 @@ export function namedDeck(scenario: ScenarioDocument, fileName: string): Scenari
   return out;
 }
 
+// A message about a file, naming it once: the reader and the core often
+// name it already ("empty.csv: empty.csv is empty" before). Where a number
+// with a decimal comma is what was refused, says that decimals take a point.
+export function fileLine(fileName: string, text: string): string {
+  const named = fileName && (text.startsWith(`${fileName}:`) || text.startsWith(`${fileName} `)) ? text : `${fileName}: ${text}`;
+  return `${named}${decimalCommaHint(text)}`;
+}
+
+// "; decimals take a point (1254.5), not a comma" when a refused value reads
+// "1254,5"; three digits after the comma may be a thousands separator instead.
+export function decimalCommaHint(text: string): string {
+  const comma = /"\s*([-+]?\d+),(\d+)\s*"/.exec(text);
+  if (!comma) return '';
+  const [, whole, rest] = comma;
+  if (rest.length === 3) return `; decimals take a point (${whole}.${rest}), not a comma, and thousands no separator (${whole}${rest})`;
+  return `; decimals take a point (${whole}.${rest}), not a comma`;
+}
+
 // The scenario with its measured block taken out (the page keeps the measurement apart).
 export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioDocument; measured: MeasuredFlight | null } {
   const { measured, ...rest } = scenario as ScenarioDocument & { measured?: MeasuredFlight };
@@ -86,7 +104,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
   for (const file of files) {
     const kind = classifyUpload(file.name, file.text);
     if (kind.kind === null) {
-      lines.push(`${file.name}: ${kind.error}`);
+      lines.push(fileLine(file.name, kind.error));
       failed = true;
     } else items.push({ ...file, kind: kind.kind });
   }
@@ -106,7 +124,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         changed = true;
         lines.push(`${item.name}: scenario loaded`);
       } catch (error) {
-        lines.push(`${item.name}: not JSON: ${error instanceof Error ? error.message : String(error)}`);
+        lines.push(fileLine(item.name, `not JSON: ${error instanceof Error ? error.message : String(error)}`));
         failed = true;
       }
     } else if (item.kind === 'fly') {
@@ -131,7 +149,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
       if (!result.ok) {
-        lines.push(`${item.name}: ${result.error.message}`);
+        lines.push(fileLine(item.name, result.error.message));
         failed = true;
         continue;
       }
@@ -156,7 +174,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         lines.push(
           unitless
             ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
-            : `${item.name}: ${result.error.message}`,
+            : fileLine(item.name, result.error.message),
         );
         failed = true;
         continue;
@@ -164,11 +182,14 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       measured = result.result.measured;
       changed = true;
       const { warnings, notes, release_utc, skipped_rows, merged_rows } = result.result;
+      const commaRow = warnings.find((w) => decimalCommaHint(w) !== '');
       offer = release_utc !== null && releaseDiffers(scenario, release_utc) ? { time: release_utc, name: item.name } : null;
       lines.push(
         `${item.name}: ${measured.time_s.length} measured points${rowsLeftOut(skipped_rows, merged_rows)}`,
         ...notes.map((note) => `${item.name}: ${note}`),
         ...warnings.slice(0, 20),
+        // Rows refused for a decimal comma: said once, after the list.
+        ...(commaRow ? [`${item.name}: rows were refused for a decimal comma${decimalCommaHint(commaRow)}`] : []),
       );
     }
   }
