@@ -14,7 +14,7 @@ import { allFields, type NumberField } from '../../web/src/app/fields';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { encodeShare } from '../../web/src/lib/share';
 import { climbRows } from '../../web/src/app/charts';
-import { deckErrorLine } from '../../web/src/app/uploads';
+import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
 import type { ScenarioDocument } from '../../web/src/engine/types';
@@ -142,6 +142,37 @@ describe('a measurement too large for the link', () => {
   });
 });
 
+describe('restoring with several tabs and links', () => {
+  const measured = { time_s: Array.from({ length: 5000 }, (_, i) => i), altitude_m: Array.from({ length: 5000 }, (_, i) => 1260 + i * 5), source: 'big.csv' };
+  const mine = { scenario: { title: 'mine' }, units: 'si' as const };
+  const hash = encodeShare({ ...mine, measured }).hash;
+  const kept = (ids: Record<string, object>, tab: { hash: string; local: boolean; measured?: { id: string; points: number; source?: string } } | null) => ({
+    tab,
+    load: (id: string) => ids[id] ?? null,
+    idForHash: () => null,
+  });
+  it("brings this tab's measurement back after another tab saved its own state", () => {
+    const otherTab = { scenario: { title: 'other' }, units: 'si' as const };
+    const restored = chooseRestored(hash, otherTab, null, kept({ m1: measured }, { hash, local: true, measured: { id: 'm1', points: 5000 } }));
+    expect(restored.state).toEqual({ ...mine, measured });
+    expect(restored.measuredFromStorage).toBe(true);
+    // This tab's own reload is no link opened over the other tab's work.
+    expect(restored.replacedWork).toBeUndefined();
+  });
+  it('says so when the measurement is gone', () => {
+    const restored = chooseRestored(hash, null, null, kept({}, { hash, local: true, measured: { id: 'm1', points: 5000, source: 'big.csv' } }));
+    expect(restored.state).toEqual(mine);
+    expect(restored.measuredMissing).toEqual({ id: 'm1', points: 5000, source: 'big.csv' });
+  });
+  it('a link opened over other saved work gives that work back, and a link of the same work does not', () => {
+    const link = encodeShare({ scenario: { title: 'colleague' } }).hash;
+    expect(chooseRestored(link, mine, null).replacedWork).toEqual(mine);
+    expect(chooseRestored(encodeShare(mine).hash, mine, null).replacedWork).toBeUndefined();
+    // Reloading a tab that shows a link not yet changed offers the work again.
+    expect(chooseRestored(link, mine, null, kept({}, { hash: link, local: false })).replacedWork).toEqual(mine);
+  });
+});
+
 describe('the launch and a sounding', () => {
   const launch = { site: 'Fort Sumner, NM (CSBF)', elevation_m: 1260, latitude_deg: 34.47, longitude_deg: -104.24 };
   const level = (z: number, T: number, p?: number) => ({ geopotential_altitude_m: z, geometric_altitude_m: z, temperature_K: T, ...(p ? { pressure_Pa: p } : {}) });
@@ -192,6 +223,29 @@ describe('the launch and a sounding', () => {
   });
 });
 
+describe('upload messages', () => {
+  it('name the file once', () => {
+    expect(fileLine('empty.csv', 'empty.csv is empty')).toBe('empty.csv is empty');
+    expect(fileLine('m.csv', 'm.csv: has no usable rows')).toBe('m.csv: has no usable rows');
+    expect(fileLine('m.csv', 'not JSON: x')).toBe('m.csv: not JSON: x');
+    // Another file's name at the front is not this one's.
+    expect(fileLine('m.csv', 'm.csv.bak: x')).toBe('m.csv: m.csv.bak: x');
+  });
+  it('say that decimals take a point where a decimal comma was refused', () => {
+    expect(fileLine('c.csv', 'c.csv: has no usable rows (line 2: no usable altitude ("1254,5"))')).toBe(
+      'c.csv: has no usable rows (line 2: no usable altitude ("1254,5")); decimals take a point (1254.5), not a comma',
+    );
+    expect(decimalCommaHint('line 3: no usable altitude ("1,254")')).toMatch(/decimals take a point \(1\.254\), not a comma, and thousands no separator \(1254\)/);
+    expect(decimalCommaHint('line 3: no usable altitude ("abc")')).toBe('');
+  });
+  it('from the core, for a log with decimal commas', () => {
+    const csv = `time_s;altitude_m\n${Array.from({ length: 10 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`;
+    const parsed = ascent.parseMeasured(csv, ascent.defaultScenario(), { file_name: 'c.csv' });
+    expect(parsed.ok).toBe(false);
+    if (!parsed.ok) expect(fileLine('c.csv', parsed.error.message)).toMatch(/^c\.csv: has no usable rows .*; decimals take a point \(1254\.5\), not a comma$/);
+  });
+});
+
 describe('deck errors', () => {
   it('name the uploaded file once', () => {
     expect(deckErrorLine('trunc.fly', { where: 'deck.fly:20', message: 'deck.fly:20: file ends before value 20 AGAS (gas absorption 0/1)' })).toBe(
@@ -207,5 +261,14 @@ describe('deck errors', () => {
     const deck = ascent.importDeck('TITLE\n1\n2\n');
     expect(deck.ok).toBe(false);
     if (!deck.ok) expect(deckErrorLine('trunc.fly', deck.error)).toMatch(/^trunc\.fly:\d+: (?!deck\.fly)/);
+  });
+  it("give the deck's sounding and flight points the uploaded file's name", () => {
+    const fly = readFileSync(new URL('../fixtures/oracle/findcd_c.fly', import.meta.url), 'utf8');
+    const deck = ascent.importDeck(fly);
+    expect(deck.ok).toBe(true);
+    if (!deck.ok) return;
+    const named = namedDeck(deck.scenario, 'findcd_c.fly') as { atmosphere: { source: string }; measured?: { source: string } };
+    expect(named.atmosphere.source).toBe('findcd_c.fly (30-level sounding)');
+    if (named.measured) expect(named.measured.source).toBe('findcd_c.fly');
   });
 });

@@ -19,6 +19,10 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(status, /^ready/, status);
     const log = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(log, /findcd_c\.fly: deck imported/, log);
+    // The companions applied are named, and the atmosphere by the deck's own name (it once read "deck.fly").
+    assert.match(log, /with cd_frv\.rfv \(RFV\), default\.gaf \(GAF\) applied/, log);
+    const source = (await page.getByTestId('sounding-source').textContent()) ?? '';
+    assert.match(source, /^Sounding: findcd_c\.fly \(30-level sounding\)/, source);
     assert.match(await page.locator('select[name="model.drag.kind"]').inputValue(), /power_sum|constant|sphere/);
     const deckRmse = await rmse(page);
     assert.ok(Number.isFinite(deckRmse), `the deck's flight points are compared: ${deckRmse}`);
@@ -90,6 +94,22 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const undone = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
     assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
+
+    // Refusals name the file once ("empty.csv: empty.csv is empty" before), and a decimal comma is called one.
+    const empty = `${screenshotDir}empty.csv`;
+    writeFileSync(empty, '');
+    const comma = `${screenshotDir}commadec.csv`;
+    writeFileSync(comma, `time_s;altitude_m\n${Array.from({ length: 20 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`);
+    for (const [file, expected] of [
+      [empty, /^empty\.csv is empty$/],
+      [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude \("1254,5"\)\); decimals take a point \(1254\.5\), not a comma$/],
+    ]) {
+      await page.evaluate(() => document.querySelector('[data-testid="upload-log"]').replaceChildren());
+      await page.getByTestId('measured-upload').setInputFiles(file);
+      await page.waitForFunction(() => (document.querySelector('[data-testid="upload-log"]')?.textContent ?? '') !== '', undefined, { timeout: 15000 });
+      const said = (await page.getByTestId('upload-log').textContent()) ?? '';
+      assert.match(said, expected, said);
+    }
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -10,6 +10,7 @@
 import { CancelledError, EngineClient } from '../engine/client';
 import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
+import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
 import type { UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
@@ -51,6 +52,11 @@ export class App {
   private compute_ms = 0;
   private runFreeLift: number | undefined;
   private lossReported = false;
+  // The run now under way (an upload waits for it to say whether the core took the scenario).
+  private running: Promise<void> = Promise.resolve();
+  // The page shows a link opened over other saved work, not yet changed:
+  // the hash follows it, the saved work is left alone.
+  private viewingLink = false;
   // An effect being applied (applyEffect in the engine).
   private adding = false;
 
@@ -90,13 +96,19 @@ export class App {
   async start(): Promise<void> {
     try {
       const restored = this.persistence.restore();
-      if (restored.error) this.report([`the shared link was not read: ${restored.error}`], true);
       const state = restored.state;
+      const lines: (string | HTMLElement)[] = [];
+      if (restored.error) lines.push(`the shared link was not read: ${restored.error}`);
       if (restored.measuredFromStorage && state?.measured)
-        this.report([`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`], false);
+        lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
+      if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
       this.scenario = state?.scenario ?? (await this.engine.call('defaultScenario'));
       this.measured = state?.measured ?? null;
       this.units = state?.units ?? 'si';
+      if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork));
+      this.reportItems(lines, Boolean(restored.error || restored.measuredMissing));
+      if (restored.replacedWork)
+        this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
       this.showUnits();
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
@@ -111,6 +123,7 @@ export class App {
     byTestId('cancel').addEventListener('click', () => this.engine.cancel());
     byTestId('unit-toggle').addEventListener('click', () => {
       this.units = this.units === 'si' ? 'imperial' : 'si';
+      this.viewingLink = false;
       this.showUnits();
       this.redraw();
       // The sounding's chart and warnings follow at once, not at the next run.
@@ -149,7 +162,7 @@ export class App {
 
   private async upload(files: { name: string; text: string }[]): Promise<void> {
     try {
-      await applyUploads(files, this.engine, {
+      const changed = await applyUploads(files, this.engine, {
         scenario: () => this.scenario,
         replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
         sounding: (text, name) => this.soundingPanel.read(text, name),
@@ -184,15 +197,41 @@ export class App {
           return chosen === 'm' || chosen === 'ft' ? chosen : undefined;
         },
       });
+      if (changed) await this.sayIfRefused();
     } catch (error) {
       this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
     }
   }
 
+  // After an upload: the log says "scenario loaded", and when the core
+  // refuses what was loaded, it says so too, naming the field.
+  private async sayIfRefused(): Promise<void> {
+    await this.running;
+    if (!this.failure) return;
+    this.uploadLog.append(h('li', { 'data-testid': 'upload-refused' }, `The core refuses the scenario now: ${this.form.inDisplayUnits(this.failure)}. The results shown (faded) are for the one before; fix the field or Undo.`));
+    this.uploadLog.classList.add('error');
+  }
+
   private report(lines: string[], isError: boolean): void {
+    this.reportItems(lines, isError);
+  }
+
+  // The log's lines; an element is a list item of its own (with its test id).
+  private reportItems(lines: (string | HTMLElement)[], isError: boolean): void {
     this.onUndo = null;
-    this.uploadLog.replaceChildren(...lines.map((line) => h('li', {}, line)));
+    this.uploadLog.replaceChildren(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
     this.uploadLog.classList.toggle('error', isError);
+  }
+
+  // A link opened over other work saved in this browser: that work becomes
+  // the Undo step, and stays the saved work until the link's scenario is
+  // changed (a link merely looked at once replaced it, with no way back).
+  private offerReplacedWork(work: PageState): HTMLElement {
+    this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null });
+    this.viewingLink = true;
+    const title = typeof work.scenario.title === 'string' && work.scenario.title ? ` ("${work.scenario.title}")` : '';
+    const item = h('li', { 'data-testid': 'link-replaced-work' }, `The link replaced your earlier work${title}; Undo brings it back. It stays saved in this browser until you change the link's scenario.`);
+    return item;
   }
 
   // The sounding becomes the atmosphere; the launch moves only as
@@ -242,6 +281,7 @@ export class App {
 
   private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false): void {
     this.newRevision();
+    this.viewingLink = false;
     this.undo.push({ scenario: this.scenario, measured: this.measured });
     if (this.undo.length > undoDepth) {
       this.undo.shift();
@@ -259,6 +299,7 @@ export class App {
     if (!last) return;
     this.form.clearRefusals();
     this.newRevision();
+    this.viewingLink = false;
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
@@ -266,14 +307,33 @@ export class App {
     void this.rerun();
   }
 
-  private async rerun(): Promise<void> {
+  // The form, the sounding and the title for the scenario; what went wrong
+  // if a part could not be drawn. The run goes ahead either way, so that the
+  // core's own message about a malformed scenario shows (a renderer that
+  // threw once left the last run on screen looking current).
+  private showScenario(scenario: ScenarioDocument, formOnly = false): string | null {
+    try {
+      this.form.show(scenario, this.units);
+      if (formOnly) return null;
+      this.soundingPanel.show(scenario, this.units);
+      this.title.textContent = typeof scenario.title === 'string' && scenario.title ? scenario.title : 'Untitled scenario';
+      return null;
+    } catch (error) {
+      return message(error);
+    }
+  }
+
+  private rerun(): Promise<void> {
+    this.running = this.runScenario();
+    return this.running;
+  }
+
+  private async runScenario(): Promise<void> {
     const seq = ++this.seq;
     this.changedAt = performance.now();
     const scenario = this.scenario;
     const measured = this.measured;
-    this.form.show(scenario, this.units);
-    this.soundingPanel.show(scenario, this.units);
-    this.title.textContent = typeof scenario.title === 'string' && scenario.title ? scenario.title : 'Untitled scenario';
+    const drawn = this.showScenario(scenario);
     byTestId<HTMLButtonElement>('undo').disabled = this.undo.length === 0;
     try {
       const started = performance.now();
@@ -301,7 +361,13 @@ export class App {
       this.compute_ms = compute_ms;
       this.form.clearErrors();
       // Inputs left alone while they showed the core's message take the scenario's values again.
-      this.form.show(scenario, this.units);
+      const redrawn = drawn ?? this.showScenario(scenario, true);
+      if (redrawn !== null) {
+        document.body.classList.add('stale');
+        this.status.error(`the page could not show this scenario's inputs (${redrawn}); the results shown are for the one before`);
+        this.persist();
+        return;
+      }
       this.run = result;
       this.failure = null;
       this.runFreeLift = freeLiftOf(scenario);
@@ -468,7 +534,7 @@ export class App {
   private persist(): void {
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
-    const saved = this.persistence.save(state);
+    const saved = this.persistence.save(state, !this.viewingLink);
     if (saved.measuredLost && !this.lossReported) {
       this.lossReported = true;
       const log = this.uploadLog;
@@ -487,19 +553,34 @@ export class App {
     }
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
-    const { url, measuredIncluded } = this.persistence.link(state);
+    const { url, measuredIncluded, tooLong } = this.persistence.link(state);
     const field = byTestId<HTMLInputElement>('share-url');
     field.value = url;
     field.hidden = false;
     field.select();
-    byTestId('share-note').textContent =
-      this.measured && !measuredIncluded ? 'The measurement is too large for a link; the link carries the scenario only.' : 'Link copied.';
+    // What the link leaves out or cannot do stays said whatever the clipboard
+    // does: a refusal once replaced the note on the measurement.
+    const notes: string[] = [];
+    if (this.measured && !measuredIncluded) notes.push('The measurement is too large for a link; the link carries the scenario only.');
+    if (tooLong)
+      notes.push(
+        `The link is ${url.length.toLocaleString('en-US')} characters long, over the ${DEFAULT_MAX_HASH_LENGTH.toLocaleString('en-US')} that mail and chat tools keep reliably, so it may arrive cut short; ${longestPart(this.scenario)}.`,
+      );
+    const note = byTestId('share-note');
+    note.textContent = notes.length ? notes.join(' ') : 'Link copied.';
     navigator.clipboard?.writeText(url).catch(() => {
-      byTestId('share-note').textContent = 'Copy the link from the field.';
+      note.textContent = [...notes, 'Copy the link from the field.'].join(' ');
     });
   }
 }
 
+
+// A measurement this page kept in the browser's storage (too large for the
+// link) that is gone: said in the log, never dropped silently.
+function missingText(ref: { points: number; source?: string }): string {
+  const what = ref.source ? `${ref.source}, ${ref.points} points` : `${ref.points} points`;
+  return `The measurement this page held (${what}) could not be restored: it is too large for the link, and this browser's storage no longer holds it (other tabs' measurements took its place, or the storage was cleared). Upload the file again.`;
+}
 
 // The launch's time as the log names it: its UTC time, or its sun's angles.
 function launchTimeText(launch: Record<string, unknown> | undefined): string {
