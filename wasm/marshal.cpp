@@ -296,6 +296,7 @@ val apply_effect(const val& scenario_value, const val& effect_value) {
     } else {
       entries.push_back(effect);
     }
+    EffectDiagnosis diagnosed;
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const std::string where = "effect" + (entries.size() > 1 ? ".applied[" + std::to_string(i) + "]" : std::string());
       const json& e = entries[i];
@@ -313,8 +314,10 @@ val apply_effect(const val& scenario_value, const val& effect_value) {
         }
       }
       effect_values(definition, applied, scenario, where);
-      scenario.model.effects.push_back(applied);
+      diagnosed.applied.push_back(applied);
     }
+    // As the CLI's --apply: members left at their nominal values are not written.
+    scenario = apply_diagnosed_effect(scenario, diagnosed);
     const FlightModel check(scenario);
     return success("scenario", scenario_to_json(scenario));
   });

@@ -116,7 +116,19 @@ class Diagnoser {
     FitResult f = levenberg_marquardt(p, o_.max_iterations);
     if (std::isfinite(f.rss)) {
       std::vector<double> r;
+      const double searched = f.rss;
       f.rss = residuals(c, f.parameters, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
+      // Where the search's looser tolerance is not good enough (a 6.7 h
+      // flight with twice the solar heating: 144 m rms at the truth against
+      // 9.7 m at the scenario's own tolerance), the fit goes on at the
+      // scenario's own from where the search stopped.
+      if (std::isfinite(f.rss) && f.rss > 1.2 * searched) {
+        FitProblem own = p;
+        own.start = f.parameters;
+        own.residuals = [&](const std::vector<double>& x, std::vector<double>& rr) { return residuals(c, x, rr, false); };
+        const FitResult g = levenberg_marquardt(own, o_.max_iterations);
+        if (std::isfinite(g.rss) && g.rss < f.rss) f = g;
+      }
     }
     EffectDiagnosis d;
     for (const Effect* e : c.effects) {
@@ -368,7 +380,16 @@ Diagnosis diagnose(const Scenario& nominal, const MeasuredFlight& measured, cons
 
 Scenario apply_diagnosed_effect(const Scenario& scenario, const EffectDiagnosis& effect) {
   Scenario s = scenario;
-  for (const AppliedEffect& a : effect.applied) s.model.effects.push_back(a);
+  for (const AppliedEffect& a : effect.applied) {
+    // A member of a pair left at its nominal values changes nothing: it is
+    // not written (QA: a zero gas leak came into model.effects with a pair).
+    const std::vector<EffectParameter> params = find_effect(a.id, "effects").parameters(scenario);
+    const bool changes = std::any_of(params.begin(), params.end(), [&](const EffectParameter& p) {
+      const auto it = a.params.find(p.name);
+      return it != a.params.end() && it->second != p.nominal;
+    });
+    if (changes) s.model.effects.push_back(a);
+  }
   return s;
 }
 

@@ -40,13 +40,20 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   double rss = sum_of_squares(r);
   out.start_rss = rss;
   double lambda = 1e-3;
+  // The finite-difference steps' scale: in a narrow valley (a long record's
+  // sharp dependence on the solar factor) the typical steps give a Jacobian
+  // that leads nowhere, and the fit stopped at 2.004 for a truth of 2 with
+  // 23 m left of 10 m of noise. A stall first retries with steps ten times
+  // shorter, once, when the last step still took off more than 0.1 %.
+  double step_scale = 1.0;
+  double last_gain = 1.0;  // of the last step taken: a fit still gaining when it stalls
   Eigen::MatrixXd jac(n, k);
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     out.iterations = iteration + 1;
     // Forward differences, stepping inwards at the bounds.
     for (std::size_t j = 0; j < k; ++j) {
       std::vector<double> xp = x;
-      double h = p.step[j];
+      double h = p.step[j] * step_scale;
       if (xp[j] + h > p.upper[j]) h = -h;
       xp[j] += h;
       std::vector<double> rp;
@@ -61,6 +68,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
     const Eigen::MatrixXd jtj = jac.transpose() * jac;
     const Eigen::VectorXd jtr = jac.transpose() * rv;
     bool improved = false;
+    double gain = 0.0;
     for (int attempt = 0; attempt < 8; ++attempt) {
       Eigen::MatrixXd a = jtj;
       for (std::size_t j = 0; j < k; ++j)
@@ -74,7 +82,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
       if (p.residuals(xn, rn) && rn.size() == n) {
         const double rss_new = sum_of_squares(rn);
         if (rss_new < rss) {
-          const double gain = (rss - rss_new) / std::max(rss, 1e-300);
+          gain = (rss - rss_new) / std::max(rss, 1e-300);
           x = xn;
           r = rn;
           rss = rss_new;
@@ -85,6 +93,12 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
         }
       }
       lambda *= 8.0;
+    }
+    if (improved) last_gain = gain;
+    if (!improved && step_scale > 0.2 && last_gain > 1e-3) {
+      step_scale /= 10.0;
+      lambda = 1e-3;
+      continue;
     }
     if (!improved || out.converged) {
       out.converged = true;

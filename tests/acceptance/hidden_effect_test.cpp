@@ -93,7 +93,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // Found by trying the CLI: LM from the single best start ended in a 62 min
                       // wave of 0.33 m/s (157 m left), ranked 19th.
                       SyntheticCase{"vertical_air_motion_30_min", "vertical_air_motion",
-                                    {{"amplitude_mps", 1.0}, {"period_s", 1800.0}, {"phase_rad", 0.5}}}),
+                                    {{"amplitude_mps", 1.0}, {"period_s", 1800.0}, {"phase_rad", 0.5}}},
+                      // Found by QA: a misfit with a valley at each phase of the float
+                      // oscillation; from the nominal start alone it stopped at 0.22.
+                      SyntheticCase{"added_mass_plus_one", "added_mass", {{"added_mass_change", 1.0}}}),
     [](const ::testing::TestParamInfo<SyntheticCase>& info) { return std::string(info.param.name); });
 
 // The oracle's case (a) night flight, the first 90 minutes (the ascent, where
@@ -200,24 +203,51 @@ TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
   EXPECT_NEAR(d.effects.front().params[1].value, 1800.0, 5.0);
 }
 
-// Found by QA: a residual not far above the noise (added mass raised by 1.0,
-// 21 m against 12 m of noise) is taken up by many effects, and the diagnosis
-// named one of them (drag.scale, the truth tenth) as the explanation. The
-// others that do as well are named with it, and the why says the record
-// cannot tell them apart.
+// Found by QA: over the whole flight (6.7 h) the solar factor's valley is so
+// narrow that the fit's finite differences led nowhere: it stopped at 2.004
+// for a truth of 2, 23 m left of 10 m of noise, and a pair with a zero gas
+// leak was reported instead. A stalled fit retries with shorter steps.
+TEST(HiddenEffect, ASolarFactorIsFoundOnTheWholeFlight) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 24000.0;
+  const Scenario truth = test::with_effect(nominal, "solar_absorption", {{"solar_factor", 2.0}});
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 5, 401, 24000.0));
+  print_ranking("solar factor 2, 6.7 h", d);
+  expect_found(d, "solar_absorption", sigma_m);
+}
+
+// Found by QA: --apply of a pair with one member at its nominal values wrote
+// that member into model.effects ({"id":"gas_leak","leak_fraction_per_hour":0}).
+TEST(HiddenEffect, APairMemberThatChangesNothingIsNotApplied) {
+  EffectDiagnosis pair;
+  pair.applied = {{"solar_absorption", {{"solar_factor", 2.0}}}, {"gas_leak", {{"leak_fraction_per_hour", 0.0}}}};
+  const Scenario s = apply_diagnosed_effect(default_scenario(), pair);
+  ASSERT_EQ(s.model.effects.size(), 1u);
+  EXPECT_EQ(s.model.effects[0].id, "solar_absorption");
+}
+
+// Found by QA: a residual not far above the noise is taken up by many
+// effects, and the diagnosis named one of them as the explanation (twelve of
+// fourteen "explained" 21 m against 12 m of noise, the truth tenth). Here a
+// film-mass fraction of 0.1 under 20 m of noise every 2 min: the others that
+// do as well are named with the best, the truth among them, and the why says
+// the record cannot tell them apart.
 TEST(HiddenEffect, EffectsThatExplainASmallResidualAlikeAreNamedTogether) {
   Scenario nominal = default_scenario();
   nominal.integration.stop_time_s = 10800.0;
-  const Scenario truth = test::with_effect(nominal, "added_mass", {{"added_mass_change", 1.0}});
-  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 1, 181));
-  print_ranking("added mass +1.0", d);
+  const Scenario truth = test::with_effect(nominal, "film_mass", {{"envelope_fraction", 0.1}});
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, 20.0, 4, 91));
+  print_ranking("film mass 0.1, 20 m noise", d);
   ASSERT_TRUE(d.explained_by.has_value());
   EXPECT_GE(d.also_explained_by.size(), 2u);
   EXPECT_NE(d.why.find("cannot tell them apart"), std::string::npos) << d.why;
+  bool truth_named = *d.explained_by == "film_mass";
   for (const std::string& id : d.also_explained_by) {
     EXPECT_NE(id, *d.explained_by);
     EXPECT_NE(d.why.find(id), std::string::npos) << id;
+    truth_named = truth_named || id == "film_mass";
   }
+  EXPECT_TRUE(truth_named) << d.why;
   EXPECT_NE(d.effects.front().reason.find("about as well"), std::string::npos) << d.effects.front().reason;
 }
 

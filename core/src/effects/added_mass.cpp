@@ -1,6 +1,7 @@
 // Effect added_mass: the added (virtual) mass coefficient CM of Eq. (1) is off.
 #include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "ascent/effects.hpp"
 #include "ascent/scenario.hpp"
@@ -21,6 +22,12 @@ class AddedMassEffect : public Effect {
   }
   std::vector<EffectParameter> parameters(const Scenario&) const override {
     return {{"added_mass_change", "", 0.0, -0.5, 3.0, 0.1, "added to CM"}};
+  }
+  // Its signature is the float oscillation's phase, which wraps: the misfit
+  // has a valley at each (QA: a change of 1.0 over 6.7 h was fitted as 0.547,
+  // 16 m left where the truth leaves 9.8 m). The fit starts from several.
+  std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
+    return {{0.0}, {0.5}, {1.0}, {2.0}};
   }
   void configure(const std::vector<double>& v, Scenario& s) const override {
     s.model.added_mass_coefficient = std::max(0.0, s.model.added_mass_coefficient + v[0]);

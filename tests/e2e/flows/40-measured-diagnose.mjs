@@ -29,6 +29,12 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const rows = page.getByTestId('effect-row');
     const ids = await rows.evaluateAll((els) => els.map((e) => e.getAttribute('data-effect-id')));
     assert.equal(ids[0], 'drag.froude', `the ranking: ${ids.join(', ')}`);
+    // A fit that does not improve (gas_leak here) has nothing to add: its
+    // Add is disabled (it once applied the fit's starting point).
+    const unchanged = rows.filter({ hasText: 'reduction 0.0 %' });
+    assert.ok((await unchanged.count()) > 0, 'the example has fits that do not improve');
+    for (const disabled of await unchanged.getByTestId('add-effect').evaluateAll((els) => els.map((e) => e.disabled))) assert.equal(disabled, true);
+    assert.equal(await rows.first().getByTestId('add-effect').isDisabled(), false);
     await page.getByTestId('effect-list').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}diagnosis.png`, fullPage: false });
 

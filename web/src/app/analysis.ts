@@ -104,6 +104,12 @@ export class AnalysisPanel {
       h('li', {}, `${name} = ${formatNumber(p.value)}${p.sigma !== null && p.sigma !== undefined ? ` ± ${formatNumber(p.sigma)}` : ''}${p.unit ? ` ${p.unit}` : ''}`),
     );
     const add = button('Add to the model', () => this.actions.addEffect(effect, revision), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
+    // A fit that does not improve on the model is reported at its nominal
+    // values: adding it would change nothing.
+    if (!(effect.reduction > 0)) {
+      add.disabled = true;
+      add.title = 'This fit does not improve on the model: there is nothing to add';
+    }
     return h(
       'li',
       { class: `effect-row${effect.significant ? ' significant' : ''}`, 'data-testid': 'effect-row', 'data-effect-id': effect.id },
