@@ -532,6 +532,59 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     clean.push_back(r);
   }
 
+  // GPS glitches: rows the record jumps to and back from, faster than
+  // 50 m/s both ways, while the rows around them agree with each other (QA:
+  // six rows 3 km off raised a clean record's misfit from 10 m to 326 m
+  // without a word). No balloon moves like that: a fall after a burst is
+  // fast one way only. First runs of up to six rows off together, then,
+  // worst first, single rows further off their neighbours' chord than
+  // 50 m/s for the shorter of the times to them.
+  {
+    constexpr double glitch_speed_mps = 50.0;
+    const auto speed = [](const Row& a, const Row& b) { return (b.z - a.z) / std::max(b.t - a.t, 1e-9); };
+    const auto skip = [&](const Row& r, double off_m) {
+      warn(r.line, "altitude " + format_number(r.z) + " m lies " + format_number(off_m) +
+                       " m off the line through its neighbours, more than 50 m/s away and back; row skipped as a GPS glitch");
+    };
+    std::vector<Row> kept;
+    for (std::size_t i = 0; i < clean.size();) {
+      std::size_t end = i;  // one past a run of glitches starting at i, if any
+      if (!kept.empty() && i + 1 < clean.size()) {
+        const Row& before = kept.back();
+        const double in = speed(before, clean[i]);
+        for (std::size_t j = i + 1; j < clean.size() && j <= i + 6 && end == i && std::abs(in) > glitch_speed_mps; ++j) {
+          const double out = speed(clean[j - 1], clean[j]);
+          if (std::abs(out) > glitch_speed_mps && out * in < 0.0 && std::abs(speed(before, clean[j])) < glitch_speed_mps)
+            end = j;
+        }
+      }
+      if (end == i) {
+        kept.push_back(clean[i++]);
+        continue;
+      }
+      for (; i < end; ++i) skip(clean[i], std::abs(clean[i].z - kept.back().z));
+    }
+    for (;;) {
+      std::size_t worst = 0;
+      double worst_excess = 0.0, worst_off = 0.0;
+      for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
+        const Row &a = kept[k - 1], &r = kept[k], &b = kept[k + 1];
+        const double in = speed(a, r), out = speed(r, b);
+        // Off and back: the jumps of opposite signs, the neighbours' chord
+        // slower than half of either (a burst's apex is slow up, fast down).
+        if (!(in * out < 0.0 && std::abs(speed(a, b)) < 0.5 * std::min(std::abs(in), std::abs(out)))) continue;
+        const double line_z = a.z + (b.z - a.z) * (r.t - a.t) / std::max(b.t - a.t, 1e-9);
+        const double off = std::abs(r.z - line_z);
+        const double excess = off / (glitch_speed_mps * std::min(r.t - a.t, b.t - r.t));
+        if (excess > 1.0 && excess > worst_excess) worst = k, worst_excess = excess, worst_off = off;
+      }
+      if (worst == 0) break;
+      skip(kept[worst], worst_off);
+      kept.erase(kept.begin() + static_cast<long>(worst));
+    }
+    clean = std::move(kept);
+  }
+
   // Where time 0 is. time_s counts from release; ISO timestamps near
   // launch.time_utc count from it; other clocks from the record's first row.
   const bool clock_from_first_row = time_col < 0 && !clock_from_release;

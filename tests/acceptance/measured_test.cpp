@@ -58,6 +58,39 @@ TEST(MeasuredCsv, ReadsFeetSkipsBadRowsByLineAndAveragesRepeatedTimes) {
   EXPECT_EQ(r.flight.gas_temperature_K.size(), 5u);
 }
 
+// Found by QA: GPS glitches (rows 3 km off, alone, in pairs of opposite
+// sign, or a run of six) were read as flight, and a clean record's misfit
+// rose from 10 m to 326 m without a word. A burst's apex is kept: the fall
+// after it is fast one way only.
+TEST(MeasuredCsv, GpsGlitchesAreSkippedAndABurstIsKept) {
+  std::string csv = "time_s,altitude_m\n";
+  std::vector<double> truth;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = 30.0 * k;
+    // Up at 5 m/s to 30 km, then a fall at 100 m/s.
+    const double z = t <= 5748.0 ? 1260.0 + 5.0 * t : 30000.0 - 100.0 * (t - 5748.0);
+    if (z < 1000.0) break;
+    double logged = z;
+    if (k == 50) logged += 3135.0;                   // alone
+    if (k == 90) logged += 3000.0;                   // a pair of opposite signs
+    if (k == 91) logged -= 2500.0;
+    if (k >= 120 && k < 126) logged -= 3000.0;       // a run of six
+    csv += format_number(t) + "," + format_number(logged) + "\n";
+    truth.push_back(z);
+  }
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const MeasuredReadReport r = read_measured_csv(csv, "glitches.csv", o);
+  EXPECT_EQ(r.skipped_rows, 9);
+  ASSERT_EQ(r.flight.time_s.size(), truth.size() - 9);
+  for (std::size_t k = 0; k < r.flight.time_s.size(); ++k)
+    EXPECT_EQ(r.flight.altitude_m[k], truth[static_cast<std::size_t>(r.flight.time_s[k] / 30.0)]) << r.flight.time_s[k];
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("GPS glitch"), std::string::npos) << r.warnings[0];
+  const double top = *std::max_element(r.flight.altitude_m.begin(), r.flight.altitude_m.end());
+  EXPECT_GT(top, 29900.0) << "the burst's apex is kept";
+}
+
 // Found by QA: a shuffled record (packets relayed out of order) kept only the
 // rows that happened to rise in time (6 of 481), and the count of rows left
 // out stopped at the 50 warnings listed.
