@@ -7,6 +7,7 @@
 
 #include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
+#include "ascent/flight_data.hpp"
 
 namespace ascent {
 
@@ -196,14 +197,30 @@ class Diagnoser {
     out.noise_m = out.baseline.noise_m;
     const std::size_t n = out.baseline.altitude_error_m.size();
     const double rss_before = sum_of_squares(out.baseline.altitude_error_m);
-    const bool anything_to_explain =
-        out.baseline.metrics.rmse_altitude_m > o_.unexplained_noise_factor * std::max(out.noise_m, 1e-9);
-
     for (const auto& e : effect_catalog()) {
       if (!o_.only.empty() && std::find(o_.only.begin(), o_.only.end(), e->id()) == o_.only.end()) continue;
       out.effects.push_back(fit_single(*e, rss_before, n));
     }
     rank(out.effects);
+    // The noise again, from the best single fit's residual when that is
+    // less: on a sparse record the nominal model's misfit is curved on the
+    // scale of the sampling and passes for scatter too (twice the solar
+    // heating every 600 s read as 124 m of noise, and a fit that stopped
+    // 100 m off was called an explanation).
+    if (!o_.comparison.noise_m && !out.effects.empty() && out.effects.front().rmse_after_m < out.effects.front().rmse_before_m) {
+      Scenario s = nominal_;
+      for (const AppliedEffect& a : out.effects.front().applied) s.model.effects.push_back(a);
+      try {
+        ++simulations_;
+        const std::vector<double> r = altitude_errors(FlightModel(s), measured_);
+        if (r.size() == out.baseline.time_s.size())
+          out.noise_m = std::min(out.noise_m, estimate_noise(out.baseline.time_s, r));
+      } catch (const std::exception&) {
+        // The best fit flew once already; if not now, the first estimate stands.
+      }
+    }
+    const bool anything_to_explain =
+        out.baseline.metrics.rmse_altitude_m > o_.unexplained_noise_factor * std::max(out.noise_m, 1e-9);
     const double explained_at = o_.explained_noise_factor * out.noise_m;
     const bool single_explains = !out.effects.empty() && out.effects.front().rmse_after_m <= explained_at;
     if (o_.try_pairs && anything_to_explain && !single_explains && out.effects.size() >= 2) {

@@ -55,19 +55,19 @@ struct Release {
 };
 // The release time of rows (t_j, z_j - ground) on a climb from rest at
 // acceleration a0 to a speed v against a quadratic drag, the speed drifting
-// by c per second after: dz = (v^2/a0) ln cosh(a0 s/v) + c s^2/2 with
-// s = t - t_r, by Gauss-Newton in t_r, v and c (c only with five rows or
-// more) from a line's intercept less (v/a0) ln 2, its lag on the asymptote.
-// nullopt when it does not converge.
+// after by c s + q s^2/2: dz = (v^2/a0) ln cosh(a0 s/v) + c s^2/2 + q s^3/6
+// with s = t - t_r, by Gauss-Newton in t_r, v, c (five rows or more) and q
+// (eight or more) from a line's intercept less (v/a0) ln 2, its lag on the
+// asymptote. nullopt when it does not converge.
 std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, const std::vector<double>& dz,
                                                  double intercept_s, double slope_mps, double a0) {
   double tr = intercept_s - slope_mps / a0 * std::log(2.0);
-  double v = slope_mps, c = 0.0;
-  const int n = t.size() >= 5 ? 3 : 2;
+  double v = slope_mps, c = 0.0, q = 0.0;
+  const int n = t.size() >= 8 ? 4 : t.size() >= 5 ? 3 : 2;
   const auto ln_cosh = [](double u) { return u + std::log1p(std::exp(-2.0 * u)) - std::log(2.0); };
   for (int iteration = 0; iteration < 100; ++iteration) {
-    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+    Eigen::Matrix4d jtj = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d jtr = Eigen::Vector4d::Zero();
     for (std::size_t j = 0; j < t.size(); ++j) {
       const double s = t[j] - tr;
       if (s <= 0.0) {
@@ -75,9 +75,10 @@ std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, c
       }
       const double u = a0 * s / v;
       const double l = ln_cosh(u), th = std::tanh(u);
-      const Eigen::Vector3d g(-v * th - c * s, 2.0 * v / a0 * l - s * th, 0.5 * s * s);  // d dz / d (t_r, v, c)
+      // d dz / d (t_r, v, c, q)
+      const Eigen::Vector4d g(-v * th - c * s - 0.5 * q * s * s, 2.0 * v / a0 * l - s * th, 0.5 * s * s, s * s * s / 6.0);
       jtj += g * g.transpose();
-      jtr += g * (dz[j] - v * v / a0 * l - 0.5 * c * s * s);
+      jtr += g * (dz[j] - v * v / a0 * l - 0.5 * c * s * s - q * s * s * s / 6.0);
     }
     const Eigen::MatrixXd m = jtj.topLeftCorner(n, n);
     if (std::abs(m.determinant()) < 1e-12 * (1.0 + m.squaredNorm())) return std::nullopt;
@@ -87,7 +88,8 @@ std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, c
                                   0.25 * v / std::max(std::abs(step[1]), 1e-300)});
     tr += damp * step[0];
     v += damp * step[1];
-    if (n == 3) c += damp * step[2];
+    if (n >= 3) c += damp * step[2];
+    if (n == 4) q += damp * step[3];
     if (!std::isfinite(tr) || !std::isfinite(v) || v <= 0.0) return std::nullopt;
     if (damp == 1.0 && std::abs(step[0]) < 1e-6 && std::abs(step[1]) < 1e-9 * v) return tr;
   }
@@ -163,12 +165,12 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   double release = b > 0.0 ? (ground_z - a) / b : t[still + 1];
   if (b > 0.0 && acceleration_mps2 && *acceleration_mps2 > 0.0) {
     // The climb from rest: the line meets the ground late. Fitted through
-    // the first 1000 m, with the climbing speed's drift, so that noisy rows
-    // average out (a 10 m noise on the two rows of a 60 s record put it 4 s
-    // late); with fewer than five rows there, through the first 600 m
-    // without it.
+    // the first 3000 m, with the climbing speed's drift, so that noisy rows
+    // average out (10 m of noise on 60 s rows scattered it by 17.5 s rms
+    // through 1000 m, 3.2 s through 3000 m); with fewer than five rows
+    // there, through the first 600 m without it.
     std::vector<double> te, dz;
-    for (const double top_m : {1000.0, 600.0}) {
+    for (const double top_m : {3000.0, 600.0}) {
       te.clear(), dz.clear();
       for (std::size_t j = early.front(); j < n && (j <= early.back() || z[j] < ground_z + top_m); ++j)
         te.push_back(t[j]), dz.push_back(z[j] - ground_z);
@@ -177,7 +179,12 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
     const std::optional<double> fitted = release_on_climb_from_rest(te, dz, release, b, *acceleration_mps2);
     release = fitted ? *fitted : release - b / *acceleration_mps2 * std::log(2.0);
   }
-  return Release{std::clamp(release, t[0], t[still + 1]), ground_z};
+  // No later than the first row off the pad's whole wander band (a noisy
+  // pad row above half the band is not yet the climb: 10 m of noise once
+  // put a 60 s record's release at its last pad row but one, 60 s early).
+  std::size_t off = still + 1;
+  while (off < climb && z[off] <= ground_z + band) ++off;
+  return Release{std::clamp(release, t[0], t[off]), ground_z};
 }
 
 // Hours as a reader takes them in: "3.5 h", or "1774.7 days" past two days.

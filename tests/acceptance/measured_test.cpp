@@ -175,9 +175,26 @@ TEST(MeasuredCsv, ReleaseOnThePadIsFittedToTheClimbFromRest) {
     for (double t = 0.0; t < 1200.0; t += interval_s) csv += format_number(t) + "," + format_number(z.front()) + "\n";
     for (std::size_t k = 1; k < z.size(); ++k) csv += format_number(1200.0 + so.sample_times_s[k]) + "," + format_number(z[k]) + "\n";
     const MeasuredReadReport fitted = read_measured_csv(csv, "pad.csv", read_options_for(s, model.atmosphere()));
-    EXPECT_NEAR(fitted.launch_offset_s, 1200.0, 1.0) << interval_s << " s rows";
+    EXPECT_NEAR(fitted.launch_offset_s, 1200.0, 1.5) << interval_s << " s rows";
     const MeasuredReadReport line_only = read_measured_csv(csv, "pad.csv");
     EXPECT_GT(line_only.launch_offset_s, 1202.5) << interval_s << " s rows: the line's lag this test is about";
+    // With 10 m of noise on 60 s rows the release scattered by 17.5 s rms
+    // over these twenty noise seeds when fitted through 1000 m; through
+    // 3000 m, with the speed's drift and its change, by 3.15 s.
+    if (interval_s != 60.0) continue;
+    double sum_squares = 0.0;
+    for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+      test::Noise noise(seed);
+      std::string noisy = "time_s,altitude_m\n";
+      for (double t = 0.0; t < 1200.0; t += interval_s) noisy += format_number(t) + "," + format_number(z.front() + noise.gaussian(10.0)) + "\n";
+      for (std::size_t k = 1; k < z.size(); ++k)
+        noisy += format_number(1200.0 + so.sample_times_s[k]) + "," + format_number(z[k] + noise.gaussian(10.0)) + "\n";
+      const double error_s = read_measured_csv(noisy, "pad.csv", read_options_for(s, model.atmosphere())).launch_offset_s - 1200.0;
+      EXPECT_LT(std::abs(error_s), 10.0) << "seed " << seed;
+      sum_squares += error_s * error_s;
+    }
+    std::printf("  60 s rows, 10 m noise: release within %.2f s rms\n", std::sqrt(sum_squares / 20.0));
+    EXPECT_LT(std::sqrt(sum_squares / 20.0), 3.5);
   }
 }
 

@@ -16,6 +16,7 @@
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/drag_inversion.hpp"
+#include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
 #include "ascent/flight_data.hpp"
 #include "ascent/scenario.hpp"
@@ -72,7 +73,15 @@ void run(Path path, const std::string& text) {
       return;
     }
     case Path::measured_csv: {
-      MeasuredReadReport r = read_measured_csv(text, "fuzz.csv");
+      // As the CLI and the page read it: with the scenario's launch site,
+      // time and release acceleration (the climb-from-rest fit, the pad rule).
+      static const Scenario scenario = [] {
+        Scenario s = default_scenario();
+        s.launch.time_utc = "2026-09-15T20:40:00Z";
+        return s;
+      }();
+      static const Atmosphere atmosphere = build_atmosphere(scenario);
+      MeasuredReadReport r = read_measured_csv(text, "fuzz.csv", read_options_for(scenario, atmosphere));
       keep_first(r.flight, 2.0 * flight_s);
       compare_flight(FlightModel(default_scenario()), r.flight);
       return;
