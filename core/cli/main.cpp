@@ -356,6 +356,9 @@ int diagnose_command(const Arguments& a) {
       throw InputError("--apply", "\"" + it->second + "\" was not diagnosed (diagnosed: " + ids + ")");
     }
     Scenario updated = apply_diagnosed_effect(s, *found);
+    if (updated.model.effects.size() == s.model.effects.size())
+      std::cerr << "ascent: note: " << found->id << " does not improve on the model (rmse "
+                << found->rmse_before_m << " m either way): the scenario is written without it\n";
     updated.measured = m;
     write_text(a.options.at("--out"), json_text(scenario_to_json(updated)) + "\n");
   }

@@ -339,8 +339,9 @@ class Diagnoser {
       const EffectDiagnosis& best = d.effects.front();
       if (d.explained_by && !d.also_explained_by.empty())
         why += " Fitting every effect: " + best.title + " (" + best.id + ") explains the residual, " +
-               fixed(best.rmse_before_m, 1) + " m -> " + fixed(best.rmse_after_m, 1) + " m rms, but so do " +
-               listed(d.also_explained_by) + " about as well (BIC within " + fixed(o_.ambiguity_bic, 0) +
+               fixed(best.rmse_before_m, 1) + " m -> " + fixed(best.rmse_after_m, 1) + " m rms, but so " +
+               (d.also_explained_by.size() == 1 ? "does " : "do ") + listed(d.also_explained_by) +
+               " about as well (BIC within " + fixed(o_.ambiguity_bic, 0) +
                " of it): this record cannot tell them apart. A longer record, one across sunset, or the gas "
                "temperature may.";
       else if (d.explained_by)

@@ -669,6 +669,11 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     if (!clock_from_release)
       report.notes.push_back("its release is at " + *report.release_utc +
                              ", not at launch.time_utc: set launch.time_utc to it to fly under the record's sun");
+    else if (std::abs(offset) > 60.0)
+      report.notes.push_back("its release is at " + *report.release_utc + ", " +
+                             (std::abs(offset) >= 3600.0 ? duration_text(offset) : format_number(std::abs(offset)) + " s") +
+                             (offset > 0.0 ? " after" : " before") +
+                             " launch.time_utc: set launch.time_utc to it to fly under the record's sun");
   }
   if (options.launch_elevation_m && !clean.empty()) {
     const double site_m = *options.launch_elevation_m;

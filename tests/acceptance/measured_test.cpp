@@ -221,6 +221,23 @@ TEST(MeasuredCsv, AUtcRecordStartingOnThePadAfterTheLaunchTimeIsReleasedAtItsFir
   EXPECT_EQ(read_measured_csv(csv, "late.csv", o).launch_offset_s, 0.0);
 }
 
+// Found by QA: a UTC record with pad time, released an hour after
+// launch.time_utc, got no note that its sun is not the scenario's.
+TEST(MeasuredCsv, AUtcPadRecordReleasedAnHourLateSaysSo) {
+  const double launch = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  std::string csv = "time_utc,altitude_m\n";
+  for (double t = 3000.0; t <= 6000.0; t += 30.0)
+    csv += iso8601_from_unix_seconds(launch + t) + "," + std::to_string(t < 3600.0 ? 1260.0 : 1260.0 + 5.0 * (t - 3600.0)) + "\n";
+  MeasuredReadOptions o;
+  o.release_unix_s = launch;
+  const MeasuredReadReport r = read_measured_csv(csv, "late-pad.csv", o);
+  EXPECT_NEAR(r.launch_offset_s, 3600.0, 1.0);
+  const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+    return n.find("1 h after launch.time_utc: set launch.time_utc") != std::string::npos;
+  });
+  EXPECT_TRUE(noted) << (r.notes.empty() ? std::string() : r.notes.back());
+}
+
 // A 1 Hz pad log with GPS wander (about 10 m, and one 33 m jump for a few
 // seconds, as EOSS-323 has): release is the start of the sustained climb, not
 // the first three rising rows on the pad (which once put t = 0 minutes early).
