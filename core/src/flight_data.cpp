@@ -543,9 +543,9 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   // 50 m/s both ways, while the rows around them agree with each other (QA:
   // six rows 3 km off raised a clean record's misfit from 10 m to 326 m
   // without a word). No balloon moves like that: a fall after a burst is
-  // fast one way only. First runs of up to six rows off together, then,
-  // worst first, single rows further off their neighbours' chord than
-  // 50 m/s for the shorter of the times to them.
+  // fast one way only. First runs of up to six rows off together, then
+  // single rows further off their neighbours' chord than 50 m/s for the
+  // shorter of the times to them.
   {
     constexpr double glitch_speed_mps = 50.0;
     const auto speed = [](const Row& a, const Row& b) { return (b.z - a.z) / std::max(b.t - a.t, 1e-9); };
@@ -571,9 +571,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       }
       for (; i < end; ++i) skip(clean[i], std::abs(clean[i].z - kept.back().z));
     }
-    for (;;) {
-      std::size_t worst = 0;
-      double worst_excess = 0.0, worst_off = 0.0;
+    // In passes, each removing every row off that way (a file of a million
+    // rows must not take a pass per glitch), until none is left.
+    for (int pass = 0; pass < 10; ++pass) {
+      std::vector<char> off_row(kept.size(), 0);
+      std::vector<double> off_m(kept.size(), 0.0);
+      bool any = false;
       for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
         const Row &a = kept[k - 1], &r = kept[k], &b = kept[k + 1];
         const double in = speed(a, r), out = speed(r, b);
@@ -581,13 +584,17 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
         // slower than half of either (a burst's apex is slow up, fast down).
         if (!(in * out < 0.0 && std::abs(speed(a, b)) < 0.5 * std::min(std::abs(in), std::abs(out)))) continue;
         const double line_z = a.z + (b.z - a.z) * (r.t - a.t) / std::max(b.t - a.t, 1e-9);
-        const double off = std::abs(r.z - line_z);
-        const double excess = off / (glitch_speed_mps * std::min(r.t - a.t, b.t - r.t));
-        if (excess > 1.0 && excess > worst_excess) worst = k, worst_excess = excess, worst_off = off;
+        off_m[k] = std::abs(r.z - line_z);
+        off_row[k] = off_m[k] > glitch_speed_mps * std::min(r.t - a.t, b.t - r.t);
+        any = any || off_row[k];
       }
-      if (worst == 0) break;
-      skip(kept[worst], worst_off);
-      kept.erase(kept.begin() + static_cast<long>(worst));
+      if (!any) break;
+      std::vector<Row> next;
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        if (off_row[k]) skip(kept[k], off_m[k]);
+        else next.push_back(kept[k]);
+      }
+      kept = std::move(next);
     }
     clean = std::move(kept);
   }

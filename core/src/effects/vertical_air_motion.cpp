@@ -61,8 +61,10 @@ std::vector<Wave> strongest_waves(const RecordResidual& r, std::size_t count) {
                 c.dot(v) - v[2] * v[2] / static_cast<double>(n)};
   };
   std::vector<Wave> spectrum;
-  const double df = 1.0 / (4.0 * span_s);
-  for (double f = 1.0 / std::min(10800.0, span_s); f <= 1.0 / 120.0; f += df)
+  // At most 2,000 frequencies: a record of days would ask for 10^5.
+  const double f_low = 1.0 / std::min(10800.0, span_s), f_high = 1.0 / 120.0;
+  const double df = std::max(1.0 / (4.0 * span_s), (f_high - f_low) / 2000.0);
+  for (double f = f_low; f <= f_high; f += df)
     if (const std::optional<Wave> w = wave_at(f)) spectrum.push_back(*w);
   std::vector<Wave> peaks;
   for (std::size_t i = 0; i < spectrum.size(); ++i) {
