@@ -109,12 +109,29 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   out.rss = rss;
   const Eigen::MatrixXd jtj = jac.transpose() * jac;
   const double sigma2 = n > k ? rss / static_cast<double>(n - k) : rss;
-  // A singular J^T J (a parameter the residuals do not see, or two that move
-  // them alike) leaves the errors undetermined: NaN, not the zero that read
-  // as perfect certainty.
+  // A parameter the residuals do not see (a vertical wind's period at zero
+  // amplitude) has an undetermined error: NaN, not the zero that read as
+  // perfect certainty. The others' errors come from the rest of J^T J (QA: a
+  // zero wind once left its pair's gas leak without error bars too); if that
+  // is singular as well (two parameters that move the residuals alike), all
+  // are undetermined.
   Eigen::MatrixXd cov = Eigen::MatrixXd::Constant(static_cast<long>(k), static_cast<long>(k), std::nan(""));
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
-  if (lu.isInvertible()) cov = sigma2 * lu.inverse();
+  std::vector<long> seen;
+  const double largest = k > 0 ? jtj.diagonal().maxCoeff() : 0.0;
+  for (std::size_t j = 0; j < k; ++j)
+    if (jtj(static_cast<long>(j), static_cast<long>(j)) > 1e-20 * largest) seen.push_back(static_cast<long>(j));
+  if (!seen.empty()) {
+    const long m = static_cast<long>(seen.size());
+    Eigen::MatrixXd reduced(m, m);
+    for (long a = 0; a < m; ++a)
+      for (long b = 0; b < m; ++b) reduced(a, b) = jtj(seen[static_cast<std::size_t>(a)], seen[static_cast<std::size_t>(b)]);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(reduced);
+    if (lu.isInvertible()) {
+      const Eigen::MatrixXd inverse = sigma2 * lu.inverse();
+      for (long a = 0; a < m; ++a)
+        for (long b = 0; b < m; ++b) cov(seen[static_cast<std::size_t>(a)], seen[static_cast<std::size_t>(b)]) = inverse(a, b);
+    }
+  }
   out.covariance = cov;
   for (std::size_t j = 0; j < k; ++j) {
     const double variance = cov(static_cast<long>(j), static_cast<long>(j));

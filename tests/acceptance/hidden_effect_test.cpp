@@ -16,6 +16,7 @@
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/diagnosis.hpp"
+#include "ascent/fitting.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
 
@@ -224,6 +225,28 @@ TEST(HiddenEffect, APairMemberThatChangesNothingIsNotApplied) {
   const Scenario s = apply_diagnosed_effect(default_scenario(), pair);
   ASSERT_EQ(s.model.effects.size(), 1u);
   EXPECT_EQ(s.model.effects[0].id, "solar_absorption");
+}
+
+// Found by QA: a pair with a vertical wind left at zero amplitude had no
+// error bars at all, its gas leak's included: the wind's period and phase
+// move nothing, and J^T J was singular. Only those are undetermined.
+TEST(HiddenEffect, AParameterTheResidualsDoNotSeeLeavesTheOthersErrorsDetermined) {
+  FitProblem p;
+  p.start = {0.0, 5.0};
+  p.lower = {-10.0, 0.0};
+  p.upper = {10.0, 10.0};
+  p.step = {0.1, 0.1};
+  p.residuals = [](const std::vector<double>& x, std::vector<double>& r) {
+    r.clear();
+    for (int i = 0; i < 20; ++i) r.push_back(x[0] - 1.0 + 0.1 * ((i % 3) - 1));  // x[1] moves nothing
+    return true;
+  };
+  const FitResult f = levenberg_marquardt(p, 15);
+  EXPECT_NEAR(f.parameters[0], 1.005, 1e-6);  // the mean of the residuals' offsets is -0.005
+  ASSERT_EQ(f.standard_errors.size(), 2u);
+  EXPECT_TRUE(std::isfinite(f.standard_errors[0]));
+  EXPECT_GT(f.standard_errors[0], 0.0);
+  EXPECT_TRUE(std::isnan(f.standard_errors[1]));
 }
 
 // Found by QA: a residual not far above the noise is taken up by many
