@@ -3,29 +3,13 @@
 // the link (it once replaced it).
 import { writeFileSync } from 'node:fs';
 import LZString from 'lz-string';
-import { assertNoProblems, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, contextWithPages, runCount, shareNoteAfterRefusal, waitRunAfter } from './_support.mjs';
 
 export const name = 'share-clipboard';
 
 export async function run({ browser, baseUrl, screenshotDir, assert }) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  await context.addInitScript(() => {
-    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('Write permission denied.', 'NotAllowedError')) } });
-  });
-  const problems = [];
-  const open = async (url) => {
-    const page = await context.newPage();
-    page.on('pageerror', (error) => problems.push(error.message));
-    await page.goto(url);
-    await waitReady(page);
-    return page;
-  };
-  const shareNote = async (page) => {
-    await page.getByTestId('share-link').click();
-    // The clipboard's refusal comes a moment later.
-    await page.waitForFunction(() => /Copy the link from the field/.test(document.querySelector('[data-testid="share-note"]')?.textContent ?? ''), undefined, { timeout: 5000 });
-    return (await page.getByTestId('share-note').textContent()) ?? '';
-  };
+  const { context, problems, open } = await contextWithPages(browser, { refuseClipboard: true });
+  const shareNote = shareNoteAfterRefusal;
   try {
     const page = await open(baseUrl);
     const scenario = JSON.parse(LZString.decompressFromEncodedURIComponent((await page.evaluate(() => location.hash)).replace(/^#v1=/, ''))).scenario;

@@ -4,7 +4,7 @@
 // A's reload lost the measurement without a word. When storage no longer
 // holds it, the reload says so in the upload log.
 import { writeFileSync } from 'node:fs';
-import { assertNoProblems, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, contextWithPages, runCount, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'two-tabs';
 
@@ -18,15 +18,8 @@ function largeFlight(file) {
 }
 
 export async function run({ browser, baseUrl, screenshotDir, assert }) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  const problems = [];
-  const open = async () => {
-    const page = await context.newPage();
-    page.on('pageerror', (error) => problems.push(error.message));
-    await page.goto(baseUrl);
-    await waitReady(page);
-    return page;
-  };
+  const { context, problems, open: openAt } = await contextWithPages(browser);
+  const open = () => openAt(baseUrl);
   try {
     const a = await open();
     const b = await open();

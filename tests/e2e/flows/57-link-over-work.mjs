@@ -2,7 +2,7 @@
 // is shown, the log says the earlier work was replaced, Undo brings it back,
 // and the saved work is left alone until the link's scenario is changed (it
 // once was replaced at once, with no warning and no undo).
-import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, contextWithPages, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'link-over-work';
 
@@ -22,15 +22,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const link = other.page.url();
   await other.context.close();
 
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  const problems = [];
-  const open = async (url) => {
-    const page = await context.newPage();
-    page.on('pageerror', (error) => problems.push(error.message));
-    await page.goto(url);
-    await waitReady(page);
-    return page;
-  };
+  const { context, problems, open } = await contextWithPages(browser);
   try {
     let page = await open(baseUrl);
     await set(page, 'load.payload_mass_kg', '777');

@@ -65,3 +65,30 @@ export async function rmse(page) {
 export function assertNoProblems(assert, problems) {
   assert.deepEqual(problems, [], `the page reported: ${problems.join('; ')}`);
 }
+
+// A browser context whose pages are opened at a URL and waited on until
+// ready; page errors are collected in `problems`. With refuseClipboard, the
+// clipboard refuses every write (as a browser without the permission does).
+export async function contextWithPages(browser, { refuseClipboard = false } = {}) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  if (refuseClipboard)
+    await context.addInitScript(() => {
+      Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('Write permission denied.', 'NotAllowedError')) } });
+    });
+  const problems = [];
+  const open = async (url) => {
+    const page = await context.newPage();
+    page.on('pageerror', (error) => problems.push(error.message));
+    await page.goto(url);
+    await waitReady(page);
+    return page;
+  };
+  return { context, problems, open };
+}
+
+// Share link's note, once a refusing clipboard has answered (a moment later).
+export async function shareNoteAfterRefusal(page) {
+  await page.getByTestId('share-link').click();
+  await page.waitForFunction(() => /Copy the link from the field/.test(document.querySelector('[data-testid="share-note"]')?.textContent ?? ''), undefined, { timeout: 5000 });
+  return (await page.getByTestId('share-note').textContent()) ?? '';
+}
