@@ -122,13 +122,23 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   check(2, 0.0, 2000.0);
   check(3, 0.0, 10000.0);
   check(4, 100.0, 2e8);
+  // The scenario's own limits (envelope.cpp, dynamics.cpp), in the deck's units.
+  check(5, 0.0, 1e-3 / units::m_per_mil);
+  check(6, 0.0, 1e-3 / units::m_per_mil);
   check(7, 0.01, 40000.0);
   check(8, 0.01, 100000.0);
   check(9, 0.0, 100000.0);
   check(10, -0.5, 3.0);
+  check(11, 0.0, 1000.0 * 60.0 / units::kg_per_lb);
+  check(12, 0.0, 60.0 / units::mps_per_knot);
   check(13, 100.0, 1100.0);
   check(19, 0.0, 1.0);
   check(20, -1500.0, 20000.0);
+  check(21, -720.0, 720.0);
+  check(22, -23.5, 23.5);
+  check(23, -360.0, 360.0);
+  check(24, -90.0, 90.0);
+  check(25, 0.0, 86400.0);
   check(26, 2.0, 30.0);
   check(27, 0.0, 100000.0);
 
@@ -299,21 +309,35 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
   r.title();
   const char* ids[14] = {"ALF", "BET", "GAM", "CV", "CF", "WOW", "AYV", "RYV", "TYV", "AYR", "EYR", "RYR", "TYR", "AYRG"};
   double x[14];
+  // The scenario's own limits (dynamics.cpp) in the file's units, so that a
+  // value out of range is named at its line as the file states it.
+  const double per_ft_R = 1.0 / units::Jpkg_K_per_ft_R;
+  const double per_kgpm3 = units::m_per_mil * units::m2_per_ft2 / units::kg_per_lb;
+  const double range[6][2] = {{0.0, 0.0},
+                              {0.0, 1.5},
+                              {100.0 * per_ft_R, 100000.0 * per_ft_R},
+                              {100.0 * per_ft_R, 20000.0 * per_ft_R},
+                              {100.0 * per_ft_R, 10000.0 * per_ft_R},
+                              {100.0 * per_kgpm3, 5000.0 * per_kgpm3}};
+  const char* unit_of[6] = {"", "", " ft lbf/(lb R)", " ft lbf/(lb R)", " ft lbf/(lb R)",
+                            " lb/(ft2 mil)"};
   for (int i = 0; i < 14; ++i) {
     x[i] = r.value(std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
-    const bool positive = i < 6;
-    if (positive ? !(x[i] > 0.0) : !(x[i] >= 0.0 && x[i] <= 1.0))
-      throw InputError(name + ":" + std::to_string(r.line()) + " " + ids[i],
-                       positive ? "must be greater than 0 (got " + format_number(x[i]) + ")"
-                                : "must be between 0 and 1 (got " + format_number(x[i]) + ")");
+    const std::string at = name + ":" + std::to_string(r.line()) + " " + ids[i];
+    if (i == 0 && !(x[i] > 0.0))
+      throw InputError(at, "must be greater than 0 (got " + format_number(x[i]) + ")");
+    if (i > 0 && i < 6 && !(x[i] >= range[i][0] && x[i] <= range[i][1]))
+      throw InputError(at, "must be between " + format_number(range[i][0]) + " and " + format_number(range[i][1]) +
+                               unit_of[i] + " (got " + format_number(x[i]) + ")");
+    if (i >= 6 && !(x[i] >= 0.0 && x[i] <= 1.0))
+      throw InputError(at, "must be between 0 and 1 (got " + format_number(x[i]) + ")");
     // The film absorbs, reflects or lets through what falls on it, no more:
     // checked here, at TYV and TYR, so that the message names this file (the
     // model's own check, within the same 0.03, named the deck).
     if (i == 8 || i == 12) {
       const double sum = x[i - 2] + x[i - 1] + x[i];
       if (!(sum <= 1.03))
-        throw InputError(name + ":" + std::to_string(r.line()) + " " + ids[i],
-                         std::string(ids[i - 2]) + " + " + ids[i - 1] + " + " + ids[i] + " must be at most 1, within 0.03 (got " +
+        throw InputError(at, std::string(ids[i - 2]) + " + " + ids[i - 1] + " + " + ids[i] + " must be at most 1, within 0.03 (got " +
                              format_number(x[i - 2]) + " + " + format_number(x[i - 1]) + " + " + format_number(x[i]) +
                              " = " + format_number(sum) + ")");
     }
@@ -366,7 +390,8 @@ void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
   double x[16];
   for (int i = 0; i < 16; ++i) {
     x[i] = r.value(std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
-    const double hi = i == 15 ? 30.0 : 100.0;
+    // VL in ft/s, CM the scenario's model.added_mass_coefficient limit (dynamics.cpp).
+    const double hi = i == 15 ? 30.0 : i == 14 ? 5.0 : 100.0;
     if (!(x[i] >= 0.0 && x[i] <= hi))
       throw InputError(name + ":" + std::to_string(r.line()) + " " + ids[i],
                        "must be between 0 and " + format_number(hi) + " (got " + format_number(x[i]) + ")");

@@ -153,6 +153,34 @@ TEST(DeckIo, OutOfRangeValueNamesFileLineAndField) {
   EXPECT_NE(std::string(e.what()).find("1100"), std::string::npos) << e.what();
 }
 
+// Every value the scenario limits is refused at its line, in the deck's own
+// units (the film thickness was refused as "0.000127 m" of a value in mils).
+TEST(DeckIo, EveryLimitedValueIsRefusedAtItsLineInTheDecksUnits) {
+  const struct {
+    int line;
+    const char* value;
+    const char* where;
+    const char* text;
+  } cases[] = {
+      {7, "-5", "THK", "film thickness, mil must be between 0 and 39.3701 (got -5)"},
+      {8, "50", "TCP", "cap thickness, mil must be between 0 and 39.3701 (got 50)"},
+      {13, "-1", "DBB", "ballast flow rate, lb/min must be between 0 and 132277 (got -1)"},
+      {14, "200", "SPD", "ground wind, knots must be between 0 and 116.631 (got 200)"},
+      {23, "1000", "GH", "Greenwich hour angle, deg must be between -720 and 720"},
+      {24, "30", "XD", "declination, deg must be between -23.5 and 23.5 (got 30)"},
+      {25, "400", "XG", "longitude (west positive), deg must be between -360 and 360"},
+      {26, "-91", "XL", "latitude, deg must be between -90 and 90 (got -91)"},
+      {27, "-600", "TS", "stabilisation time, s must be between 0 and 86400 (got -600)"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> lines = lines_of(slurp(night_fly));
+    lines[static_cast<std::size_t>(c.line - 1)] = std::string(c.value) + "   value out of range";
+    const InputError e = fly_error(joined(lines), "limits.fly");
+    EXPECT_EQ(e.where(), "limits.fly:" + std::to_string(c.line) + " " + c.where);
+    EXPECT_NE(std::string(e.what()).find(c.text), std::string::npos) << e.what();
+  }
+}
+
 TEST(DeckIo, ShortFileNamesWhatIsMissing) {
   std::vector<std::string> lines = lines_of(slurp(night_fly));
   lines.resize(20);  // title + 19 values: ends before value 20, AGAS
@@ -420,6 +448,40 @@ TEST(DeckIo, GafRejectsOpticalValuesOutsideZeroToOne) {
   EXPECT_EQ(e.where(), "big.gaf:10 TYV");
   EXPECT_NE(std::string(e.what()).find("AYV + RYV + TYV must be at most 1, within 0.03 (got 0.001 + 0.9 + 0.885 = 1.786)"),
             std::string::npos) << e.what();
+}
+
+// The gas and film constants the scenario limits are refused at their line,
+// in the file's units (a CV of 1e30 was named as model.gas.cv_JpkgK against the deck).
+TEST(DeckIo, GafRefusesConstantsOutsideTheScenarioLimitsInItsUnits) {
+  const struct {
+    std::size_t line;
+    const char* value;
+    const char* where;
+    const char* text;
+  } cases[] = {
+      {3, "2", "BET", "must be between 0 and 1.5 (got 2)"},
+      {4, "0", "GAM", "must be between 18.5863 and 18586.3 ft lbf/(lb R) (got 0)"},
+      {5, "1e30", "CV", "must be between 18.5863 and 3717.25 ft lbf/(lb R) (got 1e+30)"},
+      {6, "5000", "CF", "must be between 18.5863 and 1858.63 ft lbf/(lb R) (got 5000)"},
+      {7, "0.1", "WOW", "must be between 0.000520233 and 0.0260117 lb/(ft2 mil) (got 0.1)"},
+  };
+  for (const auto& c : cases) {
+    std::vector<std::string> lines = lines_of(slurp(fixture_path("oracle/default.gaf")));
+    lines[c.line - 1] = c.value;
+    std::istringstream in(joined(lines));
+    ModelSpec m = seed_1985_model();
+    const InputError e = input_error([&] { read_gaf(in, "range.gaf", m); });
+    EXPECT_EQ(e.where(), "range.gaf:" + std::to_string(c.line) + " " + c.where);
+    EXPECT_NE(std::string(e.what()).find(c.text), std::string::npos) << e.what();
+  }
+  // And the .CMV's added mass CM at its line, to the scenario's limit.
+  std::vector<std::string> cmv = lines_of(slurp(fixture_path("oracle/carlson.cmv")));
+  cmv[15] = "7";
+  std::istringstream in(joined(cmv));
+  ModelSpec m = seed_1985_model();
+  const InputError e = input_error([&] { read_cmv(in, "range.cmv", m); });
+  EXPECT_EQ(e.where(), "range.cmv:16 CM");
+  EXPECT_NE(std::string(e.what()).find("must be between 0 and 5 (got 7)"), std::string::npos) << e.what();
 }
 
 }  // namespace
