@@ -78,6 +78,16 @@ std::vector<AppliedEffect> applied_of(const Candidate& c, const std::vector<doub
   return out;
 }
 
+// Whether an applied effect changes the model: a member of a pair left at
+// its nominal values does not.
+bool changes_model(const AppliedEffect& a, const Scenario& scenario) {
+  const std::vector<EffectParameter> params = find_effect(a.id, "effects").parameters(scenario);
+  return std::any_of(params.begin(), params.end(), [&](const EffectParameter& p) {
+    const auto it = a.params.find(p.name);
+    return it != a.params.end() && it->second != p.nominal;
+  });
+}
+
 class Diagnoser {
  public:
   Diagnoser(const Scenario& nominal, const MeasuredFlight& measured, const DiagnosisOptions& o)
@@ -241,7 +251,12 @@ class Diagnoser {
         for (const auto& p : out.effects[a].params) start.push_back(p.value);
         // The second effect starts from nominal: its single fit absorbed the first one's error.
         for (const EffectParameter& p : eb.parameters(nominal_)) start.push_back(p.nominal);
-        pairs.push_back(fit(c, start, rss_before, n));
+        EffectDiagnosis d = fit(c, start, rss_before, n);
+        // A pair with a member left at nominal is the other member's single
+        // fit again (QA: its row repeated it, with an Add that added one).
+        if (std::all_of(d.applied.begin(), d.applied.end(),
+                        [&](const AppliedEffect& e) { return changes_model(e, nominal_); }))
+          pairs.push_back(std::move(d));
       }
       for (auto& p : pairs) out.effects.push_back(std::move(p));
       rank(out.effects);
@@ -398,16 +413,10 @@ Diagnosis diagnose(const Scenario& nominal, const MeasuredFlight& measured, cons
 
 Scenario apply_diagnosed_effect(const Scenario& scenario, const EffectDiagnosis& effect) {
   Scenario s = scenario;
-  for (const AppliedEffect& a : effect.applied) {
-    // A member of a pair left at its nominal values changes nothing: it is
-    // not written (QA: a zero gas leak came into model.effects with a pair).
-    const std::vector<EffectParameter> params = find_effect(a.id, "effects").parameters(scenario);
-    const bool changes = std::any_of(params.begin(), params.end(), [&](const EffectParameter& p) {
-      const auto it = a.params.find(p.name);
-      return it != a.params.end() && it->second != p.nominal;
-    });
-    if (changes) s.model.effects.push_back(a);
-  }
+  // A member of a pair left at its nominal values changes nothing: it is
+  // not written (QA: a zero gas leak came into model.effects with a pair).
+  for (const AppliedEffect& a : effect.applied)
+    if (changes_model(a, scenario)) s.model.effects.push_back(a);
   return s;
 }
 

@@ -33,6 +33,17 @@ void print_ranking(const std::string& name, const Diagnosis& d) {
                 d.effects[i].rmse_before_m, d.effects[i].rmse_after_m, d.effects[i].bic_delta,
                 d.effects[i].significant ? " significant" : "");
   for (const std::string& id : d.also_explained_by) std::printf("    as well: %s\n", id.c_str());
+  // A pair whose member stays at its nominal values is that other member's
+  // single fit again, not a pair (QA: its row repeated the single's).
+  for (const EffectDiagnosis& e : d.effects)
+    for (const AppliedEffect& a : e.applied) {
+      if (e.members.size() < 2) continue;
+      const bool changes = std::any_of(a.params.begin(), a.params.end(), [&](const auto& kv) {
+        return std::any_of(e.params.begin(), e.params.end(),
+                           [&](const FittedParameter& p) { return p.name == kv.first && kv.second != p.nominal; });
+      });
+      EXPECT_TRUE(changes) << name << ": the pair " << e.id << " leaves " << a.id << " at nominal";
+    }
 }
 
 void expect_found(const Diagnosis& d, const std::string& id, double sigma) {
