@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift), sampled every 36 s over the first 90 minutes (noise-free; the test
+  lift), sampled every 36 s over the first 90 minutes (3 hours for gas_ir) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -96,6 +96,11 @@ with tempfile.TemporaryDirectory() as tmp:
         # the nominal flights themselves (no hidden effect)
         ('none_night', 'night.fly', None, None, None, False),
     ]
+    # gas_ir: the seed's own switch, AGAS = 1 (control line 7), at night, over
+    # 3 hours (over the first 90 minutes its misfit falls steadily from off to on)
+    AGAS_ON = {'gas_ir'}
+    DURATION_S = {'gas_ir': 10800.0}
+    HIDDEN.insert(5, ('gas_ir', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:
@@ -118,8 +123,9 @@ with tempfile.TemporaryDirectory() as tmp:
                     o.write('%.10E\n' % v)
         with open(os.path.join(cases, 'h_' + name + '.ctl'), 'w') as o:
             o.write('DEFAULT\n%s\nh_%s.fly\nout/h_%s\n%s\n' % (cmv_file, name, name, rfv))
-            o.write('45. 5. 3.\n16. 0. 0.\n' if coarse else '10. 5. 3.\n14.5 0. 0.\n')
-            o.write('5410.0 200000.\n0 0 0 0\n')
+            agas = 1 if name in AGAS_ON else 0
+            o.write(('45. 5. 3.\n16. 0. %d.\n' if coarse else '10. 5. 3.\n14.5 0. %d.\n') % agas)
+            o.write('%.1f 200000.\n0 0 0 0\n' % (DURATION_S.get(name, 5400.0) + 10.0))
         with open(os.path.join(cases, 'h_' + name + '.ctl')) as ctl:
             subprocess.run([os.path.join(work, 'bin', 'froude')], cwd=cases, stdin=ctl, check=True,
                            stdout=subprocess.DEVNULL)
@@ -133,7 +139,7 @@ with tempfile.TemporaryDirectory() as tmp:
             next_t = 0.0
             for r in rows:
                 t = float(r['t_s'])
-                if t > 5400.0 + 1e-9:
+                if t > DURATION_S.get(name, 5400.0) + 1e-9:
                     break
                 if t >= next_t - 1e-9:
                     o.write('%.2f,%.4f\n' % (t, float(r['alt_ft']) * FT))

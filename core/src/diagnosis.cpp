@@ -179,7 +179,10 @@ class Diagnoser {
     std::vector<double> nominal;
     for (const EffectParameter& q : c.params) nominal.push_back(q.nominal);
     const std::vector<std::vector<double>> starts =
-        e.starting_points(nominal_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m});
+        e.starting_points(nominal_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m,
+                                                   baseline_->measured_float
+                                                       ? std::optional<double>(baseline_->measured_float->time_s)
+                                                       : std::nullopt});
     if (starts.empty()) return fit(c, nominal, rss_before, n);
     std::vector<std::pair<double, std::size_t>> ranked;
     std::vector<double> r;

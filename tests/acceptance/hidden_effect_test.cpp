@@ -114,10 +114,10 @@ INSTANTIATE_TEST_SUITE_P(
 // The oracle's case (a) night flight, the first 90 minutes (the ascent, where
 // the two models agree to about 2 m rms; later they differ by up to a third of
 // the oracle tolerance, as much as the noise).
-Scenario oracle_nominal(const std::string& deck) {
+Scenario oracle_nominal(const std::string& deck, double duration_s = 5400.0) {
   Scenario s = read_fly_file(test::fixture_path("oracle/" + deck));
   apply_rfv_file(s, test::fixture_path("oracle/cd_const.rfv"));
-  s.integration.stop_time_s = 5400.0;
+  s.integration.stop_time_s = duration_s;
   return s;
 }
 
@@ -135,13 +135,14 @@ struct OracleHiddenCase {
   const char* flight;  // tests/fixtures/oracle/hidden/<flight>.csv
   const char* deck;
   const char* id;
+  double duration_s = 5400.0;
 };
 
 class OracleHiddenEffect : public ::testing::TestWithParam<OracleHiddenCase> {};
 
 TEST_P(OracleHiddenEffect, TrueEffectRanksFirstAndExplainsTheError) {
   const OracleHiddenCase& c = GetParam();
-  const Diagnosis d = diagnose(oracle_nominal(c.deck), oracle_flight(c.flight, sigma_m, 1985));
+  const Diagnosis d = diagnose(oracle_nominal(c.deck, c.duration_s), oracle_flight(c.flight, sigma_m, 1985));
   print_ranking(std::string("oracle ") + c.flight, d);
   expect_found(d, c.id, sigma_m);
 }
@@ -151,7 +152,10 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            OracleHiddenCase{"convection_gas_film", "night.fly", "convection.gas_film"},
                                            OracleHiddenCase{"film_ir", "night.fly", "film_ir"},
                                            OracleHiddenCase{"free_lift", "night.fly", "free_lift"},
-                                           OracleHiddenCase{"convection_film_air", "night.fly", "convection.film_air"}),
+                                           OracleHiddenCase{"convection_film_air", "night.fly", "convection.film_air"},
+                                           // The seed's AGAS = 1 at night over 3 h: the misfit is not
+                                           // monotone from off to on, and the fit from 0 stayed at 0 (QA).
+                                           OracleHiddenCase{"gas_ir", "night.fly", "gas_ir", 10800.0}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);
                          });
@@ -213,6 +217,17 @@ TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
   print_ranking("vertical wind, 5 h", d);
   expect_found(d, "vertical_air_motion", sigma_m);
   EXPECT_NEAR(d.effects.front().params[1].value, 1800.0, 5.0);
+  // A 40 min wave: over the whole record the float's offsets drowned it
+  // (fitted as 46 min, 87 m left); the ascent's residual alone finds it.
+  const Scenario slow = test::with_effect(
+      nominal, "vertical_air_motion", {{"amplitude_mps", 0.7}, {"period_s", 2400.0}, {"phase_rad", 0.5}});
+  DiagnosisOptions wind_only;
+  wind_only.only = {"vertical_air_motion"};
+  const Diagnosis e = diagnose(nominal, test::synthesize(slow, sigma_m, 3, 301, 18000.0), wind_only);
+  print_ranking("vertical wind of 40 min, 5 h", e);
+  ASSERT_FALSE(e.effects.empty());
+  EXPECT_LE(e.effects.front().rmse_after_m, 2.0 * sigma_m);
+  EXPECT_NEAR(e.effects.front().params[1].value, 2400.0, 10.0);
 }
 
 // Found by QA: over the whole flight (6.7 h) the solar factor's valley is so

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ struct EffectParameter {
 struct RecordResidual {
   const std::vector<double>& time_s;
   const std::vector<double>& altitude_error_m;  // model minus measured
+  // When the record reaches float (compare.hpp's find_float), if it does.
+  std::optional<double> measured_float_time_s = std::nullopt;
 };
 
 class Effect {

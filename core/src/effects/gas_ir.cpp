@@ -22,6 +22,12 @@ class GasIrEffect : public Effect {
     return {{"gas_ir_factor", "", s.model.heat.gas_absorption ? 1.0 : 0.0, 0.0, 20.0, 0.2,
              "multiplies Carlson's Q7-Q11 (0: no gas absorption)"}};
   }
+  // Off, the seed's own AGAS = 1, and either side: the misfit need not fall
+  // steadily from off to on (QA: an oracle night flight with AGAS = 1 gave
+  // 206 m at 0, 262 m at 0.3 and 10 m at 1, and the fit from 0 stayed there).
+  std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
+    return {{0.0}, {0.5}, {1.0}, {2.0}, {5.0}};
+  }
   void configure(const std::vector<double>& v, Scenario& s) const override {
     HeatTransferOptions& h = s.model.heat;
     if (!h.gas_absorption) {

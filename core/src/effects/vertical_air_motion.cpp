@@ -114,7 +114,21 @@ class VerticalAirMotionEffect : public Effect {
       for (double phase : {0.0, 0.5 * units::pi, units::pi, -0.5 * units::pi}) starts.push_back({0.3, period, phase});
     // The drift gives the phase only on the way up: at float, the balloon's
     // restoring force shifts it, so each period is tried at four phases.
-    for (const Wave& w : strongest_waves(r, 3))
+    std::vector<Wave> waves = strongest_waves(r, 3);
+    // And of the ascent alone: at float the balloon no longer drifts with its
+    // air, and over the whole record the float's offsets drown the ascent's
+    // wave (0.7 m/s of 40 min over 5 h was fitted as 46 min, 87 m left of
+    // 10 m of noise; the ascent's residual alone peaks at 39 min).
+    if (r.measured_float_time_s) {
+      std::size_t end = 0;
+      while (end < r.time_s.size() && r.time_s[end] <= *r.measured_float_time_s) ++end;
+      if (end + 8 < r.time_s.size()) {
+        const std::vector<double> t(r.time_s.begin(), r.time_s.begin() + static_cast<long>(end));
+        const std::vector<double> e(r.altitude_error_m.begin(), r.altitude_error_m.begin() + static_cast<long>(end));
+        for (const Wave& w : strongest_waves(RecordResidual{t, e}, 3)) waves.push_back(w);
+      }
+    }
+    for (const Wave& w : waves)
       for (int quarter = 0; quarter < 4; ++quarter)
         starts.push_back({std::max(w.amplitude_mps, 0.1), w.period_s,
                           std::remainder(w.phase_rad + 0.5 * units::pi * quarter, 2.0 * units::pi)});
