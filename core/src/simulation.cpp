@@ -67,6 +67,7 @@ namespace {
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr long max_steps = 2000000;     // a flight that needs more has stalled
 constexpr double ascent_window_start_s = 120.0;
+constexpr double ceiling_speed_mps = 1.0;  // a ceiling is reached at rest, within this
 // More events than this within event_storm_window_s of flight time: the
 // state hovers at a switch (a drag so steep that the speed is pinned at the
 // free band's edge, or held there by the switch itself), and the flight would
@@ -605,7 +606,9 @@ class FlightRun::Impl {
       }
       case TriggerId::ballast_end: return y[kSuspendedMass] - tr.param - 1e-9;
       case TriggerId::stop_altitude: return y[kAltitude] - tr.param;
-      case TriggerId::ceiling: return y[kVelocity];
+      // The balloon stops rising through its air (a vertical wind's pause in
+      // the ground speed is no ceiling: QA, "float at 7776 m after 1272 s").
+      case TriggerId::ceiling: return model_.relative_air_velocity_mps(t, y);
       case TriggerId::landed: return y[kAltitude] - tr.param;
       case TriggerId::control_base: {
         const PendingControl& pc = controls_[static_cast<std::size_t>(tr.id - static_cast<int>(TriggerId::control_base))];
@@ -649,10 +652,19 @@ class FlightRun::Impl {
       case TriggerId::landed:
         finish_with("landed", FlightEvent::Kind::landed, t, y);
         return true;
-      case TriggerId::ceiling:
-        // The first ascent tops out without filling the envelope.
-        set_float(t, y);
+      case TriggerId::ceiling: {
+        // The first ascent tops out without filling the envelope: it no longer
+        // rises through its air, it is at rest (within ceiling_speed_mps) and,
+        // with no drag, heavier than the air it displaces (dv/dt <= 0). A
+        // balloon only carried along by a strong updraft, its gas supercooled
+        // by the climb, is no ceiling (QA: 4.5 m/s over 30 min stalled it at
+        // 19 km, climbing at 4 m/s, and the summary called that float).
+        if (std::abs(y[kVelocity]) > ceiling_speed_mps) return false;
+        StateVector dy;
+        model_.derivatives(t, y, mode_, dy);
+        if (dy[kVelocity] <= 0.0) set_float(t, y);
         return false;
+      }
       case TriggerId::control_base: break;
     }
     PendingControl& pc = controls_[static_cast<std::size_t>(id - static_cast<int>(TriggerId::control_base))];

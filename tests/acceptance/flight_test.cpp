@@ -125,6 +125,33 @@ TEST(Integration, WithNoFreeBandTheFloatStillCrossesZeroVelocity) {
   EXPECT_LT(r.stats.accepted, 3000);
 }
 
+// Found by QA: a strong vertical wave (4.5 m/s over 30 min) carried the
+// balloon, its gas supercooled by the climb, at the air's speed at 19 km, and
+// the summary called the ground speed's pause float ("7776 m after 1272 s").
+// Float is where the envelope fills; a slack balloon's ceiling is still found.
+TEST(Integration, AStrongVerticalWindIsNoCeilingButASlackBalloonsTopIs) {
+  Scenario s = default_scenario();
+  s.model.effects.push_back({"vertical_air_motion", {{"amplitude_mps", 4.5}, {"period_s", 1800.0}, {"phase_rad", 0.0}}});
+  SimulationOptions o;
+  o.stop_time_s = 10800.0;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  const auto full = std::find_if(r.events.begin(), r.events.end(),
+                                 [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::full; });
+  ASSERT_NE(full, r.events.end());
+  ASSERT_TRUE(r.summary.time_to_float_s.has_value());
+  EXPECT_DOUBLE_EQ(*r.summary.time_to_float_s, full->time_s);
+  EXPECT_GT(*r.summary.float_altitude_m, 30000.0);
+
+  // The oracle's case (c') at night never fills, and floats where it tops out.
+  Scenario slack = read_fly_file(test::fixture_path("oracle/night.fly"));
+  apply_rfv_file(slack, test::fixture_path("oracle/cd_frv.rfv"));
+  slack.model.heat.gas_absorption = true;
+  const SimulationResult top = fly(slack, 10800.0);
+  EXPECT_FALSE(top.summary.envelope_full);
+  ASSERT_TRUE(top.summary.time_to_float_s.has_value());
+  EXPECT_NEAR(*top.summary.float_altitude_m, top.summary.max_altitude_m, 0.01 * top.summary.max_altitude_m);
+}
+
 TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   // Found by fuzzing the .RFV import (exponents up to 5 are allowed): drags
   // that pin the balloon at a fraction of a millimetre per second, relaxing
