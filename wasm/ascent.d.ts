@@ -184,6 +184,8 @@ export interface DragInversion {
 
 export interface DiagnoseOptions {
   noise_m?: number;
+  // The model's own accuracy, added to the noise in quadrature (default 5 m).
+  model_accuracy_m?: number;
   // Only these catalog ids (default: all).
   effects?: string[];
   // Try pairs when no single effect explains the residual (default true).
@@ -230,6 +232,10 @@ export interface ResidualCorrelation {
 export interface Diagnosis {
   metrics: ComparisonMetrics;
   noise_m: number;
+  // The model's own accuracy, and hypot(noise_m, model_accuracy_m): a residual
+  // within 1.2 times this needs no explaining, one within twice it is explained.
+  model_accuracy_m: number;
+  tolerance_m: number;
   effects: DiagnosedEffect[];
   // The best-ranked effect that is significant and explains the residual.
   explained_by: string | null;

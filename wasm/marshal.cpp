@@ -264,14 +264,21 @@ val diagnose(const val& scenario_value, const val& measured_value, const val& op
     const Scenario scenario = scenario_argument(scenario_value);
     const MeasuredFlight measured = measured_argument(measured_value, scenario);
     const json options = object_argument(options_value, "options");
-    only_known(options, {"noise_m", "effects", "try_pairs"});
+    only_known(options, {"noise_m", "model_accuracy_m", "effects", "try_pairs"});
     DiagnosisOptions o;
     o.comparison.noise_m = noise_option(options);
+    if (options.contains("model_accuracy_m")) {
+      const json& a = options["model_accuracy_m"];
+      if (!a.is_number() || !(a.get<double>() >= 0.0 && a.get<double>() <= 1000.0))
+        throw InputError("options.model_accuracy_m", "must be a number of metres from 0 to 1000");
+      o.model_accuracy_m = a.get<double>();
+    }
     if (options.contains("effects")) {
-      if (!options["effects"].is_array()) throw InputError("options.effects", "must be an array of effect ids");
+      if (!options["effects"].is_array() || options["effects"].empty())
+        throw InputError("options.effects", "must be an array of one or more effect ids (leave it out for the whole catalog)");
       for (const auto& id : options["effects"]) {
         if (!id.is_string()) throw InputError("options.effects", "must be an array of effect ids");
-        o.only.push_back(id.get<std::string>());
+        o.only.push_back(find_effect(id.get<std::string>(), "options.effects").id());
       }
     }
     if (options.contains("try_pairs")) {

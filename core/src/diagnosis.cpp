@@ -232,9 +232,11 @@ class Diagnoser {
         // The best fit flew once already; if not now, the first estimate stands.
       }
     }
+    out.model_accuracy_m = o_.model_accuracy_m;
+    out.tolerance_m = std::hypot(out.noise_m, o_.model_accuracy_m);
     const bool anything_to_explain =
-        out.baseline.metrics.rmse_altitude_m > o_.unexplained_noise_factor * std::max(out.noise_m, 1e-9);
-    const double explained_at = o_.explained_noise_factor * out.noise_m;
+        out.baseline.metrics.rmse_altitude_m > o_.unexplained_noise_factor * std::max(out.tolerance_m, 1e-9);
+    const double explained_at = o_.explained_noise_factor * out.tolerance_m;
     const bool single_explains = !out.effects.empty() && out.effects.front().rmse_after_m <= explained_at;
     if (o_.try_pairs && anything_to_explain && !single_explains && out.effects.size() >= 2) {
       // Pairs: the best single effect with every other one (forward selection,
@@ -342,9 +344,10 @@ class Diagnoser {
     const Comparison& base = d.baseline;
     std::string why = "Before any effect the model misses the measured altitudes by " +
                       fixed(base.metrics.rmse_altitude_m, 1) + " m rms (noise " + fixed(d.noise_m, 1) +
-                      " m); its ascent rate is off by " + fixed(base.metrics.rmse_ascent_rate_mps, 2) + " m/s rms. ";
-    if (base.metrics.rmse_altitude_m <= o_.unexplained_noise_factor * d.noise_m) {
-      why += "That is within the measurement noise: nothing needs explaining.";
+                      " m" + (d.model_accuracy_m > 0.0 ? ", the model's own accuracy " + fixed(d.model_accuracy_m, 1) + " m" : "") +
+                      "); its ascent rate is off by " + fixed(base.metrics.rmse_ascent_rate_mps, 2) + " m/s rms. ";
+    if (base.metrics.rmse_altitude_m <= o_.unexplained_noise_factor * d.tolerance_m) {
+      why += "That is within " + tolerance_words() + ": nothing needs explaining.";
     } else if (!sorted.empty() && std::abs(sorted.front().r) >= 0.3) {
       why += "During the ascent " + sorted.front().words + ".";
       if (sorted.size() > 1 && std::abs(sorted[1].r) >= 0.3) why += " Also, " + sorted[1].words + ".";
@@ -353,7 +356,7 @@ class Diagnoser {
     }
     // The correlations are hints, confounded along one ascent (time, sun and
     // bubble size all grow together); the fits decide between them.
-    if (base.metrics.rmse_altitude_m > o_.unexplained_noise_factor * d.noise_m && !d.effects.empty()) {
+    if (base.metrics.rmse_altitude_m > o_.unexplained_noise_factor * d.tolerance_m && !d.effects.empty()) {
       const EffectDiagnosis& best = d.effects.front();
       if (d.explained_by && !d.also_explained_by.empty())
         why += " Fitting every effect: " + best.title + " (" + best.id + ") explains the residual, " +
@@ -376,6 +379,11 @@ class Diagnoser {
     d.why = why;
   }
 
+  // What a residual is measured against: the noise, with the model's own accuracy.
+  std::string tolerance_words() const {
+    return o_.model_accuracy_m > 0.0 ? "the noise and the model's accuracy" : "the noise";
+  }
+
   std::string reason_for(const EffectDiagnosis& e, const Diagnosis& d) const {
     std::string params;
     for (const FittedParameter& p : e.params)
@@ -384,14 +392,14 @@ class Diagnoser {
                 (p.unit.empty() ? "" : " " + p.unit);
     std::string verdict;
     if (e.significant && e.explains_residual && d.explained_by == e.id && !d.also_explained_by.empty())
-      verdict = "It explains the residual, within " + fixed(o_.explained_noise_factor, 0) + "x the noise, but " +
+      verdict = "It explains the residual, within " + fixed(o_.explained_noise_factor, 0) + "x " + tolerance_words() + ", but " +
                 std::to_string(d.also_explained_by.size()) + " other" +
                 (d.also_explained_by.size() == 1 ? " explains" : "s explain") + " it about as well.";
     else if (e.significant && e.explains_residual)
       verdict = "It explains the residual: what remains is within " + fixed(o_.explained_noise_factor, 0) +
-                "x the noise.";
+                "x " + tolerance_words() + ".";
     else if (e.significant)
-      verdict = "It helps, but the residual stays above the noise: something else is missing too.";
+      verdict = "It helps, but the residual stays above " + tolerance_words() + ": something else is missing too.";
     else if (e.bic_delta >= -o_.significance_bic)
       verdict = "The improvement does not earn its parameters (BIC change " + fixed(e.bic_delta, 1) + ").";
     else

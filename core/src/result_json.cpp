@@ -163,6 +163,8 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
     correlations.push_back({{"variable", c.variable}, {"r", c.r}, {"words", c.words}});
   return {{"metrics", metrics_to_json(d.baseline.metrics)},
           {"noise_m", d.noise_m},
+          {"model_accuracy_m", d.model_accuracy_m},
+          {"tolerance_m", d.tolerance_m},
           {"effects", effects},
           {"explained_by", d.explained_by ? ordered_json(*d.explained_by) : ordered_json(nullptr)},
           {"also_explained_by", d.also_explained_by},

@@ -173,6 +173,22 @@ TEST(HiddenEffect, NoEffectIsClaimedWhenNothingIsHidden) {
     EXPECT_FALSE(d->explained_by.has_value());
     for (const EffectDiagnosis& e : d->effects) EXPECT_FALSE(e.significant) << e.id;
   }
+  // The oracle's whole case (a), 3 h every 10 s, under 5 m of noise: the two
+  // models differ by 5.6 m rms, within the model's own accuracy, and a 5 %
+  // change of the solar heating on a night flight was claimed (QA).
+  {
+    const auto rows = test::read_csv(test::fixture_path("oracle/a_night_constcd.ref.csv"));
+    std::vector<double> t, z;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      t.push_back(std::stod(rows[i][0]));
+      z.push_back(std::stod(rows[i][1]));
+    }
+    const Diagnosis precise = diagnose(oracle_nominal("night.fly", 10800.0), test::measured_from(t, z, 5.0, 5));
+    print_ranking("null (oracle case a, 3 h, 5 m of noise every 10 s)", precise);
+    EXPECT_FALSE(precise.explained_by.has_value());
+    for (const EffectDiagnosis& e : precise.effects) EXPECT_FALSE(e.significant) << e.id;
+    EXPECT_NEAR(precise.tolerance_m, std::hypot(precise.noise_m, 5.0), 1e-9);
+  }
   // What Add applies is what the row reports (found by QA: a fit that did not
   // improve reported the nominal rmse with its starting point, 10.0 m, and
   // applying that start gave 17.6 m). A fit that does not improve is no change.

@@ -150,6 +150,15 @@ describe('ascent.d.ts: model against measurement', () => {
     }
     for (const c of d.correlations) expectShape(c, 'ResidualCorrelation');
     expect(d.effects[0].id).toBe('drag.froude');
+    expect(d.model_accuracy_m).toBe(5);
+    expect(d.tolerance_m).toBeCloseTo(Math.hypot(d.noise_m, 5), 9);
+    // An empty or unknown list of effects is refused, not read as the whole catalog.
+    for (const effects of [[], ['no.such']])
+      expect(ascent.diagnose(scenario, measured, { effects })).toMatchObject({ ok: false, error: { where: 'options.effects' } });
+    expect(ascent.diagnose(scenario, measured, { effects: ['free_lift'], model_accuracy_m: -1 })).toMatchObject({
+      ok: false,
+      error: { where: 'options.model_accuracy_m' },
+    });
     const applied = ascent.applyEffect(scenario, d.effects[0]);
     expect(applied.ok).toBe(true);
     expect(applied.scenario.model.effects.map((e) => e.id)).toEqual(['drag.froude']);

@@ -19,8 +19,14 @@ namespace ascent {
 struct DiagnosisOptions {
   ComparisonOptions comparison;
   double significance_bic = 10.0;       // an effect must lower BIC by more than this ("very strong")
-  double unexplained_noise_factor = 1.2;// nothing to explain when the baseline rmse is within this * noise
-  double explained_noise_factor = 2.0;  // an effect explains the residual when rmse_after <= this * noise
+  double unexplained_noise_factor = 1.2;// nothing to explain when the baseline rmse is within this * tolerance
+  double explained_noise_factor = 2.0;  // an effect explains the residual when rmse_after <= this * tolerance
+  // The model's own accuracy: what it leaves of a flight it describes
+  // exactly, added to the noise in quadrature to give the tolerance. It
+  // reproduces the seed's FROUDE to about 5 m rms (oracle case a, 3 h), and
+  // below that a few percent of solar heating "explained" a night flight
+  // with nothing hidden (QA: 7.5 m against 5 m of noise every 10 s).
+  double model_accuracy_m = 5.0;
   double ambiguity_bic = 10.0;          // others that explain it with a BIC within this of the best's are as good
   bool try_pairs = true;
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
@@ -66,6 +72,8 @@ struct ResidualCorrelation {
 struct Diagnosis {
   Comparison baseline;
   double noise_m = 0.0;
+  double model_accuracy_m = 5.0;         // DiagnosisOptions::model_accuracy_m
+  double tolerance_m = 0.0;              // hypot(noise_m, model_accuracy_m): what the model may leave
   std::vector<EffectDiagnosis> effects;  // ranked, best (lowest bic_delta) first
   std::vector<ResidualCorrelation> correlations;
   std::string why;                       // the strongest correlations, in words
