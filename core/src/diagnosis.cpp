@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <limits>
 
@@ -248,6 +249,8 @@ class Diagnoser {
       for (std::size_t a = 1; a < m; ++a)
         for (std::size_t b = a + 1; b < m; ++b) combos.push_back({a, b});
       std::vector<EffectDiagnosis> pairs;
+      std::map<std::string, std::vector<double>> better_singles;  // values a pair found for one member alone
+      std::map<std::string, double> better_rss;
       for (const auto& [a, b] : combos) {
         const Effect& ea = find_effect(out.effects[a].id, "");
         const Effect& eb = find_effect(out.effects[b].id, "");
@@ -257,13 +260,60 @@ class Diagnoser {
         // The second effect starts from nominal: its single fit absorbed the first one's error.
         for (const EffectParameter& p : eb.parameters(nominal_)) start.push_back(p.nominal);
         EffectDiagnosis d = fit(c, start, rss_before, n);
-        // A pair with a member left at nominal is the other member's single
-        // fit again (QA: its row repeated it, with an Add that added one).
-        if (std::all_of(d.applied.begin(), d.applied.end(),
-                        [&](const AppliedEffect& e) { return changes_model(e, nominal_); }))
-          pairs.push_back(std::move(d));
+        // Each member must earn its place: a pair whose one member alone, at
+        // the pair's values, does as well (BIC within significance_bic) is
+        // that member's single fit at a better point, not a pair (QA: on a
+        // sparse record, 600 s, twice the solar heating stalled at 2.05, 351 m
+        // left, and "solar + a fractional-volume exponent of 0.0001" explained
+        // it; a member left at nominal repeated the other's single fit).
+        const double rss_pair = d.rmse_after_m * d.rmse_after_m * static_cast<double>(n);
+        const double bic_pair = bayesian_information_criterion(rss_pair, n, c.params.size());
+        bool earns = true;
+        for (std::size_t k = 0; k < 2; ++k) {
+          const Effect& member = k == 0 ? ea : eb;
+          const Candidate alone = candidate_of({&member}, nominal_);
+          std::vector<double> x;
+          for (const EffectParameter& q : alone.params) x.push_back(d.applied[k].params.at(q.name));
+          double rss_alone = rss_pair;
+          std::vector<double> r;
+          if (changes_model(d.applied[1 - k], nominal_))
+            rss_alone = residuals(alone, x, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
+          if (bayesian_information_criterion(rss_alone, n, alone.params.size()) > bic_pair + o_.significance_bic)
+            continue;
+          earns = false;
+          const auto single = std::find_if(out.effects.begin(), out.effects.end(),
+                                           [&](const EffectDiagnosis& e) { return e.id == member.id(); });
+          const double rss_single = single->rmse_after_m * single->rmse_after_m * static_cast<double>(n);
+          const auto known = better_rss.find(member.id());
+          if (rss_alone < rss_single && (known == better_rss.end() || rss_alone < known->second)) {
+            better_rss[member.id()] = rss_alone;
+            better_singles[member.id()] = x;
+          }
+        }
+        if (earns) pairs.push_back(std::move(d));
       }
-      for (auto& p : pairs) out.effects.push_back(std::move(p));
+      // The single fits again from the better points the pairs found.
+      for (const auto& better : better_singles) {
+        const std::string& id = better.first;
+        const std::vector<double>& x = better.second;
+        const Effect& e = find_effect(id, "");
+        EffectDiagnosis refit = fit(candidate_of({&e}, nominal_), x, rss_before, n);
+        auto single = std::find_if(out.effects.begin(), out.effects.end(),
+                                   [&](const EffectDiagnosis& d) { return d.id == id; });
+        if (refit.rmse_after_m < single->rmse_after_m) {
+          refit.simulations += single->simulations;
+          *single = std::move(refit);
+        }
+      }
+      // And a pair must beat each member's own best single fit by as much.
+      for (auto& p : pairs) {
+        const bool beats_singles = std::all_of(p.members.begin(), p.members.end(), [&](const std::string& id) {
+          const auto single = std::find_if(out.effects.begin(), out.effects.end(),
+                                           [&](const EffectDiagnosis& e) { return e.id == id; });
+          return p.bic_delta < single->bic_delta - o_.significance_bic;
+        });
+        if (beats_singles) out.effects.push_back(std::move(p));
+      }
       rank(out.effects);
     }
     for (EffectDiagnosis& d : out.effects) {

@@ -259,6 +259,23 @@ TEST(HiddenEffect, ASolarFactorIsFoundOnTheWholeFlight) {
   expect_found(d, "solar_absorption", sigma_m);
 }
 
+// Found by QA: on a sparse record (every 600 s, 4.5 h to the night descent)
+// twice the solar heating stalled at 2.05 in its jagged valley, 351 m left,
+// and pairs with a second member near nominal (a fractional-volume exponent
+// of 0.0001) "explained" it. A pair whose member alone does as well is that
+// member's single fit at a better point, and the single fit goes on from it.
+TEST(HiddenEffect, ASparseRecordsSolarFactorIsNotExplainedByAPairWithANearNominalMember) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 16200.0;
+  const Scenario truth = test::with_effect(nominal, "solar_absorption", {{"solar_factor", 2.0}});
+  for (std::uint32_t seed : {5u}) {
+    const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, seed, 28, 16200.0));
+    print_ranking("solar factor 2, every 600 s, seed " + std::to_string(seed), d);
+    expect_found(d, "solar_absorption", sigma_m);
+    EXPECT_NEAR(d.effects.front().params[0].value, 2.0, 0.01);
+  }
+}
+
 // Found by QA: --apply of a pair with one member at its nominal values wrote
 // that member into model.effects ({"id":"gas_leak","leak_fraction_per_hour":0}).
 TEST(HiddenEffect, APairMemberThatChangesNothingIsNotApplied) {
