@@ -63,8 +63,17 @@ std::optional<FloatPoint> find_float(const std::vector<double>& t, const std::ve
     // climbing, or a latex balloon's burst, has no float (their top was once
     // taken for one, with a float error against the model's).
     if (t.back() < t[i] + float_hold_s) return std::nullopt;
+    // Through the first sample at or after the hold's end, and by three
+    // samples at least: on a sparse record none may fall inside the hold (QA:
+    // a latex burst sampled every 700 s "floated" at its top, two samples in
+    // the band, 7 km above the model's float).
     bool held = true;
-    for (std::size_t j = i; j < t.size() && t[j] <= t[i] + float_hold_s && held; ++j) held = z[j] >= band_floor;
+    std::size_t in_band = 0;
+    for (std::size_t j = i; j < t.size() && held; ++j) {
+      held = z[j] >= band_floor;
+      in_band += held ? 1 : 0;
+      if (t[j] >= t[i] + float_hold_s && in_band >= 3) break;
+    }
     if (!held) continue;
     std::vector<double> after;
     for (std::size_t j = i; j < t.size() && t[j] <= t[i] + 1800.0; ++j) after.push_back(z[j]);

@@ -604,6 +604,16 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   ASSERT_TRUE(f.has_value());
   EXPECT_NEAR(f->time_s, 1800.0, 60.0);
   EXPECT_NEAR(f->altitude_m, 8460.0, 50.0);
+  // A sparse record (every 700 s) of a climb that tops out and falls: two
+  // samples in the band, 700 s apart, are no float (QA: EOSS-322 every 700th
+  // row "floated" 7 km above the model). Every 700 s through a float, one is.
+  const std::vector<double> ts = {0, 700, 1400, 2100, 2800, 3500, 4200, 4900, 5600, 6300, 7000};
+  const std::vector<double> burst = {1600, 5000, 9800, 14700, 18700, 21800, 24200, 25240, 25340, 13400, 7700};
+  EXPECT_FALSE(find_float(ts, burst).has_value());
+  const std::vector<double> floating = {1600, 5000, 9800, 14700, 18700, 21800, 24900, 25240, 25340, 25300, 25320};
+  const auto sparse = find_float(ts, floating);
+  ASSERT_TRUE(sparse.has_value());
+  EXPECT_EQ(sparse->time_s, 4200.0);  // 24,900 m is within 2 % of the climb
   // Through the comparison: the record's metrics leave the float errors out.
   MeasuredFlight m;
   m.source = "test";
