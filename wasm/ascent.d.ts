@@ -125,6 +125,8 @@ export interface Comparison {
   exceedances: Exceedance[];
   measured_float: { time_s: number; altitude_m: number } | null;
   model_float: { time_s: number; altitude_m: number } | null;
+  // What the comparison cannot do with the record (a burst or cut-down: no float, the fall a phase "descent").
+  notes: string[];
   // At the measurement times; errors are model - measured.
   series: {
     time_s: number[];

@@ -296,6 +296,7 @@ int compare_command(const Arguments& a) {
   for (const ExceedanceSpan& e : c.exceedances)
     std::printf("  error above %.0f m from %.0f s to %.0f s (max %.1f m)\n", 3.0 * c.noise_m, e.start_s, e.end_s,
                 e.max_abs_error_m);
+  for (const std::string& note : c.notes) std::printf("  note: %s\n", note.c_str());
   return 0;
 }
 

@@ -152,6 +152,23 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
     mt.float_altitude_error_m = c.model_float->altitude_m - c.measured_float->altitude_m;
     mt.time_to_float_error_s = c.model_float->time_s - c.measured_float->time_s;
   }
+  // A record that tops out and falls by a tenth of its climb without a float:
+  // a latex balloon's burst or a cut-down, which a zero-pressure model does
+  // not fly (QA: EOSS-322's parachute descent counted as "ascent").
+  if (!c.measured_float && n >= 3) {
+    const auto top = std::max_element(c.measured_altitude_m.begin(), c.measured_altitude_m.end());
+    const std::size_t k_top = static_cast<std::size_t>(top - c.measured_altitude_m.begin());
+    const double climb = *top - c.measured_altitude_m.front();
+    const double lowest_after = *std::min_element(top, c.measured_altitude_m.end());
+    if (climb >= 1000.0 && *top - lowest_after > 0.1 * climb) {
+      c.measured_descent_from_s = c.time_s[k_top];
+      c.notes.push_back("the record tops out at " + format_number(std::round(*top)) + " m after " +
+                        format_number(std::round(c.time_s[k_top])) + " s and falls " +
+                        format_number(std::round(*top - lowest_after)) +
+                        " m without floating: a burst or a cut-down, which the model does not fly; its " +
+                        std::to_string(n - 1 - k_top) + " points after the top are the phase \"descent\"");
+    }
+  }
   const auto temperature_rmse = [&](const std::vector<double>& measured, Channel channel) -> std::optional<double> {
     if (measured.empty()) return std::nullopt;
     const std::vector<double> model_t = padded(tr.column(channel), n);
@@ -175,7 +192,11 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
     return "0.6-1";
   };
   const std::vector<std::pair<std::string, std::function<std::string(std::size_t)>>> groupings = {
-      {"phase", [&](std::size_t k) { return std::string(c.time_s[k] < float_time ? "ascent" : "float"); }},
+      {"phase",
+       [&](std::size_t k) {
+         if (c.measured_descent_from_s) return std::string(c.time_s[k] <= *c.measured_descent_from_s ? "ascent" : "descent");
+         return std::string(c.time_s[k] < float_time ? "ascent" : "float");
+       }},
       {"tropopause",
        [&](std::size_t k) { return std::string(c.measured_altitude_m[k] < tropopause ? "below_tropopause" : "above_tropopause"); }},
       {"daylight", [&](std::size_t k) { return std::string(c.solar_elevation_deg[k] > 0.0 ? "day" : "night"); }},

@@ -396,6 +396,7 @@ class Diagnoser {
                       fixed(base.metrics.rmse_altitude_m, 1) + " m rms (noise " + fixed(d.noise_m, 1) +
                       " m" + (d.model_accuracy_m > 0.0 ? ", the model's own accuracy " + fixed(d.model_accuracy_m, 1) + " m" : "") +
                       "); its ascent rate is off by " + fixed(base.metrics.rmse_ascent_rate_mps, 2) + " m/s rms. ";
+    for (const std::string& note : base.notes) why += "Note: " + note + ". ";
     if (base.metrics.rmse_altitude_m <= o_.unexplained_noise_factor * d.tolerance_m) {
       why += "That is within " + tolerance_words() + ": nothing needs explaining.";
     } else if (!sorted.empty() && std::abs(sorted.front().r) >= 0.3) {

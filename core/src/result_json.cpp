@@ -80,7 +80,8 @@ ordered_json comparison_to_json(const Comparison& c, bool with_series) {
                     {"segments", segments},
                     {"exceedances", spans},
                     {"measured_float", float_to_json(c.measured_float)},
-                    {"model_float", float_to_json(c.model_float)}};
+                    {"model_float", float_to_json(c.model_float)},
+                    {"notes", c.notes}};
   if (with_series)
     j["series"] = {{"time_s", c.time_s},
                    {"measured_altitude_m", c.measured_altitude_m},

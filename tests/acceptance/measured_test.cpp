@@ -621,6 +621,19 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   const Comparison c = compare_flight(FlightModel(default_scenario()), m);
   EXPECT_FALSE(c.metrics.float_altitude_error_m.has_value());
   EXPECT_FALSE(c.metrics.time_to_float_error_s.has_value());
+  EXPECT_TRUE(c.notes.empty());
+  // A burst and its fall: said so, and the fall is its own phase, not
+  // "ascent" (QA: EOSS-322's parachute descent counted in the ascent).
+  for (int i = 1; i <= 80; ++i) m.time_s.push_back(1800.0 + 10.0 * i), m.altitude_m.push_back(8460.0 - 80.0 * i);
+  const Comparison fell = compare_flight(FlightModel(default_scenario()), m);
+  ASSERT_EQ(fell.notes.size(), 1u);
+  EXPECT_NE(fell.notes[0].find("tops out at 8460 m after 1800 s and falls 6400 m without floating"), std::string::npos)
+      << fell.notes[0];
+  const auto descent = std::find_if(fell.segments.begin(), fell.segments.end(), [](const SegmentStats& g) {
+    return g.kind == "phase" && g.name == "descent";
+  });
+  ASSERT_NE(descent, fell.segments.end());
+  EXPECT_EQ(descent->points, 80u);
 }
 
 TEST(DragInversion, ReproducesFindcdOnTheVariableDragCase) {

@@ -42,7 +42,7 @@ std::optional<FloatPoint> find_float(const std::vector<double>& time_s, const st
 
 struct SegmentStats {
   std::string kind;   // "tropopause", "daylight", "envelope", "fractional_volume", "phase"
-  std::string name;   // e.g. "above_tropopause", "night", "full", "0.1-0.3", "float"
+  std::string name;   // e.g. "above_tropopause", "night", "full", "0.1-0.3"; phase "ascent", "float" or "descent"
   std::size_t points = 0;
   double rmse_altitude_m = 0.0;
   double mean_altitude_error_m = 0.0;
@@ -65,6 +65,10 @@ struct Comparison {
   std::vector<ExceedanceSpan> exceedances;
   std::optional<FloatPoint> measured_float;
   std::optional<FloatPoint> model_float;
+  // A record without a float that falls after its top (a burst or a
+  // cut-down): the top's time; the phase segment "descent" follows it.
+  std::optional<double> measured_descent_from_s;
+  std::vector<std::string> notes;  // what the comparison cannot do with the record, in words
   // At each measurement time inside the simulated flight.
   std::vector<double> time_s, measured_altitude_m, model_altitude_m, altitude_error_m;
   std::vector<double> measured_rate_mps, model_rate_mps, rate_error_mps;
