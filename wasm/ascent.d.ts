@@ -62,11 +62,14 @@ export interface MeasuredOptions {
 
 export interface MeasuredParse {
   measured: MeasuredFlight;
-  // "line N: ..." for the rows that were skipped or merged, the first 50.
+  // "line N: ..." for the rows that were skipped or merged and the cells skipped, the first 50.
   warnings: string[];
   // How many rows were skipped (bad values) and merged (a repeated time), all of them.
   skipped_rows: number;
   merged_rows: number;
+  // How many optional readings (gas_temperature_K, film_temperature_K, ascent_rate_mps,
+  // pressure_Pa) were skipped, not a number or out of range, their rows kept.
+  skipped_cells: number;
   // How the times were placed: the release found on the ground, the clock
   // counted from launch.time_utc, a ground far from the launch site's.
   notes: string[];

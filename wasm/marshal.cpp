@@ -356,6 +356,7 @@ val parse_measured(const val& csv_text, const val& scenario_value, const val& op
                            {"warnings", report.warnings},
                            {"skipped_rows", report.skipped_rows},
                            {"merged_rows", report.merged_rows},
+                           {"skipped_cells", report.skipped_cells},
                            {"notes", report.notes},
                            {"release_utc", report.release_utc ? ordered_json(*report.release_utc) : ordered_json(nullptr)},
                            {"launch_offset_s", report.launch_offset_s},

@@ -27,6 +27,7 @@
 #include "ascent/result_json.hpp"
 #include "ascent/scenario_json.hpp"
 #include "ascent/simulation.hpp"
+#include "ascent/text_file.hpp"
 
 namespace {
 
@@ -144,6 +145,20 @@ std::string read_all(std::istream& in) {
   return s.str();
 }
 
+// The scenario FILE as its messages name it.
+std::string scenario_name(const Arguments& a) { return a.positional[0] == "-" ? "stdin" : a.positional[0]; }
+
+// Runs body; an error about a scenario field ("controls[0].mass_kg") is
+// named at the file the scenario came from, as the reader names its own.
+template <class Body>
+void in_scenario_file(const std::string& name, Body&& body) {
+  try {
+    body();
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
+  }
+}
+
 Scenario load(const Arguments& a) {
   if (a.positional.empty()) throw InputError("FILE", "is missing (a scenario .json or a .FLY deck)");
   const std::string& path = a.positional[0];
@@ -152,25 +167,29 @@ Scenario load(const Arguments& a) {
   if (auto it = a.options.find("--cmv"); it != a.options.end()) apply_cmv_file(s, it->second);
   if (auto it = a.options.find("--rfv"); it != a.options.end()) apply_rfv_file(s, it->second);
   if (auto it = a.options.find("--agas"); it != a.options.end()) {
-    if (it->second != "0" && it->second != "1") throw InputError("--agas", "must be 0 or 1 (got " + it->second + ")");
+    if (it->second != "0" && it->second != "1") throw InputError("--agas", "must be 0 or 1 (got " + quoted(it->second) + ")");
     s.model.heat.gas_absorption = it->second == "1";
   }
-  // The model's own checks (ranges, the sounding, the optics), with the file
-  // they came from: a deck's values are named by their scenario fields, in SI.
-  try {
+  // The model's own checks (ranges, the sounding, the optics) and a run's
+  // (the controls, the integration), with the file they came from: a deck's
+  // values are named by their scenario fields, in SI.
+  in_scenario_file(scenario_name(a), [&] {
     const FlightModel checked(s);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
-  }
+    SimulationOptions run;
+    run.sample_interval_s = s.integration.output_interval_s;
+    run.record = false;  // the output grid is checked by simulate, with --until
+    check_run(s, run);
+  });
   return s;
 }
 
+// Numeric flags are decimal numbers, as the CSV reader's cells: strtod
+// alone took --until 0x10 as 16 s.
 double seconds_option(const Arguments& a, const std::string& name) {
   const std::string& text = a.options.at(name);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(v > 0.0) || !std::isfinite(v))
-    throw InputError(name, "must be a positive number of seconds (got \"" + text + "\")");
+  double v = 0.0;
+  if (!parse_decimal(text, v) || !(v > 0.0))
+    throw InputError(name, "must be a positive number of seconds, in decimal (got " + quoted(text) + ")");
   return v;
 }
 
@@ -217,6 +236,7 @@ int simulate_command(const Arguments& a) {
   SimulationOptions o;
   o.sample_interval_s = s.integration.output_interval_s;
   if (a.options.count("--until")) o.stop_time_s = until_option(a);
+  in_scenario_file(scenario_name(a), [&] { check_run(s, o); });  // the output grid over this stop time
   const SimulationResult r = simulate(model, o);
   if (auto it = a.options.find("--out"); it != a.options.end()) {
     write_text(it->second, r.trajectory.csv());
@@ -232,7 +252,7 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
     MeasuredReadOptions o = read_options_for(s, atmosphere);
     if (auto u = a.options.find("--altitude-unit"); u != a.options.end()) {
       if (u->second != "m" && u->second != "ft")
-        throw InputError("--altitude-unit", "must be m or ft (got \"" + u->second + "\")");
+        throw InputError("--altitude-unit", "must be m or ft (got " + quoted(u->second) + ")");
       o.altitude_unit = u->second;
     }
     if (auto c = a.options.find("--altitude-column"); c != a.options.end()) o.altitude_column = c->second;
@@ -240,9 +260,12 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
         it->second == "-" ? read_measured_csv(read_all(std::cin), "stdin", o) : read_measured_csv_file(it->second, o);
     const std::string shown = it->second == "-" ? "stdin" : it->second;  // as its errors name it
     for (const std::string& w : report.warnings) std::cerr << "ascent: " << shown << ": " << w << '\n';
-    if (const int unlisted = report.skipped_rows + report.merged_rows - static_cast<int>(report.warnings.size()); unlisted > 0)
-      std::cerr << "ascent: " << shown << ": " << unlisted << " more rows skipped or merged, not listed ("
-                << report.skipped_rows << " skipped, " << report.merged_rows << " merged in all)\n";
+    if (const int unlisted = report.skipped_rows + report.merged_rows + report.skipped_cells -
+                             static_cast<int>(report.warnings.size());
+        unlisted > 0)
+      std::cerr << "ascent: " << shown << ": " << unlisted << " more rows or cells skipped or merged, not listed ("
+                << report.skipped_rows << " rows skipped, " << report.merged_rows << " merged, "
+                << report.skipped_cells << " cells skipped in all)\n";
     for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
     return report.flight;
   }
@@ -258,19 +281,18 @@ unsigned seed_option(const std::string& text) {
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
   if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE ||
       v > std::numeric_limits<unsigned>::max())
-    throw InputError("--seed", "must be a whole number from 0 to 4294967295 (got \"" + text + "\")");
+    throw InputError("--seed", "must be a whole number from 0 to 4294967295, in decimal (got " + quoted(text) + ")");
   return static_cast<unsigned>(v);
 }
 
 std::optional<double> noise_option(const Arguments& a) {
   if (!a.options.count("--noise")) return std::nullopt;
   const std::string& text = a.options.at("--noise");
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
+  double v = 0.0;
   // Up to 10 km: a noisier altitude record says nothing (1e300 wrote
   // 300-digit altitudes that no reader takes).
-  if (end == text.c_str() || *end != '\0' || !(v > 0.0) || !(v <= 10000.0))
-    throw InputError("--noise", "must be a number of metres above 0 and at most 10000 (got \"" + text + "\")");
+  if (!parse_decimal(text, v) || !(v > 0.0) || !(v <= 10000.0))
+    throw InputError("--noise", "must be a number of metres above 0 and at most 10000, in decimal (got " + quoted(text) + ")");
   return v;
 }
 
@@ -330,11 +352,23 @@ int invert_drag_command(const Arguments& a) {
   return 0;
 }
 
-std::vector<std::string> split_ids(const std::string& text) {
+// --effects ID,ID: known ids, none empty ("" and ",," once fitted the whole catalog).
+std::vector<std::string> effect_ids_option(const std::string& text) {
   std::vector<std::string> ids;
   std::stringstream in(text);
   std::string id;
-  while (std::getline(in, id, ',')) if (!id.empty()) ids.push_back(id);
+  bool empty = text.empty() || text.back() == ',';
+  while (std::getline(in, id, ',')) {
+    if (id.empty()) empty = true;
+    else ids.push_back(id);
+  }
+  if (empty) {
+    std::string known;
+    for (const auto& e : effect_catalog()) known += (known.empty() ? "" : ", ") + e->id();
+    throw InputError("--effects", "must list effect ids separated by commas, none of them empty (got " + quoted(text) +
+                                      "; known: " + known + "; `ascent effects` describes them)");
+  }
+  for (const std::string& i : ids) find_effect(i, "--effects");
   return ids;
 }
 
@@ -343,7 +377,7 @@ int diagnose_command(const Arguments& a) {
   const MeasuredFlight m = measured_flight(a, s);
   DiagnosisOptions o;
   o.comparison.noise_m = noise_option(a);
-  if (a.options.count("--effects")) o.only = split_ids(a.options.at("--effects"));
+  if (a.options.count("--effects")) o.only = effect_ids_option(a.options.at("--effects"));
   if (a.options.count("--apply") && !a.options.count("--out"))
     throw InputError("--apply", "needs --out scenario.json: where to write the scenario with the effect added");
   const Diagnosis d = diagnose(s, m, o);
@@ -353,7 +387,7 @@ int diagnose_command(const Arguments& a) {
     if (found == d.effects.end()) {
       std::string ids;
       for (const EffectDiagnosis& e : d.effects) ids += (ids.empty() ? "" : ", ") + e.id;
-      throw InputError("--apply", "\"" + it->second + "\" was not diagnosed (diagnosed: " + ids + ")");
+      throw InputError("--apply", quoted(it->second) + " was not diagnosed (diagnosed: " + ids + ")");
     }
     Scenario updated = apply_diagnosed_effect(s, *found);
     if (updated.model.effects.size() == s.model.effects.size())
@@ -382,16 +416,16 @@ AppliedEffect parse_effect(const std::string& text) {
   find_effect(e.id, "--effect");
   // An effect at its nominal values changes nothing: a forgotten value must not pass as one.
   if (colon == std::string::npos || colon + 1 == text.size())
-    throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE] (got \"" + text +
-                                     "\": without a value the effect would change nothing)");
+    throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE] (got " + quoted(text) +
+                                     ": without a value the effect would change nothing)");
   std::stringstream params(text.substr(colon + 1));
   std::string item;
   while (std::getline(params, item, ',')) {
     const std::size_t eq = item.find('=');
-    char* end = nullptr;
-    const double v = eq == std::string::npos ? 0.0 : std::strtod(item.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || end == item.c_str() + eq + 1 || *end != '\0')
-      throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE] (got \"" + text + "\")");
+    double v = 0.0;
+    if (eq == std::string::npos || !parse_decimal(item.substr(eq + 1), v))
+      throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE], each VALUE a decimal number (got " +
+                                       quoted(text) + ")");
     e.params[item.substr(0, eq)] = v;
   }
   return e;

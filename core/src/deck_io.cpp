@@ -20,14 +20,21 @@ namespace {
 
 // Fortran list-directed input, one READ per record: the first n numbers of
 // the next non-blank line(s); anything after them on the line is a comment.
+// Lines may end in LF, CR LF or CR alone (an old Mac's); the text must be
+// UTF-8 or ASCII.
 class RecordReader {
  public:
-  RecordReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+  RecordReader(std::istream& in, std::string name) : name_(std::move(name)) {
+    std::stringstream whole;
+    whole << in.rdbuf();
+    std::string text = whole.str();
+    check_text(text, name_);
+    in_.str(lf_line_endings(std::move(text)));
+  }
 
   std::string title() {
     std::string line;
     if (!next_line(line)) throw InputError(name_, "is empty (expected a title line)");
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     return line;
   }
 
@@ -43,11 +50,10 @@ class RecordReader {
         std::string t = token;
         std::replace(t.begin(), t.end(), 'D', 'E');
         std::replace(t.begin(), t.end(), 'd', 'e');
-        char* end = nullptr;
-        const double v = std::strtod(t.c_str(), &end);
-        if (end == t.c_str() || *end != '\0' || !std::isfinite(v))
+        double v = 0.0;
+        if (!parse_decimal(t, v))
           throw InputError(name_ + ":" + std::to_string(line_),
-                           what + ": expected a number, found \"" + token + "\"");
+                           what + ": expected a decimal number, found " + quoted(token));
         out.push_back(v);
       }
     }
@@ -66,7 +72,7 @@ class RecordReader {
     return true;
   }
 
-  std::istream& in_;
+  std::istringstream in_;
   std::string name_;
   int line_ = 0;
 };
@@ -429,18 +435,35 @@ DragModel read_rfv(std::istream& in, const std::string& name) {
   std::vector<DragTerm> terms;
   for (int j = 0; j < static_cast<int>(jseg); ++j) {
     const std::string term = "term " + std::to_string(j + 1);
+    const auto at = [&] { return name + ":" + std::to_string(r.line()); };
     DragTerm t{};
+    // The scenario's own limits (dynamics.cpp), checked here so that a value
+    // out of range is named at its line in this file (they named the deck).
     t.coefficient = r.value(term + " coefficient");
-    t.reynolds_exponent = r.value(term + " Reynolds exponent");
-    t.froude_exponent = r.value(term + " Froude exponent");
-    t.fractional_volume_exponent = r.value(term + " fractional volume exponent");
-    for (double e : {t.reynolds_exponent, t.froude_exponent, t.fractional_volume_exponent})
+    if (!(t.coefficient >= -1e6 && t.coefficient <= 1e6))
+      throw InputError(at(), term + " coefficient must be between -1e+06 and 1e+06 (got " +
+                                 format_number(t.coefficient) + ")");
+    const auto exponent = [&](const char* which) {
+      const double e = r.value(term + " " + which + " exponent");
       if (!(e >= -5.0 && e <= 5.0))
-        throw InputError(name + ":" + std::to_string(r.line()),
-                         term + ": exponents must be between -5 and 5 (got " + format_number(e) + ")");
+        throw InputError(at(), term + " " + which + " exponent must be between -5 and 5 (got " + format_number(e) + ")");
+      return e;
+    };
+    t.reynolds_exponent = exponent("Reynolds");
+    t.froude_exponent = exponent("Froude");
+    // A term's drag goes as v^(2 + a + 2b): below v^1 (Stokes drag) it does
+    // not vanish with the speed (dynamics.cpp). Named at the Froude exponent.
+    const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
+    if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
+      throw InputError(at(), term + ": its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) "
+                                    "does: 2 + Reynolds exponent + 2*Froude exponent must be at least 1 (got " +
+                                 format_number(speed_exponent) + ")");
+    t.fractional_volume_exponent = exponent("fractional volume");
     terms.push_back(t);
   }
-  return DragModel::power_sum(std::move(terms), title);
+  DragModel drag = DragModel::power_sum(std::move(terms), title);
+  drag.source = name;
+  return drag;
 }
 
 void write_rfv(std::ostream& out, const DragModel& drag) {

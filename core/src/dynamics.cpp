@@ -283,7 +283,8 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   // Only at a fractional volume above 0: a trial step that runs away can
   // pass through a negative volume, where VB^5 is negative for any terms.
   if (cd < 0.0 && env.fractional_volume > 0.0)
-    throw InputError("model.drag.terms", "sum to a negative drag coefficient (CD = " + format_number(cd) +
+    throw InputError(model.drag.source.empty() ? "model.drag.terms" : model.drag.source,
+                     "the drag terms sum to a negative drag coefficient (CD = " + format_number(cd) +
                                              " at Re = " + format_number(reynolds) + ", Fr = " + format_number(froude) +
                                              ", VB = " + format_number(env.fractional_volume) +
                                              "): the terms must give CD >= 0 wherever the flight goes");

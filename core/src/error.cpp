@@ -11,6 +11,42 @@ std::string format_number(double value) {
   return buffer;
 }
 
+namespace {
+
+constexpr std::size_t quoted_characters = 40;
+
+// Characters of UTF-8 text (bytes that do not continue a sequence).
+std::size_t characters(const std::string& text) {
+  std::size_t n = 0;
+  for (unsigned char c : text) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+// The first quoted_characters characters, not cut inside a UTF-8 sequence.
+std::string prefix(const std::string& text) {
+  std::size_t end = 0, n = 0;
+  while (end < text.size() && n < quoted_characters) {
+    ++end;
+    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
+    ++n;
+  }
+  return text.substr(0, end);
+}
+
+}  // namespace
+
+std::string quoted(const std::string& text) {
+  const std::size_t n = characters(text);
+  if (n <= quoted_characters) return "\"" + text + "\"";
+  return "\"" + prefix(text) + "\"... (" + std::to_string(n) + " characters)";
+}
+
+std::string shortened(const std::string& text) {
+  const std::size_t n = characters(text);
+  if (n <= quoted_characters) return text;
+  return prefix(text) + "... (" + std::to_string(n) + " characters)";
+}
+
 static std::string with_unit(double v, const char* unit) {
   std::string s = format_number(v);
   if (unit && *unit) s += std::string(" ") + unit;

@@ -210,14 +210,6 @@ std::vector<std::string> split(const std::string& line, char delimiter) {
   return cells;
 }
 
-// A decimal number: strtod alone also reads hexadecimal ("0x16FF"), "inf" and "nan".
-bool parse_number(const std::string& text, double& out) {
-  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end != text.c_str() && *end == '\0' && std::isfinite(out);
-}
-
 // A clock time of day "hh:mm:ss[.s]" (no date), in seconds after midnight.
 bool clock_seconds(const std::string& text, double& out) {
   int hour = 0, minute = 0, consumed = 0;
@@ -306,21 +298,15 @@ MeasuredReadOptions read_options_for(const Scenario& scenario, const Atmosphere&
 MeasuredReadReport read_measured_csv(const std::string& text, const std::string& name,
                                      const MeasuredReadOptions& options) {
   MeasuredReadReport report;
+  check_text(text, name);
   // Old Mac line endings (CR alone) end lines too: the file was once one line.
-  std::istringstream in(text.find('\n') == std::string::npos && text.find('\r') != std::string::npos
-                            ? [&] {
-                                std::string lf = text;
-                                std::replace(lf.begin(), lf.end(), '\r', '\n');
-                                return lf;
-                              }()
-                            : text);
+  std::istringstream in(lf_line_endings(text));
   std::string line;
   int line_number = 0;
   std::vector<std::string> header;
   char delimiter = ',';
   while (std::getline(in, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     if (line.find(',') == std::string::npos) delimiter = line.find(';') != std::string::npos ? ';' : '\t';
     header = split(line, delimiter);
@@ -346,8 +332,8 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
       if (auto it = column.find(key); it != column.end()) {
         if (repeated.count(key))
-          throw InputError(name, "has more than one column named \"" + header[static_cast<std::size_t>(it->second)] +
-                                     "\": rename the one not to read");
+          throw InputError(name, "has more than one column named " + quoted(header[static_cast<std::size_t>(it->second)]) +
+                                     ": rename the one not to read");
         return it->second;
       }
     }
@@ -367,8 +353,11 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   if (time_col < 0 && utc_col < 0)
     throw InputError(name, "needs a time column: time_s (seconds from release) or time_utc (ISO 8601); found " +
                                [&] {
+                                 // A few names, each shortened: a header row may be one 5 MB cell.
                                  std::string h;
-                                 for (const auto& c : header) h += (h.empty() ? "" : ", ") + c;
+                                 for (std::size_t i = 0; i < std::min<std::size_t>(header.size(), 20); ++i)
+                                   h += (h.empty() ? "" : ", ") + shortened(header[i]);
+                                 if (header.size() > 20) h += " and " + std::to_string(header.size() - 20) + " more";
                                  return h;
                                }());
   // A unit-less altitude column, read only in the unit the caller names.
@@ -376,16 +365,16 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   const int bare = chosen ? find({options.altitude_column.c_str()})
                           : find({"altitude", "alt", "gps_altitude", "gps altitude", "gps_alt", "height"});
   if (chosen && bare < 0)
-    throw InputError(name, "has no column \"" + options.altitude_column + "\" (the altitude column asked for)");
+    throw InputError(name, "has no column " + quoted(options.altitude_column) + " (the altitude column asked for)");
   if (bare >= 0 && (chosen || (alt_m < 0 && alt_ft < 0))) {
     const std::string& label = header[static_cast<std::size_t>(bare)];
     if (options.altitude_unit == "m") alt_m = bare, alt_ft = -1;
     else if (options.altitude_unit == "ft") alt_ft = bare, alt_m = -1;
     else if (options.altitude_unit.empty())
-      throw InputError(name, "column \"" + label + "\" gives altitudes without a unit: name it altitude_m or "
+      throw InputError(name, "column " + quoted(label) + " gives altitudes without a unit: name it altitude_m or "
                              "altitude_ft, or give its unit, m or ft (CLI: --altitude-unit)");
     else
-      throw InputError("altitude_unit", "must be \"m\" or \"ft\" (got \"" + options.altitude_unit + "\")");
+      throw InputError("altitude_unit", "must be \"m\" or \"ft\" (got " + quoted(options.altitude_unit) + ")");
   }
   const bool have_pressure = p_pa >= 0 || p_hpa >= 0;
   if (alt_m < 0 && alt_ft < 0 && palt_ft < 0 && palt_m < 0 && !have_pressure)
@@ -404,10 +393,18 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   };
   std::vector<Row> rows;
   int bad = 0;
+  std::string first_bad;  // the first row skipped, for a file with more bad rows than good ones
   const auto warn = [&](int ln, const std::string& what) {
     ++bad;
     ++report.skipped_rows;
+    if (first_bad.empty()) first_bad = "line " + std::to_string(ln) + ": " + what;
     if (report.warnings.size() < max_measured_warnings) report.warnings.push_back("line " + std::to_string(ln) + ": " + what);
+  };
+  // An optional reading left out, its row kept.
+  const auto warn_cell = [&](int ln, const std::string& what) {
+    ++report.skipped_cells;
+    if (report.warnings.size() < max_measured_warnings)
+      report.warnings.push_back("line " + std::to_string(ln) + ": " + what + "; cell skipped, the row kept");
   };
   double t_origin = std::nan("");
   bool clock_from_release = false;  // ISO timestamps counted from launch.time_utc
@@ -416,7 +413,6 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   double previous_clock_s = 0.0;
   while (std::getline(in, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const std::vector<std::string> cells = split(line, delimiter);
     // More fields than the header names: the columns cannot be told apart.
@@ -427,11 +423,31 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       continue;
     }
     const auto cell = [&](int c) { return c >= 0 && c < static_cast<int>(cells.size()) ? cells[static_cast<std::size_t>(c)] : std::string(); };
-    const auto number = [&](int c, double& out) { return c >= 0 && parse_number(cell(c), out); };
+    const auto number = [&](int c, double& out) { return c >= 0 && parse_decimal(cell(c), out); };
+    // An optional reading, in SI (times scale): a blank cell is a missing
+    // one; one that is not a number or lies outside lo to hi (above lo when
+    // it is 0) is left out, named with its line, its column and what is allowed.
+    const auto reading = [&](int c, double lo, double hi, const char* unit, double scale = 1.0) {
+      const std::string given = cell(c);
+      double v = std::nan("");
+      if (c < 0 || given.empty()) return v;
+      const std::string& label = header[static_cast<std::size_t>(c)];
+      const std::string allowed = (lo == 0.0 ? "above 0 and at most " : "from " + format_number(lo) + " to ") +
+                                  format_number(hi) + " " + unit;
+      if (!parse_decimal(given, v)) {
+        warn_cell(line_number, label + " " + quoted(given) + " is not a number (allowed: " + allowed + ")");
+        return std::nan("");
+      }
+      if (!(lo == 0.0 ? v > lo && v <= hi : v >= lo && v <= hi)) {
+        warn_cell(line_number, label + " " + quoted(given) + " is out of range (allowed: " + allowed + ")");
+        return std::nan("");
+      }
+      return v * scale;
+    };
     Row r{line_number, 0, 0, std::nan(""), std::nan(""), std::nan(""), std::nan("")};
     if (time_col >= 0) {
       if (!number(time_col, r.t)) {
-        warn(line_number, header[static_cast<std::size_t>(time_col)] + " is not a number (\"" + cell(time_col) + "\")");
+        warn(line_number, header[static_cast<std::size_t>(time_col)] + " is not a number (" + quoted(cell(time_col)) + ")");
         continue;
       }
     } else {
@@ -478,11 +494,14 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       warn(line_number, "time " + format_number(r.t) + " s is more than 30 days from the record's start or release");
       continue;
     }
+    // A pressure is the altitude (without an altitude column) or an optional reading.
+    const bool altitude_from_pressure = alt_m < 0 && alt_ft < 0 && palt_ft < 0 && palt_m < 0;
     double pressure = std::nan("");
     double value = 0.0;
-    if (number(p_pa, value)) pressure = value;
-    else if (number(p_hpa, value)) pressure = value * units::Pa_per_mb;
-    r.p = pressure;
+    if (altitude_from_pressure) {
+      if (number(p_pa, value)) pressure = value;
+      else if (number(p_hpa, value)) pressure = value * units::Pa_per_mb;
+    }
     bool have_altitude = true;
     if (alt_m >= 0) have_altitude = number(alt_m, r.z);
     else if (alt_ft >= 0) {
@@ -492,22 +511,25 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       have_altitude = number(palt_ft >= 0 ? palt_ft : palt_m, r.z);
       if (have_altitude) r.z = corrected_pressure_altitude_m(r.z * (palt_ft >= 0 ? units::m_per_ft : 1.0), *options.atmosphere);
     } else {
-      have_altitude = std::isfinite(pressure) && pressure > 0.0;
+      have_altitude = std::isfinite(pressure) && pressure > 0.0 && pressure <= max_measured_pressure_Pa;
       if (have_altitude) r.z = altitude_for_pressure_m(pressure, *options.atmosphere);
     }
     if (!have_altitude || r.z < min_measured_altitude_m || r.z > max_measured_altitude_m) {
-      warn(line_number, "no usable altitude (\"" + cell(alt_m >= 0 ? alt_m : alt_ft >= 0 ? alt_ft : palt_ft >= 0 ? palt_ft : palt_m >= 0 ? palt_m : p_pa >= 0 ? p_pa : p_hpa) + "\")");
+      warn(line_number, "no usable altitude (" + quoted(cell(alt_m >= 0 ? alt_m : alt_ft >= 0 ? alt_ft : palt_ft >= 0 ? palt_ft : palt_m >= 0 ? palt_m : p_pa >= 0 ? p_pa : p_hpa)) + ")");
       continue;
     }
-    if (number(gas_col, value)) r.gas = value;
-    if (number(film_col, value)) r.film = value;
-    if (number(rate_col, value)) r.rate = value;
+    r.p = altitude_from_pressure ? pressure
+          : p_pa >= 0           ? reading(p_pa, 0.0, max_measured_pressure_Pa, "Pa")
+                                : reading(p_hpa, 0.0, max_measured_pressure_Pa / units::Pa_per_mb, "hPa", units::Pa_per_mb);
+    r.gas = reading(gas_col, min_measured_temperature_K, max_measured_temperature_K, "K");
+    r.film = reading(film_col, min_measured_temperature_K, max_measured_temperature_K, "K");
+    r.rate = reading(rate_col, -max_measured_ascent_rate_mps, max_measured_ascent_rate_mps, "m/s");
     rows.push_back(r);
   }
   if (rows.empty()) throw InputError(name, "has no usable rows" + (report.warnings.empty() ? std::string() : " (" + report.warnings.front() + ")"));
   if (bad > static_cast<int>(rows.size()))
     throw InputError(name, std::to_string(bad) + " bad rows against " + std::to_string(rows.size()) + " good ones; first: " +
-                               report.warnings.front());
+                               first_bad);
 
   // Time order: rows out of order (packets relayed late) are sorted, with a
   // note; rows of one time are averaged.

@@ -99,7 +99,7 @@ NusseltCorrelation nusselt_preset(ConvectionKind kind, const std::string& name, 
     if (name == p.name) return {p.name, p.pieces};
   std::string allowed;
   for (const Preset& p : presets(kind)) allowed += (allowed.empty() ? "" : ", ") + std::string(p.name);
-  throw InputError(field, "unknown correlation \"" + name + "\" (allowed: " + allowed + ")");
+  throw InputError(field, "unknown correlation " + quoted(name) + " (allowed: " + allowed + ")");
 }
 
 std::vector<std::string> nusselt_preset_names(ConvectionKind kind) {

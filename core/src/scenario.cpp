@@ -86,7 +86,7 @@ std::vector<std::string> model_preset_names() { return {"seed_1985", "calibrated
 ModelSpec model_preset(const std::string& name, const std::string& field) {
   if (name == "seed_1985") return seed_1985_model();
   if (name == "calibrated_carlson_horn") return calibrated_model();
-  throw InputError(field, "unknown model preset \"" + name + "\" (allowed: seed_1985, calibrated_carlson_horn)");
+  throw InputError(field, "unknown model preset " + quoted(name) + " (allowed: seed_1985, calibrated_carlson_horn)");
 }
 
 Scenario default_scenario() {

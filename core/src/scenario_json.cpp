@@ -74,7 +74,7 @@ class Node {
     const std::string v = text(key, fallback);
     for (const std::string& a : allowed)
       if (v == a) return v;
-    throw InputError(at(key), "must be one of " + join(allowed) + " (got \"" + v + "\")");
+    throw InputError(at(key), "must be one of " + join(allowed) + " (got " + quoted(v) + ")");
   }
   bool flag(const std::string& key, bool fallback) {
     if (!has(key)) return fallback;
@@ -112,7 +112,7 @@ class Node {
     for (auto it = j_.begin(); it != j_.end(); ++it) {
       if (seen_.count(it.key())) continue;
       std::vector<std::string> known(seen_.begin(), seen_.end());
-      throw InputError(at(it.key()), "is not a known field" +
+      throw InputError(at(shortened(it.key())), "is not a known field" +
                                          (known.empty() ? std::string() : " (known here: " + join(known) + ")"));
     }
   }
@@ -408,6 +408,19 @@ MeasuredFlight read_measured(Node n) {
   for (std::size_t i = 1; i < m.time_s.size(); ++i)
     if (!(m.time_s[i] > m.time_s[i - 1]))
       throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "times must increase");
+  // The other readings, as the CSV reader takes them (null is a missing one).
+  const auto readings = [&](const char* key, const std::vector<double>& values, double lo, double hi, const char* unit) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!std::isnan(values[i])) require_range(n.at(key) + "[" + std::to_string(i) + "]", values[i], lo, hi, unit);
+  };
+  readings("gas_temperature_K", m.gas_temperature_K, min_measured_temperature_K, max_measured_temperature_K, "K");
+  readings("film_temperature_K", m.film_temperature_K, min_measured_temperature_K, max_measured_temperature_K, "K");
+  readings("ascent_rate_mps", m.ascent_rate_mps, -max_measured_ascent_rate_mps, max_measured_ascent_rate_mps, "m/s");
+  for (std::size_t i = 0; i < m.pressure_Pa.size(); ++i)
+    if (const double p = m.pressure_Pa[i]; !std::isnan(p) && !(p > 0.0 && p <= max_measured_pressure_Pa))
+      throw InputError(n.at("pressure_Pa") + "[" + std::to_string(i) + "]",
+                       "must be above 0 Pa and at most " + format_number(max_measured_pressure_Pa) + " Pa (got " +
+                           format_number(p) + " Pa)");
   n.finish();
   return m;
 }
@@ -452,7 +465,7 @@ Scenario scenario_from_json(const json& document) {
   Node n(document, "");
   const std::string format = n.text("format", "ascent-scenario");
   if (format != "ascent-scenario")
-    throw InputError("format", "must be \"ascent-scenario\" (got \"" + format + "\")");
+    throw InputError("format", "must be \"ascent-scenario\" (got " + quoted(format) + ")");
   const double version = n.number("version", scenario_format_version);
   if (version != scenario_format_version)
     throw InputError("version", "this Ascent reads scenario version " + std::to_string(scenario_format_version) +
@@ -671,12 +684,16 @@ ordered_json measured_to_json(const MeasuredFlight& mf) {
 }
 
 Scenario read_scenario_text(const std::string& text, const std::string& name) {
+  check_text(text, name);
   const std::size_t start = text.rfind(utf8_bom, 0) == 0 ? utf8_bom.size() : 0;
   const std::size_t first = text.find_first_not_of(" \t\r\n", start);
   // JSON starts with an object; an array (or a stray "[") is JSON too, and is told it is not one.
   if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
     try {
-      return scenario_from_json_text(text);  // nlohmann-json skips the mark itself
+      Scenario s = scenario_from_json_text(text);  // nlohmann-json skips the mark itself
+      // A drag found in flight to sum below zero is named at this file too.
+      if (s.model.drag.source.empty()) s.model.drag.source = name + ": model.drag.terms";
+      return s;
     } catch (const InputError& e) {
       throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
     }

@@ -111,6 +111,41 @@ struct FlightSystem {
 
 }  // namespace
 
+void check_run(const Scenario& scenario, const SimulationOptions& options) {
+  const double stop_time = options.stop_time_s.value_or(scenario.integration.stop_time_s);
+  require_range("integration.stop_time_s", stop_time, 1.0, max_stop_time_s, "s");
+  require_range("integration.relative_tolerance", scenario.integration.relative_tolerance, 1e-10, 1e-2);
+  require_range("integration.ascent_tolerance_factor", scenario.integration.ascent_tolerance_factor, 1.0, 1000.0);
+  const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
+  require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");
+  const double span_s = stop_time + (options.include_prelaunch ? scenario.launch.stabilization_s : 0.0);
+  if (options.record && options.sample_times_s.empty() && span_s / interval > max_trajectory_rows)
+    throw InputError("integration.output_interval_s",
+                     format_number(interval) + " s would give " + format_number(std::floor(span_s / interval)) +
+                         " rows over " + format_number(span_s) + " s of flight; at most " +
+                         format_number(max_trajectory_rows) + " are kept (use at least " +
+                         format_number(span_s / max_trajectory_rows) + " s, or a shorter stop time)");
+  for (std::size_t i = 0; i < scenario.controls.size(); ++i) {
+    const Control& c = scenario.controls[i];
+    const std::string where = "controls[" + std::to_string(i) + "]";
+    if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
+      throw InputError(where, "needs exactly one of at_time_s and at_altitude_m");
+    if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
+    if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
+    if (c.kind == Control::Kind::ballast) {
+      require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
+      // 0 takes the load's rate, as a negative one never did silently.
+      require_range(where + ".rate_kgps", c.rate_kgps, 0.0, 1000.0, "kg/s");
+      const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario.load.ballast_rate_kgps;
+      if (!(rate > 0.0))
+        throw InputError(where + ".rate_kgps", "must be greater than 0 kg/s (or set load.ballast_rate_kgps)");
+    } else {
+      require_above(where + ".duration_s", c.duration_s, 0.0, "s");
+      require_range(where + ".duration_s", c.duration_s, 0.0, max_stop_time_s, "s");
+    }
+  }
+}
+
 class FlightRun::Impl {
   struct PendingControl {
     const Control* control;
@@ -128,38 +163,8 @@ class FlightRun::Impl {
         trajectory_(options.diagnostics),
         integrator_(FlightSystem{&model, &mode_}, integrator_options(model)) {
     stop_time_ = options.stop_time_s.value_or(scenario_.integration.stop_time_s);
-    require_range("integration.stop_time_s", stop_time_, 1.0, max_stop_time_s, "s");
-    require_range("integration.relative_tolerance", scenario_.integration.relative_tolerance, 1e-10, 1e-2);
-    require_range("integration.ascent_tolerance_factor", scenario_.integration.ascent_tolerance_factor, 1.0, 1000.0);
-    const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
-    require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");
-    const double span_s = stop_time_ + (options.include_prelaunch ? scenario_.launch.stabilization_s : 0.0);
-    if (options.record && options.sample_times_s.empty() && span_s / interval > max_trajectory_rows)
-      throw InputError("integration.output_interval_s",
-                       format_number(interval) + " s would give " + format_number(std::floor(span_s / interval)) +
-                           " rows over " + format_number(span_s) + " s of flight; at most " +
-                           format_number(max_trajectory_rows) + " are kept (use at least " +
-                           format_number(span_s / max_trajectory_rows) + " s, or a shorter stop time)");
-    for (std::size_t i = 0; i < scenario_.controls.size(); ++i) {
-      const Control& c = scenario_.controls[i];
-      const std::string where = "controls[" + std::to_string(i) + "]";
-      if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
-        throw InputError(where, "needs exactly one of at_time_s and at_altitude_m");
-      if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
-      if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
-      if (c.kind == Control::Kind::ballast) {
-        require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
-        // 0 takes the load's rate, as a negative one never did silently.
-        require_range(where + ".rate_kgps", c.rate_kgps, 0.0, 1000.0, "kg/s");
-        const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
-        if (!(rate > 0.0))
-          throw InputError(where + ".rate_kgps", "must be greater than 0 kg/s (or set load.ballast_rate_kgps)");
-      } else {
-        require_above(where + ".duration_s", c.duration_s, 0.0, "s");
-        require_range(where + ".duration_s", c.duration_s, 0.0, max_stop_time_s, "s");
-      }
-      controls_.push_back({&c, false});
-    }
+    check_run(scenario_, options);
+    for (const Control& c : scenario_.controls) controls_.push_back({&c, false});
     start();
   }
 

@@ -50,7 +50,7 @@ double unix_seconds_from_iso8601(const std::string& text, const std::string& fie
   char sep = 0;
   int consumed = 0;
   const auto bad = [&]() {
-    return InputError(field, "must be a UTC date-time like 2026-06-21T05:30:00Z (got \"" + text + "\")");
+    return InputError(field, "must be a UTC date-time like 2026-06-21T05:30:00Z (got " + quoted(text) + ")");
   };
   if (std::sscanf(text.c_str(), "%4d-%2d-%2d%c%2d:%2d%n", &year, &month, &day, &sep, &hour, &minute, &consumed) <
           6 ||

@@ -1,5 +1,8 @@
 #include "ascent/text_file.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,7 +19,43 @@ std::string read_text_file(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, "cannot be read");
-  return text.str();
+  std::string whole = text.str();
+  check_text(whole, path);
+  return whole;
+}
+
+void check_text(std::string_view text, const std::string& name) {
+  const auto starts = [&](std::string_view mark) { return text.substr(0, mark.size()) == mark; };
+  const char* encoding = starts(std::string_view("\xFF\xFE\0\0", 4))   ? "UTF-32"
+                         : starts(std::string_view("\0\0\xFE\xFF", 4)) ? "UTF-32"
+                         : starts("\xFF\xFE") || starts("\xFE\xFF")    ? "UTF-16"
+                                                                       : nullptr;
+  if (encoding)
+    throw InputError(name, std::string("is ") + encoding + " text (it starts with a " + encoding +
+                               " byte-order mark): the file must be UTF-8 or ASCII text (save it as UTF-8)");
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return;
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
+  throw InputError(name + ":" + std::to_string(line),
+                   "holds a NUL byte, as UTF-16 text or a binary file does: the file must be UTF-8 or ASCII text");
+}
+
+std::string lf_line_endings(std::string text) {
+  if (text.find('\r') == std::string::npos) return text;
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') out += text[i];
+    else if (i + 1 >= text.size() || text[i + 1] != '\n') out += '\n';  // CR alone; CR LF keeps the LF
+  }
+  return out;
+}
+
+bool parse_decimal(const std::string& text, double& out) {
+  if (text.empty() || text.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' && std::isfinite(out);
 }
 
 }  // namespace ascent

@@ -93,7 +93,7 @@ const std::vector<double>& Trajectory::column(std::string_view id) const {
     if (trajectory_channels()[i].id == id && has(static_cast<Channel>(i))) return columns_[i];
   std::string ids;
   for (Channel c : available()) ids += (ids.empty() ? "" : ", ") + std::string(trajectory_channels()[static_cast<int>(c)].id);
-  throw InputError("channel", "unknown channel \"" + std::string(id) + "\" (available: " + ids + ")");
+  throw InputError("channel", "unknown channel " + quoted(std::string(id)) + " (available: " + ids + ")");
 }
 
 void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, const Diagnostics* d,

@@ -3,6 +3,7 @@
 // ones the issues name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -253,6 +254,102 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
       {"simulate '" + day_deck + "' --rfv '" + dir_.string() + "'", ": is a folder, not a file"},
   });
   EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
+// Found by QA: CLI numbers were read by strtod, which takes hexadecimal
+// (--until 0x10 ran 16 s) while the CSV reader refuses 0x10.
+TEST_F(Cli, NumericFlagsAreDecimalNumbersOnly) {
+  expect_refused({
+      {"simulate '" + day_deck + "' --until 0x10", "--until: must be a positive number of seconds, in decimal (got \"0x10\")"},
+      {"synthesize '" + day_deck + "' --interval 0x3C --out '" + path("m.csv") + "'", "--interval: must be a positive number of seconds, in decimal"},
+      {"synthesize '" + day_deck + "' --noise 0x10 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000, in decimal"},
+      {"synthesize '" + day_deck + "' --seed 0x10 --out '" + path("m.csv") + "'", "--seed: must be a whole number from 0 to 4294967295, in decimal"},
+      {"synthesize '" + day_deck + "' --effect drag.scale:factor=0x2 --out '" + path("m.csv") + "'", "--effect: expected ID:NAME=VALUE[,NAME=VALUE], each VALUE a decimal number"},
+  });
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
+// Found by QA: --effects "" and --effects ,, fitted the whole catalog.
+TEST_F(Cli, AnEmptyEffectListOrAnEmptyIdIsAnErrorThatListsTheKnownIds) {
+  for (const char* list : {"''", "','", "',,'", "'drag.scale,,free_lift'", "'drag.scale,'"}) {
+    const Outcome r = ascent("diagnose '" + findcd_deck + "' --effects " + list + " --json");
+    EXPECT_EQ(r.exit_code, 2) << list << "\n" << r.err;
+    EXPECT_NE(r.err.find("--effects: must list effect ids separated by commas, none of them empty"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("known: drag.scale, "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("vertical_air_motion"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << list;
+  }
+}
+
+// Found by QA: errors in a scenario's controls and output grid named no file,
+// an .RFV's values were named at the deck (or the JSON) they were applied to,
+// and terms summing below zero in flight named no file at all.
+TEST_F(Cli, EveryScenarioFieldAndRfvErrorNamesItsFile) {
+  json scenario = json::parse(ascent("example default").out);
+  scenario["controls"] = {{{"kind", "ballast"}, {"at_time_s", 600}, {"mass_kg", -50}}};
+  std::ofstream(path("ballast.json")) << scenario.dump();
+  scenario["controls"] = json::array();
+  scenario["integration"]["output_interval_s"] = 0.01;
+  std::ofstream(path("grid.json")) << scenario.dump();
+  scenario["integration"]["output_interval_s"] = 20;
+  scenario["model"]["drag"] = {{"kind", "power_sum"},
+                               {"terms", {{{"coefficient", 0.5}}, {{"coefficient", -1}, {"froude_exponent", 0.5}}}}};
+  std::ofstream(path("negsum.json")) << scenario.dump();
+  std::ofstream(path("huge.rfv")) << "T\n1\n1e7\n0\n0\n0\n";
+  std::ofstream(path("stokes.rfv")) << "T\n1\n6\n0\n-1\n0\n";
+  std::ofstream(path("negsum.rfv")) << "T\n2\n0.5\n0\n0\n0\n-1\n0\n0.5\n0\n";
+  expect_refused({
+      {"simulate '" + path("ballast.json") + "'", path("ballast.json") + ": controls[0].mass_kg: must be greater than 0 kg"},
+      {"compare '" + path("ballast.json") + "' --measured x.csv", path("ballast.json") + ": controls[0].mass_kg"},
+      {"simulate '" + path("grid.json") + "'", path("grid.json") + ": integration.output_interval_s: 0.01 s would give"},
+      {"simulate '" + path("negsum.json") + "'", path("negsum.json") + ": model.drag.terms: the drag terms sum to a negative"},
+      {"simulate '" + day_deck + "' --rfv '" + path("huge.rfv") + "'",
+       "ascent: " + path("huge.rfv") + ":3: term 1 coefficient must be between -1e+06 and 1e+06 (got 1e+07)"},
+      {"simulate '" + path("ballast.json") + "' --rfv '" + path("huge.rfv") + "'", "ascent: " + path("huge.rfv") + ":3: "},
+      {"simulate '" + day_deck + "' --rfv '" + path("stokes.rfv") + "'",
+       "ascent: " + path("stokes.rfv") + ":5: term 1: its drag must grow at least as fast as the speed"},
+      {"simulate '" + day_deck + "' --rfv '" + path("negsum.rfv") + "'",
+       "ascent: " + path("negsum.rfv") + ": the drag terms sum to a negative drag coefficient"},
+  });
+  // --until shortens the grid's flight: the same interval is then fine.
+  EXPECT_EQ(ascent("simulate '" + path("grid.json") + "' --until 60 --json").exit_code, 0);
+}
+
+// Found by QA: optional measured columns were taken as given (a gas at 1e9 K
+// gave an rmse of 4.47e8 K), a 5 MB cell was echoed whole, a UTF-16 file was
+// read as bytes, and a CR-only deck was one line.
+TEST_F(Cli, MeasuredCellsLongCellsUtf16AndCrOnlyDecks) {
+  std::ofstream(path("gas.csv")) << "time_s,altitude_m,gas_temperature_K\n0,1260,-5\n60,1500,1e9\n120,1800,abc\n"
+                                    "180,2100,290\n240,2400,nan\n300,2700,280\n360,3000,280\n";
+  const Outcome gas = ascent("compare '" + day_deck + "' --measured '" + path("gas.csv") + "' --json");
+  ASSERT_EQ(gas.exit_code, 0) << gas.err;
+  for (const char* w : {"gas.csv: line 2: gas_temperature_K \"-5\" is out of range (allowed: from 100 to 400 K)",
+                        "gas.csv: line 3: gas_temperature_K \"1e9\"", "gas.csv: line 4: gas_temperature_K \"abc\" is not a number",
+                        "gas.csv: line 6: gas_temperature_K \"nan\""})
+    EXPECT_NE(gas.err.find(w), std::string::npos) << w << "\n" << gas.err;
+  EXPECT_LT(json::parse(gas.out)["metrics"]["rmse_gas_temperature_K"].get<double>(), 100.0);
+  std::ofstream(path("long.csv")) << "time_s,altitude_m\n0,1260\n60," << std::string(5000000, '1')
+                                  << "\n120,1800\n180,2100\n240,2400\n300,2700\n360,3000\n";
+  const Outcome long_cell = ascent("compare '" + day_deck + "' --measured '" + path("long.csv") + "'");
+  EXPECT_LT(long_cell.err.size(), 2000u);
+  EXPECT_NE(long_cell.err.find("line 3: no usable altitude (\"" + std::string(40, '1') + "\"... (5000000 characters))"),
+            std::string::npos) << long_cell.err.substr(0, 2000);
+  {
+    std::ofstream wide(path("wide.csv"), std::ios::binary);
+    wide << "\xFF\xFE";
+    for (char c : std::string("time_s,altitude_m\n0,1260\n")) wide << c << '\0';
+  }
+  const Outcome utf16 = ascent("compare '" + day_deck + "' --measured '" + path("wide.csv") + "'");
+  EXPECT_EQ(utf16.exit_code, 2);
+  EXPECT_NE(utf16.err.find(path("wide.csv") + ": is UTF-16 text"), std::string::npos) << utf16.err;
+  EXPECT_NE(utf16.err.find("must be UTF-8 or ASCII text"), std::string::npos) << utf16.err;
+  std::string deck = read_text(day_deck);
+  std::replace(deck.begin(), deck.end(), '\n', '\r');
+  std::ofstream(path("mac.fly"), std::ios::binary) << deck;
+  const Outcome mac = ascent("simulate '" + path("mac.fly") + "' --until 600 --json");
+  ASSERT_EQ(mac.exit_code, 0) << mac.err;
+  EXPECT_EQ(json::parse(mac.out)["final_altitude_m"],
+            json::parse(ascent("simulate '" + day_deck + "' --until 600 --json").out)["final_altitude_m"]);
 }
 
 // "--measured -" reads the record from standard input ("-: cannot be opened" before).

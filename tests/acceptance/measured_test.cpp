@@ -141,6 +141,87 @@ TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
   EXPECT_EQ(read_measured_csv(cr, "mac.csv", o).flight.altitude_m.back(), 2160.0);
 }
 
+// Found by QA: the optional columns were read as given (a gas at -5 K or
+// 1e9 K gave an rmse of 4.47e8 K), and a cell that was not a number was
+// dropped without a word. Each is now skipped with its line, its column and
+// what is allowed, and its row's altitude is kept.
+TEST(MeasuredCsv, OptionalReadingsThatAreNotNumbersOrOutOfRangeAreSkippedByLineAndTheRowKept) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const std::string csv =
+      "time_s,altitude_m,gas_temperature_K,film_temperature_K,ascent_rate_mps,pressure_Pa\n"
+      "0,1260,-5,290,5,87000\n"      // line 2: a gas below 100 K
+      "60,1500,1e9,0,5,86000\n"      // line 3: a gas far too warm, a film at 0 K
+      "120,1800,abc,290,1e9,85000\n" // line 4: a gas that is not a number, a rate beyond 100 m/s
+      "180,2100,290,290,-1e9,-5\n"   // line 5: a rate beyond -100 m/s, a negative pressure
+      "240,2400,nan,1e12,5,2e5\n"    // line 6: "nan", a film beyond 400 K, a pressure above 110000 Pa
+      "300,2700,280,280,5,80000\n"
+      "360,3000,,280,5,79000\n";     // a blank cell is a missing reading, not a warning
+  const MeasuredReadReport r = read_measured_csv(csv, "cells.csv", o);
+  ASSERT_EQ(r.flight.time_s.size(), 7u);  // every row kept, with its altitude
+  EXPECT_EQ(r.flight.altitude_m[4], 2400.0);
+  EXPECT_EQ(r.skipped_rows, 0);
+  ASSERT_EQ(r.flight.gas_temperature_K.size(), 7u);
+  for (int i : {0, 1, 2, 4, 6}) EXPECT_TRUE(std::isnan(r.flight.gas_temperature_K[i])) << i;
+  EXPECT_EQ(r.flight.gas_temperature_K[3], 290.0);
+  EXPECT_TRUE(std::isnan(r.flight.film_temperature_K[1]));
+  EXPECT_TRUE(std::isnan(r.flight.film_temperature_K[4]));
+  EXPECT_TRUE(std::isnan(r.flight.ascent_rate_mps[2]));
+  EXPECT_TRUE(std::isnan(r.flight.ascent_rate_mps[3]));
+  EXPECT_TRUE(std::isnan(r.flight.pressure_Pa[3]));
+  EXPECT_TRUE(std::isnan(r.flight.pressure_Pa[4]));
+  EXPECT_EQ(r.flight.pressure_Pa[5], 80000.0);
+  const std::vector<std::string> expected = {
+      "line 2: gas_temperature_K \"-5\" is out of range (allowed: from 100 to 400 K); cell skipped, the row kept",
+      "line 3: gas_temperature_K \"1e9\" is out of range (allowed: from 100 to 400 K); cell skipped, the row kept",
+      "line 3: film_temperature_K \"0\" is out of range (allowed: from 100 to 400 K); cell skipped, the row kept",
+      "line 4: gas_temperature_K \"abc\" is not a number (allowed: from 100 to 400 K); cell skipped, the row kept",
+      "line 4: ascent_rate_mps \"1e9\" is out of range (allowed: from -100 to 100 m/s); cell skipped, the row kept",
+      "line 5: pressure_Pa \"-5\" is out of range (allowed: above 0 and at most 110000 Pa); cell skipped, the row kept",
+      "line 5: ascent_rate_mps \"-1e9\" is out of range (allowed: from -100 to 100 m/s); cell skipped, the row kept",
+      "line 6: pressure_Pa \"2e5\" is out of range (allowed: above 0 and at most 110000 Pa); cell skipped, the row kept",
+      "line 6: gas_temperature_K \"nan\" is not a number (allowed: from 100 to 400 K); cell skipped, the row kept",
+      "line 6: film_temperature_K \"1e12\" is out of range (allowed: from 100 to 400 K); cell skipped, the row kept",
+  };
+  EXPECT_EQ(r.warnings, expected);
+  // Cells skipped are not bad rows: a record of them is still read.
+  std::string all_bad = "time_s,altitude_m,gas_temperature_K\n";
+  for (int k = 0; k < 10; ++k) all_bad += std::to_string(60 * k) + "," + std::to_string(1260 + 300 * k) + ",-5\n";
+  const MeasuredReadReport bad = read_measured_csv(all_bad, "cold.csv", o);
+  EXPECT_EQ(bad.flight.time_s.size(), 10u);
+  EXPECT_EQ(bad.warnings.size(), 10u);
+}
+
+// Found by QA: a 5 MB cell was quoted whole (a 5,000,455-byte message), and a
+// UTF-16 file was read as bytes ("found \xEF\xBF\xBD\xEF\xBF\xBDt").
+TEST(MeasuredCsv, ALongCellIsQuotedShortAndAUtf16FileIsRefusedAsNotUtf8) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const std::string rows = "0,1260\n60,1560\n120,1860\n180,2160\n";
+  const MeasuredReadReport r =
+      read_measured_csv("time_s,altitude_m\n" + rows + "240," + std::string(5000000, '1') + "\n", "long.csv", o);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0], "line 6: no usable altitude (\"" + std::string(40, '1') + "\"... (5000000 characters))");
+  const InputError header = test::input_error(
+      [&] { read_measured_csv(std::string(100000, 'x') + ",altitude_m\n" + rows, "header.csv", o); });
+  EXPECT_LT(std::string(header.what()).size(), 300u) << std::string(header.what()).substr(0, 300);
+  // UTF-16 with its byte-order mark, either way round, and without one (NUL bytes).
+  std::string utf16 = "\xFF\xFE";
+  for (char c : std::string("time_s,altitude_m\n") + rows) utf16 += std::string(1, c) + '\0';
+  const InputError le = test::input_error([&] { read_measured_csv(utf16, "utf16.csv", o); });
+  EXPECT_EQ(le.where(), "utf16.csv");
+  EXPECT_NE(std::string(le.what()).find("is UTF-16 text"), std::string::npos) << le.what();
+  EXPECT_NE(std::string(le.what()).find("must be UTF-8 or ASCII text"), std::string::npos) << le.what();
+  const InputError be = test::input_error([&] { read_measured_csv("\xFE\xFF" + utf16.substr(2), "be.csv", o); });
+  EXPECT_NE(std::string(be.what()).find("is UTF-16 text"), std::string::npos) << be.what();
+  const InputError nul = test::input_error([&] { read_measured_csv(utf16.substr(2), "nul.csv", o); });
+  EXPECT_EQ(nul.where(), "nul.csv:1");
+  EXPECT_NE(std::string(nul.what()).find("must be UTF-8 or ASCII text"), std::string::npos) << nul.what();
+  const InputError utf32 =
+      test::input_error([&] { read_measured_csv(std::string("\xFF\xFE\0\0t\0\0\0", 8), "utf32.csv", o); });
+  EXPECT_NE(std::string(utf32.what()).find("is UTF-32 text"), std::string::npos) << utf32.what();
+}
+
 TEST(MeasuredCsv, FindsReleaseInARecordThatStartsOnTheGround) {
   std::string csv = "time_utc,altitude_m\n";
   for (int i = 0; i < 60; ++i) {

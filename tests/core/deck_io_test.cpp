@@ -3,6 +3,7 @@
 // and .RFV drag models, read into SI and written back.
 #include "ascent/deck_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -44,6 +45,17 @@ std::string joined(const std::vector<std::string>& lines) {
 Scenario read_fly_text(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   return read_fly(in, name);
+}
+
+// What a deck was read as, in SI (the scenario document), to compare two readings.
+std::string scenario_summary_for_test(const Scenario& s) {
+  std::ostringstream out;
+  out.precision(17);
+  out << s.title << '|' << s.balloon.max_volume_m3 << '|' << s.balloon.gore_length_m << '|' << s.load.payload_mass_kg
+      << '|' << s.launch.elevation_m << '|' << s.launch.latitude_deg << '|' << s.launch.stabilization_s << '|'
+      << s.atmosphere.levels.size() << '|' << s.atmosphere.levels.back().temperature_K << '|'
+      << (s.measured ? s.measured->time_s.size() : 0);
+  return out.str();
 }
 
 // The InputError a deck raises; fails the test if there is none.
@@ -376,6 +388,61 @@ TEST(DeckIo, RfvErrorsNameFileLineAndField) {
   const InputError e = rfv_error("title\n1\n0.5\n0\nabc\n0\n");
   EXPECT_EQ(e.where(), "m.rfv:5");
   EXPECT_NE(std::string(e.what()).find("term 1 Froude exponent"), std::string::npos) << e.what();
+}
+
+// Found by QA: an .RFV term out of the scenario's limits was named as a
+// scenario field at the deck (night.fly: model.drag.terms[0].coefficient),
+// not at its line in the .RFV; an exponent was named at the term's last line.
+TEST(DeckIo, RfvValuesOutOfRangeAreNamedAtTheirLineInTheRfv) {
+  const auto rfv_error = [](const std::string& text) {
+    std::istringstream in(text);
+    return input_error([&] { read_rfv(in, "m.rfv"); });
+  };
+  InputError e = rfv_error("T\n1\n1e7\n0\n0\n0\n");
+  EXPECT_EQ(e.where(), "m.rfv:3");
+  EXPECT_NE(std::string(e.what()).find("term 1 coefficient must be between -1e+06 and 1e+06 (got 1e+07)"),
+            std::string::npos) << e.what();
+  e = rfv_error("T\n2\n0.5\n0\n0\n0\n6\n0\n-1\n0\n");  // term 2: 6 Fr^-1, a constant force
+  EXPECT_EQ(e.where(), "m.rfv:9");
+  EXPECT_NE(std::string(e.what()).find("term 2: its drag must grow at least as fast as the speed"), std::string::npos)
+      << e.what();
+  e = rfv_error("T\n1\n0.5\n9\n0\n0\n");
+  EXPECT_EQ(e.where(), "m.rfv:4");
+  EXPECT_NE(std::string(e.what()).find("term 1 Reynolds exponent must be between -5 and 5 (got 9)"), std::string::npos)
+      << e.what();
+}
+
+// Found by QA: a deck with CR-only line endings (an old Mac's) was one line
+// ("file ends before value 1 SIG"), which the CSV reader takes as lines; a
+// UTF-16 deck gave the same; and strtod read a value "0x10" as 16.
+TEST(DeckIo, CrOnlyAndCrlfLineEndingsAreReadAndUtf16AndHexadecimalAreRefused) {
+  const std::string deck = slurp(night_fly);
+  const std::string lf = scenario_summary_for_test(read_fly_text(deck, "lf.fly"));
+  std::string cr = deck, crlf;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  for (char c : deck) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Scenario from_cr = read_fly_text(cr, "cr.fly");
+  EXPECT_EQ(scenario_summary_for_test(from_cr), lf);
+  EXPECT_EQ(from_cr.title, read_fly_text(deck, "lf.fly").title);
+  EXPECT_EQ(scenario_summary_for_test(read_fly_text(crlf, "crlf.fly")), lf);
+  std::istringstream rfv("T\r1\r0.8\r0\r0\r0\r");
+  EXPECT_EQ(read_rfv(rfv, "cr.rfv").terms.at(0).coefficient, 0.8);
+  // A value out of range in a CR-only deck is named at its line.
+  std::vector<std::string> lines = lines_of(deck);
+  lines[14] = "8.7188306243E+04   PO";
+  std::string bad = joined(lines);
+  std::replace(bad.begin(), bad.end(), '\n', '\r');
+  EXPECT_EQ(fly_error(bad, "cr.fly").where(), "cr.fly:15 PO");
+  std::string utf16 = "\xFF\xFE";
+  for (char c : deck) utf16 += std::string(1, c) + '\0';
+  const InputError wide = fly_error(utf16, "wide.fly");
+  EXPECT_EQ(wide.where(), "wide.fly");
+  EXPECT_NE(std::string(wide.what()).find("must be UTF-8 or ASCII text"), std::string::npos) << wide.what();
+  lines = lines_of(deck);
+  lines[1] = "0x1   SIG";
+  const InputError hex = fly_error(joined(lines), "hex.fly");
+  EXPECT_EQ(hex.where(), "hex.fly:2");
+  EXPECT_NE(std::string(hex.what()).find("expected a decimal number, found \"0x1\""), std::string::npos) << hex.what();
 }
 
 TEST(DeckIo, GafCmvRfvWriteThenReadRoundTrip) {

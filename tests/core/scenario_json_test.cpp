@@ -384,6 +384,44 @@ TEST(ScenarioJson, AByteOrderMarkBeforeTheDocumentIsSkipped) {
   EXPECT_NE(std::string(e.what()).find("is not valid JSON"), std::string::npos) << e.what();
 }
 
+// Found by QA: the measured block's other readings were taken as given (a
+// gas at -5 K, at 0 K, at 1e9 K). Each is refused by its index and range, as
+// the other scenario fields are; null stays a missing reading.
+TEST(ScenarioJson, MeasuredReadingsOutOfRangeAreNamedByFieldAndIndex) {
+  json d = document_of(default_scenario());
+  d["measured"] = {{"time_s", {0, 60, 120, 180}}, {"altitude_m", {1260, 1500, 1800, 2100}}};
+  d["measured"]["gas_temperature_K"] = {290, nullptr, 288, 1};
+  InputError e = read_error(d);
+  EXPECT_EQ(e.where(), "measured.gas_temperature_K[3]");
+  EXPECT_NE(std::string(e.what()).find("must be between 100 K and 400 K (got 1 K)"), std::string::npos) << e.what();
+  d["measured"]["gas_temperature_K"] = {290, nullptr, 288, 287};
+  EXPECT_NO_THROW(scenario_from_json(d));
+  d["measured"]["film_temperature_K"] = {0, 290, 290, 290};
+  EXPECT_EQ(read_error(d).where(), "measured.film_temperature_K[0]");
+  d["measured"].erase("film_temperature_K");
+  d["measured"]["ascent_rate_mps"] = {5, 5, -1e9, 5};
+  e = read_error(d);
+  EXPECT_EQ(e.where(), "measured.ascent_rate_mps[2]");
+  EXPECT_NE(std::string(e.what()).find("between -100 m/s and 100 m/s"), std::string::npos) << e.what();
+  d["measured"].erase("ascent_rate_mps");
+  d["measured"]["pressure_Pa"] = {87000, 86000, 0, 84000};
+  e = read_error(d);
+  EXPECT_EQ(e.where(), "measured.pressure_Pa[2]");
+  EXPECT_NE(std::string(e.what()).find("above 0 Pa and at most 110000 Pa"), std::string::npos) << e.what();
+  // Through the file, named at it like every other field.
+  const InputError named = input_error([&] { read_scenario_text(d.dump(), "m.json"); });
+  EXPECT_EQ(named.where(), "m.json: measured.pressure_Pa[2]");
+}
+
+// Found by QA: a UTF-16 document was read as a deck ("file ends before value 1 SIG").
+TEST(ScenarioJson, AUtf16DocumentIsRefusedAsNotUtf8) {
+  std::string utf16 = "\xFF\xFE";
+  for (char c : scenario_to_json(default_scenario()).dump()) utf16 += std::string(1, c) + '\0';
+  const InputError e = input_error([&] { read_scenario_text(utf16, "wide.json"); });
+  EXPECT_EQ(e.where(), "wide.json");
+  EXPECT_NE(std::string(e.what()).find("must be UTF-8 or ASCII text"), std::string::npos) << e.what();
+}
+
 TEST(ScenarioJson, ALaunchWithoutTheSunsPositionNamesTheMissingField) {
   // Found on the page: clearing the release time flew at GHA 0 and declination 0.
   json d = document_of(default_scenario());

@@ -22,6 +22,9 @@ struct DragModel {
   double constant_coefficient = 0.8;  // Kind::constant
   std::vector<DragTerm> terms;        // Kind::power_sum, 1 to 20 terms
   std::string title;                  // the .RFV title line, kept for export
+  // Where the terms were given, for a message about them found in flight: an
+  // .RFV's name, or "scenario.json: model.drag.terms"; empty, model.drag.terms.
+  std::string source;
 
   static DragModel constant(double cd);
   static DragModel power_sum(std::vector<DragTerm> terms, std::string title = {});

@@ -27,6 +27,13 @@ class ModelError : public std::runtime_error {
 // Formats a number for messages without trailing noise ("0.3", "1e+06").
 std::string format_number(double value);
 
+// Text from an input, quoted for a message: whole up to 40 characters, else
+// its first 40 then its length ("1111..."... (5000000 characters)), so that a
+// 5 MB cell is not echoed whole.
+std::string quoted(const std::string& text);
+// The same without the quotation marks (a list of header names).
+std::string shortened(const std::string& text);
+
 // Throws InputError unless lo <= value <= hi (and value is finite).
 void require_range(const std::string& field, double value, double lo, double hi, const char* unit = "");
 // Throws InputError unless value > lo (and finite).

@@ -17,6 +17,15 @@ namespace ascent {
 constexpr double min_measured_altitude_m = -1000.0;
 constexpr double max_measured_altitude_m = 100000.0;
 
+// The other readings it may hold, from a CSV (a cell outside is skipped with
+// a warning, the row's altitude kept) or the scenario's measured block (an
+// InputError naming the value): temperatures as a sounding's, an ascent rate
+// either way, a pressure above 0.
+constexpr double min_measured_temperature_K = 100.0;
+constexpr double max_measured_temperature_K = 400.0;
+constexpr double max_measured_ascent_rate_mps = 100.0;
+constexpr double max_measured_pressure_Pa = 110000.0;
+
 class Atmosphere;
 
 // The measured reader lists at most this many skipped or merged rows.
@@ -24,9 +33,10 @@ constexpr std::size_t max_measured_warnings = 50;
 
 struct MeasuredReadReport {
   MeasuredFlight flight;
-  std::vector<std::string> warnings;  // "line 17: ..." for rows that were skipped or merged, the first max_measured_warnings
+  std::vector<std::string> warnings;  // "line 17: ..." for rows skipped or merged and cells skipped, the first max_measured_warnings
   int skipped_rows = 0;               // rows left out (bad values, times beyond 30 days), all of them
   int merged_rows = 0;                // rows averaged into another of the same time
+  int skipped_cells = 0;              // optional readings left out (not a number, out of range), rows kept
   std::vector<std::string> notes;     // how the times were placed: the release found, the clock used
   double launch_offset_s = 0.0;       // subtracted from the file's times so that release is t = 0
   // The record's release instant (ISO 8601, to the second), when its clock is
@@ -75,8 +85,9 @@ MeasuredReadOptions read_options_for(const Scenario& scenario, const Atmosphere&
 // pressure_altitude_ft, altitudes read off a standard table, which are
 // corrected to the local atmosphere); optional gas_temperature_K,
 // film_temperature_K, pressure_Pa or pressure_hPa, ascent_rate_mps. Bad rows
-// are skipped and reported by line number; a file with no usable row, or with
-// more bad rows than good ones, is an InputError.
+// are skipped and reported by line number, and so are optional cells that are
+// not a number or out of range (the row kept); a file with no usable row, or
+// with more bad rows than good ones, is an InputError.
 MeasuredReadReport read_measured_csv(const std::string& text, const std::string& name,
                                      const MeasuredReadOptions& options = {});
 MeasuredReadReport read_measured_csv_file(const std::string& path, const MeasuredReadOptions& options = {});

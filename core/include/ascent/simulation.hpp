@@ -68,6 +68,12 @@ inline constexpr double max_stop_time_s = 30.0 * 86400.0;
 
 SimulationResult simulate(const FlightModel& model, const SimulationOptions& options = {});
 
+// What a run checks before it starts, each named by its scenario field: the
+// stop time, the tolerances, the output grid (at most max_trajectory_rows
+// rows) and the controls. InputError. The CLI checks them as it reads a
+// scenario, so that the message names the file.
+void check_run(const Scenario& scenario, const SimulationOptions& options);
+
 // A flight that can be advanced piecewise, saved and restored: what the drag
 // inversion needs to try a drag coefficient over one measured interval.
 class FlightRun {

@@ -50,7 +50,7 @@ const Effect& find_effect(const std::string& id, const std::string& field) {
     if (e->id() == id) return *e;
   std::string ids;
   for (const auto& e : effect_catalog()) ids += (ids.empty() ? "" : ", ") + e->id();
-  throw InputError(field, "unknown effect \"" + id + "\" (known: " + ids + ")");
+  throw InputError(field, "unknown effect " + quoted(id) + " (known: " + ids + ")");
 }
 
 void Effect::configure(const std::vector<double>&, Scenario&) const {}
