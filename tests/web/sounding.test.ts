@@ -220,6 +220,26 @@ describe('errors and robustness', () => {
     expect(r.warnings).toEqual([{ line: 0, message: 'the levels are listed from the top down; read in reverse' }]);
   });
 
+  it('warns about a Wyoming TEXT:LIST file that ends inside its table and skips its possibly cut last row', () => {
+    const text = fixture('wyoming_list.html');
+    const rows = text.split('\n');
+    const at = rows.findIndex((l) => l.startsWith('</PRE>'));
+    // Cut in the middle of the last level's temperature (-42.7 °C read as -4 °C before), as a download broken off.
+    expect(rows[at - 1]).toMatch(/^ {3}10\.0 {2}31100 {2}-42\.7/);
+    const cutRow = '   10.0  31100  -4';
+    const cut = ok(parseSounding([...rows.slice(0, at - 1), cutRow].join('\n'), 'cut.html'));
+    const whole = ok(parseSounding(text, 'whole.html'));
+    expect(whole.warnings.some((w) => /ends inside the table/.test(w.message))).toBe(false);
+    expect(warningAt(cut, at)).toBe(
+      `line ${at}: the file ends inside the table (no </PRE> or station information after it), so it may be cut short; this last row ("${cutRow.trim()}") may be cut and is skipped`,
+    );
+    expect(cut.sounding.levels).toEqual(whole.sounding.levels.slice(0, -1));
+    // Cut at a line break: the last row is whole and kept, and the warning still says the file may be cut short.
+    const atBreak = ok(parseSounding(`${rows.slice(0, at).join('\n')}\n`, 'cut.html'));
+    expect(warningAt(atBreak, at)).toMatch(/ends inside the table .*levels above it may be missing$/);
+    expect(atBreak.sounding.levels).toEqual(whole.sounding.levels);
+  });
+
   it('never throws on truncated or shuffled fixtures', () => {
     let seed = 7;
     const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);

@@ -43,13 +43,28 @@ export function parseWyomingList(text: string): SoundingResult {
     return span ? line.slice(span[0], span[1]) : undefined;
   };
   const rows = new RowCollector();
-  let i = headerIndex + 1;
-  while (i < lines.length && (lines[i]!.trim() === '' || /^\s*hPa\b/.test(lines[i]!) || /^-+\s*$/.test(lines[i]!.trim()))) i++;
-  for (; i < lines.length; i++) {
-    const line = lines[i]!;
-    if (line.trim() === '' || line.trimStart().startsWith('<') || !/^\s*[-\d.]/.test(line)) break;
+  let first = headerIndex + 1;
+  while (first < lines.length && (lines[first]!.trim() === '' || /^\s*hPa\b/.test(lines[first]!) || /^-+\s*$/.test(lines[first]!.trim()))) first++;
+  let i = first;
+  while (i < lines.length && lines[i]!.trim() !== '' && !lines[i]!.trimStart().startsWith('<') && /^\s*[-\d.]/.test(lines[i]!)) i++;
+  // A page ends its table with </PRE> and the station information; a file
+  // with nothing after the table was cut short, maybe inside its last row
+  // ("597.5 4267 -1" once read as -1 °C): that row is left out, unless a
+  // line break shows it whole.
+  let end = i;
+  if (i > first && lines.slice(i).every((l) => l.trim() === '')) {
+    const last = i - 1;
+    const whole = i < lines.length;
+    if (!whole) end = last;
+    rows.warn(
+      last + 1,
+      `the file ends inside the table (no </PRE> or station information after it), so it may be cut short; ${whole ? 'levels above it may be missing' : `this last row ("${lines[last]!.trim()}") may be cut and is skipped`}`,
+    );
+  }
+  for (let k = first; k < end; k++) {
+    const line = lines[k]!;
     rows.add(
-      i + 1,
+      k + 1,
       { pressure: readField(field(line, 'PRES')), height: readField(field(line, 'HGHT')), temperature: readField(field(line, 'TEMP')) },
       { height_m: (v) => v, geopotential: true, temperature_K: (v) => v + ZERO_CELSIUS_K, pressure_Pa: (v) => v * PA_PER_HPA },
     );
