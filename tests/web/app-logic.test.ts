@@ -124,6 +124,31 @@ describe('chart data', () => {
     expect(lines.length).toBe(run.columns.time_s.length + 1);
     expect(lines[1].split(',').length).toBe(lines[0].split(',').length);
   });
+  it('names the SI trajectory columns as the CLI does, and the imperial ones by their units', () => {
+    const run = ascent.simulate(scenario, { until_s: 120 }) as SimulationSuccess;
+    // The CLI's columns are the core's channel ids (tests/web/wasm.test.js checks them against the binary):
+    // "velocity_mps (m/s)" and six more once carried their unit twice.
+    const si = trajectoryCsv(run).trim().split('\n');
+    expect(si[0]).toBe(run.channels.map((c) => c.id).join(','));
+    for (const name of ['velocity_mps', 'air_density_kgpm3', 'gas_density_kgpm3', 'direct_solar_Wpm2', 'duct_flow_m3ps', 'valve_flow_m3ps', 'vertical_air_velocity_mps'])
+      expect(si[0].split(',')).toContain(name);
+    const imperial = trajectoryCsv(run, 'imperial').trim().split('\n');
+    const names = imperial[0].split(',');
+    expect(names.slice(0, 8)).toEqual(['time_s', 'phase', 'altitude_ft', 'velocity_ftpmin', 'gas_temperature_F', 'film_temperature_F', 'air_temperature_F', 'superheat_F']);
+    for (const name of ['volume_ft3', 'gas_mass_lb', 'air_pressure_mb', 'air_density_lbpft3', 'cross_section_ft2', 'duct_flow_ft3ps', 'q1_W', 'direct_solar_Wpm2', 'drag_N', 'solar_elevation_deg'])
+      expect(names).toContain(name);
+    // Every name says its unit: none is left with an SI suffix, none is repeated.
+    expect(names.filter((n) => /_(m|mps|K|m2|m3|m3ps|kg|Pa|kgpm3)$/.test(n))).toEqual([]);
+    expect(new Set(names).size).toBe(names.length);
+    const row = (lines: string[], name: string, i: number) => Number(lines[i].split(',')[lines[0].split(',').indexOf(name)]);
+    const last = imperial.length - 1;
+    expect(row(imperial, 'altitude_ft', last)).toBeCloseTo(row(si, 'altitude_m', last) / 0.3048, 6);
+    expect(row(imperial, 'velocity_ftpmin', last)).toBeCloseTo((row(si, 'velocity_mps', last) / 0.3048) * 60, 6);
+    expect(row(imperial, 'air_temperature_F', last)).toBeCloseTo((row(si, 'air_temperature_K', last) - 273.15) * 1.8 + 32, 6);
+    expect(row(imperial, 'superheat_F', last)).toBeCloseTo(row(si, 'superheat_K', last) * 1.8, 6);
+    expect(row(imperial, 'gas_mass_lb', last)).toBeCloseTo(row(si, 'gas_mass_kg', last) / 0.45359237, 6);
+    expect(row(imperial, 'air_pressure_mb', last)).toBeCloseTo(row(si, 'air_pressure_Pa', last) / 100, 6);
+  });
   it('gives the sounding chart a rising x axis', () => {
     const spec = soundingChart([[1000, 290], [5000, 260], [20000, 216.65]], 'imperial');
     const x = Array.from(spec.tables[0].x);

@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
+import { trajectoryCsv } from '../../web/src/app/charts';
 
 const repository = fileURLToPath(new URL('../../', import.meta.url));
 const nativeCli = join(repository, 'build/native/core/ascent');
@@ -82,6 +83,8 @@ describe('the default flight', () => {
       const result = ascent.simulate(scenarioText, { until_s: 10800 });
       expect(result.ok, JSON.stringify(result.error)).toBe(true);
 
+      // The page's trajectory download in SI has the CLI's header, name for name.
+      expect(trajectoryCsv(result).split('\n')[0]).toBe(readFileSync(csvPath, 'utf8').split('\n')[0].trim());
       const common = result.channels.map((c) => c.id).filter((id) => id in native);
       expect(common.length).toBe(Object.keys(native).length);
       expect(result.columns.time_s.length).toBe(native.time_s.length);

@@ -28,8 +28,19 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       page.getByRole('button', { name: 'Download Altitude as PNG' }).click(),
     ]);
     assert.equal(png.suggestedFilename(), 'altitude.png');
-    const csvText = await (await import('node:fs/promises')).readFile(await csv.path(), 'utf8');
-    assert.match(csvText.split('\n')[0], /^time_s,phase,altitude_m/);
+    const { readFile } = await import('node:fs/promises');
+    const csvText = await readFile(await csv.path(), 'utf8');
+    // The CLI's column names (a contract): "velocity_mps (m/s)" once carried its unit twice.
+    const header = csvText.split('\n')[0];
+    assert.match(header, /^time_s,phase,altitude_m,velocity_mps,gas_temperature_K,/);
+    assert.doesNotMatch(header, /[ ()]/, header);
+    // In imperial units the download is in the units shown, each converted column named by its unit.
+    await page.getByTestId('unit-toggle').click();
+    const [imperialCsv] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download-csv').click()]);
+    assert.equal(imperialCsv.suggestedFilename(), 'trajectory-imperial.csv');
+    const imperialHeader = (await readFile(await imperialCsv.path(), 'utf8')).split('\n')[0];
+    assert.match(imperialHeader, /^time_s,phase,altitude_ft,velocity_ftpmin,gas_temperature_F,/, imperialHeader);
+    await page.getByTestId('unit-toggle').click();
     // Zoom by dragging over the altitude plot, then double-click to reset.
     const over = page.getByTestId('altitude-plot').locator('.u-over');
     const box = await over.boundingBox();

@@ -171,13 +171,43 @@ export function heatChart(run: SimulationSuccess, units: UnitSystem): ChartSpec 
   return { xLabel: timeLabel, yLabel: label('Heat rate', 'heat_rate', units), tables: [{ x: hours(c.time_s), series }] };
 }
 
-// The trajectory as CSV: every channel, SI units in the header.
-export function trajectoryCsv(run: SimulationSuccess): string {
-  const ids = run.channels.map((ch) => ch.id).filter((id) => run.columns[id]);
-  const header = run.channels.filter((ch) => run.columns[ch.id]).map((ch) => (ch.unit && ch.unit !== 'flag' && !ch.id.endsWith(ch.unit) ? `${ch.id} (${ch.unit})` : ch.id));
+// The imperial columns of the trajectory CSV, by the channel's SI unit: the
+// quantity the page converts it as and the unit its name ends in, SI and
+// imperial ("altitude_m" becomes "altitude_ft"). Channels in other units
+// (W, W/m2, N, deg, s, flags, pure numbers) keep their SI names and values.
+const imperialColumns: Record<string, { quantity: Quantity; si: string; imperial: string }> = {
+  m: { quantity: 'length', si: '_m', imperial: '_ft' },
+  'm/s': { quantity: 'ascent_rate', si: '_mps', imperial: '_ftpmin' },
+  K: { quantity: 'temperature', si: '_K', imperial: '_F' },
+  m2: { quantity: 'area', si: '_m2', imperial: '_ft2' },
+  m3: { quantity: 'volume', si: '_m3', imperial: '_ft3' },
+  'm3/s': { quantity: 'volume_rate', si: '_m3ps', imperial: '_ft3ps' },
+  kg: { quantity: 'mass', si: '_kg', imperial: '_lb' },
+  Pa: { quantity: 'pressure', si: '_Pa', imperial: '_mb' },
+  'kg/m3': { quantity: 'density', si: '_kgpm3', imperial: '_lbpft3' },
+};
+// Channels that are a difference of temperatures: °F steps, no 32 °F offset.
+const temperatureDifferences = new Set(['superheat_K']);
+
+// A trajectory column as the CSV writes it: its name and its values' conversion from SI.
+export function csvColumn(channel: { id: string; unit: string }, units: UnitSystem): { name: string; toDisplay: (si: number) => number } {
+  const same = { name: channel.id, toDisplay: (si: number) => si };
+  const imperial = units === 'imperial' ? imperialColumns[channel.unit] : undefined;
+  if (!imperial || !channel.id.endsWith(imperial.si)) return same;
+  const quantity = imperial.quantity === 'temperature' && temperatureDifferences.has(channel.id) ? 'temperature_difference' : imperial.quantity;
+  return { name: channel.id.slice(0, -imperial.si.length) + imperial.imperial, toDisplay: unit(quantity, units).toDisplay };
+}
+
+// The trajectory as CSV: every channel. In SI the header is the CLI's
+// (`ascent simulate --out`), its column names a contract that carries their
+// units ("velocity_mps (m/s)" once doubled them); in imperial units the
+// converted columns are named by their unit ("altitude_ft", "velocity_ftpmin").
+export function trajectoryCsv(run: SimulationSuccess, units: UnitSystem = 'si'): string {
+  const channels = run.channels.filter((ch) => run.columns[ch.id]);
+  const columns = channels.map((ch) => ({ ...csvColumn(ch, units), values: run.columns[ch.id] as Float64Array }));
   const n = run.columns.time_s.length;
-  const rows = [header.join(',')];
-  for (let i = 0; i < n; ++i) rows.push(ids.map((id) => String(run.columns[id]?.[i] ?? '')).join(','));
+  const rows = [columns.map((c) => c.name).join(',')];
+  for (let i = 0; i < n; ++i) rows.push(columns.map((c) => String(c.toDisplay(c.values[i] ?? NaN))).join(','));
   return rows.join('\n') + '\n';
 }
 

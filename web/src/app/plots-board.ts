@@ -32,6 +32,7 @@ export function figureChart(testid: string): Chart {
 export class PlotsBoard {
   private readonly charts = new Map<string, Chart>();
   private run: SimulationSuccess | null = null;
+  private units: UnitSystem = 'si';
 
   constructor() {
     for (const [testid] of builders) {
@@ -39,15 +40,17 @@ export class PlotsBoard {
     }
     byTestId('download-csv').addEventListener('click', () => {
       if (!this.run) return;
-      const blob = new Blob([charts.trajectoryCsv(this.run)], { type: 'text/csv' });
+      // In the units shown: the CLI's columns in SI, named by their imperial units otherwise.
+      const blob = new Blob([charts.trajectoryCsv(this.run, this.units)], { type: 'text/csv' });
       const url = URL.createObjectURL(blob);
-      download(url, 'trajectory.csv');
+      download(url, this.units === 'si' ? 'trajectory.csv' : 'trajectory-imperial.csv');
       setTimeout(() => URL.revokeObjectURL(url), 1000);
     });
   }
 
   draw(run: SimulationSuccess, units: UnitSystem, overlay: charts.Overlay): void {
     this.run = run;
+    this.units = units;
     for (const [testid, build] of builders) {
       const chart = this.charts.get(testid);
       if (!chart) continue;
