@@ -12,6 +12,9 @@ export interface Registered {
   // None for an entry shown only as malformed (its error slot alone).
   input?: HTMLInputElement | HTMLSelectElement;
   error: HTMLElement;
+  // The cells a message in this slot is about, marked invalid with it (a
+  // drag term's message is about its exponents, which have their own cells).
+  marks?: string[];
 }
 export type Register = (entry: Registered) => void;
 
@@ -92,6 +95,14 @@ export function malformedCell(path: string, what: string, value: unknown, colspa
   const error = h('span', { class: 'field-error', 'data-error-for': path, role: 'alert' });
   register({ field: { kind: 'choice', path, label: path, options: [] }, error });
   return h('td', { class: 'field malformed', colspan }, h('span', {}, `${path} is not ${what} (it holds ${describeValue(value)})`), error);
+}
+
+// A slot for the core's messages about a whole row (a drag term), in a row
+// of its own under it, across the table: empty, it takes no room.
+export function rowErrorRow(path: string, label: string, colspan: number, marks: string[], register: Register): HTMLTableRowElement {
+  const error = h('span', { class: 'field-error', 'data-error-for': path, role: 'alert' });
+  register({ field: { kind: 'choice', path, label, options: [] }, error, marks });
+  return h('tr', { class: 'row-error' }, h('td', { class: 'field', colspan }, error));
 }
 
 export function headerRow(...labels: string[]): HTMLTableRowElement {

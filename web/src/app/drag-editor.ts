@@ -2,7 +2,7 @@
 // (a terms table) or the sphere curve.
 import type { ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { afterRemoval, headerRow, keepFocus, malformedCell, numberCell, type Register } from './cells';
+import { afterRemoval, headerRow, keepFocus, malformedCell, numberCell, rowErrorRow, type Register } from './cells';
 import type { Edit } from './form';
 import { describeValue, getPath, isRecord } from './paths';
 
@@ -109,16 +109,25 @@ export class DragEditor {
         numberCell(`model.drag.terms[${i}].${key}`, `Term ${i + 1} ${termLabels[k]}`, 'dimensionless', term[key] ?? 0, 'si', (v) => this.setTerm(i, key, v), this.register, key === 'coefficient' ? [-1e6, 1e6] : undefined),
       );
       body.append(h('tr', {}, ...cells, h('td', {}, removeTerm(i))));
+      // The core's message about the term as a whole (its drag must grow at
+      // least as fast as the speed: 2 + a + 2b >= 1) under its row, with its
+      // exponents marked; it once showed in the status and the summary alone.
+      const exponents = [`model.drag.terms[${i}].reynolds_exponent`, `model.drag.terms[${i}].froude_exponent`];
+      body.append(rowErrorRow(`model.drag.terms[${i}]`, `Drag term ${i + 1}`, termKeys.length, exponents, this.register));
     });
     const table = h('table', { class: 'rows' }, h('thead', {}, headerRow(...termLabels, '')), body);
     const notList = Array.isArray(drag.terms)
       ? []
       : [h('p', { class: 'hint malformed' }, `model.drag.terms is not a list of terms (it holds ${describeValue(drag.terms)}); Add term starts one.`)];
+    // The core's message about the terms together (they sum to a negative CD somewhere), with the coefficients marked.
+    const listError = h('span', { class: 'field-error', 'data-error-for': 'model.drag.terms', role: 'alert' });
+    this.register({ field: { kind: 'choice', path: 'model.drag.terms', label: 'Drag terms', options: [] }, error: listError, marks: terms.map((_, i) => `model.drag.terms[${i}].coefficient`) });
     return [
       h('p', { class: 'hint' }, 'CD = Σ coefficient · Re^a · Fr^b · VB^c'),
       ...notList,
       // Its own sideways scroll, as the controls table has: at 390 px it once pushed the page wider, Remove off-screen.
       h('div', { class: 'scroll-x' }, table),
+      h('div', { class: 'field' }, listError),
       h('div', { class: 'row-buttons' }, button('Add term', () => this.setTerms([...terms, { coefficient: 0.1 }]), { disabled: terms.length >= 20 })),
     ];
   }

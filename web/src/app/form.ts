@@ -32,6 +32,9 @@ export class ScenarioForm {
   private readonly errorSlots = new Map<string, HTMLElement>();
   private readonly unitSlots = new Map<string, HTMLElement>();
   private readonly labels = new Map<string, string>();
+  // The cells a slot's message is about (a drag term's exponents), and the inputs marked for the core's messages.
+  private readonly marks = new Map<string, string[]>();
+  private marked: HTMLElement[] = [];
   private coreLines: string[] = [];
   private coreErrors: FieldError[] = [];
   private readonly controls: ControlsEditor;
@@ -52,9 +55,11 @@ export class ScenarioForm {
     private readonly onValidity: () => void = () => {},
   ) {
     // Tables render their own values: only their error slots are kept here.
-    const slots = (entry: { field: Field; error: HTMLElement }) => {
+    const slots = (entry: { field: Field; error: HTMLElement; marks?: string[] }) => {
       this.errorSlots.set(entry.field.path, entry.error);
       this.labels.set(entry.field.path, entry.field.label);
+      if (entry.marks) this.marks.set(entry.field.path, entry.marks);
+      else this.marks.delete(entry.field.path);
     };
     root.addEventListener(validityEvent, () => {
       this.renderSummary();
@@ -184,6 +189,7 @@ export class ScenarioForm {
         slot.closest('.field')?.classList.add('invalid');
         const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input;
         input?.setAttribute('aria-invalid', 'true');
+        for (const path of this.marks.get(slot.dataset.errorFor ?? '') ?? []) this.mark(path);
       }
       lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
     }
@@ -237,6 +243,19 @@ export class ScenarioForm {
     this.summary.hidden = lines.length === 0;
   }
 
+  // Marks a cell another slot's message is about; one the page refuses is marked already.
+  private mark(path: string): void {
+    const slot = this.errorSlots.get(path);
+    if (!slot?.isConnected || slot.dataset.source === 'page') return;
+    const cell = slot.closest<HTMLElement>('.field');
+    cell?.classList.add('invalid');
+    const input = cell?.querySelector<HTMLElement>('input, select');
+    if (input) {
+      input.setAttribute('aria-invalid', 'true');
+      this.marked.push(input);
+    }
+  }
+
   clearErrors(): void {
     for (const [path, slot] of this.errorSlots) {
       if (slot.dataset.source === 'page') continue;
@@ -244,6 +263,10 @@ export class ScenarioForm {
       slot.closest('.field')?.classList.remove('invalid');
       this.inputs.get(path)?.input.removeAttribute('aria-invalid');
     }
+    // Marked cells the page has since refused keep their own mark.
+    for (const input of this.marked)
+      if (input.closest('.field')?.querySelector('.field-error[data-source="page"]') === null) input.removeAttribute('aria-invalid');
+    this.marked = [];
     this.coreLines = [];
     this.coreErrors = [];
     this.renderSummary();
