@@ -2,7 +2,7 @@
 // elsewhere; the standard atmosphere button goes back.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, runCount, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'sounding';
 const fixture = fileURLToPath(new URL('../../fixtures/e2e/warm-wyoming.txt', import.meta.url));
@@ -42,6 +42,33 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       console.log(`  ${file}: ${text}`);
       assert.match(text, /^ready/, `${file}: ${text}`);
     }
+
+    // The seed's table gives no pressure: the reader's warnings stay listed
+    // with the core's refusal (which once replaced them), and the refusal goes
+    // once the ground pressure is given (it once stayed), to come back on Undo.
+    const items = () => page.getByTestId('sounding-warnings').locator('li').allTextContents();
+    await page.getByTestId('sounding-paste').fill(readFileSync(fileURLToPath(new URL('../../fixtures/soundings/seed.txt', import.meta.url)), 'utf8'));
+    count = await runCount(page);
+    await page.getByTestId('sounding-use').click();
+    assert.match(await waitRunAfter(page, count), /^error: .*first level/);
+    const read = (await page.getByTestId('upload-log').textContent()) ?? '';
+    const warned = Number(/\(seed_table\), (\d+) warnings?/.exec(read)?.[1] ?? 0);
+    assert.ok(warned > 0, read);
+    let listed = await items();
+    assert.equal(listed.length, warned + 1, listed.join(' | '));
+    assert.match(listed[warned], /first level/, listed.join(' | '));
+    const pressure = page.locator('input[name="launch.pressure_Pa"]');
+    count = await runCount(page);
+    await pressure.fill('870');
+    await pressure.press('Enter');
+    assert.match(await waitCountedRun(page, count), /^ready/);
+    listed = await items();
+    assert.equal(listed.length, warned, `the reader's warnings alone: ${listed.join(' | ')}`);
+    assert.ok(!listed.some((w) => /first level/.test(w)), listed.join(' | '));
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    assert.match(await waitRunAfter(page, count), /^error: .*first level/);
+    assert.equal((await items()).length, warned + 1);
 
     count = await runCount(page);
     await page.getByTestId('standard-atmosphere').click();

@@ -341,7 +341,8 @@ export class App {
       if (seq !== this.seq) return;
       if (!result.ok) {
         this.form.showErrors([result.error]);
-        if (result.error.where.startsWith('atmosphere')) this.soundingPanel.listWarnings([result.error.message]);
+        // Listed under the reader's warnings; a refusal of another field leaves the last word on the atmosphere.
+        if (result.error.where.startsWith('atmosphere')) this.soundingPanel.coreError(result.error.message);
         this.failure = result.error;
         this.status.error(this.failureText(result.error));
         document.body.classList.add('stale');
@@ -350,6 +351,7 @@ export class App {
         this.persist();
         return;
       }
+      this.soundingPanel.coreError(null);
       let comparison: Comparison | null = null;
       if (measured) {
         const compared = await this.engine.call('compare', scenario, measured);

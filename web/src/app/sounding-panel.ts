@@ -28,6 +28,14 @@ export class SoundingPanel {
   private readonly warnings = byTestId('sounding-warnings');
   private readonly source = byTestId('sounding-source');
   private readonly paste = byTestId<HTMLTextAreaElement>('sounding-paste');
+  // What the reader said about the last sounding read, listed while the
+  // scenario's atmosphere is the one it became (`atmosphere`: null until it
+  // is shown; undefined for a sounding that was not read, always listed).
+  private parsed: { messages: string[]; atmosphere?: string | null } | null = null;
+  // The core's refusal of the atmosphere in the last run, until a run takes it.
+  // It once replaced the reader's warnings, and stayed after the field was fixed.
+  private core: string | null = null;
+  private atmosphere = '';
 
   constructor(private readonly actions: SoundingActions) {
     const upload = byTestId<HTMLInputElement>('sounding-upload');
@@ -38,7 +46,9 @@ export class SoundingPanel {
     });
     byTestId('sounding-use').addEventListener('click', () => this.read(this.paste.value, undefined));
     byTestId('standard-atmosphere').addEventListener('click', () => {
-      this.warnings.replaceChildren();
+      this.parsed = null;
+      this.core = null;
+      this.render();
       actions.standardAtmosphere();
     });
   }
@@ -49,21 +59,37 @@ export class SoundingPanel {
     const parsed = parseSounding(text, fileName);
     if (!parsed.ok) {
       const line = `${fileName ? `${fileName}: ` : ''}the sounding was not read: ${parsed.error.message}`;
-      this.listWarnings([parsed.error.message]);
+      this.parsed = { messages: [parsed.error.message] };
+      this.render();
       this.actions.problem(line);
       return { ok: false, lines: [line] };
     }
     const warnings = parsed.warnings.map((w) => w.message);
-    this.listWarnings(warnings);
+    // A new atmosphere: the core's word on the one before goes, and the next run says its own.
+    this.parsed = { messages: warnings, atmosphere: null };
+    this.core = null;
+    this.render();
     return { ok: true, lines: this.actions.useSounding(parsed.sounding, warnings) };
   }
 
-  listWarnings(messages: string[]): void {
+  // The core's refusal of the atmosphere in the last run (where = atmosphere…), or null once a run takes it.
+  coreError(message: string | null): void {
+    this.core = message;
+    this.render();
+  }
+
+  // The reader's warnings on the sounding in use, then the core's refusal of it.
+  private render(): void {
+    const read = this.parsed && (this.parsed.atmosphere === undefined || this.parsed.atmosphere === this.atmosphere) ? this.parsed.messages : [];
+    const messages = [...read, ...(this.core ? [this.core] : [])];
     this.warnings.replaceChildren(...messages.slice(0, 50).map((m) => h('li', {}, m)));
     if (messages.length > 50) this.warnings.append(h('li', {}, `… and ${messages.length - 50} more`));
   }
 
   show(scenario: ScenarioDocument, units: UnitSystem): void {
+    this.atmosphere = JSON.stringify(getPath(scenario, 'atmosphere') ?? null);
+    if (this.parsed?.atmosphere === null) this.parsed.atmosphere = this.atmosphere;
+    this.render();
     const levels = scenarioLevels(scenario);
     const src = getPath(scenario, 'atmosphere.source');
     this.source.textContent = levels.length
