@@ -95,6 +95,28 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
     assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
 
+    // Removing the record takes its offer with it, and the log says so (it
+    // once went on listing its points, and the offer set the launch time from
+    // a record no longer loaded); Undo brings both back.
+    const offerCount = () => page.getByTestId('use-record-time').count();
+    const logText = async () => (await page.getByTestId('upload-log').textContent()) ?? '';
+    count = await runCount(page);
+    await page.getByTestId('clear-measured').click();
+    await waitRunAfter(page, count);
+    assert.equal(await offerCount(), 0, 'no offer for a record removed');
+    assert.match(await logText(), /^other-day\.csv \(\d+ measured points\) was removed: .*its release time is no longer offered; Undo brings it back$/, await logText());
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    await waitRunAfter(page, count);
+    assert.match(await logText(), /^undone: the measurement is other-day\.csv \(\d+ measured points\) again/, await logText());
+    assert.equal(await offerCount(), 1, 'the offer is back with its record');
+    // Undo past the upload: the log names the record before, and other-day.csv's offer goes.
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    await waitRunAfter(page, count);
+    assert.match(await logText(), /^undone: the measurement is aprs-log\.csv \(31 measured points\) again$/, await logText());
+    assert.equal(await offerCount(), 0, 'no offer from a record no longer loaded');
+
     // Refusals name the file once ("empty.csv: empty.csv is empty" before), and a decimal comma is called one.
     const empty = `${screenshotDir}empty.csv`;
     writeFileSync(empty, '');

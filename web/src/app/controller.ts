@@ -21,7 +21,7 @@ import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
 import { describeSummary, RunStatus } from './status';
-import { applyUploads, splitMeasured } from './uploads';
+import { applyUploads, releaseDiffers, splitMeasured } from './uploads';
 
 interface Snapshot {
   scenario: ScenarioDocument;
@@ -40,6 +40,8 @@ export class App {
   private onUndo: { depth: number; restore: () => void } | null = null;
   private run: SimulationSuccess | null = null;
   private comparison: Comparison | null = null;
+  // The release time offered for each record uploaded with one, for when Undo brings it back.
+  private readonly offers = new WeakMap<MeasuredFlight, { time: string; name: string }>();
   // The core's refusal of the last run, if it refused it.
   private failure: FieldError | null = null;
   private before: { time_s: Float64Array; altitude_m: Float64Array; rmse: number | null } | null = null;
@@ -168,29 +170,9 @@ export class App {
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(lines, isError),
         offerReleaseTime: (time, name) => {
-          const offer = (): void => {
-            const use = button(`Fly at its release time, ${time}`, () => {
-              const before = launchTimeText(this.scenario.launch as Record<string, unknown> | undefined);
-              this.change((d) => {
-                const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
-                delete launch.greenwich_hour_angle_deg;
-                delete launch.declination_deg;
-                launch.time_utc = time;
-                d.launch = launch;
-              });
-              this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
-              // Undo puts the time back, and the log and the offer with it.
-              this.onUndo = {
-                depth: this.undo.length,
-                restore: () => {
-                  this.report([`undone: the launch is back at ${before}`], false);
-                  offer();
-                },
-              };
-            }, { 'data-testid': 'use-record-time' });
-            this.uploadLog.append(h('li', {}, `${name} was released at ${time}, another time than the scenario's release: `, use));
-          };
-          offer();
+          if (!this.measured) return;
+          this.offers.set(this.measured, { time, name });
+          this.offerReleaseTime(this.measured, time, name);
         },
         altitudeUnit: () => {
           const chosen = document.querySelector<HTMLSelectElement>('[data-testid="altitude-unit"]')?.value;
@@ -200,6 +182,56 @@ export class App {
       if (changed) await this.sayIfRefused();
     } catch (error) {
       this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
+    }
+  }
+
+  // "Fly at its release time" in the upload log, for the record it came from
+  // while that record is the one loaded (a removed record's offer once stayed,
+  // and set the launch time from a record no longer there).
+  private offerReleaseTime(record: MeasuredFlight, time: string, name: string): void {
+    const use = button(`Fly at its release time, ${time}`, () => {
+      if (this.measured !== record) {
+        this.report([`${name} is no longer loaded: its release time, ${time}, was not used`], true);
+        return;
+      }
+      const before = launchTimeText(this.scenario.launch as Record<string, unknown> | undefined);
+      this.change((d) => {
+        const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
+        delete launch.greenwich_hour_angle_deg;
+        delete launch.declination_deg;
+        launch.time_utc = time;
+        d.launch = launch;
+      });
+      this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
+      // Undo puts the time back, and the log and the offer with it.
+      this.onUndo = {
+        depth: this.undo.length,
+        restore: () => {
+          this.report([`undone: the launch is back at ${before}`], false);
+          this.offerReleaseTime(record, time, name);
+        },
+      };
+    }, { 'data-testid': 'use-record-time' });
+    this.uploadLog.append(h('li', {}, `${name} was released at ${time}, another time than the scenario's release: `, use));
+  }
+
+  // The upload log when the measurement goes (Remove, Reset, Undo) or an
+  // Undo brings one back: it once went on listing a removed record's points
+  // and offering its release time. An upload that loads another says so itself.
+  private measurementChanged(previous: MeasuredFlight | null, undone: boolean): void {
+    const current = this.measured;
+    if (current === previous) return;
+    const named = (m: MeasuredFlight) => `${recordName(m)} (${m.time_s.length} measured points)`;
+    if (!current) {
+      if (!previous) return;
+      const offered = this.offers.has(previous) ? ', and its release time is no longer offered' : '';
+      this.report([undone
+        ? `undone: ${named(previous)} is no longer loaded: the model is compared with no measurement${offered}`
+        : `${named(previous)} was removed: the model is compared with no measurement${offered}; Undo brings it back`], false);
+    } else if (undone) {
+      this.report([`undone: the measurement is ${named(current)} again`], false);
+      const offer = this.offers.get(current);
+      if (offer && releaseDiffers(this.scenario, offer.time)) this.offerReleaseTime(current, offer.time, offer.name);
     }
   }
 
@@ -288,9 +320,11 @@ export class App {
       if (this.onUndo) this.onUndo.depth -= 1;
     }
     const split = splitMeasured(scenario);
+    const previous = this.measured;
     this.scenario = split.scenario;
     this.measured = split.measured ?? measured;
     if (!keepBefore) this.before = null;
+    if (this.measured === null) this.measurementChanged(previous, false);
     void this.rerun();
   }
 
@@ -300,10 +334,13 @@ export class App {
     this.form.clearRefusals();
     this.newRevision();
     this.viewingLink = false;
+    const previous = this.measured;
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
+    // What the action taken back said it would restore, else what became of the measurement.
     if (this.onUndo && this.undo.length < this.onUndo.depth) this.onUndo.restore();
+    else this.measurementChanged(previous, true);
     void this.rerun();
   }
 
@@ -582,6 +619,11 @@ export class App {
 function missingText(ref: { points: number; source?: string }): string {
   const what = ref.source ? `${ref.source}, ${ref.points} points` : `${ref.points} points`;
   return `The measurement this page held (${what}) could not be restored: it is too large for the link, and this browser's storage no longer holds it (other tabs' measurements took its place, or the storage was cleared). Upload the file again.`;
+}
+
+// A measurement as the page names it: its file.
+function recordName(measured: MeasuredFlight): string {
+  return typeof measured.source === 'string' && measured.source ? measured.source : 'the measurement';
 }
 
 // The launch's time as the log names it: its UTC time, or its sun's angles.
