@@ -116,12 +116,14 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitRunAfter(page, count);
     assert.match(await logText(), /^undone: the measurement is aprs-log\.csv \(31 measured points\) again$/, await logText());
     assert.equal(await offerCount(), 0, 'no offer from a record no longer loaded');
+    assert.equal(await page.getByTestId('compared-record').textContent(), 'Compared with aprs-log.csv (31 measured points)');
 
     // Refusals name the file once ("empty.csv: empty.csv is empty" before), and a decimal comma is called one.
     const empty = `${screenshotDir}empty.csv`;
     writeFileSync(empty, '');
     const comma = `${screenshotDir}commadec.csv`;
     writeFileSync(comma, `time_s;altitude_m\n${Array.from({ length: 20 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`);
+    // The comparison shown is still aprs-log.csv's: the refusal says so, and the metrics name it.
     for (const [file, expected] of [
       [empty, /^empty\.csv is empty$/],
       [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude \("1254,5"\)\); decimals take a point \(1254\.5\), not a comma$/],
@@ -129,8 +131,11 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       await page.evaluate(() => document.querySelector('[data-testid="upload-log"]').replaceChildren());
       await page.getByTestId('measured-upload').setInputFiles(file);
       await page.waitForFunction(() => (document.querySelector('[data-testid="upload-log"]')?.textContent ?? '') !== '', undefined, { timeout: 15000 });
-      const said = (await page.getByTestId('upload-log').textContent()) ?? '';
-      assert.match(said, expected, said);
+      const said = await page.getByTestId('upload-log').locator('li').allTextContents();
+      assert.match(said[0] ?? '', expected, said.join(' | '));
+      const fileName = file.split('/').pop();
+      assert.equal(said[1], `${fileName} was not loaded: the previous measurement, aprs-log.csv (31 points), is kept, and the comparison is with it`, said.join(' | '));
+      assert.equal(await page.getByTestId('compared-record').textContent(), 'Compared with aprs-log.csv (31 measured points)');
     }
     assertNoProblems(assert, problems);
   } finally {

@@ -44,7 +44,9 @@ export class AnalysisPanel {
     byTestId('analysis').classList.toggle('no-measurement', !measured);
   }
 
-  showComparison(comparison: Comparison | null, units: UnitSystem = 'si'): void {
+  // record: the measurement compared with, named above the metrics (after a
+  // refused upload the numbers once stood there without saying whose they were).
+  showComparison(comparison: Comparison | null, units: UnitSystem = 'si', record: { name: string; points: number } | null = null): void {
     if (!comparison) {
       this.metrics.replaceChildren(h('p', { class: 'hint' }, 'Load a measured flight to compare the model with it.'));
       this.segments.replaceChildren();
@@ -54,6 +56,7 @@ export class AnalysisPanel {
     const item = (testid: string, name: string, value: string, unitText: string, imperial = '') =>
       h('div', { class: 'metric' }, h('dt', {}, name), h('dd', {}, h('span', { 'data-testid': testid }, value), ` ${unitText}${imperial}`));
     this.metrics.replaceChildren(
+      ...(record ? [h('p', { class: 'hint', 'data-testid': 'compared-record' }, `Compared with ${record.name} (${record.points} measured points)`)] : []),
       h(
         'dl',
         { class: 'metrics' },

@@ -40,6 +40,8 @@ export class App {
   private onUndo: { depth: number; restore: () => void } | null = null;
   private run: SimulationSuccess | null = null;
   private comparison: Comparison | null = null;
+  // The measurement the comparison is with (its file name is shown with the metrics).
+  private compared: MeasuredFlight | null = null;
   // The release time offered for each record uploaded with one, for when Undo brings it back.
   private readonly offers = new WeakMap<MeasuredFlight, { time: string; name: string }>();
   // The core's refusal of the last run, if it refused it.
@@ -169,6 +171,7 @@ export class App {
         replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(lines, isError),
+        measured: () => this.measured,
         offerReleaseTime: (time, name) => {
           if (!this.measured) return;
           this.offers.set(this.measured, { time, name });
@@ -412,6 +415,7 @@ export class App {
       this.runFreeLift = freeLiftOf(scenario);
       this.form.rememberSun(scenario, result.summary.sun_at_release);
       this.comparison = comparison;
+      this.compared = comparison ? measured : null;
       this.analysis.enable(measured !== null);
       this.redraw();
       const text = this.describe(result);
@@ -432,7 +436,7 @@ export class App {
     if (!this.run) return;
     this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison });
     this.summary.textContent = this.describe(this.run);
-    this.analysis.showComparison(this.comparison, this.units);
+    this.analysis.showComparison(this.comparison, this.units, this.compared ? { name: recordName(this.compared), points: this.compared.time_s.length } : null);
     this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null, this.units);
   }
 

@@ -13,6 +13,8 @@ export interface UploadTarget {
   // Reads a sounding into the scenario; the lines for the upload log (what it changed), or an error.
   sounding(text: string, fileName: string): { ok: boolean; lines: string[] };
   report(lines: string[], isError: boolean): void;
+  // The measurement the model is compared with now (kept when an upload's is refused).
+  measured?(): MeasuredFlight | null;
   // The unit to read a log's altitude column in when its header names none
   // ("altitude", "GPS altitude"); undefined: such a log is refused with a message.
   altitudeUnit?(): 'm' | 'ft' | undefined;
@@ -90,6 +92,12 @@ export function decimalCommaHint(text: string): string {
   return `; decimals take a point (${whole}.${rest}), not a comma`;
 }
 
+// After a refused measured upload: the measurement the comparison is still with.
+export function keptMeasurementLine(fileNames: string[], kept: MeasuredFlight): string {
+  const name = typeof kept.source === 'string' && kept.source ? kept.source : 'the measurement loaded before';
+  return `${fileNames.join(', ')} ${fileNames.length > 1 ? 'were' : 'was'} not loaded: the previous measurement, ${name} (${kept.time_s.length} points), is kept, and the comparison is with it`;
+}
+
 // The scenario with its measured block taken out (the page keeps the measurement apart).
 export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioDocument; measured: MeasuredFlight | null } {
   const { measured, ...rest } = scenario as ScenarioDocument & { measured?: MeasuredFlight };
@@ -100,11 +108,14 @@ export async function applyUploads(files: { name: string; text: string }[], engi
   const lines: string[] = [];
   let failed = false;
   let offer: { time: string; name: string } | null = null;
+  // Files refused that may have been meant as the measurement (a measured CSV, or one not recognised).
+  const refusedRecords: string[] = [];
   const items: Classified[] = [];
   for (const file of files) {
     const kind = classifyUpload(file.name, file.text);
     if (kind.kind === null) {
       lines.push(fileLine(file.name, kind.error));
+      refusedRecords.push(file.name);
       failed = true;
     } else items.push({ ...file, kind: kind.kind });
   }
@@ -176,6 +187,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
             ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
             : fileLine(item.name, result.error.message),
         );
+        refusedRecords.push(item.name);
         failed = true;
         continue;
       }
@@ -194,6 +206,9 @@ export async function applyUploads(files: { name: string; text: string }[], engi
     }
   }
   if (changed) target.replace(scenario, measured);
+  // The comparison on screen is still the previous record's: said, by name.
+  const kept = refusedRecords.length && measured === undefined ? target.measured?.() : null;
+  if (kept) lines.push(keptMeasurementLine(refusedRecords, kept));
   target.report(lines, failed);
   if (offer) target.offerReleaseTime?.(offer.time, offer.name);
   return changed;
