@@ -95,11 +95,35 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(undone, /undone: the launch is back at launch\.time_utc \d{4}-/, undone);
     assert.equal(await page.getByTestId('use-record-time').count(), 1, 'the offer is back after Undo');
 
+    // Removing the record takes its offer with it, and the log says so (it
+    // once went on listing its points, and the offer set the launch time from
+    // a record no longer loaded); Undo brings both back.
+    const offerCount = () => page.getByTestId('use-record-time').count();
+    const logText = async () => (await page.getByTestId('upload-log').textContent()) ?? '';
+    count = await runCount(page);
+    await page.getByTestId('clear-measured').click();
+    await waitRunAfter(page, count);
+    assert.equal(await offerCount(), 0, 'no offer for a record removed');
+    assert.match(await logText(), /^other-day\.csv \(\d+ measured points\) was removed: .*its release time is no longer offered; Undo brings it back$/, await logText());
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    await waitRunAfter(page, count);
+    assert.match(await logText(), /^undone: the measurement is other-day\.csv \(\d+ measured points\) again/, await logText());
+    assert.equal(await offerCount(), 1, 'the offer is back with its record');
+    // Undo past the upload: the log names the record before, and other-day.csv's offer goes.
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    await waitRunAfter(page, count);
+    assert.match(await logText(), /^undone: the measurement is aprs-log\.csv \(31 measured points\) again$/, await logText());
+    assert.equal(await offerCount(), 0, 'no offer from a record no longer loaded');
+    assert.equal(await page.getByTestId('compared-record').textContent(), 'Compared with aprs-log.csv (31 measured points)');
+
     // Refusals name the file once ("empty.csv: empty.csv is empty" before), and a decimal comma is called one.
     const empty = `${screenshotDir}empty.csv`;
     writeFileSync(empty, '');
     const comma = `${screenshotDir}commadec.csv`;
     writeFileSync(comma, `time_s;altitude_m\n${Array.from({ length: 20 }, (_, i) => `${i * 60};${1254 + i * 300},5`).join('\n')}\n`);
+    // The comparison shown is still aprs-log.csv's: the refusal says so, and the metrics name it.
     for (const [file, expected] of [
       [empty, /^empty\.csv is empty$/],
       [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude \("1254,5"\)\); decimals take a point \(1254\.5\), not a comma$/],
@@ -107,8 +131,11 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       await page.evaluate(() => document.querySelector('[data-testid="upload-log"]').replaceChildren());
       await page.getByTestId('measured-upload').setInputFiles(file);
       await page.waitForFunction(() => (document.querySelector('[data-testid="upload-log"]')?.textContent ?? '') !== '', undefined, { timeout: 15000 });
-      const said = (await page.getByTestId('upload-log').textContent()) ?? '';
-      assert.match(said, expected, said);
+      const said = await page.getByTestId('upload-log').locator('li').allTextContents();
+      assert.match(said[0] ?? '', expected, said.join(' | '));
+      const fileName = file.split('/').pop();
+      assert.equal(said[1], `${fileName} was not loaded: the previous measurement, aprs-log.csv (31 points), is kept, and the comparison is with it`, said.join(' | '));
+      assert.equal(await page.getByTestId('compared-record').textContent(), 'Compared with aprs-log.csv (31 measured points)');
     }
     assertNoProblems(assert, problems);
   } finally {
