@@ -38,8 +38,8 @@ const char* usage = R"(usage:
                        [--until SECONDS] [--out trajectory.csv] [--json]
   ascent compare FILE [...] [--measured M.csv] [--noise METRES] [--json]
   ascent invert-drag FILE [...] [--measured M.csv] [--json]
-  ascent diagnose FILE [...] [--measured M.csv] [--noise METRES] [--effects ID,ID]
-                       [--json] [--apply ID --out scenario.json]
+  ascent diagnose FILE [...] [--measured M.csv] [--noise METRES] [--model-accuracy METRES]
+                       [--effects ID,ID] [--json] [--apply ID --out scenario.json]
   ascent effects [FILE] [--json]
   ascent synthesize FILE [--effect ID:NAME=VALUE[,NAME=VALUE]]... [--noise METRES]
                        [--interval SECONDS] [--until SECONDS] [--seed N] --out measured.csv
@@ -75,7 +75,7 @@ Arguments parse(int argc, char** argv) {
   a.command = argv[1];
   static const std::vector<std::string> with_value = {"--rfv",      "--cmv",   "--gaf",   "--agas",  "--until",
                                                       "--out",      "--to",    "--measured", "--noise", "--apply",
-                                                      "--effects",  "--effect", "--interval", "--seed",
+                                                      "--effects",  "--effect", "--interval", "--seed", "--model-accuracy",
                                                       "--altitude-unit", "--altitude-column"};
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -110,7 +110,7 @@ void check_options(const Arguments& a) {
       {"simulate", join(model, {"--until", "--out", "--json"})},
       {"compare", join(join(model, measured), {"--noise", "--json"})},
       {"invert-drag", join(join(model, measured), {"--json"})},
-      {"diagnose", join(join(model, measured), {"--noise", "--effects", "--apply", "--out", "--json"})},
+      {"diagnose", join(join(model, measured), {"--noise", "--model-accuracy", "--effects", "--apply", "--out", "--json"})},
       {"synthesize", join(model, {"--effect", "--noise", "--interval", "--until", "--seed", "--out"})},
       {"effects", join(model, {"--json"})},
       {"convert", join(model, {"--to"})},
@@ -296,6 +296,17 @@ std::optional<double> noise_option(const Arguments& a) {
   return v;
 }
 
+// The model's own accuracy for the diagnosis (DiagnosisOptions::model_accuracy_m).
+double model_accuracy_option(const Arguments& a, double fallback) {
+  if (!a.options.count("--model-accuracy")) return fallback;
+  const std::string& text = a.options.at("--model-accuracy");
+  double v = 0.0;
+  if (!parse_decimal(text, v) || !(v >= 0.0) || !(v <= 1000.0))
+    throw InputError("--model-accuracy",
+                     "must be a number of metres from 0 to 1000, in decimal (got " + quoted(text) + ")");
+  return v;
+}
+
 int compare_command(const Arguments& a) {
   const Scenario s = load(a);
   const MeasuredFlight m = measured_flight(a, s);
@@ -378,6 +389,7 @@ int diagnose_command(const Arguments& a) {
   const MeasuredFlight m = measured_flight(a, s);
   DiagnosisOptions o;
   o.comparison.noise_m = noise_option(a);
+  o.model_accuracy_m = model_accuracy_option(a, o.model_accuracy_m);
   if (a.options.count("--effects")) o.only = effect_ids_option(a.options.at("--effects"));
   if (a.options.count("--apply") && !a.options.count("--out"))
     throw InputError("--apply", "needs --out scenario.json: where to write the scenario with the effect added");

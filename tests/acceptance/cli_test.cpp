@@ -269,6 +269,22 @@ TEST_F(Cli, NumericFlagsAreDecimalNumbersOnly) {
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
+// The diagnosis measures the residual against hypot(noise, the model's own
+// accuracy); --model-accuracy sets the latter, and says what it allows.
+TEST_F(Cli, TheModelAccuracyIsAFlagOfTheDiagnosis) {
+  for (const char* value : {"-1", "abc", "1e9"}) {
+    const Outcome r = ascent("diagnose '" + findcd_deck + "' --effects drag.scale --model-accuracy " + value + " --json");
+    EXPECT_EQ(r.exit_code, 2) << value;
+    EXPECT_NE(r.err.find("--model-accuracy: must be a number of metres from 0 to 1000, in decimal"), std::string::npos)
+        << r.err;
+  }
+  const Outcome r = ascent("diagnose '" + findcd_deck + "' --effects drag.scale --model-accuracy 12.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model_accuracy_m"].get<double>(), 12.5);
+  EXPECT_NEAR(j["tolerance_m"].get<double>(), std::hypot(j["noise_m"].get<double>(), 12.5), 1e-9);
+}
+
 // Found by QA: --effects "" and --effects ,, fitted the whole catalog.
 TEST_F(Cli, AnEmptyEffectListOrAnEmptyIdIsAnErrorThatListsTheKnownIds) {
   for (const char* list : {"''", "','", "',,'", "'drag.scale,,free_lift'", "'drag.scale,'"}) {
