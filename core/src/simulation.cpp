@@ -135,6 +135,12 @@ void check_run(const Scenario& scenario, const SimulationOptions& options) {
     if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
     if (c.kind == Control::Kind::ballast) {
       require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
+      // More than the whole ballast was dropped as the ballast there was,
+      // without a word (QA: "drop 1000 kg" with 150 kg on board).
+      if (!(c.mass_kg <= scenario.load.ballast_mass_kg))
+        throw InputError(where + ".mass_kg", "must be at most the ballast on board, load.ballast_mass_kg = " +
+                                                 format_number(scenario.load.ballast_mass_kg) + " kg (got " +
+                                                 format_number(c.mass_kg) + " kg)");
       // 0 takes the load's rate, as a negative one never did silently.
       require_range(where + ".rate_kgps", c.rate_kgps, 0.0, 1000.0, "kg/s");
       const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario.load.ballast_rate_kgps;
@@ -532,8 +538,11 @@ class FlightRun::Impl {
       const double from = mode_.ballast_rate_kgps > 0.0 ? ballast_target_ : y[kSuspendedMass];
       ballast_target_ = std::max(from - c.mass_kg, payload_);
       mode_.ballast_rate_kgps = std::max(rate, mode_.ballast_rate_kgps);
+      // Earlier drops may have left less than this one asks for: it drops what is left, and says so.
+      const double left_kg = from - payload_;
       record_event(FlightEvent::Kind::ballast_start, t, y,
-                   "drop " + format_number(c.mass_kg) + " kg at " + format_number(rate) + " kg/s");
+                   "drop " + format_number(c.mass_kg) + " kg at " + format_number(rate) + " kg/s" +
+                       (c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)" : ""));
     } else {
       mode_.valve_open = true;
       valve_close_at_ = std::max(valve_close_at_, t + c.duration_s);

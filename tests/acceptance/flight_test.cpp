@@ -460,6 +460,37 @@ TEST(Controls, ABallastRateOutsideZeroTo1000KgPerSecondIsAnInputError) {
   }
 }
 
+// Found by QA: a 1000 kg drop with 150 kg on board was flown as a 150 kg drop
+// without a word. One drop may ask for no more than the ballast; two that
+// together ask for more drop what is left, and the event says so.
+TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
+  Scenario s = default_scenario();
+  Control drop;
+  drop.kind = Control::Kind::ballast;
+  drop.at_time_s = 3600.0;
+  drop.mass_kg = s.load.ballast_mass_kg + 1.0;
+  s.controls.push_back(drop);
+  const InputError e = test::input_error([&] { simulate(FlightModel(s), {}); });
+  EXPECT_EQ(e.where(), "controls[0].mass_kg");
+  EXPECT_NE(std::string(e.what()).find("must be at most the ballast on board"), std::string::npos) << e.what();
+  s.controls[0].mass_kg = 0.75 * s.load.ballast_mass_kg;
+  drop.at_time_s = 7200.0;
+  drop.mass_kg = 0.75 * s.load.ballast_mass_kg;
+  s.controls.push_back(drop);
+  SimulationOptions o;
+  o.stop_time_s = 10800.0;
+  o.record = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  std::vector<std::string> drops;
+  for (const FlightEvent& ev : r.events)
+    if (ev.kind == FlightEvent::Kind::ballast_start) drops.push_back(ev.description);
+  ASSERT_EQ(drops.size(), 2u);
+  EXPECT_EQ(drops[0].find("left"), std::string::npos) << drops[0];
+  EXPECT_NE(drops[1].find("(only " + format_number(0.25 * s.load.ballast_mass_kg) + " kg left: all of it)"),
+            std::string::npos) << drops[1];
+  EXPECT_NEAR(r.summary.ballast_used_kg, s.load.ballast_mass_kg, 1e-6);
+}
+
 // An altitude command at -1e9 m and a valve open for 1e300 s were accepted.
 TEST(Controls, AltitudesAndDurationsOutsideAFlightAreInputErrors) {
   Scenario s = default_scenario();
