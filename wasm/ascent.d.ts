@@ -204,9 +204,12 @@ export interface AppliedEffect {
 
 export interface FittedParameter {
   value: number;
-  sigma: number;
+  // null when undetermined, and at a bound of the range.
+  sigma: number | null;
   nominal: number;
   unit: string;
+  // 'lower' or 'upper' when the fit stopped at that bound of the effect's range.
+  at_bound: 'lower' | 'upper' | null;
 }
 
 export interface DiagnosedEffect {

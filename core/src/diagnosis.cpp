@@ -162,10 +162,19 @@ class Diagnoser {
     d.reduction = d.rmse_before_m > 0 ? 1.0 - d.rmse_after_m / d.rmse_before_m : 0.0;
     d.bic_delta = bayesian_information_criterion(rss_after, n, c.params.size()) -
                   bayesian_information_criterion(rss_before, n, 0);
-    for (std::size_t j = 0; j < c.params.size(); ++j)
-      d.params.push_back({c.params[j].name, c.params[j].unit, x[j],
-                          improved && j < f.standard_errors.size() ? f.standard_errors[j] : std::nan(""),
-                          c.params[j].nominal});
+    for (std::size_t j = 0; j < c.params.size(); ++j) {
+      // A value the prior's range stopped has no error bar of its own, and
+      // says so (QA: a latex record's free-lift change "0.5 +- 0.0029", at its bound).
+      const EffectParameter& q = c.params[j];
+      std::string at_bound;
+      if (improved && x[j] != q.nominal) {
+        const double slack = 1e-9 * (q.upper - q.lower);
+        if (x[j] <= q.lower + slack) at_bound = "lower";
+        if (x[j] >= q.upper - slack) at_bound = "upper";
+      }
+      const bool determined = improved && at_bound.empty() && j < f.standard_errors.size();
+      d.params.push_back({q.name, q.unit, x[j], determined ? f.standard_errors[j] : std::nan(""), q.nominal, at_bound});
+    }
     d.applied = applied_of(c, x);
     d.simulations = simulations_ - before;
     return d;
@@ -438,9 +447,16 @@ class Diagnoser {
   std::string reason_for(const EffectDiagnosis& e, const Diagnosis& d) const {
     std::string params;
     for (const FittedParameter& p : e.params)
+    {
+      const std::string unit = p.unit.empty() ? "" : " " + p.unit;
       params += (params.empty() ? "" : ", ") + p.name + " = " + format_number(p.value) +
-                (std::isnan(p.sigma) ? std::string(" (error undetermined)") : " +- " + format_number(p.sigma)) +
-                (p.unit.empty() ? "" : " " + p.unit);
+                (!p.at_bound.empty()      ? unit + " (at the " + p.at_bound + " bound of its range)"
+                 : std::isnan(p.sigma) ? unit + " (error undetermined)"
+                                       : " +- " + format_number(p.sigma) + unit);
+    }
+    std::vector<std::string> pinned;
+    for (const FittedParameter& p : e.params)
+      if (!p.at_bound.empty()) pinned.push_back(p.name);
     std::string verdict;
     if (e.significant && e.explains_residual && d.explained_by == e.id && !d.also_explained_by.empty())
       verdict = "It explains the residual, within " + fixed(o_.explained_noise_factor, 0) + "x " + tolerance_words() + ", but " +
@@ -455,6 +471,9 @@ class Diagnoser {
       verdict = "The improvement does not earn its parameters (BIC change " + fixed(e.bic_delta, 1) + ").";
     else
       verdict = "There was no error worth explaining.";
+    if (!pinned.empty())
+      verdict += " The fit stopped at the edge of the range allowed for " + listed(pinned) +
+                 ": the record asks for more than this effect plausibly gives, so it may not be the cause.";
     return e.title + ": rmse " + fixed(e.rmse_before_m, 1) + " m -> " + fixed(e.rmse_after_m, 1) + " m (" +
            fixed(100.0 * e.reduction, 0) + " % less) with " + params + ". " + verdict;
   }

@@ -141,7 +141,11 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
   for (const EffectDiagnosis& e : d.effects) {
     ordered_json params = ordered_json::object();
     for (const FittedParameter& p : e.params)
-      params[p.name] = {{"value", p.value}, {"sigma", p.sigma}, {"nominal", p.nominal}, {"unit", p.unit}};
+      params[p.name] = {{"value", p.value},
+                        {"sigma", p.sigma},
+                        {"nominal", p.nominal},
+                        {"unit", p.unit},
+                        {"at_bound", p.at_bound.empty() ? ordered_json(nullptr) : ordered_json(p.at_bound)}};
     ordered_json applied = ordered_json::array();
     for (const AppliedEffect& a : e.applied) applied.push_back({{"id", a.id}, {"params", a.params}});
     effects.push_back({{"id", e.id},

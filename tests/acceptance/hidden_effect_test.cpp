@@ -276,6 +276,27 @@ TEST(HiddenEffect, ASparseRecordsSolarFactorIsNotExplainedByAPairWithANearNomina
   }
 }
 
+// Found by QA: a fit stopped by its prior's range reported an error bar
+// ("free_lift_change = 0.5 +- 0.0029", pinned at 0.5 by a latex record). It
+// now says where it stopped, with no sigma, and what that suggests.
+TEST(HiddenEffect, AFitStoppedAtItsRangesBoundSaysSo) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 5400.0;
+  Scenario truth = nominal;
+  truth.load.free_lift_fraction += 0.8;  // beyond the free-lift change's range (0.5)
+  DiagnosisOptions o;
+  o.only = {"free_lift"};
+  o.try_pairs = false;
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 9, 150, 5400.0), o);
+  ASSERT_EQ(d.effects.size(), 1u);
+  const FittedParameter& p = d.effects[0].params[0];
+  EXPECT_EQ(p.at_bound, "upper");
+  EXPECT_TRUE(std::isnan(p.sigma));
+  EXPECT_NE(d.effects[0].reason.find("free_lift_change = 0.5 (at the upper bound of its range)"), std::string::npos)
+      << d.effects[0].reason;
+  EXPECT_NE(d.effects[0].reason.find("may not be the cause"), std::string::npos) << d.effects[0].reason;
+}
+
 // Found by QA: --apply of a pair with one member at its nominal values wrote
 // that member into model.effects ({"id":"gas_leak","leak_fraction_per_hour":0}).
 TEST(HiddenEffect, APairMemberThatChangesNothingIsNotApplied) {

@@ -42,8 +42,9 @@ struct FittedParameter {
   std::string name;
   std::string unit;
   double value;
-  double sigma;
+  double sigma;         // NaN when undetermined, and at a bound of the prior
   double nominal;
+  std::string at_bound;  // "lower" or "upper" when the fit stopped there (and it is not nominal), else ""
 };
 
 struct EffectDiagnosis {

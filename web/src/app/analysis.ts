@@ -104,7 +104,7 @@ export class AnalysisPanel {
 
   private effectRow(effect: DiagnosedEffect, rank: number, revision: number): HTMLElement {
     const params = Object.entries(effect.params).map(([name, p]) =>
-      h('li', {}, `${name} = ${formatNumber(p.value)}${p.sigma !== null && p.sigma !== undefined ? ` ± ${formatNumber(p.sigma)}` : ''}${p.unit ? ` ${p.unit}` : ''}`),
+      h('li', { 'data-at-bound': p.at_bound ?? undefined }, `${name} = ${formatNumber(p.value)}${p.sigma !== null && p.sigma !== undefined ? ` ± ${formatNumber(p.sigma)}` : ''}${p.unit ? ` ${p.unit}` : ''}${p.at_bound ? ` (at the ${p.at_bound} bound of its range)` : ''}`),
     );
     const add = button('Add to the model', () => this.actions.addEffect(effect, revision), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
     // A fit that does not improve on the model is reported at its nominal
