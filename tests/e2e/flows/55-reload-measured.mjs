@@ -35,6 +35,10 @@ async function uploadAndReload(page, file, unit, assert, what) {
   // EOSS-340 lifts off at about 161 s; fitted with the default zero-pressure
   // balloon's slower climb from rest, a latex balloon comes some 6 s early.
   if (what.startsWith('EOSS')) assert.match(log, /release found 1[45][0-9](\.\d+)? s after its first row \(on the ground until then/, log);
+  // A latex burst is said to be one, above the metrics (its fall once counted as "ascent", without a word).
+  const notes = await page.getByTestId('comparison-note').allTextContents();
+  if (what.startsWith('EOSS')) assert.match(notes.join(' '), /tops out at \d+ m after \d+ s and falls \d+ m without floating/, notes.join(' '));
+  else assert.deepEqual(notes, [], `${what}: no note`);
   const hash = await page.evaluate(() => location.hash);
   assert.ok(hash.length <= 16000, `${what}: the hash (${hash.length} characters) carries the scenario only`);
   await page.reload();

@@ -57,6 +57,8 @@ export class AnalysisPanel {
       h('div', { class: 'metric' }, h('dt', {}, name), h('dd', {}, h('span', { 'data-testid': testid }, value), ` ${unitText}${imperial}`));
     this.metrics.replaceChildren(
       ...(record ? [h('p', { class: 'hint', 'data-testid': 'compared-record' }, `Compared with ${record.name} (${record.points} measured points)`)] : []),
+      // What the comparison cannot do with the record (a burst: no float, the fall its own phase).
+      ...(comparison.notes ?? []).map((note) => h('p', { class: 'hint', 'data-testid': 'comparison-note' }, `Note: ${note}.`)),
       h(
         'dl',
         { class: 'metrics' },
