@@ -1,6 +1,7 @@
 #include "ascent/deck_io.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <istream>
@@ -129,14 +130,15 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   check(3, 0.0, 10000.0);
   check(4, 100.0, 2e8);
   // The scenario's own limits (envelope.cpp, dynamics.cpp), in the deck's units.
-  check(5, 0.0, 1e-3 / units::m_per_mil);
-  check(6, 0.0, 1e-3 / units::m_per_mil);
+  // Rounded inwards, so that a value at a printed limit is within both.
+  check(5, 0.0, 39.37);  // 1 mm
+  check(6, 0.0, 39.37);
   check(7, 0.01, 40000.0);
   check(8, 0.01, 100000.0);
   check(9, 0.0, 100000.0);
   check(10, -0.5, 3.0);
-  check(11, 0.0, 1000.0 * 60.0 / units::kg_per_lb);
-  check(12, 0.0, 60.0 / units::mps_per_knot);
+  check(11, 0.0, 132277.0);  // 1000 kg/s
+  check(12, 0.0, 116.6);     // 60 m/s
   check(13, 100.0, 1100.0);
   check(19, 0.0, 1.0);
   check(20, -1500.0, 20000.0);
@@ -319,12 +321,20 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
   // value out of range is named at its line as the file states it.
   const double per_ft_R = 1.0 / units::Jpkg_K_per_ft_R;
   const double per_kgpm3 = units::m_per_mil * units::m2_per_ft2 / units::kg_per_lb;
-  const double range[6][2] = {{0.0, 0.0},
-                              {0.0, 1.5},
-                              {100.0 * per_ft_R, 100000.0 * per_ft_R},
-                              {100.0 * per_ft_R, 20000.0 * per_ft_R},
-                              {100.0 * per_ft_R, 10000.0 * per_ft_R},
-                              {100.0 * per_kgpm3, 5000.0 * per_kgpm3}};
+  // Rounded inwards (to 4 figures), so that a value at a printed limit is within both.
+  const auto inwards = [](double lo, double hi) {
+    const auto figures = [](double v, bool up) {
+      const double scale = std::pow(10.0, std::floor(std::log10(v)) - 3.0);
+      return (up ? std::ceil(v / scale) : std::floor(v / scale)) * scale;
+    };
+    return std::array<double, 2>{figures(lo, true), figures(hi, false)};
+  };
+  const std::array<double, 2> range[6] = {{0.0, 0.0},
+                                          {0.0, 1.5},
+                                          inwards(100.0 * per_ft_R, 100000.0 * per_ft_R),
+                                          inwards(100.0 * per_ft_R, 20000.0 * per_ft_R),
+                                          inwards(100.0 * per_ft_R, 10000.0 * per_ft_R),
+                                          inwards(100.0 * per_kgpm3, 5000.0 * per_kgpm3)};
   const char* unit_of[6] = {"", "", " ft lbf/(lb R)", " ft lbf/(lb R)", " ft lbf/(lb R)",
                             " lb/(ft2 mil)"};
   for (int i = 0; i < 14; ++i) {

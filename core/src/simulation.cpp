@@ -302,6 +302,16 @@ class FlightRun::Impl {
     // The suspended mass only falls; a difference at rounding level is no ballast.
     const double dropped_kg = initial_suspended_ - integrator_.y()[kSuspendedMass];
     summary_.ballast_used_kg = dropped_kg > 1e-9 * initial_suspended_ ? dropped_kg : 0.0;
+    // A balloon that never fills and climbs on after its first ceiling by more
+    // than 2 % of its climb only stalled there (its gas supercooled while a
+    // strong updraft carried it: QA, a ceiling at 13.7 km, then 8.5 km more):
+    // it floats at its top.
+    if (!summary_.envelope_full && summary_.time_to_float_s &&
+        summary_.max_altitude_m - *summary_.float_altitude_m >
+            0.02 * (summary_.max_altitude_m - scenario_.launch.elevation_m)) {
+      summary_.time_to_float_s = summary_.max_altitude_time_s;
+      summary_.float_altitude_m = summary_.max_altitude_m;
+    }
     summary_.reached_float = summary_.time_to_float_s.has_value();
     return {std::move(trajectory_), std::move(events_), summary_, integrator_.stats()};
   }
@@ -542,7 +552,9 @@ class FlightRun::Impl {
       const double left_kg = from - payload_;
       record_event(FlightEvent::Kind::ballast_start, t, y,
                    "drop " + format_number(c.mass_kg) + " kg at " + format_number(rate) + " kg/s" +
-                       (c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)" : ""));
+                       (left_kg < 1e-6   ? " (no ballast left)"
+                        : c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)"
+                                              : ""));
     } else {
       mode_.valve_open = true;
       valve_close_at_ = std::max(valve_close_at_, t + c.duration_s);
@@ -722,7 +734,10 @@ class FlightRun::Impl {
   }
 
   void track(double t, const StateVector& y) {
-    summary_.max_altitude_m = std::max(summary_.max_altitude_m, y[kAltitude]);
+    if (y[kAltitude] > summary_.max_altitude_m) {
+      summary_.max_altitude_m = y[kAltitude];
+      summary_.max_altitude_time_s = t;
+    }
     if (!mode_.launched) return;
     const double v = y[kVelocity];
     if (v > 1.0) fast_ = true;

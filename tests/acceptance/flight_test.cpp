@@ -150,6 +150,17 @@ TEST(Integration, AStrongVerticalWindIsNoCeilingButASlackBalloonsTopIs) {
   EXPECT_FALSE(top.summary.envelope_full);
   ASSERT_TRUE(top.summary.time_to_float_s.has_value());
   EXPECT_NEAR(*top.summary.float_altitude_m, top.summary.max_altitude_m, 0.01 * top.summary.max_altitude_m);
+  // The same slack balloon with less lift in a 3 m/s wave stalls at 13.7 km,
+  // heavy and carried by an updraft, then climbs 8.5 km more (QA): it floats
+  // at its top, not at the stall.
+  slack.load.free_lift_fraction = 0.1;
+  slack.model.effects.push_back({"vertical_air_motion", {{"amplitude_mps", 3.0}, {"period_s", 1200.0}, {"phase_rad", 0.0}}});
+  const SimulationResult stall = fly(slack, 14400.0);
+  EXPECT_FALSE(stall.summary.envelope_full);
+  ASSERT_TRUE(stall.summary.time_to_float_s.has_value());
+  EXPECT_GT(stall.summary.max_altitude_m, 20000.0);
+  EXPECT_EQ(*stall.summary.float_altitude_m, stall.summary.max_altitude_m);
+  EXPECT_EQ(*stall.summary.time_to_float_s, stall.summary.max_altitude_time_s);
 }
 
 TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
@@ -489,6 +500,16 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   EXPECT_NE(drops[1].find("(only " + format_number(0.25 * s.load.ballast_mass_kg) + " kg left: all of it)"),
             std::string::npos) << drops[1];
   EXPECT_NEAR(r.summary.ballast_used_kg, s.load.ballast_mass_kg, 1e-6);
+  // A third drop finds none (QA: "only 9.99989e-10 kg left: all of it").
+  drop.at_time_s = 9000.0;
+  drop.mass_kg = 10.0;
+  s.controls.push_back(drop);
+  const SimulationResult none = simulate(FlightModel(s), o);
+  std::vector<std::string> after;
+  for (const FlightEvent& ev : none.events)
+    if (ev.kind == FlightEvent::Kind::ballast_start) after.push_back(ev.description);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_NE(after[2].find("(no ballast left)"), std::string::npos) << after[2];
 }
 
 // An altitude command at -1e9 m and a valve open for 1e300 s were accepted.

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
 #include "ascent/text_file.hpp"
 #include "core/oracle_units.hpp"
@@ -174,10 +175,10 @@ TEST(DeckIo, EveryLimitedValueIsRefusedAtItsLineInTheDecksUnits) {
     const char* where;
     const char* text;
   } cases[] = {
-      {7, "-5", "THK", "film thickness, mil must be between 0 and 39.3701 (got -5)"},
-      {8, "50", "TCP", "cap thickness, mil must be between 0 and 39.3701 (got 50)"},
+      {7, "-5", "THK", "film thickness, mil must be between 0 and 39.37 (got -5)"},
+      {8, "50", "TCP", "cap thickness, mil must be between 0 and 39.37 (got 50)"},
       {13, "-1", "DBB", "ballast flow rate, lb/min must be between 0 and 132277 (got -1)"},
-      {14, "200", "SPD", "ground wind, knots must be between 0 and 116.631 (got 200)"},
+      {14, "200", "SPD", "ground wind, knots must be between 0 and 116.6 (got 200)"},
       {23, "1000", "GH", "Greenwich hour angle, deg must be between -720 and 720"},
       {24, "30", "XD", "declination, deg must be between -23.5 and 23.5 (got 30)"},
       {25, "400", "XG", "longitude (west positive), deg must be between -360 and 360"},
@@ -190,6 +191,15 @@ TEST(DeckIo, EveryLimitedValueIsRefusedAtItsLineInTheDecksUnits) {
     const InputError e = fly_error(joined(lines), "limits.fly");
     EXPECT_EQ(e.where(), "limits.fly:" + std::to_string(c.line) + " " + c.where);
     EXPECT_NE(std::string(e.what()).find(c.text), std::string::npos) << e.what();
+  }
+  // A value at a printed limit is within it, and within the scenario's (QA:
+  // "must be between 0 and 39.3701 (got 39.3701)").
+  for (const auto& [line, value] : {std::pair<int, const char*>{7, "39.37"}, {8, "39.37"}, {13, "132277"}, {14, "116.6"}}) {
+    std::vector<std::string> lines = lines_of(slurp(night_fly));
+    lines[static_cast<std::size_t>(line - 1)] = value;
+    std::istringstream in(joined(lines));
+    const Scenario s = read_fly(in, "limit.fly");
+    EXPECT_NO_THROW(FlightModel{s}) << line;
   }
 }
 
@@ -527,10 +537,10 @@ TEST(DeckIo, GafRefusesConstantsOutsideTheScenarioLimitsInItsUnits) {
     const char* text;
   } cases[] = {
       {3, "2", "BET", "must be between 0 and 1.5 (got 2)"},
-      {4, "0", "GAM", "must be between 18.5863 and 18586.3 ft lbf/(lb R) (got 0)"},
-      {5, "1e30", "CV", "must be between 18.5863 and 3717.25 ft lbf/(lb R) (got 1e+30)"},
-      {6, "5000", "CF", "must be between 18.5863 and 1858.63 ft lbf/(lb R) (got 5000)"},
-      {7, "0.1", "WOW", "must be between 0.000520233 and 0.0260117 lb/(ft2 mil) (got 0.1)"},
+      {4, "0", "GAM", "must be between 18.59 and 18580 ft lbf/(lb R) (got 0)"},
+      {5, "1e30", "CV", "must be between 18.59 and 3717 ft lbf/(lb R) (got 1e+30)"},
+      {6, "5000", "CF", "must be between 18.59 and 1858 ft lbf/(lb R) (got 5000)"},
+      {7, "0.1", "WOW", "must be between 0.0005203 and 0.02601 lb/(ft2 mil) (got 0.1)"},
   };
   for (const auto& c : cases) {
     std::vector<std::string> lines = lines_of(slurp(fixture_path("oracle/default.gaf")));
@@ -540,6 +550,15 @@ TEST(DeckIo, GafRefusesConstantsOutsideTheScenarioLimitsInItsUnits) {
     const InputError e = input_error([&] { read_gaf(in, "range.gaf", m); });
     EXPECT_EQ(e.where(), "range.gaf:" + std::to_string(c.line) + " " + c.where);
     EXPECT_NE(std::string(e.what()).find(c.text), std::string::npos) << e.what();
+  }
+  // Values at the printed limits are within them, and within the scenario's.
+  for (const auto& [line, value] : {std::pair<std::size_t, const char*>{4, "18580"}, {5, "18.59"}, {6, "1858"}, {7, "0.0005203"}, {7, "0.02601"}}) {
+    std::vector<std::string> lines = lines_of(slurp(fixture_path("oracle/default.gaf")));
+    lines[line - 1] = value;
+    std::istringstream in(joined(lines));
+    Scenario s = default_scenario();
+    EXPECT_NO_THROW(read_gaf(in, "limit.gaf", s.model)) << line << " " << value;
+    EXPECT_NO_THROW(FlightModel{s}) << line << " " << value;
   }
   // And the .CMV's added mass CM at its line, to the scenario's limit.
   std::vector<std::string> cmv = lines_of(slurp(fixture_path("oracle/carlson.cmv")));

@@ -30,6 +30,7 @@ struct FlightSummary {
   std::optional<double> time_to_float_s; // first fill, else the top of the first ascent
   std::optional<double> float_altitude_m;
   double max_altitude_m = 0.0;
+  double max_altitude_time_s = 0.0;      // when it was reached (at a step's end)
   double max_ascent_rate_mps = 0.0;      // from 120 s after release to float (from release if it stops sooner)
   double min_ascent_rate_mps = 0.0;
   double gas_vented_kg = 0.0;
