@@ -69,6 +69,14 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('undo').click();
     assert.match(await waitRunAfter(page, count), /^error: .*first level/);
     assert.equal((await items()).length, warned + 1);
+    // A paste that is no sounding is listed first, and the reader's warnings
+    // and the core's refusal of the sounding still in use stay (the paste's
+    // message once replaced them).
+    await page.getByTestId('sounding-paste').fill('no sounding here');
+    await page.getByTestId('sounding-use').click();
+    listed = await items();
+    assert.equal(listed.length, warned + 2, listed.join(' | '));
+    assert.match(listed[0], /the sounding was not read: .*the atmosphere in use is kept/, listed.join(' | '));
 
     count = await runCount(page);
     await page.getByTestId('standard-atmosphere').click();

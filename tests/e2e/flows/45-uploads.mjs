@@ -110,6 +110,13 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitRunAfter(page, count);
     assert.match(await logText(), /^undone: the measurement is other-day\.csv \(\d+ measured points\) again/, await logText());
     assert.equal(await offerCount(), 1, 'the offer is back with its record');
+    // A refused upload keeps the loaded record, and so its offer (it once took the offer away).
+    const refusedFile = `${screenshotDir}refused-empty.csv`;
+    writeFileSync(refusedFile, '');
+    await page.getByTestId('measured-upload').setInputFiles(refusedFile);
+    await page.getByTestId('upload-log').getByText(/refused-empty\.csv is empty/).waitFor({ timeout: 5000 });
+    await page.getByTestId('use-record-time').waitFor({ timeout: 5000 });
+    assert.equal(await offerCount(), 1, 'the offer stays with its record after a refused upload');
     // Undo past the upload: the log names the record before, and other-day.csv's offer goes.
     count = await runCount(page);
     await page.getByTestId('undo').click();

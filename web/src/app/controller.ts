@@ -183,6 +183,11 @@ export class App {
         },
       });
       if (changed) await this.sayIfRefused();
+      // The log was written anew; a record still loaded keeps its offer (a
+      // refused upload once took it away while the record stayed compared with).
+      const offer = this.measured ? this.offers.get(this.measured) : undefined;
+      if (this.measured && offer && releaseDiffers(this.scenario, offer.time) && !this.uploadLog.querySelector('[data-testid="use-record-time"]'))
+        this.offerReleaseTime(this.measured, offer.time, offer.name);
     } catch (error) {
       this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
     }

@@ -35,6 +35,9 @@ export class SoundingPanel {
   // The core's refusal of the atmosphere in the last run, until a run takes it.
   // It once replaced the reader's warnings, and stayed after the field was fixed.
   private core: string | null = null;
+  // The last file or paste that was not read: listed before the warnings of
+  // the sounding still in use (it once replaced them).
+  private refused: string | null = null;
   private atmosphere = '';
 
   constructor(private readonly actions: SoundingActions) {
@@ -48,6 +51,7 @@ export class SoundingPanel {
     byTestId('standard-atmosphere').addEventListener('click', () => {
       this.parsed = null;
       this.core = null;
+      this.refused = null;
       this.render();
       actions.standardAtmosphere();
     });
@@ -59,7 +63,7 @@ export class SoundingPanel {
     const parsed = parseSounding(text, fileName);
     if (!parsed.ok) {
       const line = `${fileName ? `${fileName}: ` : ''}the sounding was not read: ${parsed.error.message}`;
-      this.parsed = { messages: [parsed.error.message] };
+      this.refused = `${line}; the atmosphere in use is kept`;
       this.render();
       this.actions.problem(line);
       return { ok: false, lines: [line] };
@@ -68,6 +72,7 @@ export class SoundingPanel {
     // A new atmosphere: the core's word on the one before goes, and the next run says its own.
     this.parsed = { messages: warnings, atmosphere: null };
     this.core = null;
+    this.refused = null;
     this.render();
     return { ok: true, lines: this.actions.useSounding(parsed.sounding, warnings) };
   }
@@ -78,10 +83,10 @@ export class SoundingPanel {
     this.render();
   }
 
-  // The reader's warnings on the sounding in use, then the core's refusal of it.
+  // A file not read, the reader's warnings on the sounding in use, then the core's refusal of it.
   private render(): void {
     const read = this.parsed && (this.parsed.atmosphere === undefined || this.parsed.atmosphere === this.atmosphere) ? this.parsed.messages : [];
-    const messages = [...read, ...(this.core ? [this.core] : [])];
+    const messages = [...(this.refused ? [this.refused] : []), ...read, ...(this.core ? [this.core] : [])];
     this.warnings.replaceChildren(...messages.slice(0, 50).map((m) => h('li', {}, m)));
     if (messages.length > 50) this.warnings.append(h('li', {}, `… and ${messages.length - 50} more`));
   }
