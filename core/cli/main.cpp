@@ -87,8 +87,13 @@ Arguments parse(int argc, char** argv) {
       if (!known) throw InputError(arg, "unknown option\n" + std::string(usage));
       if (i + 1 >= argc) throw InputError(arg, "needs a value");
       const std::string value = argv[++i];
-      // --effect may be repeated: the values are kept in order, separated by ';'.
+      // --effect may be repeated: the values are kept in order, separated by
+      // ';'. Any other option given twice is an error (the last one once won
+      // without a word: --effects drag.froude --effects gas_leak fitted one).
       if (arg == "--effect" && a.options.count(arg)) a.options[arg] += ";" + value;
+      else if (a.options.count(arg))
+        throw InputError(arg, "is given twice (" + ascent::quoted(a.options[arg]) + " and " + ascent::quoted(value) +
+                                  "): give it once" + (arg == "--effects" ? ", with the ids separated by commas" : ""));
       else a.options[arg] = value;
     } else {
       a.positional.push_back(arg);
@@ -439,7 +444,10 @@ AppliedEffect parse_effect(const std::string& text) {
     if (eq == std::string::npos || !parse_decimal(item.substr(eq + 1), v))
       throw InputError("--effect", "expected ID:NAME=VALUE[,NAME=VALUE], each VALUE a decimal number (got " +
                                        quoted(text) + ")");
-    e.params[item.substr(0, eq)] = v;
+    const std::string name = item.substr(0, eq);
+    if (e.params.count(name))
+      throw InputError("--effect", name + " is given twice in " + quoted(text) + ": give each parameter once");
+    e.params[name] = v;
   }
   return e;
 }

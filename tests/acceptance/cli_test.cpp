@@ -285,6 +285,20 @@ TEST_F(Cli, TheModelAccuracyIsAFlagOfTheDiagnosis) {
   EXPECT_NEAR(j["tolerance_m"].get<double>(), std::hypot(j["noise_m"].get<double>(), 12.5), 1e-9);
 }
 
+// Found by QA: a repeated option kept its last value without a word
+// (--effects drag.froude --effects gas_leak fitted gas_leak alone), and so did
+// a parameter repeated in --effect. --effect itself may be repeated.
+TEST_F(Cli, AnOptionOrAnEffectParameterGivenTwiceIsAnError) {
+  expect_refused({
+      {"diagnose '" + findcd_deck + "' --effects drag.froude --effects gas_leak --json",
+       "--effects: is given twice (\"drag.froude\" and \"gas_leak\"): give it once, with the ids separated by commas"},
+      {"simulate '" + day_deck + "' --until 100 --until 200", "--until: is given twice (\"100\" and \"200\"): give it once"},
+      {"synthesize '" + day_deck + "' --effect drag.scale:factor=1.2,factor=1.3 --out '" + path("m.csv") + "'",
+       "--effect: factor is given twice in \"drag.scale:factor=1.2,factor=1.3\": give each parameter once"},
+  });
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
 // Found by QA: --effects "" and --effects ,, fitted the whole catalog.
 TEST_F(Cli, AnEmptyEffectListOrAnEmptyIdIsAnErrorThatListsTheKnownIds) {
   for (const char* list : {"''", "','", "',,'", "'drag.scale,,free_lift'", "'drag.scale,'"}) {
