@@ -258,8 +258,11 @@ class Diagnoser {
       for (std::size_t a = 1; a < m; ++a)
         for (std::size_t b = a + 1; b < m; ++b) combos.push_back({a, b});
       std::vector<EffectDiagnosis> pairs;
-      std::map<std::string, std::vector<double>> better_singles;  // values a pair found for one member alone
-      std::map<std::string, double> better_rss;
+      // The rss and values a pair found for one member alone, better than its single fit.
+      std::map<std::string, std::pair<double, std::vector<double>>> better_singles;
+      const auto single_of = [&](const std::string& id) {
+        return std::find_if(out.effects.begin(), out.effects.end(), [&](const EffectDiagnosis& e) { return e.id == id; });
+      };
       for (const auto& [a, b] : combos) {
         const Effect& ea = find_effect(out.effects[a].id, "");
         const Effect& eb = find_effect(out.effects[b].id, "");
@@ -290,25 +293,19 @@ class Diagnoser {
           if (bayesian_information_criterion(rss_alone, n, alone.params.size()) > bic_pair + o_.significance_bic)
             continue;
           earns = false;
-          const auto single = std::find_if(out.effects.begin(), out.effects.end(),
-                                           [&](const EffectDiagnosis& e) { return e.id == member.id(); });
+          const auto single = single_of(member.id());
           const double rss_single = single->rmse_after_m * single->rmse_after_m * static_cast<double>(n);
-          const auto known = better_rss.find(member.id());
-          if (rss_alone < rss_single && (known == better_rss.end() || rss_alone < known->second)) {
-            better_rss[member.id()] = rss_alone;
-            better_singles[member.id()] = x;
-          }
+          const auto known = better_singles.find(member.id());
+          if (rss_alone < rss_single && (known == better_singles.end() || rss_alone < known->second.first))
+            better_singles[member.id()] = {rss_alone, x};
         }
         if (earns) pairs.push_back(std::move(d));
       }
       // The single fits again from the better points the pairs found.
       for (const auto& better : better_singles) {
-        const std::string& id = better.first;
-        const std::vector<double>& x = better.second;
-        const Effect& e = find_effect(id, "");
-        EffectDiagnosis refit = fit(candidate_of({&e}, nominal_), x, rss_before, n);
-        auto single = std::find_if(out.effects.begin(), out.effects.end(),
-                                   [&](const EffectDiagnosis& d) { return d.id == id; });
+        const Effect& e = find_effect(better.first, "");
+        EffectDiagnosis refit = fit(candidate_of({&e}, nominal_), better.second.second, rss_before, n);
+        const auto single = single_of(better.first);
         if (refit.rmse_after_m < single->rmse_after_m) {
           refit.simulations += single->simulations;
           *single = std::move(refit);
@@ -317,9 +314,7 @@ class Diagnoser {
       // And a pair must beat each member's own best single fit by as much.
       for (auto& p : pairs) {
         const bool beats_singles = std::all_of(p.members.begin(), p.members.end(), [&](const std::string& id) {
-          const auto single = std::find_if(out.effects.begin(), out.effects.end(),
-                                           [&](const EffectDiagnosis& e) { return e.id == id; });
-          return p.bic_delta < single->bic_delta - o_.significance_bic;
+          return p.bic_delta < single_of(id)->bic_delta - o_.significance_bic;
         });
         if (beats_singles) out.effects.push_back(std::move(p));
       }

@@ -491,10 +491,15 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   SimulationOptions o;
   o.stop_time_s = 10800.0;
   o.record = false;
-  const SimulationResult r = simulate(FlightModel(s), o);
-  std::vector<std::string> drops;
-  for (const FlightEvent& ev : r.events)
-    if (ev.kind == FlightEvent::Kind::ballast_start) drops.push_back(ev.description);
+  SimulationResult r;
+  const auto drops_of = [&](const Scenario& flown) {
+    r = simulate(FlightModel(flown), o);
+    std::vector<std::string> drops;
+    for (const FlightEvent& ev : r.events)
+      if (ev.kind == FlightEvent::Kind::ballast_start) drops.push_back(ev.description);
+    return drops;
+  };
+  const std::vector<std::string> drops = drops_of(s);
   ASSERT_EQ(drops.size(), 2u);
   EXPECT_EQ(drops[0].find("left"), std::string::npos) << drops[0];
   EXPECT_NE(drops[1].find("(only " + format_number(0.25 * s.load.ballast_mass_kg) + " kg left: all of it)"),
@@ -504,10 +509,7 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   drop.at_time_s = 9000.0;
   drop.mass_kg = 10.0;
   s.controls.push_back(drop);
-  const SimulationResult none = simulate(FlightModel(s), o);
-  std::vector<std::string> after;
-  for (const FlightEvent& ev : none.events)
-    if (ev.kind == FlightEvent::Kind::ballast_start) after.push_back(ev.description);
+  const std::vector<std::string> after = drops_of(s);
   ASSERT_EQ(after.size(), 3u);
   EXPECT_NE(after[2].find("(no ballast left)"), std::string::npos) << after[2];
 }
