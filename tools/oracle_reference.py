@@ -84,6 +84,10 @@ with tempfile.TemporaryDirectory() as tmp:
     HIDDEN = [
         # drag.froude: CD = 0.8*(Fr/0.05)**0.3 as one power term
         ('drag_froude', 'night.fly', [(0.8 * 0.05 ** -0.3, 0.0, 0.3, 0.0)], None, None, False),
+        # drag.reynolds: CD = 0.8*(Re/1E7)**0.1, referred to another Re than the
+        # effect's 3E6, so that it is drag.reynolds with drag.scale (0.887);
+        # FROUDE's 0.5 s steps stop here too, so its 2 s settings
+        ('drag_reynolds', 'night.fly', [(0.8 * 1e7 ** -0.1, 0.1, 0.0, 0.0)], None, None, True),
         # convection.gas_film: GN1 = 0.5
         ('convection_gas_film', 'night.fly', None, cmv({11: 0.5}), None, False),
         # film_ir: CQ3 = CQ5 = 1.5

@@ -257,6 +257,17 @@ class Diagnoser {
       const std::size_t m = std::min(o_.pair_candidates, out.effects.size());
       for (std::size_t a = 1; a < m; ++a)
         for (std::size_t b = a + 1; b < m; ++b) combos.push_back({a, b});
+      // And each effect with its partners (Effect::partners), the better
+      // ranked first: QA's CD = 0.8 (Re/1E7)^0.1, made by the oracle, is
+      // drag.reynolds with drag.scale at 0.887, and drag.reynolds alone
+      // ranked 20th (814 m left of 832 m).
+      for (std::size_t i = 0; i < out.effects.size(); ++i)
+        for (const std::string& partner : find_effect(out.effects[i].id, "").partners())
+          for (std::size_t j = 0; j < out.effects.size(); ++j) {
+            if (out.effects[j].id != partner) continue;
+            const std::pair<std::size_t, std::size_t> combo{std::min(i, j), std::max(i, j)};
+            if (std::find(combos.begin(), combos.end(), combo) == combos.end()) combos.push_back(combo);
+          }
       std::vector<EffectDiagnosis> pairs;
       // The rss and values a pair found for one member alone, better than its single fit.
       std::map<std::string, std::pair<double, std::vector<double>>> better_singles;

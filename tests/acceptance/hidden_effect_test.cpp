@@ -160,6 +160,29 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                            return std::string(info.param.flight);
                          });
 
+// A Reynolds dependence as the seed writes a drag law, A*Re^a, made by the
+// oracle: CD = 0.8 (Re/1E7)^0.1. The catalog refers its exponent to Re =
+// 3E6, so the law is drag.reynolds 0.1 with drag.scale (3E6/1E7)^0.1 =
+// 0.887. drag.reynolds alone ranked 20th (QA: 814 m left of 832 m) and was
+// never paired with drag.scale; the pair is tried as partners now.
+TEST(HiddenEffect, APowerLawReferredElsewhereIsFoundWithItsCoefficient) {
+  const Diagnosis d = diagnose(oracle_nominal("night.fly"), oracle_flight("drag_reynolds", sigma_m, 1985));
+  print_ranking("oracle drag_reynolds (Re/1E7)^0.1", d);
+  ASSERT_FALSE(d.effects.empty());
+  const EffectDiagnosis& top = d.effects.front();
+  std::vector<std::string> members = top.members;
+  std::sort(members.begin(), members.end());
+  EXPECT_EQ(members, (std::vector<std::string>{"drag.reynolds", "drag.scale"}));
+  EXPECT_TRUE(top.significant);
+  EXPECT_LE(top.rmse_after_m, 2.0 * sigma_m);
+  ASSERT_TRUE(d.explained_by.has_value());
+  EXPECT_EQ(*d.explained_by, top.id);
+  for (const FittedParameter& p : top.params) {
+    if (p.name == "reynolds_exponent") EXPECT_NEAR(p.value, 0.1, 0.01);
+    if (p.name == "factor") EXPECT_NEAR(p.value, std::pow(3e6 / 1e7, 0.1), 0.01);
+  }
+}
+
 TEST(HiddenEffect, NoEffectIsClaimedWhenNothingIsHidden) {
   // Our own nominal flight, and the oracle's nominal flight (the two models
   // agree to about 2 m rms over this ascent, well inside the noise).

@@ -54,6 +54,12 @@ class Effect {
   virtual std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const {
     return {};
   }
+  // Effects this one is incomplete without: the diagnosis fits it with each
+  // of them as a pair, whatever their single fits' ranks. A power law in a
+  // similarity number, CD*(Re/Re0)^a, needs its coefficient as Section 3's
+  // A*Re^a*Fr^b*VB^c does: a dependence referred to another Re0 is the law
+  // times a constant factor (drag.scale).
+  virtual std::vector<std::string> partners() const { return {}; }
   // Changes the scenario's model for these parameter values (in parameters() order).
   virtual void configure(const std::vector<double>& values, Scenario& scenario) const;
   // Physics the seed lacks, for these parameter values.

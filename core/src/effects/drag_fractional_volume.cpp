@@ -34,6 +34,7 @@ class DragFractionalVolumeEffect : public Effect {
            "carry the drag at all stages (Dwyer, Section 1.3.3). The effect tilts the drag coefficient with "
            "V/VT: a negative exponent gives the small early bubble relatively more drag.";
   }
+  std::vector<std::string> partners() const override { return {"drag.scale"}; }
   std::vector<EffectParameter> parameters(const Scenario&) const override {
     return {{"fractional_volume_exponent", "", 0.0, -1.5, 1.5, 0.02,
              "CD is multiplied by (VB/0.2)^fractional_volume_exponent"}};

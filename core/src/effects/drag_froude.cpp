@@ -35,6 +35,7 @@ class DragFroudeEffect : public Effect {
            "after launch, when the bubble is small and fast, and falls as the bubble grows; a positive exponent "
            "makes the early ascent slower and the late ascent faster than a constant drag coefficient does.";
   }
+  std::vector<std::string> partners() const override { return {"drag.scale"}; }
   std::vector<EffectParameter> parameters(const Scenario&) const override {
     return {{"froude_exponent", "", 0.0, -1.5, 1.5, 0.02, "CD is multiplied by (Fr/0.05)^froude_exponent"}};
   }

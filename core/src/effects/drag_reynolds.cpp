@@ -34,6 +34,7 @@ class DragReynoldsEffect : public Effect {
            "as a drag coefficient that drifts steadily with altitude: with a negative exponent the balloon "
            "slows down more aloft than the model predicts.";
   }
+  std::vector<std::string> partners() const override { return {"drag.scale"}; }
   std::vector<EffectParameter> parameters(const Scenario&) const override {
     return {{"reynolds_exponent", "", 0.0, -1.5, 1.5, 0.02, "CD is multiplied by (Re/3E6)^reynolds_exponent"}};
   }
