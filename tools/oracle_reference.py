@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift), sampled every 36 s over the first 90 minutes (3 hours for gas_ir) (noise-free; the test
+  lift, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and venting_energy) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -103,8 +103,12 @@ with tempfile.TemporaryDirectory() as tmp:
     # gas_ir: the seed's own switch, AGAS = 1 (control line 7), at night, over
     # 3 hours (over the first 90 minutes its misfit falls steadily from off to on)
     AGAS_ON = {'gas_ir'}
-    DURATION_S = {'gas_ir': 10800.0}
+    # venting_energy: the open-system flow work while venting, the seed's
+    # uncertain reading (KVENT = 1, control line 9), over 3 hours (float at 1.8 h)
+    KVENT_ON = {'venting_energy'}
+    DURATION_S = {'gas_ir': 10800.0, 'venting_energy': 10800.0}
     HIDDEN.insert(5, ('gas_ir', 'night.fly', None, None, None, False))
+    HIDDEN.insert(6, ('venting_energy', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:
@@ -129,7 +133,7 @@ with tempfile.TemporaryDirectory() as tmp:
             o.write('DEFAULT\n%s\nh_%s.fly\nout/h_%s\n%s\n' % (cmv_file, name, name, rfv))
             agas = 1 if name in AGAS_ON else 0
             o.write(('45. 5. 3.\n16. 0. %d.\n' if coarse else '10. 5. 3.\n14.5 0. %d.\n') % agas)
-            o.write('%.1f 200000.\n0 0 0 0\n' % (DURATION_S.get(name, 5400.0) + 10.0))
+            o.write('%.1f 200000.\n%d 0 0 0\n' % (DURATION_S.get(name, 5400.0) + 10.0, 1 if name in KVENT_ON else 0))
         with open(os.path.join(cases, 'h_' + name + '.ctl')) as ctl:
             subprocess.run([os.path.join(work, 'bin', 'froude')], cwd=cases, stdin=ctl, check=True,
                            stdout=subprocess.DEVNULL)

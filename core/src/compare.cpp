@@ -41,6 +41,16 @@ std::vector<double> padded(const std::vector<double>& column, std::size_t n) {
   return out;
 }
 
+// The model's altitude at measurement times after its flight ended: where it
+// ended, on the ground once landed, not at its last sample before (QA: a
+// default flight every 60 s for 8 h stayed 53 m above its landing, and
+// "film mass" explained the 21 m that this left against its own record).
+std::vector<double> padded_altitude(const SimulationResult& r, std::size_t n) {
+  std::vector<double> out = r.trajectory.column(Channel::altitude_m);
+  out.resize(n, r.summary.final_altitude_m);
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::size_t> flight_points(const MeasuredFlight& m) {
@@ -88,7 +98,7 @@ std::vector<double> altitude_errors(const FlightModel& model, const MeasuredFlig
   std::vector<double> times;
   for (std::size_t i : idx) times.push_back(m.time_s[i]);
   const SimulationResult r = simulate_at(model, times, false);
-  const std::vector<double> z = padded(r.trajectory.column(Channel::altitude_m), times.size());
+  const std::vector<double> z = padded_altitude(r, times.size());
   std::vector<double> e(times.size());
   for (std::size_t k = 0; k < times.size(); ++k) e[k] = z[k] - m.altitude_m[idx[k]];
   return e;
@@ -106,7 +116,7 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   const std::size_t n = c.time_s.size();
   c.simulation = simulate_at(model, c.time_s, true);
   const Trajectory& tr = c.simulation.trajectory;
-  c.model_altitude_m = padded(tr.column(Channel::altitude_m), n);
+  c.model_altitude_m = padded_altitude(c.simulation, n);
   c.froude_number = padded(tr.column(Channel::froude_number), n);
   c.reynolds_number = padded(tr.column(Channel::reynolds_number), n);
   c.fractional_volume = padded(tr.column(Channel::fractional_volume), n);
@@ -121,6 +131,8 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   // against the model's own exact rates).
   if (!m.ascent_rate_mps.empty()) {
     c.model_rate_mps = padded(tr.column(Channel::velocity_mps), n);
+    if (c.simulation.summary.termination == event_name(FlightEvent::Kind::landed))
+      std::fill(c.model_rate_mps.begin() + static_cast<long>(std::min(tr.size(), n)), c.model_rate_mps.end(), 0.0);
     for (std::size_t i : idx) c.measured_rate_mps.push_back(m.ascent_rate_mps[i]);
   } else {
     c.model_rate_mps = smoothed_derivative(c.time_s, c.model_altitude_m, o.rate_half_window_s);

@@ -357,8 +357,14 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
     // Eq. (5a): D[Wg] = -(VV + VD)*SWG.
     dy[kGasMass] = -(valve_flow + duct_flow) * gas_density - gas_loss;
     // Eq. (6a): D[Tg] = (-Q1 - Q7 + Q8 + Q9 - Q10 + Q11 - Pg*D[Wg]/SWG)/(Wg*CV); FROUDE uses PE for Pg.
-    const double flow_work = model.readings.venting_heats_gas ? -air.pressure_Pa * dy[kGasMass] / gas_density
-                                                              : pg * dy[kGasMass] / gas_density;
+    const double seed_work = -air.pressure_Pa * dy[kGasMass] / gas_density;
+    const double open_work = pg * dy[kGasMass] / gas_density;
+    double flow_work = model.readings.venting_heats_gas ? seed_work : open_work;
+    if (model.venting_flow_work_factor) {
+      // Between (and beyond) the two readings: -1 the seed's, +1 the open system's.
+      const double k = *model.venting_flow_work_factor;
+      flow_work = 0.5 * (1.0 + k) * open_work + 0.5 * (1.0 - k) * seed_work;
+    }
     dy[kGasTemperature] = (gas_heat + flow_work) / (wg * gas.cv_JpkgK);
     // Eq. (7a): D[V] = 0.
     dy[kVolume] = 0.0;

@@ -108,7 +108,9 @@ INSTANTIATE_TEST_SUITE_P(
                                     {{"amplitude_mps", 1.0}, {"period_s", 1800.0}, {"phase_rad", 0.5}}},
                       // Found by QA: a misfit with a valley at each phase of the float
                       // oscillation; from the nominal start alone it stopped at 0.22.
-                      SyntheticCase{"added_mass_plus_one", "added_mass", {{"added_mass_change", 1.0}}}),
+                      SyntheticCase{"added_mass_plus_one", "added_mass", {{"added_mass_change", 1.0}}},
+                      // The default's open-system venting read as the seed prints it.
+                      SyntheticCase{"venting_energy", "venting_energy", {{"flow_work_factor", -1.0}}}),
     [](const ::testing::TestParamInfo<SyntheticCase>& info) { return std::string(info.param.name); });
 
 // The oracle's case (a) night flight, the first 90 minutes (the ascent, where
@@ -155,10 +157,75 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            OracleHiddenCase{"convection_film_air", "night.fly", "convection.film_air"},
                                            // The seed's AGAS = 1 at night over 3 h: the misfit is not
                                            // monotone from off to on, and the fit from 0 stayed at 0 (QA).
-                                           OracleHiddenCase{"gas_ir", "night.fly", "gas_ir", 10800.0}),
+                                           OracleHiddenCase{"gas_ir", "night.fly", "gas_ir", 10800.0},
+                                           // The seed's uncertain venting sign read as the open
+                                           // system (KVENT = 1): 134 m of misfit at float, which
+                                           // no effect explained (a 15 min wave left 31 m).
+                                           OracleHiddenCase{"venting_energy", "night.fly", "venting_energy", 10800.0}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);
                          });
+
+// A record from t0_s to t1_s every dt_s of the truth, with noise.
+MeasuredFlight record_between(const Scenario& truth, double t0_s, double t1_s, double dt_s, double sigma,
+                              std::uint32_t seed) {
+  std::vector<double> times;
+  for (double t = t0_s; t <= t1_s + 1e-9; t += dt_s) times.push_back(t);
+  SimulationOptions o;
+  o.sample_times_s = times;
+  o.diagnostics = false;
+  o.stop_time_s = t1_s;
+  const SimulationResult r = simulate(FlightModel(truth), o);
+  return test::measured_from(times, r.trajectory.column(Channel::altitude_m), sigma, seed);
+}
+
+// Misfits with valleys, found by QA: the fit started from a few points and
+// stopped in the wrong valley. Added mass +1.5 over 4 h every 60 s was
+// fitted as 0.94 (17.6 m left where the truth leaves 9.2 m), between the
+// starts 0, 0.5, 1 and 2; a leak of 2 %/h on a record from 2.5 to 5 h,
+// whose misfit rises from none (1652 m) to 1 %/h (2307 m) before it falls
+// to 10.6 m at the truth, stayed at none. Both now start from a grid.
+TEST(HiddenEffect, FitsWhoseMisfitHasValleysStartFromAGrid) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 18000.0;
+  {
+    const Scenario truth = test::with_effect(nominal, "added_mass", {{"added_mass_change", 1.5}});
+    const Diagnosis d = diagnose(nominal, record_between(truth, 0.0, 14400.0, 60.0, sigma_m, 1));
+    print_ranking("added mass +1.5, 4 h every 60 s", d);
+    expect_found(d, "added_mass", sigma_m);
+    EXPECT_NEAR(d.effects.front().params.at(0).value, 1.5, 0.05);
+  }
+  {
+    const Scenario truth = test::with_effect(nominal, "gas_leak", {{"leak_fraction_per_hour", 0.02}});
+    const Diagnosis d = diagnose(nominal, record_between(truth, 9000.0, 18000.0, 60.0, sigma_m, 9));
+    print_ranking("leak 2 %/h, a record from 2.5 to 5 h", d);
+    expect_found(d, "gas_leak", sigma_m);
+    EXPECT_NEAR(d.effects.front().params.at(0).value, 0.02, 0.001);
+  }
+}
+
+// venting_energy spans the seed's two readings of Eq. (6a)'s flow work: at
+// its nominal value it is the scenario's own reading, and at +1 from the
+// seed's it is model.readings.venting_energy = open_system, exactly.
+TEST(HiddenEffect, TheVentingEnergyEffectSpansTheSeedsTwoReadings) {
+  const Scenario seed = oracle_nominal("night.fly", 10800.0);
+  ASSERT_TRUE(seed.model.readings.venting_heats_gas);
+  Scenario open = seed;
+  open.model.readings.venting_heats_gas = false;
+  const auto fly = [](const Scenario& s) { return simulate(FlightModel(s)).summary; };
+  const FlightSummary printed = fly(seed), open_system = fly(open);
+  const FlightSummary at_nominal = fly(test::with_effect(seed, "venting_energy", {}));
+  const FlightSummary at_plus_one = fly(test::with_effect(seed, "venting_energy", {{"flow_work_factor", 1.0}}));
+  const FlightSummary open_at_nominal = fly(test::with_effect(open, "venting_energy", {}));
+  EXPECT_EQ(at_nominal.gas_vented_kg, printed.gas_vented_kg);
+  EXPECT_EQ(at_nominal.final_altitude_m, printed.final_altitude_m);
+  EXPECT_EQ(at_plus_one.gas_vented_kg, open_system.gas_vented_kg);
+  EXPECT_EQ(at_plus_one.final_altitude_m, open_system.final_altitude_m);
+  EXPECT_EQ(open_at_nominal.gas_vented_kg, open_system.gas_vented_kg);
+  // The oracle's README: case a vents 15.2 lb as printed, 4.5 lb as the open system.
+  std::printf("  vented: printed %.2f kg, open system %.2f kg\n", printed.gas_vented_kg, open_system.gas_vented_kg);
+  EXPECT_GT(printed.gas_vented_kg, 2.0 * open_system.gas_vented_kg);
+}
 
 // A Reynolds dependence as the seed writes a drag law, A*Re^a, made by the
 // oracle: CD = 0.8 (Re/1E7)^0.1. The catalog refers its exponent to Re =

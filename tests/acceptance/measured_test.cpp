@@ -717,6 +717,32 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   EXPECT_EQ(descent->points, 80u);
 }
 
+// QA: a record that goes on after the model lands met the model at its last
+// sample before landing, not on the ground: the default flight every 60 s
+// for 8 h, against itself, was 21.3 m rms off (53 m over the last 77 min),
+// and "film mass" explained that.
+TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 28800.0;
+  std::vector<double> times;
+  for (int i = 0; i <= 480; ++i) times.push_back(60.0 * i);
+  SimulationOptions o;
+  o.sample_times_s = times;
+  o.diagnostics = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  ASSERT_EQ(r.summary.termination, "landed");
+  std::vector<double> z = r.trajectory.column(Channel::altitude_m);
+  ASSERT_LT(z.size(), times.size());
+  z.resize(times.size(), s.launch.elevation_m);  // the record: on the ground after landing
+  const MeasuredFlight m = test::measured_from(times, z, 0.0, 1);
+  const Comparison c = compare_flight(FlightModel(s), m);
+  EXPECT_LT(c.metrics.rmse_altitude_m, 1e-6);
+  EXPECT_LT(c.metrics.max_abs_altitude_error_m, 1e-6);
+  EXPECT_EQ(c.model_rate_mps.back(), 0.0);
+  const std::vector<double> e = altitude_errors(FlightModel(s), m);
+  for (double err : e) EXPECT_LT(std::abs(err), 1e-6);
+}
+
 TEST(DragInversion, ReproducesFindcdOnTheVariableDragCase) {
   // FINDCD (../shared/oracle) on FROUDE case (c') sampled every 90 s, whose
   // CD = 0.30 + 0.60 Fr^.25 VB^-.10 + 0.05 Re^.05 varies from 0.94 to 0.6;

@@ -66,6 +66,13 @@ class Effect {
   virtual std::vector<std::shared_ptr<const Perturbation>> perturbations(const std::vector<double>& values) const;
 };
 
+// Starting points for a one-parameter effect whose misfit has many valleys
+// (a float oscillation's phase, a leak that decides when the balloon comes
+// down): a grid from `from` to `to` by `step`, or from `first` to `last`
+// in ratios of `ratio`, with `also` in front.
+std::vector<std::vector<double>> grid_starts(double from, double to, double step);
+std::vector<std::vector<double>> geometric_starts(double also, double first, double last, double ratio);
+
 // An effect added to a scenario (the scenario document's model.effects).
 struct AppliedEffect {
   std::string id;

@@ -79,6 +79,10 @@ struct ModelSpec {
   SeedReadings readings{};
   // Film outside the bubble that takes part in Eq. (4), as a share of it (effect film_mass).
   double whole_envelope_film_fraction = 0.0;
+  // Eq. (6a)'s flow work as a multiple of the open-system Pg*D[Wg]/SWG: +1
+  // the open system, -1 FROUDE's printed -PE*D[Wg]/SWG (effect
+  // venting_energy); unset, readings.venting_heats_gas decides.
+  std::optional<double> venting_flow_work_factor;
   std::vector<AppliedEffect> effects;  // effects added to the model, applied in order
 };
 

@@ -25,9 +25,12 @@ class AddedMassEffect : public Effect {
   }
   // Its signature is the float oscillation's phase, which wraps: the misfit
   // has a valley at each (QA: a change of 1.0 over 6.7 h was fitted as 0.547,
-  // 16 m left where the truth leaves 9.8 m). The fit starts from several.
+  // 16 m left where the truth leaves 9.8 m). The fit starts from every 0.1
+  // of the range: +1.5 and +2.5 lie in valleys 0.2 and 0.4 wide (QA: from 0,
+  // 0.5, 1 and 2 they were fitted as 0.94 and 1.34, 17.6 and 33 m left where
+  // the truth leaves 9.2 m).
   std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
-    return {{0.0}, {0.5}, {1.0}, {2.0}};
+    return grid_starts(-0.4, 3.0, 0.1);
   }
   void configure(const std::vector<double>& v, Scenario& s) const override {
     s.model.added_mass_coefficient = std::max(0.0, s.model.added_mass_coefficient + v[0]);

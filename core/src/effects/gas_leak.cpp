@@ -31,6 +31,14 @@ class GasLeakEffect : public Effect {
   std::vector<EffectParameter> parameters(const Scenario&) const override {
     return {{"leak_fraction_per_hour", "1/h", 0.0, 0.0, 0.5, 0.002, "fraction of the gas lost per hour"}};
   }
+  // A leak decides when the balloon comes down at night, so a record that
+  // starts late has a misfit with valleys: 1652 m at none, 2307 m at 1 %/h,
+  // 10.6 m at the truth of 2 %/h and 6926 m at 2.5 %/h (QA, a record from
+  // 2.5 to 5 h), and the fit from none stayed there. It starts from none
+  // and from 0.05 %/h to 50 %/h in steps of 12 %.
+  std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
+    return geometric_starts(0.0, 0.001, 0.5, 1.2);
+  }
   std::vector<std::shared_ptr<const Perturbation>> perturbations(const std::vector<double>& v) const override {
     if (v[0] == 0.0) return {};
     return {std::make_shared<Leak>(v[0])};

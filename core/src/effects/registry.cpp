@@ -22,6 +22,7 @@ std::unique_ptr<Effect> make_film_mass_effect();
 std::unique_ptr<Effect> make_free_lift_effect();
 std::unique_ptr<Effect> make_gas_leak_effect();
 std::unique_ptr<Effect> make_vertical_air_motion_effect();
+std::unique_ptr<Effect> make_venting_energy_effect();
 
 const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
   static const std::vector<std::unique_ptr<Effect>> catalog = [] {
@@ -40,6 +41,7 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_free_lift_effect());
     c.push_back(make_gas_leak_effect());
     c.push_back(make_vertical_air_motion_effect());
+    c.push_back(make_venting_energy_effect());
     return c;
   }();
   return catalog;
@@ -56,6 +58,19 @@ const Effect& find_effect(const std::string& id, const std::string& field) {
 void Effect::configure(const std::vector<double>&, Scenario&) const {}
 
 std::vector<std::shared_ptr<const Perturbation>> Effect::perturbations(const std::vector<double>&) const { return {}; }
+
+std::vector<std::vector<double>> grid_starts(double from, double to, double step) {
+  std::vector<std::vector<double>> starts;
+  const long n = std::lround((to - from) / step);
+  for (long i = 0; i <= n; ++i) starts.push_back({from + static_cast<double>(i) * step});
+  return starts;
+}
+
+std::vector<std::vector<double>> geometric_starts(double also, double first, double last, double ratio) {
+  std::vector<std::vector<double>> starts{{also}};
+  for (double v = first; v <= last * (1.0 + 1e-9); v *= ratio) starts.push_back({v});
+  return starts;
+}
 
 std::vector<double> effect_values(const Effect& effect, const AppliedEffect& applied, const Scenario& scenario,
                                   const std::string& field) {
