@@ -251,6 +251,8 @@ export interface Diagnosis {
   also_explained_by: string[];
   why: string;
   correlations: ResidualCorrelation[];
+  // What the comparison cannot do with the record, in words (a burst, a cut-down).
+  notes: string[];
   simulations: number;
   comparison: Comparison;
 }
@@ -420,6 +422,8 @@ export interface FlightSummary {
   final_time_s: number;
   final_altitude_m: number;
   termination: EventKind;
+  // Controls the flight never reached: the index into scenario.controls, and why.
+  controls_not_done: { index: number; reason: string }[];
   // The sun's angles at release (time 0): from launch.time_utc, or as given.
   sun_at_release: { greenwich_hour_angle_deg: number; declination_deg: number };
   events: FlightEvent[];

@@ -233,6 +233,8 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
               tidy(f.ballast_used_kg));
   for (const FlightEvent& e : r.events)
     std::printf("  %-13s t=%9.1f s  z=%8.1f m  %s\n", event_name(e.kind), e.time_s, e.altitude_m, e.description.c_str());
+  for (const FlightSummary::ControlNotDone& c : f.controls_not_done)
+    std::printf("  not done: controls[%zu]: %s\n", c.index, c.reason.c_str());
 }
 
 int simulate_command(const Arguments& a) {
@@ -251,7 +253,9 @@ int simulate_command(const Arguments& a) {
   return 0;
 }
 
-MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
+// The measured flight, and in record_notes what the reader said of its
+// times (also on stderr), for the JSON outputs.
+MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, std::vector<std::string>* record_notes = nullptr) {
   if (auto it = a.options.find("--measured"); it != a.options.end()) {
     const Atmosphere atmosphere = build_atmosphere(s);
     MeasuredReadOptions o = read_options_for(s, atmosphere);
@@ -272,6 +276,7 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s) {
                 << report.skipped_rows << " rows skipped, " << report.merged_rows << " merged, "
                 << report.skipped_cells << " cells skipped in all)\n";
     for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
+    if (record_notes) *record_notes = report.notes;
     return report.flight;
   }
   if (!s.measured)
@@ -314,12 +319,15 @@ double model_accuracy_option(const Arguments& a, double fallback) {
 
 int compare_command(const Arguments& a) {
   const Scenario s = load(a);
-  const MeasuredFlight m = measured_flight(a, s);
+  std::vector<std::string> record_notes;
+  const MeasuredFlight m = measured_flight(a, s, &record_notes);
   ComparisonOptions o;
   o.noise_m = noise_option(a);
   const Comparison c = compare_flight(FlightModel(s), m, o);
   if (a.json) {
-    std::cout << json_text(comparison_to_json(c)) << '\n';
+    nlohmann::ordered_json j = comparison_to_json(c);
+    j["record_notes"] = record_notes;
+    std::cout << json_text(j) << '\n';
     return 0;
   }
   const ComparisonMetrics& mt = c.metrics;
@@ -391,7 +399,8 @@ std::vector<std::string> effect_ids_option(const std::string& text) {
 
 int diagnose_command(const Arguments& a) {
   const Scenario s = load(a);
-  const MeasuredFlight m = measured_flight(a, s);
+  std::vector<std::string> record_notes;
+  const MeasuredFlight m = measured_flight(a, s, &record_notes);
   DiagnosisOptions o;
   o.comparison.noise_m = noise_option(a);
   o.model_accuracy_m = model_accuracy_option(a, o.model_accuracy_m);
@@ -415,7 +424,9 @@ int diagnose_command(const Arguments& a) {
     write_text(a.options.at("--out"), json_text(scenario_to_json(updated)) + "\n");
   }
   if (a.json) {
-    std::cout << json_text(diagnosis_to_json(d)) << '\n';
+    nlohmann::ordered_json j = diagnosis_to_json(d);
+    j["record_notes"] = record_notes;
+    std::cout << json_text(j) << '\n';
     return 0;
   }
   std::printf("%s\n", d.why.c_str());

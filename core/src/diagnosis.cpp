@@ -333,7 +333,7 @@ class Diagnoser {
     }
     for (EffectDiagnosis& d : out.effects) {
       d.explains_residual = d.rmse_after_m <= explained_at;
-      d.significant = anything_to_explain && d.bic_delta < -o_.significance_bic && d.reduction > 0.05;
+      d.significant = anything_to_explain && d.bic_delta < -o_.significance_bic && d.reduction > o_.min_reduction;
     }
     const EffectDiagnosis* best = nullptr;
     for (const EffectDiagnosis& d : out.effects)
@@ -475,8 +475,13 @@ class Diagnoser {
       verdict = "It helps, but the residual stays above " + tolerance_words() + ": something else is missing too.";
     else if (e.bic_delta >= -o_.significance_bic)
       verdict = "The improvement does not earn its parameters (BIC change " + fixed(e.bic_delta, 1) + ").";
+    else if (d.baseline.metrics.rmse_altitude_m <= o_.unexplained_noise_factor * d.tolerance_m)
+      verdict = "There was no error worth explaining: before it the model was within " +
+                fixed(o_.unexplained_noise_factor, 1) + "x " + tolerance_words() + ".";
     else
-      verdict = "There was no error worth explaining.";
+      // QA: "no error worth explaining" of a model 4.3 km off, for an effect that took 5 % of it.
+      verdict = "It lowers the misfit by only " + fixed(100.0 * e.reduction, 1) + " %, too little to count (more than " +
+                fixed(100.0 * o_.min_reduction, 0) + " % is needed).";
     if (!pinned.empty())
       verdict += " The fit stopped at the edge of the range allowed for " + listed(pinned) +
                  ": the record asks for more than this effect plausibly gives, so it may not be the cause.";

@@ -18,6 +18,9 @@ ordered_json summary_to_json(const SimulationResult& r) {
     if (!e.description.empty()) ej["description"] = e.description;
     events.push_back(ej);
   }
+  ordered_json controls_not_done = ordered_json::array();
+  for (const FlightSummary::ControlNotDone& c : s.controls_not_done)
+    controls_not_done.push_back({{"index", c.index}, {"reason", c.reason}});
   return {{"time_to_float_s", optional(s.time_to_float_s)},
           {"float_altitude_m", optional(s.float_altitude_m)},
           {"reached_float", s.reached_float},
@@ -31,6 +34,7 @@ ordered_json summary_to_json(const SimulationResult& r) {
           {"final_time_s", s.final_time_s},
           {"final_altitude_m", s.final_altitude_m},
           {"termination", s.termination},
+          {"controls_not_done", controls_not_done},
           {"sun_at_release",
            {{"greenwich_hour_angle_deg", s.sun_at_release.greenwich_hour_angle_deg},
             {"declination_deg", s.sun_at_release.declination_deg}}},
@@ -175,6 +179,7 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
           {"also_explained_by", d.also_explained_by},
           {"why", d.why},
           {"correlations", correlations},
+          {"notes", d.baseline.notes},
           {"simulations", d.simulations}};
 }
 

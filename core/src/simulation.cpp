@@ -126,6 +126,16 @@ void check_run(const Scenario& scenario, const SimulationOptions& options) {
                          " rows over " + format_number(span_s) + " s of flight; at most " +
                          format_number(max_trajectory_rows) + " are kept (use at least " +
                          format_number(span_s / max_trajectory_rows) + " s, or a shorter stop time)");
+  // A stop altitude at or below the launch ended the flight at release
+  // without a word (QA: 500 m for a launch at 1260 m).
+  if (const auto& stop = scenario.integration.stop_altitude_m) {
+    if (!(*stop > scenario.launch.elevation_m))
+      throw InputError("integration.stop_altitude_m",
+                       "must be above the launch elevation, launch.elevation_m = " +
+                           format_number(scenario.launch.elevation_m) + " m (got " + format_number(*stop) +
+                           " m): the flight would stop at release");
+    require_range("integration.stop_altitude_m", *stop, scenario.launch.elevation_m, 100000.0, "m");
+  }
   for (std::size_t i = 0; i < scenario.controls.size(); ++i) {
     const Control& c = scenario.controls[i];
     const std::string where = "controls[" + std::to_string(i) + "]";
@@ -313,6 +323,28 @@ class FlightRun::Impl {
       summary_.float_altitude_m = summary_.max_altitude_m;
     }
     summary_.reached_float = summary_.time_to_float_s.has_value();
+    const std::string ended = std::string("the flight ") +
+                              (termination_ == "landed"          ? "landed"
+                               : termination_ == "stop_altitude" ? "reached its stop altitude"
+                                                                 : "reached its stop time") +
+                              " at " + format_number(std::round(summary_.final_time_s)) + " s";
+    for (std::size_t i = 0; i < controls_.size(); ++i) {
+      const PendingControl& pc = controls_[i];
+      if (pc.fired) continue;
+      const Control& c = *pc.control;
+      std::string reason;
+      if (c.at_time_s)
+        reason = ended + ", before " + format_number(*c.at_time_s) + " s";
+      else if (!c.when_descending)
+        reason = "the balloon never rose through " + format_number(*c.at_altitude_m) + " m (highest " +
+                 format_number(std::round(summary_.max_altitude_m)) + " m)";
+      else if (!pc.above)
+        reason = "the balloon never rose above " + format_number(*c.at_altitude_m) + " m to come down through it (highest " +
+                 format_number(std::round(summary_.max_altitude_m)) + " m)";
+      else
+        reason = "the balloon did not come down through " + format_number(*c.at_altitude_m) + " m before " + ended;
+      summary_.controls_not_done.push_back({i, reason});
+    }
     return {std::move(trajectory_), std::move(events_), summary_, integrator_.stats()};
   }
 

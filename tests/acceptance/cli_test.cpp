@@ -92,6 +92,27 @@ TEST_F(Cli, SimulateJsonSummaryHasTheContractFields) {
   EXPECT_GT(s["float_altitude_m"].get<double>(), 30000.0);  // the oracle's day case floats near 33 km
   EXPECT_GT(s["max_ascent_rate_mps"].get<double>(), s["min_ascent_rate_mps"].get<double>());
   EXPECT_EQ(s["ballast_used_kg"].get<double>(), 0.0);  // the deck drops none
+  EXPECT_EQ(s["controls_not_done"], json::array());
+}
+
+// What the reader said of a record's times (QA: only on stderr, and the
+// diagnosis's JSON had no notes at all).
+TEST_F(Cli, CompareAndDiagnoseJsonCarryTheRecordsNotes) {
+  {
+    std::ofstream csv(path("pad.csv"));
+    csv << "time_s,altitude_m\n";
+    for (int t = 0; t < 300; t += 60) csv << t << ",1250\n";
+    for (int t = 300; t <= 3000; t += 60) csv << t << "," << 1250 + 4.5 * (t - 300) << "\n";
+  }
+  for (const std::string command : {"compare", "diagnose"}) {
+    const Outcome r = ascent(command + " '" + day_deck + "' --measured '" + path("pad.csv") + "' --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_TRUE(j["record_notes"].is_array()) << command;
+    ASSERT_FALSE(j["record_notes"].empty()) << command;
+    EXPECT_NE(j["record_notes"][0].get<std::string>().find("release found"), std::string::npos) << j["record_notes"];
+    EXPECT_TRUE(j["notes"].is_array()) << command;
+  }
 }
 
 TEST_F(Cli, SimulateWritesTheContractColumnsInSi) {

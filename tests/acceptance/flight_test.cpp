@@ -561,12 +561,44 @@ TEST(Controls, ALeakingBalloonComesDownAndTheFlightEndsOnLanding) {
   EXPECT_GT(r.summary.max_altitude_m, 10000.0);
 }
 
+// QA: a drop at 40 km on a balloon that floats at 32 km, or one after the
+// landing, ran as if it had happened, without a word.
+TEST(Controls, ControlsTheFlightNeverReachesAreReported) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 86400.0;
+  const auto drop = [](std::optional<double> t, std::optional<double> z, bool descending) {
+    Control c;
+    c.at_time_s = t, c.at_altitude_m = z, c.when_descending = descending, c.mass_kg = 10.0;
+    return c;
+  };
+  s.controls = {drop(std::nullopt, 40000.0, false), drop(80000.0, std::nullopt, false),
+                drop(std::nullopt, 20000.0, true), drop(std::nullopt, 35000.0, true)};
+  const SimulationResult r = simulate(FlightModel(s), {});
+  ASSERT_EQ(r.summary.termination, "landed");
+  ASSERT_EQ(r.summary.controls_not_done.size(), 3u);
+  EXPECT_EQ(r.summary.controls_not_done[0].index, 0u);
+  EXPECT_NE(r.summary.controls_not_done[0].reason.find("never rose through 40000 m (highest 32"), std::string::npos)
+      << r.summary.controls_not_done[0].reason;
+  EXPECT_EQ(r.summary.controls_not_done[1].index, 1u);
+  EXPECT_NE(r.summary.controls_not_done[1].reason.find("the flight landed at "), std::string::npos);
+  EXPECT_NE(r.summary.controls_not_done[1].reason.find(", before 80000 s"), std::string::npos);
+  EXPECT_EQ(r.summary.controls_not_done[2].index, 3u);  // the drop at 20 km on the way down happened
+  EXPECT_NE(r.summary.controls_not_done[2].reason.find("never rose above 35000 m to come down through it"),
+            std::string::npos);
+}
+
 TEST(Controls, StopAltitudeEndsTheFlightThere) {
   Scenario s = oracle_case_a();
   s.integration.stop_altitude_m = 15000.0;
   const SimulationResult r = simulate(FlightModel(s), {});
   EXPECT_EQ(r.summary.termination, "stop_altitude");
   EXPECT_NEAR(r.summary.final_altitude_m, 15000.0, 0.01);
+  // At or below the launch it would stop the flight at release: refused,
+  // by its field (QA: 500 m for a launch at 1260 m ended at 0 s unsaid).
+  s.integration.stop_altitude_m = s.launch.elevation_m - 100.0;
+  const InputError e = test::input_error([&] { simulate(FlightModel(s), {}); });
+  EXPECT_EQ(e.where(), "integration.stop_altitude_m");
+  EXPECT_NE(std::string(e.what()).find("must be above the launch elevation"), std::string::npos) << e.what();
 }
 
 }  // namespace

@@ -308,6 +308,17 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
   ASSERT_TRUE(d.explained_by.has_value());
   EXPECT_TRUE(*d.explained_by == "drag.froude+gas_leak" || *d.explained_by == "gas_leak+drag.froude")
       << *d.explained_by;
+  // An effect that earns its BIC but takes less than 5 % of a 2.9 km misfit
+  // says so (QA: "There was no error worth explaining" of a model 4.3 km off).
+  int small = 0;
+  for (const EffectDiagnosis& e : d.effects) {
+    EXPECT_EQ(e.reason.find("no error worth explaining"), std::string::npos) << e.reason;
+    if (!e.significant && e.bic_delta < -10.0) {
+      ++small;
+      EXPECT_NE(e.reason.find("too little to count (more than 5 % is needed)"), std::string::npos) << e.reason;
+    }
+  }
+  EXPECT_GE(small, 1);
 }
 
 // Found by QA: on records longer than 3 h a vertical wind was not found (5 h:

@@ -21,6 +21,7 @@ struct DiagnosisOptions {
   double significance_bic = 10.0;       // an effect must lower BIC by more than this ("very strong")
   double unexplained_noise_factor = 1.2;// nothing to explain when the baseline rmse is within this * tolerance
   double explained_noise_factor = 2.0;  // an effect explains the residual when rmse_after <= this * tolerance
+  double min_reduction = 0.05;          // a significant effect lowers the rmse by more than this fraction
   // The model's own accuracy: what it leaves of a flight it describes
   // exactly, added to the noise in quadrature to give the tolerance. It
   // reproduces the seed's FROUDE to about 5 m rms (oracle case a, 3 h), and

@@ -39,6 +39,13 @@ struct FlightSummary {
   double final_time_s = 0.0;
   double final_altitude_m = 0.0;
   std::string termination;               // event name that ended the run
+  // Controls the flight never reached (QA: a drop at 40 km on a balloon that
+  // floats at 32 km ran unsaid): the index into scenario.controls and why.
+  struct ControlNotDone {
+    std::size_t index;
+    std::string reason;
+  };
+  std::vector<ControlNotDone> controls_not_done;
   SunAngles sun_at_release{};            // from launch.time_utc, or the angles as given
 };
 
