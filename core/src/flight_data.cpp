@@ -1,6 +1,7 @@
 #include "ascent/flight_data.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -615,6 +616,44 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       for (std::size_t k = 0; k < kept.size(); ++k) {
         if (off_row[k]) skip(kept[k], off_m[k]);
         else next.push_back(kept[k]);
+      }
+      kept = std::move(next);
+    }
+    // Single rows off the line through their two neighbours on each side by
+    // more than 10 times the record's scatter about such lines and theirs,
+    // and by 100 m at least: slower than 50 m/s on a sparse record, but no
+    // balloon's path (QA: four rows 500 m off among 60 s rows defeated the
+    // diagnosis of a drag off by 15 %). A burst's apex is no line through
+    // its neighbours, so their own scatter about it is large.
+    if (kept.size() >= 9) {
+      std::vector<double> dev(kept.size(), 0.0), own(kept.size(), 0.0);
+      std::vector<double> all;
+      for (std::size_t k = 2; k + 2 < kept.size(); ++k) {
+        const std::array<const Row*, 4> n{&kept[k - 2], &kept[k - 1], &kept[k + 1], &kept[k + 2]};
+        double st = 0, sz = 0, stt = 0, stz = 0;
+        for (const Row* r : n) st += r->t - kept[k].t, sz += r->z, stt += (r->t - kept[k].t) * (r->t - kept[k].t),
+                               stz += (r->t - kept[k].t) * r->z;
+        const double d = 4.0 * stt - st * st;
+        const double slope = d > 0.0 ? (4.0 * stz - st * sz) / d : 0.0;
+        const double at = (sz - slope * st) / 4.0;  // the line at the row's time
+        double rss = 0.0;
+        for (const Row* r : n) rss += std::pow(r->z - (at + slope * (r->t - kept[k].t)), 2);
+        dev[k] = kept[k].z - at;
+        own[k] = std::sqrt(rss / 2.0);
+        all.push_back(std::abs(dev[k]));
+      }
+      const double scatter = 1.4826 * median(all);
+      std::vector<Row> next;
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        const double limit = std::max({100.0, 10.0 * scatter, 10.0 * own[k]});
+        if (k >= 2 && k + 2 < kept.size() && std::abs(dev[k]) > limit) {
+          warn(kept[k].line, "altitude " + format_number(kept[k].z) + " m lies " + format_number(std::round(std::abs(dev[k]))) +
+                                 " m off the line through its two neighbours on each side, more than " +
+                                 format_number(std::round(limit)) +
+                                 " m (10 times the record's scatter about such lines, 100 m at least); row skipped as a GPS glitch");
+          continue;
+        }
+        next.push_back(kept[k]);
       }
       kept = std::move(next);
     }

@@ -91,6 +91,39 @@ TEST(MeasuredCsv, GpsGlitchesAreSkippedAndABurstIsKept) {
   EXPECT_GT(top, 29900.0) << "the burst's apex is kept";
 }
 
+// QA: four rows 500 m off among 60 s rows (8 m/s away and back, under the
+// 50 m/s above) were kept, and the diagnosis of a drag off by 15 % said
+// something else was missing. Rows off the line through their neighbours by
+// more than 10 times the record's scatter about such lines go too; the noisy
+// rows, the float's oscillation and a burst's apex stay (SHAB15V's APRS log
+// has four such rows, 250 to 470 m under its smooth climb, each between two
+// regular fixes).
+TEST(MeasuredCsv, RowsFarOffTheirNeighboursLineOnASparseRecordAreGlitches) {
+  test::Noise noise(7);
+  std::string csv = "time_s,altitude_m\n";
+  int spikes = 0;
+  for (int k = 0; k <= 240; ++k) {
+    const double t = 60.0 * k;
+    // Up at 5 m/s to 30 km, a float oscillating by 20 m, then a burst and a fall at 30 m/s.
+    double z = t <= 5748.0 ? 1260.0 + 5.0 * t : 30000.0 + 20.0 * std::sin((t - 5748.0) / 200.0 * 6.283);
+    if (t > 12000.0) z = 30000.0 - 30.0 * (t - 12000.0);
+    if (z < 1000.0) break;
+    z += noise.gaussian(10.0);
+    if (k == 30 || k == 150) z += 500.0, ++spikes;
+    if (k == 60 || k == 170) z -= 500.0, ++spikes;
+    csv += format_number(t) + "," + format_number(z) + "\n";
+  }
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const MeasuredReadReport r = read_measured_csv(csv, "spikes.csv", o);
+  EXPECT_EQ(r.skipped_rows, spikes);
+  ASSERT_EQ(r.warnings.size(), 4u);
+  EXPECT_NE(r.warnings[0].find("line 32: "), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("off the line through its two neighbours on each side"), std::string::npos) << r.warnings[0];
+  const double top = *std::max_element(r.flight.altitude_m.begin(), r.flight.altitude_m.end());
+  EXPECT_GT(top, 29980.0) << "the float and the burst's apex are kept";
+}
+
 // Found by QA: a shuffled record (packets relayed out of order) kept only the
 // rows that happened to rise in time (6 of 481), and the count of rows left
 // out stopped at the 50 warnings listed.
