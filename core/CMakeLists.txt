@@ -38,6 +38,7 @@ add_library(ascent_core
   src/effects/gas_leak.cpp
   src/effects/vertical_air_motion.cpp
   src/effects/venting_energy.cpp
+  src/effects/reflected_solar_at_night.cpp
 )
 add_library(ascent::core ALIAS ascent_core)
 target_include_directories(ascent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and venting_energy) (noise-free; the test
+  lift, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -106,9 +106,13 @@ with tempfile.TemporaryDirectory() as tmp:
     # venting_energy: the open-system flow work while venting, the seed's
     # uncertain reading (KVENT = 1, control line 9), over 3 hours (float at 1.8 h)
     KVENT_ON = {'venting_energy'}
-    DURATION_S = {'gas_ir': 10800.0, 'venting_energy': 10800.0}
+    # reflected_solar_at_night: Q6 and Q9 zero while the sun is down, the
+    # other uncertain reading (KQ6 = 1), over 3 hours
+    KQ6_ON = {'reflected_solar_at_night'}
+    DURATION_S = {'gas_ir': 10800.0, 'venting_energy': 10800.0, 'reflected_solar_at_night': 10800.0}
     HIDDEN.insert(5, ('gas_ir', 'night.fly', None, None, None, False))
     HIDDEN.insert(6, ('venting_energy', 'night.fly', None, None, None, False))
+    HIDDEN.insert(7, ('reflected_solar_at_night', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:
@@ -133,7 +137,8 @@ with tempfile.TemporaryDirectory() as tmp:
             o.write('DEFAULT\n%s\nh_%s.fly\nout/h_%s\n%s\n' % (cmv_file, name, name, rfv))
             agas = 1 if name in AGAS_ON else 0
             o.write(('45. 5. 3.\n16. 0. %d.\n' if coarse else '10. 5. 3.\n14.5 0. %d.\n') % agas)
-            o.write('%.1f 200000.\n%d 0 0 0\n' % (DURATION_S.get(name, 5400.0) + 10.0, 1 if name in KVENT_ON else 0))
+            o.write('%.1f 200000.\n%d %d 0 0\n' % (DURATION_S.get(name, 5400.0) + 10.0, 1 if name in KVENT_ON else 0,
+                                                   1 if name in KQ6_ON else 0))
         with open(os.path.join(cases, 'h_' + name + '.ctl')) as ctl:
             subprocess.run([os.path.join(work, 'bin', 'froude')], cwd=cases, stdin=ctl, check=True,
                            stdout=subprocess.DEVNULL)

@@ -145,7 +145,7 @@ SolarEnvironment solar_environment(double qa, double z, double air_pressure_Pa, 
   // Q6 factors GS*FF*RL*(1.-SQRT(AL/RE/2.))*QA (Kreith and Kreider Eq. 47).
   s.reflected_flux_Wpm2 =
       o.solar_constant_Wpm2 * ff * albedo * (1.0 - std::sqrt(std::max(z, 0.0) / earth_radius_m / 2.0)) * qa;
-  if (!o.reflected_solar_at_night && qa < 0.0) s.reflected_flux_Wpm2 = 0.0;
+  if (qa < 0.0 && o.night_reflected_factor != 1.0) s.reflected_flux_Wpm2 *= o.night_reflected_factor;
   return s;
 }
 

@@ -166,6 +166,26 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                            return std::string(info.param.flight);
                          });
 
+// The seed's other uncertain reading, Q6 and Q9 zero while the sun is down
+// (the oracle's KQ6 = 1), on its night flight: solar_absorption at 0, pinned
+// at its bound and "may not be the cause", was all that explained it (68 m).
+// Over a night ascent the two are alike, and the diagnosis says so.
+TEST(HiddenEffect, TheOraclesNightReflectedSolarReadingIsFound) {
+  const Diagnosis d = diagnose(oracle_nominal("night.fly", 10800.0), oracle_flight("reflected_solar_at_night", sigma_m, 1985));
+  print_ranking("oracle reflected_solar_at_night (KQ6 = 1)", d);
+  const auto found = std::find_if(d.effects.begin(), d.effects.end(),
+                                  [](const EffectDiagnosis& e) { return e.id == "reflected_solar_at_night"; });
+  ASSERT_NE(found, d.effects.end());
+  EXPECT_LE(found - d.effects.begin(), 1);
+  EXPECT_TRUE(found->significant);
+  EXPECT_TRUE(found->explains_residual);
+  EXPECT_NEAR(found->params.at(0).value, 0.0, 0.1);
+  ASSERT_TRUE(d.explained_by.has_value());
+  const bool named = *d.explained_by == "reflected_solar_at_night" ||
+                     std::count(d.also_explained_by.begin(), d.also_explained_by.end(), "reflected_solar_at_night") == 1;
+  EXPECT_TRUE(named) << *d.explained_by;
+}
+
 // A record from t0_s to t1_s every dt_s of the truth, with noise.
 MeasuredFlight record_between(const Scenario& truth, double t0_s, double t1_s, double dt_s, double sigma,
                               std::uint32_t seed) {
@@ -206,8 +226,9 @@ TEST(HiddenEffect, FitsWhoseMisfitHasValleysStartFromAGrid) {
 
 // venting_energy spans the seed's two readings of Eq. (6a)'s flow work: at
 // its nominal value it is the scenario's own reading, and at +1 from the
-// seed's it is model.readings.venting_energy = open_system, exactly.
-TEST(HiddenEffect, TheVentingEnergyEffectSpansTheSeedsTwoReadings) {
+// seed's it is model.readings.venting_energy = open_system, exactly; and
+// reflected_solar_at_night those of Q6 and Q9 at night, at 0 = zero.
+TEST(HiddenEffect, TheReadingEffectsSpanTheSeedsTwoReadings) {
   const Scenario seed = oracle_nominal("night.fly", 10800.0);
   ASSERT_TRUE(seed.model.readings.venting_heats_gas);
   Scenario open = seed;
@@ -225,6 +246,19 @@ TEST(HiddenEffect, TheVentingEnergyEffectSpansTheSeedsTwoReadings) {
   // The oracle's README: case a vents 15.2 lb as printed, 4.5 lb as the open system.
   std::printf("  vented: printed %.2f kg, open system %.2f kg\n", printed.gas_vented_kg, open_system.gas_vented_kg);
   EXPECT_GT(printed.gas_vented_kg, 2.0 * open_system.gas_vented_kg);
+  // And reflected_solar_at_night spans the two readings of Q6 and Q9 at night.
+  Scenario none = seed;
+  none.model.readings.reflected_solar_at_night = false;
+  const FlightSummary zero_at_night = fly(none);
+  const FlightSummary night_at_nominal = fly(test::with_effect(seed, "reflected_solar_at_night", {}));
+  const FlightSummary night_at_zero =
+      fly(test::with_effect(seed, "reflected_solar_at_night", {{"night_reflected_factor", 0.0}}));
+  EXPECT_EQ(night_at_nominal.final_altitude_m, printed.final_altitude_m);
+  EXPECT_EQ(night_at_zero.final_altitude_m, zero_at_night.final_altitude_m);
+  EXPECT_EQ(night_at_zero.gas_vented_kg, zero_at_night.gas_vented_kg);
+  // The oracle's README: case a vents 24.9 lb with KQ6 = 1 against 15.2 lb as printed.
+  std::printf("  vented: Q6, Q9 zero at night %.2f kg\n", zero_at_night.gas_vented_kg);
+  EXPECT_GT(zero_at_night.gas_vented_kg, 1.3 * printed.gas_vented_kg);
 }
 
 // A Reynolds dependence as the seed writes a drag law, A*Re^a, made by the

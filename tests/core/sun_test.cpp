@@ -163,7 +163,7 @@ TEST(Sun, Iso8601RejectsDaysPastTheEndOfTheMonth) {
 }
 
 SolarOptions seed_options(bool sea_level = false, double cs = 1.0, bool night = true) {
-  return {seed_solar_constant_Wpm2(), cs, sea_level, night};
+  return {seed_solar_constant_Wpm2(), cs, sea_level, night ? 1.0 : 0.0};
 }
 
 double two_band_transmittance(double air_mass) {

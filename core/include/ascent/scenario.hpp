@@ -83,6 +83,10 @@ struct ModelSpec {
   // the open system, -1 FROUDE's printed -PE*D[Wg]/SWG (effect
   // venting_energy); unset, readings.venting_heats_gas decides.
   std::optional<double> venting_flow_work_factor;
+  // The share of the seed's negative Q6, Q9 kept while the sun is below the
+  // horizon: 1 the seed, 0 none (effect reflected_solar_at_night); unset,
+  // readings.reflected_solar_at_night decides.
+  std::optional<double> night_reflected_solar_factor;
   std::vector<AppliedEffect> effects;  // effects added to the model, applied in order
 };
 

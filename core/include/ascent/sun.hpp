@@ -49,7 +49,9 @@ struct SolarOptions {
   double solar_constant_Wpm2;
   double radiation_factor;          // CS (default 1, oracle README F5)
   bool air_mass_from_sea_level;     // false: ARMS scaled by the launch-site pressure PO (seed)
-  bool reflected_solar_at_night;    // true: Q6, Q9 follow QA below the horizon (seed, negative)
+  // The share of Q6, Q9 kept below the horizon, where they follow QA and go
+  // negative: 1 the seed, 0 none (model.readings.reflected_solar_at_night).
+  double night_reflected_factor;
 };
 
 // The radiation environment of the balloon at one instant.

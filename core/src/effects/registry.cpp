@@ -23,6 +23,7 @@ std::unique_ptr<Effect> make_free_lift_effect();
 std::unique_ptr<Effect> make_gas_leak_effect();
 std::unique_ptr<Effect> make_vertical_air_motion_effect();
 std::unique_ptr<Effect> make_venting_energy_effect();
+std::unique_ptr<Effect> make_reflected_solar_at_night_effect();
 
 const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
   static const std::vector<std::unique_ptr<Effect>> catalog = [] {
@@ -42,6 +43,7 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_gas_leak_effect());
     c.push_back(make_vertical_air_motion_effect());
     c.push_back(make_venting_energy_effect());
+    c.push_back(make_reflected_solar_at_night_effect());
     return c;
   }();
   return catalog;
