@@ -67,6 +67,13 @@ export class AnalysisPanel {
         item('metric-rmse-rate', 'Ascent-rate RMSE', fixed(m.rmse_ascent_rate_mps, 3), 'm/s', alsoIn('ascent_rate', m.rmse_ascent_rate_mps, units, 1)),
         item('metric-float-altitude-error', 'Float altitude error', fixed(m.float_altitude_error_m, 1), 'm', alsoIn('altitude', m.float_altitude_error_m, units, 0)),
         item('metric-float-time-error', 'Time-to-float error', fixed(m.time_to_float_error_s, 0), 's'),
+        // The record's temperatures, when it has them (read, and once never shown).
+        ...(m.rmse_gas_temperature_K !== null && m.rmse_gas_temperature_K !== undefined
+          ? [item('metric-rmse-gas-temperature', 'Gas temperature RMSE', fixed(m.rmse_gas_temperature_K, 2), 'K', alsoIn('temperature_difference', m.rmse_gas_temperature_K, units, 2))]
+          : []),
+        ...(m.rmse_film_temperature_K !== null && m.rmse_film_temperature_K !== undefined
+          ? [item('metric-rmse-film-temperature', 'Film temperature RMSE', fixed(m.rmse_film_temperature_K, 2), 'K', alsoIn('temperature_difference', m.rmse_film_temperature_K, units, 2))]
+          : []),
         item('metric-noise', 'Noise', fixed(comparison.noise_m, 1), 'm', alsoIn('altitude', comparison.noise_m, units, 0)),
         item('metric-points', 'Points', String(m.points), ''),
       ),

@@ -1,7 +1,7 @@
 // What each trajectory chart shows, from a simulation, the comparison and
 // the unit system (pure, apart from the Chart objects it updates).
 import type { Columns, SimulationSuccess } from '../generated/ascent.mjs';
-import type { Comparison } from '../engine/types';
+import type { Comparison, MeasuredFlight } from '../engine/types';
 import { usStandard1962Temperature_K } from '../lib/sounding';
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ChartSpec, Series, Span, Table } from '../plots';
@@ -10,6 +10,8 @@ export interface Overlay {
   // The run before the last applied effect, for the before/after view.
   before?: { time_s: Float64Array; altitude_m: Float64Array } | null;
   comparison?: Comparison | null;
+  // The record compared with: its gas and film temperatures, when it has them.
+  measured?: MeasuredFlight | null;
 }
 
 const palette = ['#1f5fbf', '#c0392b', '#16a085', '#8e44ad', '#d35400', '#2c3e50', '#7f8c8d', '#27ae60', '#b7950b', '#e84393', '#0097a7'];
@@ -126,19 +128,72 @@ function lines(columns: Columns, entries: [keyof Columns, string, Quantity, stri
   return out;
 }
 
-export function temperatureChart(run: SimulationSuccess, units: UnitSystem): ChartSpec {
-  const series = lines(run.columns, [['gas_temperature_K', 'Gas', 'temperature'], ['film_temperature_K', 'Film', 'temperature'], ['air_temperature_K', 'Air', 'temperature']], units);
-  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables: [{ x: hours(run.columns.time_s), series }] };
+const measuredColor = 'rgba(17, 17, 17, 0.6)';
+
+// A record's optional reading after release, as numbers or null where a
+// reading is missing (the reader gives null for a blank cell).
+function readings(measured: MeasuredFlight | null | undefined, id: 'gas_temperature_K' | 'film_temperature_K'): { time_s: number[]; values: (number | null)[] } | null {
+  const values = measured?.[id] as (number | null)[] | undefined;
+  if (!measured || !Array.isArray(values) || !values.some((v) => typeof v === 'number' && Number.isFinite(v))) return null;
+  const out: { time_s: number[]; values: (number | null)[] } = { time_s: [], values: [] };
+  measured.time_s.forEach((t, i) => {
+    if (!(t >= 0)) return;
+    const v = values[i];
+    out.time_s.push(t);
+    out.values.push(typeof v === 'number' && Number.isFinite(v) ? v : null);
+  });
+  return out.time_s.length ? out : null;
 }
 
-export function superheatChart(run: SimulationSuccess, units: UnitSystem): ChartSpec | null {
+// The column at time t (s), linear between rows; null outside the flight.
+export function columnAt(time_s: ArrayLike<number>, column: ArrayLike<number>, t: number): number | null {
+  const n = time_s.length;
+  if (n === 0 || !(t >= time_s[0]) || !(t <= time_s[n - 1])) return null;
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (time_s[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  const span = time_s[hi] - time_s[lo];
+  if (!(span > 0)) return column[lo];
+  return column[lo] + ((column[hi] - column[lo]) * (t - time_s[lo])) / span;
+}
+
+// Model gas, film and air temperatures, with the record's gas and film
+// temperatures as points (a measured column was read but never shown).
+export function temperatureChart(run: SimulationSuccess, units: UnitSystem, measured?: MeasuredFlight | null): ChartSpec {
+  const series = lines(run.columns, [['gas_temperature_K', 'Gas', 'temperature'], ['film_temperature_K', 'Film', 'temperature'], ['air_temperature_K', 'Air', 'temperature']], units);
+  const tables: Table[] = [{ x: hours(run.columns.time_s), series }];
+  const t = unit('temperature', units);
+  for (const [id, name, color] of [['gas_temperature_K', 'Measured gas', measuredColor], ['film_temperature_K', 'Measured film', 'rgba(142, 68, 173, 0.8)']] as const) {
+    const read = readings(measured, id);
+    if (read)
+      tables.push({ x: hours(read.time_s), series: [{ label: label(name, 'temperature', units), color, points: true, values: read.values.map((v) => (v === null ? null : t.toDisplay(v))) }] });
+  }
+  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables };
+}
+
+// Superheat is gas − air (the core's superheat_K). The record's is its gas
+// temperature less the model's air temperature at the same time (the record
+// has no air temperature of its own); none past the model flight's end.
+export function superheatChart(run: SimulationSuccess, units: UnitSystem, measured?: MeasuredFlight | null): ChartSpec | null {
   const superheat = run.columns.superheat_K;
   if (!superheat) return null;
-  return {
-    xLabel: timeLabel,
-    yLabel: label('Superheat', 'temperature_difference', units),
-    tables: [{ x: hours(run.columns.time_s), series: [{ label: label('Gas − air', 'temperature_difference', units), color: '#c0392b', values: convert(superheat, 'temperature_difference', units) }] }],
-  };
+  const tables: Table[] = [{ x: hours(run.columns.time_s), series: [{ label: label('Gas − air', 'temperature_difference', units), color: '#c0392b', values: convert(superheat, 'temperature_difference', units) }] }];
+  const read = readings(measured, 'gas_temperature_K');
+  const air = run.columns.air_temperature_K;
+  if (read && air) {
+    const d = unit('temperature_difference', units);
+    const values = read.values.map((v, i) => {
+      const a = v === null ? null : columnAt(run.columns.time_s, air, read.time_s[i]);
+      return v === null || a === null ? null : d.toDisplay(v - a);
+    });
+    if (values.some((v) => v !== null))
+      tables.push({ x: hours(read.time_s), series: [{ label: label('Measured gas − model air', 'temperature_difference', units), color: measuredColor, points: true, values }] });
+  }
+  return { xLabel: timeLabel, yLabel: label('Superheat', 'temperature_difference', units), tables };
 }
 
 export function volumeChart(run: SimulationSuccess, units: UnitSystem): ChartSpec {

@@ -439,7 +439,7 @@ export class App {
 
   private redraw(): void {
     if (!this.run) return;
-    this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison });
+    this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison, measured: this.compared });
     this.summary.textContent = this.describe(this.run);
     this.analysis.showComparison(this.comparison, this.units, this.compared ? { name: recordName(this.compared), points: this.compared.time_s.length } : null);
     this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null, this.units);
