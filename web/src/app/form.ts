@@ -32,6 +32,9 @@ export class ScenarioForm {
   private readonly errorSlots = new Map<string, HTMLElement>();
   private readonly unitSlots = new Map<string, HTMLElement>();
   private readonly labels = new Map<string, string>();
+  // The fields of table cells (controls, drag terms, effect parameters), for
+  // the core's messages about them in the units shown.
+  private readonly cellFields = new Map<string, Field>();
   // The cells a slot's message is about (a drag term's exponents), and the inputs marked for the core's messages.
   private readonly marks = new Map<string, string[]>();
   private marked: HTMLElement[] = [];
@@ -58,6 +61,7 @@ export class ScenarioForm {
     const slots = (entry: { field: Field; error: HTMLElement; marks?: string[] }) => {
       this.errorSlots.set(entry.field.path, entry.error);
       this.labels.set(entry.field.path, entry.field.label);
+      this.cellFields.set(entry.field.path, entry.field);
       if (entry.marks) this.marks.set(entry.field.path, entry.marks);
       else this.marks.delete(entry.field.path);
     };
@@ -94,7 +98,6 @@ export class ScenarioForm {
     const shownUnits = this.units;
     this.scenario = scenario;
     this.units = units;
-    if (units !== shownUnits) this.rewordMessages();
     for (const [path, { field, input }] of this.inputs) {
       // A focused input being typed in keeps its text; one that still shows
       // the value it was committed with follows the scenario (an upload, a sounding).
@@ -123,6 +126,10 @@ export class ScenarioForm {
     this.controls.show(scenario, units);
     this.drag.show(scenario);
     this.effects.show(scenario);
+    // After the tables are drawn again in the new units: a cell's message
+    // goes into its new slot (it was once written into the old one, thrown
+    // away with the table, and lost).
+    if (units !== shownUnits) this.rewordMessages();
   }
 
   // The sun from the release time, or from the hour angle and declination
@@ -187,8 +194,12 @@ export class ScenarioForm {
         slot.textContent = text;
         slot.dataset.source = 'core';
         slot.closest('.field')?.classList.add('invalid');
-        const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input;
-        input?.setAttribute('aria-invalid', 'true');
+        // A table cell's input is its slot's neighbour (the form keeps only its slot).
+        const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input ?? slot.closest('.field')?.querySelector<HTMLElement>('input, select');
+        if (input) {
+          input.setAttribute('aria-invalid', 'true');
+          this.marked.push(input);
+        }
         for (const path of this.marks.get(slot.dataset.errorFor ?? '') ?? []) this.mark(path);
       }
       lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
@@ -274,7 +285,7 @@ export class ScenarioForm {
 
   // A core message about a number field, in the units the field shows.
   inDisplayUnits(error: FieldError): string {
-    const field = this.inputs.get(error.where)?.field;
+    const field = this.inputs.get(error.where)?.field ?? this.cellFields.get(error.where);
     return field?.kind === 'number' ? messageInDisplayUnits(error.message, field.quantity, this.units) : error.message;
   }
 
