@@ -5,7 +5,10 @@
 // against the real module.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
-import { columnAt, superheatChart, temperatureChart } from '../../web/src/app/charts';
+import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
+import { stopTimeNote } from '../../web/src/app/field-notes';
+import { allFields } from '../../web/src/app/fields';
+import { describeSummary } from '../../web/src/app/status';
 import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
 
@@ -80,5 +83,62 @@ describe('measured gas and film temperatures', () => {
     expect(columnAt(t, v, 20)).toBe(4);
     expect(columnAt(t, v, 21)).toBeNull();
     expect(columnAt(t, v, -1)).toBeNull();
+  });
+});
+
+describe('the end of the run', () => {
+  const flown = (stop_s: number, extra: Record<string, unknown> = {}) => {
+    const doc = clone(scenario) as ScenarioDocument & { integration: Record<string, unknown> };
+    doc.integration = { ...doc.integration, stop_time_s: stop_s, ...extra };
+    return ascent.simulate(doc) as SimulationSuccess;
+  };
+  const say = (run: SimulationSuccess, units: 'si' | 'imperial' = 'si') =>
+    describeSummary(run.summary, units, 0.12, run.columns.velocity_mps[run.columns.velocity_mps.length - 1]);
+  it('has the stop time and the stop altitude in the form', () => {
+    const stop = allFields.find((f) => f.path === 'integration.stop_time_s');
+    expect(stop).toMatchObject({ kind: 'number', quantity: 'time', range: [1, 30 * 86400] });
+    expect(allFields.find((f) => f.path === 'integration.stop_altitude_m')).toMatchObject({ kind: 'number', quantity: 'altitude', optional: true });
+    expect(stopTimeNote(scenario)).toEqual({ text: '= 8 h', warning: false });
+    expect(stopTimeNote({ ...scenario, integration: { stop_time_s: 5 * 86400 } } as ScenarioDocument)?.text).toBe('= 120 h (5 days)');
+  });
+  it('says how a run ended when it did not land or float to the stop time', () => {
+    // The default flight lands before the 8 h stop: as before.
+    expect(say(flown(28800))).toMatch(/^float \d+ m after 2\.\d\d h, landed after 6\.\d\d h$/);
+    expect(say(flown(3 * 3600))).toMatch(/^float \d+ m after 2\.\d\d h, still at float at 3\.00 h \(the stop time\)$/);
+    expect(say(flown(5 * 3600))).toMatch(/^float \d+ m after 2\.\d\d h; stopped at 5\.00 h \(the stop time\) at \d+ m, descending$/);
+    expect(say(flown(5 * 3600), 'imperial')).toMatch(/; stopped at 5\.00 h \(the stop time\) at \d+ ft, descending$/);
+    expect(say(flown(1800))).toMatch(/^no float, highest \d+ m; stopped at 0\.50 h \(the stop time\) at \d+ m, climbing$/);
+    const high = flown(28800, { stop_altitude_m: 20000 });
+    expect(high.summary.termination).toBe('stop_altitude');
+    expect(say(high)).toMatch(/^stopped at the stop altitude, 20000 m, after 1\.\d\d h$/);
+    expect(say(high, 'imperial')).toMatch(/^stopped at the stop altitude, 65617 ft, after/);
+  });
+  it("draws the comparison's model past the flight's end, and says so", () => {
+    // A 5 h record of the flight against a 3 h stop time.
+    const whole = flown(5 * 3600);
+    const times = Array.from({ length: 61 }, (_, i) => i * 300);
+    const measured = { source: 'five.csv', time_s: times, altitude_m: times.map((t) => columnAt(whole.columns.time_s, whole.columns.altitude_m, t) as number) };
+    const short = flown(3 * 3600);
+    const compared = ascent.compare({ ...scenario, integration: { ...(scenario.integration as object), stop_time_s: 3 * 3600 } } as ScenarioDocument, measured);
+    expect(compared.ok).toBe(true);
+    if (!compared.ok) return;
+    const past = modelPastEnd(short, compared.result)!;
+    expect(past.time_s[0]).toBe(3 * 3600);
+    expect(past.time_s.at(-1)).toBe(5 * 3600);
+    // The comparison flew on: it is the whole flight's altitude there, not the 3 h one's.
+    expect(past.altitude_m.at(-1)).toBeCloseTo(measured.altitude_m.at(-1)!, -1);
+    const chart = altitudeChart(short, 'si', { comparison: compared.result });
+    expect(chart.tables.at(-1)!.series[0]).toMatchObject({ label: 'Model in the comparison (m)', dash: [3, 4] });
+    expect(modelEndNote(short, compared.result)).toBe(
+      "The model flight stops at 3.00 h (the stop time); the comparison flies it on to the record's end at 5.00 h (dashed), and the residual is against that. Raise the stop time to see the whole flight.",
+    );
+    // A record that ends within the flight: nothing past it, no note.
+    const within = ascent.compare(scenario, { ...measured, time_s: times.slice(0, 30), altitude_m: measured.altitude_m.slice(0, 30) });
+    expect(within.ok).toBe(true);
+    if (within.ok) {
+      expect(modelPastEnd(whole, within.result)).toBeNull();
+      expect(modelEndNote(whole, within.result)).toBeNull();
+      expect(altitudeChart(whole, 'si', { comparison: within.result }).tables).toHaveLength(2);
+    }
   });
 });

@@ -111,7 +111,7 @@ describe("the page's refusals of typed values", () => {
           if (getPath(doc, 'launch.greenwich_hour_angle_deg') === undefined) setPath(doc as Record<string, unknown>, 'launch.greenwich_hour_angle_deg', 0);
           if (getPath(doc, 'launch.declination_deg') === undefined) setPath(doc as Record<string, unknown>, 'launch.declination_deg', 0);
         }
-        setPath(doc as Record<string, unknown>, 'integration.stop_time_s', 60);
+        if (field.path !== 'integration.stop_time_s') setPath(doc as Record<string, unknown>, 'integration.stop_time_s', 60);
         const result = ascent.simulate(doc);
         const named = !result.ok && result.error.where === field.path && /between/.test(result.error.message);
         expect(named, `${field.path} = ${value}: ${result.ok ? 'ok' : result.error.message}`).toBe(!accepted);

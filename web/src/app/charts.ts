@@ -49,7 +49,52 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       x: hours(series.time_s),
       series: [{ label: 'Measured', color: 'rgba(17, 17, 17, 0.6)', points: true, values: convert(series.measured_altitude_m, 'altitude', units) }],
     });
+  // Past the flight's end, the model the residual is against (dashed).
+  const past = overlay.comparison ? modelPastEnd(run, overlay.comparison) : null;
+  if (past)
+    tables.push({
+      x: hours(past.time_s),
+      series: [{ label: label('Model in the comparison', 'altitude', units), color: palette[0], dash: [3, 4], values: convert(past.altitude_m, 'altitude', units) }],
+    });
   return { xLabel: timeLabel, yLabel: label('Altitude', 'altitude', units), tables, spans: spansOf(overlay.comparison) };
+}
+
+// A record that runs on past the model flight's end (a 12 h record, an 8 h
+// stop time): the comparison flies the model to the record's last time
+// (core/src/compare.cpp), and holds it at its last altitude once it has
+// landed or stopped at the stop altitude. Its model altitudes from the
+// flight's end on, so that the altitude plot shows what the residual plot
+// is against; null when the record ends with the flight.
+export function modelPastEnd(run: SimulationSuccess, comparison: Comparison): { time_s: number[]; altitude_m: number[] } | null {
+  const s = comparison.series;
+  const t = run.columns.time_s;
+  const end = t.length ? t[t.length - 1] : 0;
+  if (!s || !s.time_s.length || !(s.time_s[s.time_s.length - 1] > end + 1)) return null;
+  // From the flight's last row, so that the dashed line joins the model's.
+  const out = { time_s: [end], altitude_m: [run.columns.altitude_m[t.length - 1]] };
+  s.time_s.forEach((time, i) => {
+    if (time > end) {
+      out.time_s.push(time);
+      out.altitude_m.push(s.model_altitude_m[i]);
+    }
+  });
+  return out;
+}
+
+// What the altitude plot says under it when the record runs on past the
+// model flight's end: where the flight ends, and what the comparison does
+// from there to the record's end.
+export function modelEndNote(run: SimulationSuccess, comparison: Comparison | null | undefined): string | null {
+  if (!comparison || !modelPastEnd(run, comparison)) return null;
+  const h = (s: number) => `${(s / 3600).toFixed(2)} h`;
+  const end = run.summary.final_time_s;
+  const last = comparison.series.time_s[comparison.series.time_s.length - 1];
+  const to = `to the record's end at ${h(last)}`;
+  if (run.summary.termination === 'stop_time')
+    return `The model flight stops at ${h(end)} (the stop time); the comparison flies it on ${to} (dashed), and the residual is against that. Raise the stop time to see the whole flight.`;
+  if (run.summary.termination === 'stop_altitude')
+    return `The model flight stops at the stop altitude at ${h(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
+  return `The model flight lands at ${h(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
 }
 
 export function residualChart(comparison: Comparison, units: UnitSystem): ChartSpec | null {

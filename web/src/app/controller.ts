@@ -469,7 +469,8 @@ export class App {
   }
 
   private describe(run: SimulationSuccess): string {
-    return describeSummary(run.summary, this.units, this.runFreeLift);
+    const v = run.columns.velocity_mps;
+    return describeSummary(run.summary, this.units, this.runFreeLift, v.length ? v[v.length - 1] : undefined);
   }
 
   // The page started or stopped refusing a typed value.

@@ -5,10 +5,8 @@ import type { ScenarioDocument } from '../engine/types';
 import { button, h } from './dom';
 import { afterRemoval, choiceCell, headerRow, keepFocus, malformedCell, numberCell, type Register } from './cells';
 import type { Edit } from './form';
+import { maxStopTime_s } from './fields';
 import { isRecord } from './paths';
-
-// The core's limit on flight times (max_stop_time_s in simulation.hpp): 30 days.
-const maxStopTime_s = 30 * 86400;
 
 export interface Control {
   kind: 'ballast' | 'valve';

@@ -40,6 +40,9 @@ export interface FieldGroup {
   fields: Field[];
 }
 
+// The core's limit on flight times (max_stop_time_s in simulation.hpp): 30 days.
+export const maxStopTime_s = 30 * 86400;
+
 const n = (path: string, label: string, quantity: Quantity, extra: Partial<NumberField> = {}): NumberField => ({
   kind: 'number',
   path,
@@ -118,6 +121,17 @@ export const fieldGroups: FieldGroup[] = [
       n('launch.declination_deg', 'Solar declination', 'angle', { optional: true, range: [-23.5, 23.5] }),
       n('launch.ground_wind_mps', 'Ground wind', 'wind_speed', { range: [0, 60] }),
       n('launch.stabilization_s', 'Stabilisation time', 'time', { range: [0, 86400] }),
+    ],
+  },
+  {
+    // The run's end: the stop time was hidden, and flights were cut at 8 h
+    // without a word; a stop altitude from a link or a file could not be
+    // seen or cleared.
+    id: 'integration',
+    title: 'End of the run',
+    fields: [
+      n('integration.stop_time_s', 'Stop time', 'time', { hint: 'from release; at most 30 days (2592000 s)', range: [1, maxStopTime_s] }),
+      n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none' }),
     ],
   },
   {

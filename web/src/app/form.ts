@@ -5,6 +5,7 @@
 import { fromDisplay, messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../lib/units';
 import type { CatalogEffect, ScenarioDocument } from '../engine/types';
 import { h, uniqueId } from './dom';
+import { fieldNotes } from './field-notes';
 import { correctionFactorPaths, fieldGroups, type Field, type NumberField } from './fields';
 import { formatInput, readNumber } from './numbers';
 import { getPath } from './paths';
@@ -31,6 +32,8 @@ export class ScenarioForm {
   private readonly inputs = new Map<string, { field: Field; input: HTMLInputElement | HTMLSelectElement }>();
   private readonly errorSlots = new Map<string, HTMLElement>();
   private readonly unitSlots = new Map<string, HTMLElement>();
+  // Notes under fields from the scenario (field-notes.ts): a stop time in hours, an implausible value.
+  private readonly noteSlots = new Map<string, HTMLElement>();
   private readonly labels = new Map<string, string>();
   // The fields of table cells (controls, drag terms, effect parameters), for
   // the core's messages about them in the units shown.
@@ -121,6 +124,12 @@ export class ScenarioForm {
     for (const [path, slot] of this.unitSlots) {
       const field = this.inputs.get(path)?.field;
       if (field?.kind === 'number') slot.textContent = unitLabel(field, units);
+    }
+    for (const [path, slot] of this.noteSlots) {
+      const note = fieldNotes[path]?.(scenario, units) ?? null;
+      slot.textContent = note?.text ?? '';
+      slot.classList.toggle('field-warning', note?.warning === true);
+      slot.classList.toggle('hint', note !== null && !note.warning);
     }
     this.showSun(scenario);
     this.controls.show(scenario, units);
@@ -343,6 +352,11 @@ export class ScenarioForm {
     this.register({ field, input, error, unit: unitSlot });
     const children: (Node | string)[] = [label, input];
     if ('hint' in field && field.hint) children.push(h('span', { class: 'hint' }, field.hint));
+    if (fieldNotes[field.path]) {
+      const note = h('span', { class: 'field-note', 'data-note-for': field.path, 'aria-live': 'polite' });
+      this.noteSlots.set(field.path, note);
+      children.push(note);
+    }
     children.push(error);
     const element = h('div', { class: `field field-${field.kind}`, 'data-field': field.path }, ...children);
     if (field.kind === 'flag') element.classList.add('checkbox');

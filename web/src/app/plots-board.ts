@@ -51,6 +51,10 @@ export class PlotsBoard {
   draw(run: SimulationSuccess, units: UnitSystem, overlay: charts.Overlay): void {
     this.run = run;
     this.units = units;
+    const note = charts.modelEndNote(run, overlay.comparison);
+    const altitudeNote = byTestId('altitude-note');
+    altitudeNote.textContent = note ?? '';
+    altitudeNote.hidden = note === null;
     for (const [testid, build] of builders) {
       const chart = this.charts.get(testid);
       if (!chart) continue;

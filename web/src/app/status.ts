@@ -8,9 +8,18 @@ import { unit, type UnitSystem } from '../lib/units';
 // A flight that ends on the ground within this time of release never rose.
 const landedAtRelease_s = 1;
 
+// A float within this fraction of the climb below its altitude is still float
+// (as the comparison's float: within 2 % of the climb from the top).
+const floatBand = 0.02;
+// Slower than this (m/s) at the end is neither climbing nor descending.
+const levelSpeed_mps = 0.1;
+
 // The summary line; `freeLift` (load.free_lift_fraction) says why a balloon
-// that lands at release did not rise.
-export function describeSummary(summary: FlightSummary, units: UnitSystem, freeLift?: number): string {
+// that lands at release did not rise, and `finalVelocity_mps` (the last row's
+// velocity) whether a run cut at the stop time was climbing or descending.
+// A run that ends otherwise than on the ground or still at float says how
+// (the stop time was hidden, and flights were cut at 8 h without a word).
+export function describeSummary(summary: FlightSummary, units: UnitSystem, freeLift?: number, finalVelocity_mps?: number): string {
   const alt = unit('altitude', units);
   const z = (m: number) => `${alt.toDisplay(m).toFixed(0)} ${alt.symbol}`;
   if (summary.termination === 'landed' && summary.final_time_s <= landedAtRelease_s && summary.float_altitude_m === null) {
@@ -23,12 +32,34 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
     return `landed at release, ${z(summary.final_altitude_m)}: ${why}`;
   }
   const hours = (s: number) => `${(s / 3600).toFixed(2)} h`;
+  const floated = summary.float_altitude_m !== null && summary.time_to_float_s !== null;
+  const head = floated ? `float ${z(summary.float_altitude_m as number)} after ${hours(summary.time_to_float_s as number)}` : null;
   // A flight that comes down before the stop time says so (a short hop, a valve left open).
-  const landed = summary.termination === 'landed' ? `, landed after ${hours(summary.final_time_s)}` : '';
-  if (summary.float_altitude_m !== null && summary.time_to_float_s !== null)
-    return `float ${z(summary.float_altitude_m)} after ${hours(summary.time_to_float_s)}${landed}`;
-  if (landed) return `no float, highest ${z(summary.max_altitude_m)}${landed}`;
-  return `no float by ${hours(summary.final_time_s)}, highest ${z(summary.max_altitude_m)}`;
+  if (summary.termination === 'landed') return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}, landed after ${hours(summary.final_time_s)}`;
+  if (summary.termination === 'stop_altitude') {
+    const stopped = `stopped at the stop altitude, ${z(summary.final_altitude_m)}, after ${hours(summary.final_time_s)}`;
+    return head ? `${head}; ${stopped}` : stopped;
+  }
+  const at = `${hours(summary.final_time_s)} (the stop time)`;
+  if (head && stillAtFloat(summary)) return `${head}, still at float at ${at}`;
+  const moving =
+    finalVelocity_mps === undefined || !Number.isFinite(finalVelocity_mps)
+      ? ''
+      : finalVelocity_mps > levelSpeed_mps
+        ? ', climbing'
+        : finalVelocity_mps < -levelSpeed_mps
+          ? ', descending'
+          : ', level';
+  return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; stopped at ${at} at ${z(summary.final_altitude_m)}${moving}`;
+}
+
+// Whether the run ends within the float band: below the float altitude by at
+// most 2 % of the climb to it from release.
+function stillAtFloat(summary: FlightSummary): boolean {
+  const top = summary.float_altitude_m;
+  if (top === null) return false;
+  const release = summary.events.find((e) => e.kind === 'release')?.altitude_m ?? 0;
+  return summary.final_altitude_m >= top - floatBand * Math.max(0, top - release);
 }
 
 function formatFraction(f: number): string {

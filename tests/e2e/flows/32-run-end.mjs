@@ -1,0 +1,97 @@
+// The stop time and the stop altitude are in the form (QA: the 8 h stop time
+// was hidden and cut flights without a word; a stop altitude from a file
+// could be neither seen nor cleared). The summary says how the run ended;
+// a record longer than the flight has the comparison's model drawn on past
+// the flight's end, and a note says so; the core's refusals sit under the fields.
+import { loadAscent } from '../../web/load-ascent.js';
+import { assertNoProblems, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
+
+export const name = 'run-end';
+
+// The default flight's altitude every 5 min for 6.5 h.
+async function record() {
+  const ascent = await loadAscent();
+  const run = ascent.simulate(ascent.defaultScenario(), { sample_interval_s: 300, diagnostics: false });
+  const rows = ['time_s,altitude_m'];
+  run.columns.time_s.forEach((t, i) => {
+    if (t >= 0 && t <= 6.5 * 3600 && t % 300 === 0) rows.push(`${t},${run.columns.altitude_m[i].toFixed(2)}`);
+  });
+  return `${rows.join('\n')}\n`;
+}
+
+export async function run({ browser, baseUrl, screenshotDir, assert }) {
+  const { context, page, problems } = await openPage(browser, baseUrl);
+  try {
+    await waitReady(page);
+    const summary = page.getByTestId('summary');
+    const stopTime = page.locator('input[name="integration.stop_time_s"]');
+    const stopAltitude = page.locator('input[name="integration.stop_altitude_m"]');
+    const set = async (input, value) => {
+      const count = await runCount(page);
+      await input.fill(value);
+      await input.press('Enter');
+      return waitRunAfter(page, count);
+    };
+    assert.equal(await stopTime.inputValue(), '28800');
+    assert.equal(await stopAltitude.inputValue(), '');
+    assert.equal(await page.locator('[data-note-for="integration.stop_time_s"]').textContent(), '= 8 h');
+
+    assert.match(await set(stopTime, '18000'), /^ready: float \d+ m after 2\.\d\d h; stopped at 5\.00 h \(the stop time\) at \d+ m, descending/);
+    assert.match((await summary.textContent()) ?? '', /stopped at 5\.00 h \(the stop time\) at \d+ m, descending$/);
+    assert.equal(await page.locator('[data-note-for="integration.stop_time_s"]').textContent(), '= 5 h');
+
+    // A 6.5 h record against the 5 h stop: the comparison flies on, the altitude plot shows it and says so.
+    let count = await runCount(page);
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'long.csv', mimeType: 'text/csv', buffer: Buffer.from(await record()) });
+    await waitRunAfter(page, count);
+    await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+    const note = page.getByTestId('altitude-note');
+    assert.ok(await note.isVisible(), 'the altitude plot has a note');
+    assert.match(
+      (await note.textContent()) ?? '',
+      /^The model flight stops at 5\.00 h \(the stop time\); the comparison flies it on to the record's end at 6\.50 h \(dashed\)/,
+    );
+    assert.match(await page.getByTestId('altitude-plot').locator('.u-legend').innerText(), /Model in the comparison \(m\)/);
+    const rmse = Number(await page.getByTestId('metric-rmse-altitude').textContent());
+    assert.ok(rmse < 20, `the comparison flies the whole record: RMSE ${rmse} m`);
+    await page.getByTestId('altitude-plot').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${screenshotDir}run-end.png` });
+    // With the stop time past the record, no note.
+    await set(stopTime, '28800');
+    assert.ok(!(await note.isVisible()), 'no note once the flight covers the record');
+    count = await runCount(page);
+    await page.getByTestId('clear-measured').click();
+    await waitRunAfter(page, count);
+
+    // The stop altitude, in the units shown; cleared, the flight runs on.
+    assert.match(await set(stopAltitude, '20000'), /^ready: stopped at the stop altitude, 20000 m, after 1\.\d\d h/);
+    await page.getByTestId('unit-toggle').click();
+    assert.equal(await stopAltitude.inputValue(), '65616.798');
+    assert.match((await summary.textContent()) ?? '', /^stopped at the stop altitude, 65617 ft, after 1\.\d\d h$/);
+    await page.getByTestId('unit-toggle').click();
+    assert.match(await set(stopAltitude, ''), /^ready: float \d+ m after 2\.\d\d h, landed after 6\.\d\d h/);
+
+    // The core's refusals sit under the fields and mark them.
+    assert.match(await set(stopTime, '0.5'), /^error: integration\.stop_time_s: must be between 1 s and 2\.592e\+06 s \(got 0\.5 s\)/);
+    assert.match((await page.locator('[data-error-for="integration.stop_time_s"]').textContent()) ?? '', /between 1 s and 2\.592e\+06 s/);
+    assert.equal(await stopTime.getAttribute('aria-invalid'), 'true');
+    assert.match(await set(stopTime, '28800'), /^ready/);
+
+    // A scenario file's stop altitude is shown, and can be cleared; one the core refuses is said under the field.
+    const scenario = (await loadAscent()).defaultScenario();
+    for (const [value, expected] of [[15000, /^ready: stopped at the stop altitude, 15000 m/], ['high', /^error: integration\.stop_altitude_m: /]]) {
+      count = await runCount(page);
+      const file = { ...scenario, integration: { ...scenario.integration, stop_altitude_m: value } };
+      await page.getByTestId('measured-upload').setInputFiles({ name: 'stop.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
+      assert.match(await waitRunAfter(page, count), expected, await statusText(page));
+    }
+    assert.match((await page.locator('[data-error-for="integration.stop_altitude_m"]').textContent()) ?? '', /must be a number/);
+    assert.equal(await stopAltitude.getAttribute('aria-invalid'), 'true');
+    assert.match(await set(stopAltitude, ''), /^ready: float/);
+    assert.equal(await stopAltitude.getAttribute('aria-invalid'), null);
+    console.log(`  ${await summary.textContent()}`);
+    assertNoProblems(assert, problems);
+  } finally {
+    await context.close();
+  }
+}
