@@ -6,7 +6,8 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
-import { stopTimeNote } from '../../web/src/app/field-notes';
+import { groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
+import { geopotentialFromGeometric_m, usStandard1962Pressure_Pa } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
 import { describeSummary } from '../../web/src/app/status';
 import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
@@ -140,5 +141,40 @@ describe('the end of the run', () => {
       expect(modelEndNote(whole, within.result)).toBeNull();
       expect(altitudeChart(whole, 'si', { comparison: within.result }).tables).toHaveLength(2);
     }
+  });
+});
+
+describe('a launch-site pressure far from the standard atmosphere at the launch elevation', () => {
+  const at = (pressure_Pa: number | undefined, elevation_m = 1260) => {
+    const doc = clone(scenario) as ScenarioDocument & { launch: Record<string, unknown> };
+    doc.launch = { ...doc.launch, elevation_m, pressure_Pa };
+    if (pressure_Pa === undefined) delete doc.launch.pressure_Pa;
+    return doc;
+  };
+  it('the standard pressures', () => {
+    expect(usStandard1962Pressure_Pa(0)).toBe(101325);
+    expect(usStandard1962Pressure_Pa(11000)).toBeCloseTo(22632, 0);
+    expect(usStandard1962Pressure_Pa(20000)).toBeCloseTo(5474.9, 0);
+    expect(usStandard1962Pressure_Pa(32000)).toBeCloseTo(868.0, 0);
+    expect(usStandard1962Pressure_Pa(geopotentialFromGeometric_m(1260)) / 100).toBeCloseTo(870.8, 1);
+  });
+  it('warns, naming the rule, and refuses nothing', () => {
+    expect(groundPressureNote(at(undefined), 'si')).toBeNull();
+    expect(groundPressureNote(at(87000), 'si')).toBeNull();
+    // Weather: 5 % off is no warning.
+    expect(groundPressureNote(at(87000 * 1.05), 'si')).toBeNull();
+    expect(groundPressureNote(at(101325), 'si')).toEqual({
+      text: '1013.25 hPa is a sea-level pressure; the 1962 US Standard Atmosphere gives 871 hPa at 1260 m (this is 16 % more, and the page warns beyond 10 %): check that this is the pressure at the launch site, not reduced to sea level (QNH)',
+      warning: true,
+    });
+    expect(groundPressureNote(at(30000), 'si')?.text).toBe(
+      'the 1962 US Standard Atmosphere gives 871 hPa at 1260 m; 300 hPa is 66 % less, and the page warns beyond 10 %: check that this is the pressure at the launch site',
+    );
+    expect(groundPressureNote(at(101325), 'imperial')?.text).toMatch(/^1013\.25 mb is a sea-level pressure; the 1962 US Standard Atmosphere gives 871 mb at 4134 ft \(this is 16 % more/);
+    // At sea level, a sea-level pressure is right.
+    expect(groundPressureNote(at(101325, 0), 'si')).toBeNull();
+    expect(groundPressureNote(at(110000, 0), 'si')).toBeNull();
+    // The core takes each of these: the warning blocks nothing.
+    for (const p of [30000, 101325, 110000]) expect(ascent.simulate(at(p), { until_s: 60, diagnostics: false }).ok).toBe(true);
   });
 });

@@ -2,7 +2,9 @@
 // time is in hours, and a warning, which blocks nothing, where a value is
 // accepted but implausible.
 import type { ScenarioDocument } from '../engine/types';
-import type { UnitSystem } from '../lib/units';
+import { geopotentialFromGeometric_m, usStandard1962Pressure_Pa } from '../lib/sounding';
+import { unit, type UnitSystem } from '../lib/units';
+import { formatInput } from './numbers';
 import { getPath } from './paths';
 
 export interface FieldNote {
@@ -22,6 +24,35 @@ export function stopTimeNote(scenario: ScenarioDocument): FieldNote | null {
   return { text: `= ${hours} h${days}`, warning: false };
 }
 
+// How far (a fraction) a launch-site pressure may lie from the standard
+// atmosphere's at the launch elevation before the page warns: weather moves
+// it by a few per cent; a sea-level pressure (QNH) typed at a high site, or a
+// pressure aloft, by more.
+export const groundPressureTolerance = 0.1;
+
+// A ground pressure the core takes but that cannot be the launch site's
+// (QA: 1013.25 hPa at a 1260 m site, or 300 hPa, passed without a word):
+// a warning naming the rule; nothing is refused.
+export function groundPressureNote(scenario: ScenarioDocument, units: UnitSystem): FieldNote | null {
+  const p = getPath(scenario, 'launch.pressure_Pa');
+  const z = getPath(scenario, 'launch.elevation_m');
+  if (typeof p !== 'number' || typeof z !== 'number' || !Number.isFinite(p) || !Number.isFinite(z) || p <= 0) return null;
+  const standard = usStandard1962Pressure_Pa(geopotentialFromGeometric_m(z));
+  const off = p / standard - 1;
+  if (!(Math.abs(off) > groundPressureTolerance)) return null;
+  const hPa = unit('pressure', units);
+  const alt = unit('altitude', units);
+  const given = `${formatInput(hPa.toDisplay(p))} ${hPa.symbol}`;
+  const there = `${hPa.toDisplay(standard).toFixed(0)} ${hPa.symbol} at ${alt.toDisplay(z).toFixed(0)} ${alt.symbol}`;
+  const percent = `${Math.round(Math.abs(off) * 100)} % ${off > 0 ? 'more' : 'less'}, and the page warns beyond ${groundPressureTolerance * 100} %`;
+  const seaLevel = Math.abs(p / usStandard1962Pressure_Pa(0) - 1) <= 0.05;
+  const text = seaLevel
+    ? `${given} is a sea-level pressure; the 1962 US Standard Atmosphere gives ${there} (this is ${percent}): check that this is the pressure at the launch site, not reduced to sea level (QNH)`
+    : `the 1962 US Standard Atmosphere gives ${there}; ${given} is ${percent}: check that this is the pressure at the launch site`;
+  return { text, warning: true };
+}
+
 export const fieldNotes: Record<string, NoteRule> = {
   'integration.stop_time_s': stopTimeNote,
+  'launch.pressure_Pa': groundPressureNote,
 };

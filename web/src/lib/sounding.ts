@@ -10,7 +10,9 @@ import type { Sounding, SoundingFormat, SoundingResult } from './sounding/types'
 import { parseWyomingCsv, parseWyomingList, wyomingCsvColumns } from './sounding/wyoming';
 
 export type { LineMessage, Sounding, SoundingFormat, SoundingLevel, SoundingResult } from './sounding/types';
-export { EARTH_RADIUS_M, geometricFromGeopotential_m, geopotentialFromGeometric_m, usStandard1962Temperature_K } from './sounding/common';
+export {
+  EARTH_RADIUS_M, geometricFromGeopotential_m, geopotentialFromGeometric_m, usStandard1962Pressure_Pa, usStandard1962Temperature_K,
+} from './sounding/common';
 
 /** Human names of the formats, for messages and menus. */
 export const SOUNDING_FORMAT_NAMES: Record<SoundingFormat, string> = {

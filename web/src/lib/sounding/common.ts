@@ -37,6 +37,30 @@ export function usStandard1962Temperature_K(geopotential_m: number): number {
   return US1962_BASE_TEMPERATURES_K[i]! + US1962_LAPSE_K_PER_M[i]! * (geopotential_m - US1962_BREAKPOINTS_M[i]!);
 }
 
+/** Sea-level pressure of the 1962 US Standard Atmosphere, Pa. */
+export const US1962_SEA_LEVEL_PRESSURE_PA = 101325;
+// g0 / R (m/s² over J/(kg K)) of the 1962 standard: 9.80665 / 287.053.
+const US1962_G0_OVER_R = 9.80665 / 287.053;
+
+/** Pressure of the 1962 US Standard Atmosphere at a geopotential altitude
+ *  (m'), hydrostatic through its layers; below 0 the tropospheric lapse rate
+ *  continues, above 84.852 km the top layer goes on isothermal. */
+export function usStandard1962Pressure_Pa(geopotential_m: number): number {
+  let p = US1962_SEA_LEVEL_PRESSURE_PA;
+  const top = US1962_BREAKPOINTS_M.length - 1;
+  for (let i = 0; i < top + 1; i++) {
+    const base = US1962_BREAKPOINTS_M[i]!;
+    const last = i === top || geopotential_m < US1962_BREAKPOINTS_M[i + 1]!;
+    const to = last ? geopotential_m : US1962_BREAKPOINTS_M[i + 1]!;
+    const lapse = i < top ? US1962_LAPSE_K_PER_M[i]! : 0;
+    const t0 = US1962_BASE_TEMPERATURES_K[i]!;
+    if (lapse === 0) p *= Math.exp((-US1962_G0_OVER_R * (to - base)) / t0);
+    else p *= ((t0 + lapse * (to - base)) / t0) ** (-US1962_G0_OVER_R / lapse);
+    if (last) return p;
+  }
+  return p;
+}
+
 export function lineMessage(line: number, message: string): LineMessage {
   return { line, message: line > 0 ? `line ${line}: ${message}` : message };
 }
