@@ -3,6 +3,7 @@
 // links without their record, the sounding's levels, the inversion's note,
 // the segments in imperial units), on the pure parts of the page and
 // against the real module.
+import LZString from 'lz-string';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
@@ -10,6 +11,8 @@ import { groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes'
 import { geopotentialFromGeometric_m, usStandard1962Pressure_Pa } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
 import { describeSummary } from '../../web/src/app/status';
+import { chooseRestored } from '../../web/src/app/persistence';
+import { decodeShare, encodeShare } from '../../web/src/lib/share';
 import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
 
@@ -176,5 +179,31 @@ describe('a launch-site pressure far from the standard atmosphere at the launch 
     expect(groundPressureNote(at(110000, 0), 'si')).toBeNull();
     // The core takes each of these: the warning blocks nothing.
     for (const p of [30000, 101325, 110000]) expect(ascent.simulate(at(p), { until_s: 60, diagnostics: false }).ok).toBe(true);
+  });
+});
+
+describe('a link made with a record too large to carry', () => {
+  const measured = { source: 'big.csv', time_s: Array.from({ length: 5000 }, (_, i) => i * 10), altitude_m: Array.from({ length: 5000 }, (_, i) => 1260 + i * 5 + Math.sin(i) * 7) };
+  const state = { scenario: { title: 'mine' }, measured, units: 'si' as const };
+  it('says so in the link, and the page that opens it is told', () => {
+    const { hash, measuredIncluded } = encodeShare(state);
+    expect(measuredIncluded).toBe(false);
+    const decoded = decodeShare(hash);
+    expect(decoded).toEqual({ ok: true, state: { scenario: { title: 'mine' }, units: 'si', measured_left_out: { points: 5000, source: 'big.csv' } } });
+    // A fresh browser: nothing kept, so the record is said to be left out.
+    expect(chooseRestored(hash, null, null).measuredLeftOut).toEqual({ points: 5000, source: 'big.csv' });
+    // The sender's own reload brings the record back: nothing to say.
+    const kept = { tab: { hash, local: true, measured: { id: 'm1', points: 5000 } }, load: () => measured, idForHash: () => null };
+    const mine = chooseRestored(hash, null, null, kept);
+    expect(mine.state?.measured).toEqual(measured);
+    expect(mine.measuredLeftOut).toBeUndefined();
+    // A link that carries its record, or has none, says nothing.
+    expect(chooseRestored(encodeShare({ ...state, measured: { time_s: [0, 60], altitude_m: [1260, 1500] } }).hash, null, null).measuredLeftOut).toBeUndefined();
+    expect(chooseRestored(encodeShare({ scenario: { title: 'mine' } }).hash, null, null).measuredLeftOut).toBeUndefined();
+    // The page's state from the link is the scenario alone; a malformed note in a hand-made link is ignored.
+    expect(chooseRestored(hash, null, null).state).toEqual({ scenario: { title: 'mine' }, units: 'si' });
+    const odd = `#v1=${LZString.compressToEncodedURIComponent(JSON.stringify({ scenario: { title: 'odd' }, measured_left_out: 'all of it' }))}`;
+    expect(decodeShare(odd)).toEqual({ ok: true, state: { scenario: { title: 'odd' } } });
+    expect(chooseRestored(odd, null, null).measuredLeftOut).toBeUndefined();
   });
 });

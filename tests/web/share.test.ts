@@ -78,7 +78,7 @@ describe('share links', () => {
       // The second save compresses the scenario alone: one short string.
       expect(spy.mock.calls.length - calls).toBe(1);
       expect((spy.mock.calls.at(-1)?.[0] ?? '').length).toBeLessThan(2000);
-      expect(decodeShare(again.hash)).toEqual({ ok: true, state: { scenario: { ...scenario, title: 'edited' }, units: 'imperial' } });
+      expect(decodeShare(again.hash)).toEqual({ ok: true, state: { scenario: { ...scenario, title: 'edited' }, units: 'imperial', measured_left_out: { points: 5000, source: measured.source } } });
     } finally {
       spy.mockRestore();
     }
@@ -89,7 +89,8 @@ describe('share links', () => {
     const { hash, measuredIncluded } = encodeShare(state);
     expect(measuredIncluded).toBe(false);
     expect(hash.length).toBeLessThanOrEqual(16000);
-    expect(decodeShare(hash)).toEqual({ ok: true, state: { scenario, units: 'si' } });
+    // The link says a record was left out, for whoever opens it.
+    expect(decodeShare(hash)).toEqual({ ok: true, state: { scenario, units: 'si', measured_left_out: { points: 5000, source: (state.measured as { source: string }).source } } });
     expect(encodeShare({ scenario, measured: measuredFlight(400) }, { maxLength: 500 }).measuredIncluded).toBe(false);
   });
 

@@ -106,6 +106,7 @@ export class App {
       if (restored.measuredFromStorage && state?.measured)
         lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
       if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
+      if (restored.measuredLeftOut) lines.push(h('li', { 'data-testid': 'measured-left-out' }, leftOutText(restored.measuredLeftOut)));
       this.scenario = state?.scenario ?? (await this.engine.call('defaultScenario'));
       this.measured = state?.measured ?? null;
       this.units = state?.units ?? 'si';
@@ -629,6 +630,13 @@ export class App {
 function missingText(ref: { points: number; source?: string }): string {
   const what = ref.source ? `${ref.source}, ${ref.points} points` : `${ref.points} points`;
   return `The measurement this page held (${what}) could not be restored: it is too large for the link, and this browser's storage no longer holds it (other tabs' measurements took its place, or the storage was cleared). Upload the file again.`;
+}
+
+// A link made with a measurement too large to carry: said to whoever opens
+// it (the sender was told; the receiver once saw a scenario alone, no word).
+function leftOutText(ref: { points: number; source?: string }): string {
+  const what = ref.source ? `${ref.source}, ${ref.points.toLocaleString('en-US')} points` : `${ref.points.toLocaleString('en-US')} points`;
+  return `The link was made with a measured flight (${what}) too large for a link: it carries the scenario only. Upload the record to compare with it.`;
 }
 
 // A measurement as the page names it: its file.

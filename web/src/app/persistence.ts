@@ -17,6 +17,7 @@ import {
   STATE_KEY,
   withoutMeasured,
   type KeyValueStore,
+  type LeftOut,
   type MeasuredRef,
   type SharedState,
 } from '../lib/share';
@@ -85,6 +86,8 @@ export interface Restored {
   measuredMissing?: MeasuredRef;
   // The link replaced this work saved in the browser (it differs from the link's).
   replacedWork?: SharedState;
+  // The link was made with a measurement too large to carry, and none came back from storage.
+  measuredLeftOut?: LeftOut;
 }
 
 const noneKept: KeptMeasurements = { tab: null, load: () => null, idForHash: () => null };
@@ -108,9 +111,12 @@ export function chooseRestored(hash: string, saved: SharedState | null, trimmedH
   }
   const decoded = decodeShare(hash);
   if (decoded && decoded.ok) {
-    const fromLink = decoded.state;
+    // The link's note on a record it could not carry is no part of the page's state.
+    const { measured_left_out: leftOut, ...fromLink } = decoded.state;
     const tab = kept.tab && kept.tab.hash === hash ? kept.tab : null;
     const restored = restoreMeasured(fromLink, hash, saved, trimmedHash, tab, kept);
+    // Whoever opens such a link is told (only the sender was), unless storage gave the record back.
+    if (leftOut && restored.state.measured === undefined && !restored.measuredMissing) restored.measuredLeftOut = leftOut;
     // A reload of this tab's own saved work is no link opened over it.
     const opened = !(tab && tab.local);
     if (opened && saved && !sameWork(saved, restored.state)) restored.replacedWork = saved;

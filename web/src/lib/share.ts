@@ -11,6 +11,15 @@ export interface SharedState {
   scenario: object;
   measured?: object; // {time_s: number[], altitude_m: number[], ...}
   units?: 'si' | 'imperial';
+  // The measurement the link was made with but could not carry (too large),
+  // so that whoever opens it is told a record was left out.
+  measured_left_out?: LeftOut;
+}
+
+/** A measurement left out of a link: its points and its file's name. */
+export interface LeftOut {
+  points: number;
+  source?: string;
 }
 
 /** A measurement kept apart from the saved state (measured-store.ts): its id, and what the page says of it when it is gone. */
@@ -32,7 +41,7 @@ function hashOf(state: SharedState): string {
 
 /** The state without its measured flight. */
 export function withoutMeasured(state: SharedState): SharedState {
-  const { measured: _measured, ...rest } = state;
+  const { measured: _measured, measured_left_out: _left, ...rest } = state;
   return rest;
 }
 
@@ -50,8 +59,19 @@ function compressedLength(measured: object): number {
   return length;
 }
 
+/** The state without its measured flight, which the link names instead
+ *  (measured_left_out: its points and file). */
+function leavingOut(state: SharedState): SharedState {
+  const measured = state.measured as { time_s?: unknown; source?: unknown } | undefined;
+  if (measured === undefined) return withoutMeasured(state);
+  const left: LeftOut = { points: Array.isArray(measured.time_s) ? measured.time_s.length : 0 };
+  if (typeof measured.source === 'string' && measured.source) left.source = measured.source;
+  return { ...withoutMeasured(state), measured_left_out: left };
+}
+
 /** Encodes the state as "#v1=<lz-string>". The measured flight is dropped (measuredIncluded false)
- *  when the hash would be longer than maxLength; measuredIncluded is also false when there is none.
+ *  when the hash would be longer than maxLength, and the link says so (measured_left_out);
+ *  measuredIncluded is also false when there is none.
  *  `length` is the hash length and `tooLong` says the hash exceeds maxLength even without it. */
 export function encodeShare(
   state: SharedState,
@@ -61,12 +81,12 @@ export function encodeShare(
   let measuredIncluded = state.measured !== undefined;
   // A measurement that alone compresses past the limit cannot be in the link.
   if (state.measured !== undefined && compressedLength(state.measured) > maxLength) {
-    const hash = hashOf(withoutMeasured(state));
+    const hash = hashOf(leavingOut(state));
     return { hash, measuredIncluded: false, length: hash.length, tooLong: hash.length > maxLength };
   }
   let hash = hashOf(state);
   if (hash.length > maxLength && measuredIncluded) {
-    hash = hashOf(withoutMeasured(state));
+    hash = hashOf(leavingOut(state));
     measuredIncluded = false;
   }
   return { hash, measuredIncluded, length: hash.length, tooLong: hash.length > maxLength };
@@ -107,6 +127,10 @@ export function validateSharedState(x: unknown): { ok: true; state: SharedState 
   const state: SharedState = { scenario: x.scenario };
   if (x.measured !== undefined) state.measured = x.measured;
   if (x.units !== undefined) state.units = x.units;
+  // A note about the link, not its content: one that is not what the page writes is ignored.
+  const left = x.measured_left_out;
+  if (x.measured === undefined && isPlainObject(left) && typeof left.points === 'number' && Number.isFinite(left.points))
+    state.measured_left_out = { points: left.points, ...(typeof left.source === 'string' && left.source ? { source: left.source } : {}) };
   return { ok: true, state };
 }
 
