@@ -3,12 +3,13 @@
 // links without their record, the sounding's levels, the inversion's note,
 // the segments in imperial units), on the pure parts of the page and
 // against the real module.
+import { existsSync, readFileSync } from 'node:fs';
 import LZString from 'lz-string';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
 import { groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
-import { geopotentialFromGeometric_m, usStandard1962Pressure_Pa } from '../../web/src/lib/sounding';
+import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
 import { describeSummary } from '../../web/src/app/status';
 import { chooseRestored } from '../../web/src/app/persistence';
@@ -205,5 +206,34 @@ describe('a link made with a record too large to carry', () => {
     const odd = `#v1=${LZString.compressToEncodedURIComponent(JSON.stringify({ scenario: { title: 'odd' }, measured_left_out: 'all of it' }))}`;
     expect(decodeShare(odd)).toEqual({ ok: true, state: { scenario: { title: 'odd' } } });
     expect(chooseRestored(odd, null, null).measuredLeftOut).toBeUndefined();
+  });
+});
+
+describe("a sounding's levels in the scenario", () => {
+  const launch = { elevation_m: 1260, latitude_deg: 34.47, longitude_deg: -104.24 };
+  const level = (z: number) => ({ geopotential_altitude_m: z, geometric_altitude_m: z, temperature_K: 288.15 - 0.0065 * Math.min(z, 11000) });
+  it('says how many it kept, and why, where the log counts them', () => {
+    const long: Sounding = { format: 'plain_csv', levels: Array.from({ length: 256 }, (_, i) => level(1000 + i * 100)) };
+    const { atmosphere, notes } = soundingForLaunch(long, launch);
+    const added = atmosphere.levels.filter(([z]) => z > 1000 + 255 * 100).length;
+    expect(notes).toEqual([
+      `${atmosphere.levels.length - added} of its 256 levels kept: thinned evenly to fit the 200 levels the page gives the core, the lowest, the top and the coldest always among them; ${added} levels added above its top, blending into the 1962 standard atmosphere within 5 km: ${atmosphere.levels.length} levels in the atmosphere`,
+    ]);
+    expect(atmosphere.levels.length).toBeLessThanOrEqual(200);
+    // A short one is kept whole; what is added above it is said.
+    const short = soundingForLaunch({ format: 'plain_csv', levels: Array.from({ length: 5 }, (_, i) => level(1000 + i * 1000)) }, launch);
+    expect(short.notes).toEqual([`${short.atmosphere.levels.length - 5} levels added above its top, blending into the 1962 standard atmosphere within 5 km: ${short.atmosphere.levels.length} levels in the atmosphere`]);
+    expect(levelsNote(30, 30, 0)).toBeNull();
+    expect(levelsNote(30, 30, 1)).toBe('1 level added above its top, blending into the 1962 standard atmosphere within 5 km: 31 levels in the atmosphere');
+  });
+  const oun = '../shared/data/wyoming-siphon/OUN_72357_2023-05-22_12Z_TEXT-CSV.csv';
+  it.skipIf(!existsSync(oun))("QA's Wyoming CSV: 256 levels read, the Atmosphere panel's 199 explained", () => {
+    const parsed = parseSounding(readFileSync(oun, 'utf8'), 'OUN.csv');
+    expect(parsed.ok).toBe(true);
+    if (!parsed.ok) return;
+    expect(parsed.sounding.levels).toHaveLength(256);
+    const { atmosphere, notes } = soundingForLaunch(parsed.sounding, launch);
+    expect(atmosphere.levels).toHaveLength(199);
+    expect(notes.at(-1)).toMatch(/^\d+ of its 256 levels kept: thinned evenly .*: 199 levels in the atmosphere$/);
   });
 });

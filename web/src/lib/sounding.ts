@@ -126,15 +126,18 @@ export function extensionLevels(topH_m: number, topT_K: number, top_m: number): 
     });
 }
 
-/** The scenario's atmosphere block and launch fields from a sounding. */
+/** The scenario's atmosphere block and launch fields from a sounding, and
+ *  how many of its levels it keeps (`kept`: thinned to fit MAX_SCENARIO_LEVELS
+ *  with the `added` levels above its top). */
 export function soundingToScenario(
   s: Sounding,
   options?: { extendToGeopotential_m?: number },
-): { atmosphere: ScenarioAtmosphere; launch: ScenarioLaunchFromSounding } {
+): { atmosphere: ScenarioAtmosphere; launch: ScenarioLaunchFromSounding; kept: number; added: number } {
   const observed = s.levels.map((l): [number, number] => [l.geopotential_altitude_m, l.temperature_K]);
   const top = observed[observed.length - 1]!;
   const extension = extensionLevels(top[0], top[1], options?.extendToGeopotential_m ?? 50000).slice(0, MAX_SCENARIO_LEVELS - 2);
-  const levels = [...thinLevels(observed, MAX_SCENARIO_LEVELS - extension.length), ...extension];
+  const thinned = thinLevels(observed, MAX_SCENARIO_LEVELS - extension.length);
+  const levels = [...thinned, ...extension];
   const source = [s.station, s.time_utc, s.file_name ? `(${s.file_name})` : undefined].filter(Boolean).join(' ');
   const atmosphere: ScenarioAtmosphere = { kind: 'sounding', levels, tropopause: 'wmo', source: `${source || 'sounding'}, ${s.format}` };
   const firstPressure = s.levels[0]?.pressure_Pa;
@@ -143,7 +146,21 @@ export function soundingToScenario(
   if (s.surface_pressure_Pa !== undefined) launch.pressure_Pa = s.surface_pressure_Pa;
   if (s.latitude_deg !== undefined) launch.latitude_deg = s.latitude_deg;
   if (s.longitude_deg !== undefined) launch.longitude_deg = s.longitude_deg;
-  return { atmosphere, launch };
+  return { atmosphere, launch, kept: thinned.length, added: extension.length };
+}
+
+/** What became of a sounding's levels in the scenario, for the upload log:
+ *  the page thins a long sounding and extends it above its top, and the
+ *  Atmosphere panel counts the levels in the scenario (QA: "256 levels" in
+ *  the log, "199 levels" in the panel, and not a word why). Null when the
+ *  scenario holds the sounding's levels as they are. */
+export function levelsNote(read: number, kept: number, added: number): string | null {
+  const parts: string[] = [];
+  if (kept < read)
+    parts.push(`${kept} of its ${read} levels kept: thinned evenly to fit the ${MAX_SCENARIO_LEVELS} levels the page gives the core, the lowest, the top and the coldest always among them`);
+  if (added > 0) parts.push(`${added} level${added === 1 ? '' : 's'} added above its top, blending into the 1962 standard atmosphere within ${BLEND_DEPTH_M / 1000} km`);
+  if (!parts.length) return null;
+  return `${parts.join('; ')}: ${kept + added} levels in the atmosphere`;
 }
 
 /** Whether a sounding names its station (a station id, position or elevation);
@@ -254,6 +271,8 @@ export function soundingForLaunch(
     }
   }
   const trimmed: Sounding = { ...s, levels };
-  const { atmosphere } = soundingToScenario(trimmed, options);
+  const { atmosphere, kept, added } = soundingToScenario(trimmed, options);
+  const counted = levelsNote(levels.length, kept, added);
+  if (counted) notes.push(counted);
   return { atmosphere, launch: first.launch, changes: first.changes, notes };
 }
