@@ -7,6 +7,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import LZString from 'lz-string';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
+import { exceedanceText, segmentTable, sentences } from '../../web/src/app/analysis';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
 import { groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
@@ -235,5 +236,45 @@ describe("a sounding's levels in the scenario", () => {
     const { atmosphere, notes } = soundingForLaunch(parsed.sounding, launch);
     expect(atmosphere.levels).toHaveLength(199);
     expect(notes.at(-1)).toMatch(/^\d+ of its 256 levels kept: thinned evenly .*: 199 levels in the atmosphere$/);
+  });
+});
+
+describe('the comparison and the inversion in words', () => {
+  const example = readFileSync(new URL('../../web/public/examples/measured-flight.csv', import.meta.url), 'utf8');
+  const comparison = () => {
+    const parsed = ascent.parseMeasured(example, scenario, { file_name: 'measured-flight.csv' });
+    if (!parsed.ok) throw new Error(parsed.error.message);
+    const compared = ascent.compare(scenario, parsed.result.measured);
+    if (!compared.ok) throw new Error(compared.error.message);
+    return compared.result;
+  };
+  it('end each note of the inversion with a full stop', () => {
+    expect(sentences(['the model\'s envelope is full at t = 7800 s (float)', null, 'Fit (log_linear, all, 65 points): CD = 0.6, R² = 0.544.'])).toBe(
+      "The model's envelope is full at t = 7800 s (float). Fit (log_linear, all, 65 points): CD = 0.6, R² = 0.544.",
+    );
+    expect(sentences(['Stopped near float (float is near; the drag no longer governs the ascent)', 'Fit (…).'])).toBe(
+      'Stopped near float (float is near; the drag no longer governs the ascent). Fit (…).',
+    );
+    expect(sentences(['Done!', '', undefined, ' spaced '])).toBe('Done! Spaced.');
+  });
+  it('give the segments and the spans beyond 3× the noise in the units shown', () => {
+    const c = comparison();
+    expect(c.exceedances.length).toBeGreaterThan(0);
+    const si = segmentTable(c, 'si');
+    const imperial = segmentTable(c, 'imperial');
+    expect(si.head.slice(4)).toEqual(['RMSE (m)', 'Mean error (m)', 'Rate RMSE (m/s)']);
+    expect(imperial.head.slice(4)).toEqual(['RMSE (ft)', 'Mean error (ft)', 'Rate RMSE (ft/min)']);
+    const s = c.segments[0]!;
+    expect(si.rows[0]!.slice(4)).toEqual([s.rmse_altitude_m.toFixed(1), s.mean_altitude_error_m.toFixed(1), s.rmse_ascent_rate_mps.toFixed(3)]);
+    expect(imperial.rows[0]!.slice(4)).toEqual([
+      (s.rmse_altitude_m / 0.3048).toFixed(0),
+      (s.mean_altitude_error_m / 0.3048).toFixed(0),
+      ((s.rmse_ascent_rate_mps * 60) / 0.3048).toFixed(1),
+    ]);
+    const e = c.exceedances[0]!;
+    expect(exceedanceText(c, 'si')).toContain(`(max ${e.max_abs_error_m.toFixed(0)} m)`);
+    expect(exceedanceText(c, 'imperial')).toContain(`(max ${(e.max_abs_error_m / 0.3048).toFixed(0)} ft)`);
+    expect(exceedanceText(c, 'imperial')).not.toMatch(/\d m\)/);
+    expect(exceedanceText({ ...c, exceedances: [] }, 'imperial')).toBe('The model stays within 3× the noise everywhere.');
   });
 });

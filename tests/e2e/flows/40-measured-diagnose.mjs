@@ -57,6 +57,10 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(metrics, /Altitude RMSE[\d.]+ m \(\d+ ft\)/, metrics);
     assert.equal(await rmse(page), after, 'metric-rmse-altitude is metres in either unit system');
     assert.match((await page.getByTestId('rmse-change').textContent()) ?? '', / m → [\d.]+ m \(\d+ → \d+ ft\)/);
+    // So do the segments and the spans beyond 3× the noise (they once stayed in m and m/s).
+    const segments = (await page.getByTestId('segments').innerText()).replace(/\s+/g, ' ');
+    assert.match(segments, /RMSE \(ft\) Mean error \(ft\) Rate RMSE \(ft\/min\)/, segments);
+    assert.doesNotMatch(segments, /\((m|m\/s)\)|\d m\)/, segments);
     await page.getByTestId('unit-toggle').click();
     await page.getByTestId('altitude-plot').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}effect-added.png`, fullPage: false });
@@ -71,6 +75,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('invert-drag').click();
     await page.getByTestId('inversion-table').locator('tbody tr').first().waitFor({ timeout: 30000 });
     console.log(`  drag inversion: ${await page.getByTestId('inversion-table').locator('tbody tr').count()} intervals; ${await page.getByTestId('inversion-note').textContent()}`);
+    // Its notes are sentences (the core's note once ran into the fit's: "(float) Fit (").
+    assert.match((await page.getByTestId('inversion-note').textContent()) ?? '', /\)\. Fit \(/);
     await page.getByTestId('inversion-note').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}inversion.png`, fullPage: false });
     // At 1024 x 768 the CD charts wrap instead of running off the right edge.

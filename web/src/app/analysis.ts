@@ -78,13 +78,11 @@ export class AnalysisPanel {
         item('metric-points', 'Points', String(m.points), ''),
       ),
     );
-    const rows = comparison.segments.map((s) =>
-      h('tr', {}, h('td', {}, s.kind), h('td', {}, s.name), h('td', {}, String(s.points)), h('td', {}, `${fixed(s.first_time_s / 3600, 2)}–${fixed(s.last_time_s / 3600, 2)}`), h('td', {}, fixed(s.rmse_altitude_m, 1)), h('td', {}, fixed(s.mean_altitude_error_m, 1)), h('td', {}, fixed(s.rmse_ascent_rate_mps, 3))),
-    );
-    const spans = comparison.exceedances.map((e) => `${fixed(e.start_s / 3600, 2)}–${fixed(e.end_s / 3600, 2)} h (max ${fixed(e.max_abs_error_m, 0)} m)`);
+    const table = segmentTable(comparison, units);
+    const rows = table.rows.map((cells) => h('tr', {}, ...cells.map((c) => h('td', {}, c))));
     this.segments.replaceChildren(
-      h('table', { class: 'data' }, h('caption', {}, 'Where the model fails, by segment'), h('thead', {}, h('tr', {}, ...['Kind', 'Segment', 'Points', 'Time (h)', 'RMSE (m)', 'Mean error (m)', 'Rate RMSE (m/s)'].map((t) => h('th', { scope: 'col' }, t)))), h('tbody', {}, ...rows)),
-      h('p', { class: 'hint' }, spans.length ? `Beyond 3× the noise (shaded on the plots): ${spans.join('; ')}.` : 'The model stays within 3× the noise everywhere.'),
+      h('table', { class: 'data' }, h('caption', {}, 'Where the model fails, by segment'), h('thead', {}, h('tr', {}, ...table.head.map((t) => h('th', { scope: 'col' }, t)))), h('tbody', {}, ...rows)),
+      h('p', { class: 'hint' }, exceedanceText(comparison, units)),
     );
   }
 
@@ -162,12 +160,51 @@ export class AnalysisPanel {
       h('table', { class: 'data' }, h('caption', {}, `Drag inversion: ${inversion.intervals.length} intervals`), h('thead', {}, h('tr', {}, ...['t0 (s)', 't1 (s)', 'Re', 'Fr', 'VB', 'CD', 'Closure (m)', 'Converged'].map((t) => h('th', { scope: 'col' }, t)))), h('tbody', {}, ...rows)),
     );
     const fit = inversion.fits[0] ?? null;
-    const notes = [inversion.stopped, inversion.fit_note, fit ? describeFit(fit) : null].filter((t): t is string => Boolean(t));
-    this.inversionNote.textContent = notes.join(' ');
+    this.inversionNote.textContent = sentences([inversion.stopped, inversion.fit_note, fit ? describeFit(fit) : null]);
     const usable = inversion.intervals.filter((i) => i.converged && Number.isFinite(i.drag_coefficient));
     const axes: [keyof DragInterval, string][] = [['reynolds_number', 'Re'], ['froude_number', 'Fr'], ['fractional_volume', 'VB']];
     axes.forEach(([key, name], k) => this.cdCharts[k].update(scatter(usable, key, name, fit)));
   }
+}
+
+// Notes as sentences, each from a capital to a full stop: the core's start
+// in lower case and end without one ("…(float is near; the drag no longer
+// governs the ascent) Fit (…" ran two together).
+export function sentences(parts: (string | null | undefined)[]): string {
+  return parts
+    .map((t) => (t ?? '').trim())
+    .filter((t) => t !== '')
+    .map((t) => t.charAt(0).toUpperCase() + t.slice(1))
+    .map((t) => (/[.!?]$/.test(t) ? t : `${t}.`))
+    .join(' ');
+}
+
+// The segments table in the units shown: altitude errors in m or ft, rate
+// errors in m/s or ft/min (in imperial units they once stayed in m and m/s).
+export function segmentTable(comparison: Comparison, units: UnitSystem): { head: string[]; rows: string[][] } {
+  const alt = unit('altitude', units);
+  const rate = unit('ascent_rate', units);
+  const altDigits = units === 'si' ? 1 : 0;
+  const rateDigits = units === 'si' ? 3 : 1;
+  return {
+    head: ['Kind', 'Segment', 'Points', 'Time (h)', `RMSE (${alt.symbol})`, `Mean error (${alt.symbol})`, `Rate RMSE (${rate.symbol})`],
+    rows: comparison.segments.map((s) => [
+      s.kind,
+      s.name,
+      String(s.points),
+      `${fixed(s.first_time_s / 3600, 2)}–${fixed(s.last_time_s / 3600, 2)}`,
+      fixed(alt.toDisplay(s.rmse_altitude_m), altDigits),
+      fixed(alt.toDisplay(s.mean_altitude_error_m), altDigits),
+      fixed(rate.toDisplay(s.rmse_ascent_rate_mps), rateDigits),
+    ]),
+  };
+}
+
+// The spans beyond 3× the noise, their largest error in the units shown.
+export function exceedanceText(comparison: Comparison, units: UnitSystem): string {
+  const alt = unit('altitude', units);
+  const spans = comparison.exceedances.map((e) => `${fixed(e.start_s / 3600, 2)}–${fixed(e.end_s / 3600, 2)} h (max ${fixed(alt.toDisplay(e.max_abs_error_m), 0)} ${alt.symbol})`);
+  return spans.length ? `Beyond 3× the noise (shaded on the plots): ${spans.join('; ')}.` : 'The model stays within 3× the noise everywhere.';
 }
 
 export function fitted(fit: DragFit, i: DragInterval): number {
