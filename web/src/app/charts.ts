@@ -1,7 +1,7 @@
 // What each trajectory chart shows, from a simulation, the comparison and
 // the unit system (pure, apart from the Chart objects it updates).
 import type { Columns, SimulationSuccess } from '../generated/ascent.mjs';
-import type { Comparison } from '../engine/types';
+import type { Comparison, MeasuredFlight } from '../engine/types';
 import { usStandard1962Temperature_K } from '../lib/sounding';
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ChartSpec, Series, Span, Table } from '../plots';
@@ -10,6 +10,8 @@ export interface Overlay {
   // The run before the last applied effect, for the before/after view.
   before?: { time_s: Float64Array; altitude_m: Float64Array } | null;
   comparison?: Comparison | null;
+  // The record compared with: its gas and film temperatures, when it has them.
+  measured?: MeasuredFlight | null;
 }
 
 const palette = ['#1f5fbf', '#c0392b', '#16a085', '#8e44ad', '#d35400', '#2c3e50', '#7f8c8d', '#27ae60', '#b7950b', '#e84393', '#0097a7'];
@@ -47,7 +49,52 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       x: hours(series.time_s),
       series: [{ label: 'Measured', color: 'rgba(17, 17, 17, 0.6)', points: true, values: convert(series.measured_altitude_m, 'altitude', units) }],
     });
+  // Past the flight's end, the model the residual is against (dashed).
+  const past = overlay.comparison ? modelPastEnd(run, overlay.comparison) : null;
+  if (past)
+    tables.push({
+      x: hours(past.time_s),
+      series: [{ label: label('Model in the comparison', 'altitude', units), color: palette[0], dash: [3, 4], values: convert(past.altitude_m, 'altitude', units) }],
+    });
   return { xLabel: timeLabel, yLabel: label('Altitude', 'altitude', units), tables, spans: spansOf(overlay.comparison) };
+}
+
+// A record that runs on past the model flight's end (a 12 h record, an 8 h
+// stop time): the comparison flies the model to the record's last time
+// (core/src/compare.cpp), and holds it at its last altitude once it has
+// landed or stopped at the stop altitude. Its model altitudes from the
+// flight's end on, so that the altitude plot shows what the residual plot
+// is against; null when the record ends with the flight.
+export function modelPastEnd(run: SimulationSuccess, comparison: Comparison): { time_s: number[]; altitude_m: number[] } | null {
+  const s = comparison.series;
+  const t = run.columns.time_s;
+  const end = t.length ? t[t.length - 1] : 0;
+  if (!s || !s.time_s.length || !(s.time_s[s.time_s.length - 1] > end + 1)) return null;
+  // From the flight's last row, so that the dashed line joins the model's.
+  const out = { time_s: [end], altitude_m: [run.columns.altitude_m[t.length - 1]] };
+  s.time_s.forEach((time, i) => {
+    if (time > end) {
+      out.time_s.push(time);
+      out.altitude_m.push(s.model_altitude_m[i]);
+    }
+  });
+  return out;
+}
+
+// What the altitude plot says under it when the record runs on past the
+// model flight's end: where the flight ends, and what the comparison does
+// from there to the record's end.
+export function modelEndNote(run: SimulationSuccess, comparison: Comparison | null | undefined): string | null {
+  if (!comparison || !modelPastEnd(run, comparison)) return null;
+  const h = (s: number) => `${(s / 3600).toFixed(2)} h`;
+  const end = run.summary.final_time_s;
+  const last = comparison.series.time_s[comparison.series.time_s.length - 1];
+  const to = `to the record's end at ${h(last)}`;
+  if (run.summary.termination === 'stop_time')
+    return `The model flight stops at ${h(end)} (the stop time); the comparison flies it on ${to} (dashed), and the residual is against that. Raise the stop time to see the whole flight.`;
+  if (run.summary.termination === 'stop_altitude')
+    return `The model flight stops at the stop altitude at ${h(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
+  return `The model flight lands at ${h(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
 }
 
 export function residualChart(comparison: Comparison, units: UnitSystem): ChartSpec | null {
@@ -126,19 +173,72 @@ function lines(columns: Columns, entries: [keyof Columns, string, Quantity, stri
   return out;
 }
 
-export function temperatureChart(run: SimulationSuccess, units: UnitSystem): ChartSpec {
-  const series = lines(run.columns, [['gas_temperature_K', 'Gas', 'temperature'], ['film_temperature_K', 'Film', 'temperature'], ['air_temperature_K', 'Air', 'temperature']], units);
-  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables: [{ x: hours(run.columns.time_s), series }] };
+const measuredColor = 'rgba(17, 17, 17, 0.6)';
+
+// A record's optional reading after release, as numbers or null where a
+// reading is missing (the reader gives null for a blank cell).
+function readings(measured: MeasuredFlight | null | undefined, id: 'gas_temperature_K' | 'film_temperature_K'): { time_s: number[]; values: (number | null)[] } | null {
+  const values = measured?.[id] as (number | null)[] | undefined;
+  if (!measured || !Array.isArray(values) || !values.some((v) => typeof v === 'number' && Number.isFinite(v))) return null;
+  const out: { time_s: number[]; values: (number | null)[] } = { time_s: [], values: [] };
+  measured.time_s.forEach((t, i) => {
+    if (!(t >= 0)) return;
+    const v = values[i];
+    out.time_s.push(t);
+    out.values.push(typeof v === 'number' && Number.isFinite(v) ? v : null);
+  });
+  return out.time_s.length ? out : null;
 }
 
-export function superheatChart(run: SimulationSuccess, units: UnitSystem): ChartSpec | null {
+// The column at time t (s), linear between rows; null outside the flight.
+export function columnAt(time_s: ArrayLike<number>, column: ArrayLike<number>, t: number): number | null {
+  const n = time_s.length;
+  if (n === 0 || !(t >= time_s[0]) || !(t <= time_s[n - 1])) return null;
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (time_s[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  const span = time_s[hi] - time_s[lo];
+  if (!(span > 0)) return column[lo];
+  return column[lo] + ((column[hi] - column[lo]) * (t - time_s[lo])) / span;
+}
+
+// Model gas, film and air temperatures, with the record's gas and film
+// temperatures as points (a measured column was read but never shown).
+export function temperatureChart(run: SimulationSuccess, units: UnitSystem, measured?: MeasuredFlight | null): ChartSpec {
+  const series = lines(run.columns, [['gas_temperature_K', 'Gas', 'temperature'], ['film_temperature_K', 'Film', 'temperature'], ['air_temperature_K', 'Air', 'temperature']], units);
+  const tables: Table[] = [{ x: hours(run.columns.time_s), series }];
+  const t = unit('temperature', units);
+  for (const [id, name, color] of [['gas_temperature_K', 'Measured gas', measuredColor], ['film_temperature_K', 'Measured film', 'rgba(142, 68, 173, 0.8)']] as const) {
+    const read = readings(measured, id);
+    if (read)
+      tables.push({ x: hours(read.time_s), series: [{ label: label(name, 'temperature', units), color, points: true, values: read.values.map((v) => (v === null ? null : t.toDisplay(v))) }] });
+  }
+  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables };
+}
+
+// Superheat is gas − air (the core's superheat_K). The record's is its gas
+// temperature less the model's air temperature at the same time (the record
+// has no air temperature of its own); none past the model flight's end.
+export function superheatChart(run: SimulationSuccess, units: UnitSystem, measured?: MeasuredFlight | null): ChartSpec | null {
   const superheat = run.columns.superheat_K;
   if (!superheat) return null;
-  return {
-    xLabel: timeLabel,
-    yLabel: label('Superheat', 'temperature_difference', units),
-    tables: [{ x: hours(run.columns.time_s), series: [{ label: label('Gas − air', 'temperature_difference', units), color: '#c0392b', values: convert(superheat, 'temperature_difference', units) }] }],
-  };
+  const tables: Table[] = [{ x: hours(run.columns.time_s), series: [{ label: label('Gas − air', 'temperature_difference', units), color: '#c0392b', values: convert(superheat, 'temperature_difference', units) }] }];
+  const read = readings(measured, 'gas_temperature_K');
+  const air = run.columns.air_temperature_K;
+  if (read && air) {
+    const d = unit('temperature_difference', units);
+    const values = read.values.map((v, i) => {
+      const a = v === null ? null : columnAt(run.columns.time_s, air, read.time_s[i]);
+      return v === null || a === null ? null : d.toDisplay(v - a);
+    });
+    if (values.some((v) => v !== null))
+      tables.push({ x: hours(read.time_s), series: [{ label: label('Measured gas − model air', 'temperature_difference', units), color: measuredColor, points: true, values }] });
+  }
+  return { xLabel: timeLabel, yLabel: label('Superheat', 'temperature_difference', units), tables };
 }
 
 export function volumeChart(run: SimulationSuccess, units: UnitSystem): ChartSpec {

@@ -5,6 +5,7 @@
 import { fromDisplay, messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../lib/units';
 import type { CatalogEffect, ScenarioDocument } from '../engine/types';
 import { h, uniqueId } from './dom';
+import { fieldNotes } from './field-notes';
 import { correctionFactorPaths, fieldGroups, type Field, type NumberField } from './fields';
 import { formatInput, readNumber } from './numbers';
 import { getPath } from './paths';
@@ -31,7 +32,12 @@ export class ScenarioForm {
   private readonly inputs = new Map<string, { field: Field; input: HTMLInputElement | HTMLSelectElement }>();
   private readonly errorSlots = new Map<string, HTMLElement>();
   private readonly unitSlots = new Map<string, HTMLElement>();
+  // Notes under fields from the scenario (field-notes.ts): a stop time in hours, an implausible value.
+  private readonly noteSlots = new Map<string, HTMLElement>();
   private readonly labels = new Map<string, string>();
+  // The fields of table cells (controls, drag terms, effect parameters), for
+  // the core's messages about them in the units shown.
+  private readonly cellFields = new Map<string, Field>();
   // The cells a slot's message is about (a drag term's exponents), and the inputs marked for the core's messages.
   private readonly marks = new Map<string, string[]>();
   private marked: HTMLElement[] = [];
@@ -58,6 +64,7 @@ export class ScenarioForm {
     const slots = (entry: { field: Field; error: HTMLElement; marks?: string[] }) => {
       this.errorSlots.set(entry.field.path, entry.error);
       this.labels.set(entry.field.path, entry.field.label);
+      this.cellFields.set(entry.field.path, entry.field);
       if (entry.marks) this.marks.set(entry.field.path, entry.marks);
       else this.marks.delete(entry.field.path);
     };
@@ -94,7 +101,6 @@ export class ScenarioForm {
     const shownUnits = this.units;
     this.scenario = scenario;
     this.units = units;
-    if (units !== shownUnits) this.rewordMessages();
     for (const [path, { field, input }] of this.inputs) {
       // A focused input being typed in keeps its text; one that still shows
       // the value it was committed with follows the scenario (an upload, a sounding).
@@ -119,10 +125,20 @@ export class ScenarioForm {
       const field = this.inputs.get(path)?.field;
       if (field?.kind === 'number') slot.textContent = unitLabel(field, units);
     }
+    for (const [path, slot] of this.noteSlots) {
+      const note = fieldNotes[path]?.(scenario, units) ?? null;
+      slot.textContent = note?.text ?? '';
+      slot.classList.toggle('field-warning', note?.warning === true);
+      slot.classList.toggle('hint', note !== null && !note.warning);
+    }
     this.showSun(scenario);
     this.controls.show(scenario, units);
     this.drag.show(scenario);
     this.effects.show(scenario);
+    // After the tables are drawn again in the new units: a cell's message
+    // goes into its new slot (it was once written into the old one, thrown
+    // away with the table, and lost).
+    if (units !== shownUnits) this.rewordMessages();
   }
 
   // The sun from the release time, or from the hour angle and declination
@@ -187,8 +203,12 @@ export class ScenarioForm {
         slot.textContent = text;
         slot.dataset.source = 'core';
         slot.closest('.field')?.classList.add('invalid');
-        const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input;
-        input?.setAttribute('aria-invalid', 'true');
+        // A table cell's input is its slot's neighbour (the form keeps only its slot).
+        const input = this.inputs.get(slot.dataset.errorFor ?? '')?.input ?? slot.closest('.field')?.querySelector<HTMLElement>('input, select');
+        if (input) {
+          input.setAttribute('aria-invalid', 'true');
+          this.marked.push(input);
+        }
         for (const path of this.marks.get(slot.dataset.errorFor ?? '') ?? []) this.mark(path);
       }
       lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
@@ -274,7 +294,7 @@ export class ScenarioForm {
 
   // A core message about a number field, in the units the field shows.
   inDisplayUnits(error: FieldError): string {
-    const field = this.inputs.get(error.where)?.field;
+    const field = this.inputs.get(error.where)?.field ?? this.cellFields.get(error.where);
     return field?.kind === 'number' ? messageInDisplayUnits(error.message, field.quantity, this.units) : error.message;
   }
 
@@ -332,6 +352,11 @@ export class ScenarioForm {
     this.register({ field, input, error, unit: unitSlot });
     const children: (Node | string)[] = [label, input];
     if ('hint' in field && field.hint) children.push(h('span', { class: 'hint' }, field.hint));
+    if (fieldNotes[field.path]) {
+      const note = h('span', { class: 'field-note', 'data-note-for': field.path, 'aria-live': 'polite' });
+      this.noteSlots.set(field.path, note);
+      children.push(note);
+    }
     children.push(error);
     const element = h('div', { class: `field field-${field.kind}`, 'data-field': field.path }, ...children);
     if (field.kind === 'flag') element.classList.add('checkbox');

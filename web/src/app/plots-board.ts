@@ -13,8 +13,8 @@ const builders: [testid: string, build: Builder][] = [
   ['residual-plot', (_r, u, o) => (o.comparison ? charts.residualChart(o.comparison, u) : null)],
   ['rate-plot', (r, u, o) => charts.rateChart(r, u, o.comparison)],
   ['rate-altitude-plot', (r, u) => charts.rateVsAltitudeChart(r, u)],
-  ['temperature-plot', (r, u) => charts.temperatureChart(r, u)],
-  ['superheat-plot', (r, u) => charts.superheatChart(r, u)],
+  ['temperature-plot', (r, u, o) => charts.temperatureChart(r, u, o.measured)],
+  ['superheat-plot', (r, u, o) => charts.superheatChart(r, u, o.measured)],
   ['volume-plot', (r, u) => charts.volumeChart(r, u)],
   ['drag-plot', (r) => charts.dragChart(r)],
   ['reynolds-plot', (r) => charts.reynoldsChart(r)],
@@ -51,6 +51,10 @@ export class PlotsBoard {
   draw(run: SimulationSuccess, units: UnitSystem, overlay: charts.Overlay): void {
     this.run = run;
     this.units = units;
+    const note = charts.modelEndNote(run, overlay.comparison);
+    const altitudeNote = byTestId('altitude-note');
+    altitudeNote.textContent = note ?? '';
+    altitudeNote.hidden = note === null;
     for (const [testid, build] of builders) {
       const chart = this.charts.get(testid);
       if (!chart) continue;
