@@ -89,6 +89,27 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(await stopAltitude.getAttribute('aria-invalid'), 'true');
     assert.match(await set(stopAltitude, ''), /^ready: float/);
     assert.equal(await stopAltitude.getAttribute('aria-invalid'), null);
+    // At or below the launch it would stop the flight at release: the core refuses it (QA: it ended at 0 s unsaid).
+    assert.match(await set(stopAltitude, '500'), /^error: integration\.stop_altitude_m: must be above the launch elevation, launch\.elevation_m = 1260 m \(got 500 m\)/);
+    assert.match((await page.locator('[data-error-for="integration.stop_altitude_m"]').textContent()) ?? '', /must be above the launch elevation/);
+    assert.match(await set(stopAltitude, ''), /^ready: float/);
+
+    // Controls the flight never reaches are listed under the summary (QA: a drop at 40 km
+    // on a balloon that floats at 32 km ran without a word).
+    const notDone = page.getByTestId('controls-not-done');
+    assert.ok(!(await notDone.isVisible()), 'no list while every control is carried out');
+    count = await runCount(page);
+    const high = { ...scenario, controls: [{ kind: 'ballast', at_altitude_m: 40000, mass_kg: 20 }] };
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'high.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(high)) });
+    assert.match(await waitRunAfter(page, count), /^ready/, await statusText(page));
+    assert.ok(await notDone.isVisible(), 'the control that never happened is listed');
+    assert.match(
+      (await notDone.textContent()) ?? '',
+      /^Control 1 \(controls\[0\]\) was not carried out: the balloon never rose through 40000 m \(highest 32\d{3} m\)$/,
+    );
+    await page.getByTestId('unit-toggle').click();
+    assert.match((await notDone.textContent()) ?? '', /never rose through 131234 ft \(highest 10\d{4}(\.\d+)? ft\)$/);
+    await page.getByTestId('unit-toggle').click();
     console.log(`  ${await summary.textContent()}`);
     assertNoProblems(assert, problems);
   } finally {

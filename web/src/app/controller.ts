@@ -12,7 +12,7 @@ import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } fr
 import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
-import type { UnitSystem } from '../lib/units';
+import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { button, byTestId, h, message } from './dom';
 import { ScenarioForm, type FieldError, type PageError } from './form';
@@ -72,6 +72,7 @@ export class App {
   private readonly soundingPanel: SoundingPanel;
   private readonly persistence = new Persistence();
   private readonly summary = byTestId('summary');
+  private readonly notDone = byTestId('controls-not-done');
   private readonly uploadLog = byTestId('upload-log');
   private readonly title = byTestId('scenario-title');
 
@@ -442,6 +443,16 @@ export class App {
     if (!this.run) return;
     this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison, measured: this.compared });
     this.summary.textContent = this.describe(this.run);
+    // Controls the flight never reached (QA: a drop at 40 km on a balloon
+    // that floats at 32 km, or after the landing, ran without a word).
+    const notDone = this.run.summary.controls_not_done ?? [];
+    this.notDone.replaceChildren(
+      ...notDone.map((c) =>
+        h('li', { 'data-control-index': String(c.index) },
+          `Control ${c.index + 1} (controls[${c.index}]) was not carried out: ${messageInDisplayUnits(c.reason, 'altitude', this.units)}`),
+      ),
+    );
+    this.notDone.hidden = notDone.length === 0;
     this.analysis.showComparison(this.comparison, this.units, this.compared ? { name: recordName(this.compared), points: this.compared.time_s.length } : null);
     this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null, this.units);
   }
