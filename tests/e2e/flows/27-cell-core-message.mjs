@@ -3,7 +3,7 @@
 // and is marked aria-invalid, as a scalar field is; the status and the error
 // summary follow the units too (QA: the message was lost at the first
 // toggle, the status stayed in kg, and the cell was never marked).
-import { assertNoProblems, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'cell-core-message';
 
@@ -41,7 +41,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     count = await runCount(page);
     await mass.fill('20');
     await mass.press('Enter');
-    assert.match(await waitRunAfter(page, count), /^ready/);
+    // From the error shown, the next counted run (waitRunAfter would return the error already there).
+    assert.match(await waitCountedRun(page, count), /^ready/);
     assert.equal((await message.textContent()) ?? '', '');
     assert.equal(await mass.getAttribute('aria-invalid'), null, 'the mark goes with the message');
 
