@@ -159,7 +159,14 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   }
   mt.rmse_ascent_rate_mps = rms(rate_errors);
   c.measured_float = find_float(c.time_s, c.measured_altitude_m);
-  c.model_float = find_float(c.time_s, c.model_altitude_m);
+  {
+    // From the flown rows only: a model held where it stopped (a stop
+    // altitude mid-climb) or landed is no float (QA: a stop at 25 km was
+    // scored as a float 7385 m below the record's).
+    const std::size_t flown = std::min(tr.size(), n);
+    c.model_float = find_float(std::vector<double>(c.time_s.begin(), c.time_s.begin() + static_cast<long>(flown)),
+                               std::vector<double>(c.model_altitude_m.begin(), c.model_altitude_m.begin() + static_cast<long>(flown)));
+  }
   if (c.measured_float && c.model_float) {
     mt.float_altitude_error_m = c.model_float->altitude_m - c.measured_float->altitude_m;
     mt.time_to_float_error_s = c.model_float->time_s - c.measured_float->time_s;

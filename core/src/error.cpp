@@ -53,17 +53,32 @@ static std::string with_unit(double v, const char* unit) {
   return s;
 }
 
+// The refused value with as many digits as it takes not to read as a bound
+// (QA: "between 1 s and 2.592e+06 s (got 2.592e+06 s)" for 2592001).
+static std::string refused_with_unit(double v, double lo, double hi, const char* unit) {
+  if (!std::isfinite(v)) return "a non-number";
+  std::string s = format_number(v);
+  for (int digits = 7; digits <= 17 && ((v != lo && s == format_number(lo)) || (v != hi && s == format_number(hi)));
+       ++digits) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    s = buffer;
+  }
+  if (unit && *unit) s += std::string(" ") + unit;
+  return s;
+}
+
 void require_range(const std::string& field, double value, double lo, double hi, const char* unit) {
   if (!std::isfinite(value) || value < lo || value > hi) {
     throw InputError(field, "must be between " + with_unit(lo, unit) + " and " + with_unit(hi, unit) +
-                                " (got " + (std::isfinite(value) ? with_unit(value, unit) : "a non-number") + ")");
+                                " (got " + refused_with_unit(value, lo, hi, unit) + ")");
   }
 }
 
 void require_above(const std::string& field, double value, double lo, const char* unit) {
   if (!std::isfinite(value) || value <= lo) {
     throw InputError(field, "must be greater than " + with_unit(lo, unit) + " (got " +
-                                (std::isfinite(value) ? with_unit(value, unit) : "a non-number") + ")");
+                                refused_with_unit(value, lo, lo, unit) + ")");
   }
 }
 
