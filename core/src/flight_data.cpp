@@ -346,8 +346,19 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   int alt_ft = find({"altitude_ft", "alt_ft"});
   const int palt_ft = find({"pressure_altitude_ft"});
   const int palt_m = find({"pressure_altitude_m"});
-  const int gas_col = find({"gas_temperature_k"});
-  const int film_col = find({"film_temperature_k"});
+  // Temperatures in K, or in degrees C or F: the page's imperial trajectory
+  // CSV writes gas_temperature_F (QA: such columns were dropped unsaid).
+  struct TemperatureColumn {
+    int col;
+    char unit;  // 'K', 'C' or 'F'
+  };
+  const auto temperature_column = [&](const std::string& base) {
+    for (const auto& [suffix, u] : {std::pair<const char*, char>{"_k", 'K'}, {"_c", 'C'}, {"_f", 'F'}})
+      if (const int c = find({(base + suffix).c_str()}); c >= 0) return TemperatureColumn{c, u};
+    return TemperatureColumn{-1, 'K'};
+  };
+  const TemperatureColumn gas_col = temperature_column("gas_temperature");
+  const TemperatureColumn film_col = temperature_column("film_temperature");
   const int p_pa = find({"pressure_pa"});
   const int p_hpa = find({"pressure_hpa", "pressure_mb"});
   const int rate_col = find({"ascent_rate_mps"});
@@ -522,8 +533,16 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     r.p = altitude_from_pressure ? pressure
           : p_pa >= 0           ? reading(p_pa, 0.0, max_measured_pressure_Pa, "Pa")
                                 : reading(p_hpa, 0.0, max_measured_pressure_Pa / units::Pa_per_mb, "hPa", units::Pa_per_mb);
-    r.gas = reading(gas_col, min_measured_temperature_K, max_measured_temperature_K, "K");
-    r.film = reading(film_col, min_measured_temperature_K, max_measured_temperature_K, "K");
+    // In the column's own unit, its range too; in kelvin after.
+    const auto temperature_K = [&](const TemperatureColumn& tc) {
+      constexpr double lo = min_measured_temperature_K, hi = max_measured_temperature_K;
+      if (tc.unit == 'C') return reading(tc.col, lo - 273.15, hi - 273.15, "\u00b0C") + 273.15;
+      if (tc.unit == 'F')
+        return (reading(tc.col, std::ceil(lo * 1.8 - 459.67), std::floor(hi * 1.8 - 459.67), "\u00b0F") + 459.67) / 1.8;
+      return reading(tc.col, lo, hi, "K");
+    };
+    r.gas = temperature_K(gas_col);
+    r.film = temperature_K(film_col);
     r.rate = reading(rate_col, -max_measured_ascent_rate_mps, max_measured_ascent_rate_mps, "m/s");
     rows.push_back(r);
   }
@@ -694,14 +713,35 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     if (const std::optional<Release> release = release_time(t, z, options.release_acceleration_mps2)) {
       offset = release->time_s;
       ground_m = release->ground_altitude_m;
+      // launch.time_utc between the rows around the release found: the
+      // record cannot place release more closely than its own sampling, and
+      // the scenario's time is taken (QA: the pad's noisy rows put it 3.6 s
+      // before a launch time the record matches, every 60 s, or 15.2 s
+      // after, every 600 s, and the 4 to 44 m this left were "explained").
+      if (clock_from_release && offset != 0.0) {
+        const auto after = std::find_if(clean.begin(), clean.end(), [&](const Row& r) { return r.t > offset; });
+        const double t_after = after == clean.end() ? offset : after->t;
+        const double t_before = after == clean.begin() ? offset : std::prev(after)->t;
+        if (t_before <= 0.0 && 0.0 <= t_after) {
+          report.notes.push_back("the pad's rows put release " + format_number(std::round(std::abs(offset) * 10.0) / 10.0) +
+                                 " s " + (offset >= 0.0 ? "after" : "before") +
+                                 " launch.time_utc, which lies between the same two rows (" + format_number(t_before) +
+                                 " s and " + format_number(t_after) + " s): the record cannot place it more closely, " +
+                                 "so release is taken at launch.time_utc (on the ground until then, at " +
+                                 format_number(release->ground_altitude_m) + " m), and times count from it");
+          offset = 0.0;
+          clock_from_release_noted = true;
+        }
+      }
       const double ground_s = offset - clean.front().t;
       const auto first_kept = std::find_if(clean.begin(), clean.end(), [&](const Row& r) { return r.t >= offset; });
       clean.erase(clean.begin(), first_kept);
       std::string where = format_number(ground_s) + " s after its first row";
       if (clock_from_release)
         where += ", " + format_number(std::abs(offset)) + " s " + (offset >= 0.0 ? "after" : "before") + " launch.time_utc";
-      report.notes.push_back("release found " + where + " (on the ground until then, at " + format_number(*ground_m) +
-                             " m); times count from it");
+      if (!clock_from_release_noted)
+        report.notes.push_back("release found " + where + " (on the ground until then, at " + format_number(*ground_m) +
+                               " m); times count from it");
     } else if (clock_from_release && clean.front().t < 0.0) {
       // Airborne before the scenario's release time: that time is not the record's.
       offset = clean.front().t;

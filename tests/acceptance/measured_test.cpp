@@ -352,6 +352,50 @@ TEST(MeasuredCsv, AUtcPadRecordReleasedAnHourLateSaysSo) {
   EXPECT_TRUE(noted) << (r.notes.empty() ? std::string() : r.notes.back());
 }
 
+// QA: gas and film temperatures in degrees F (as the page's imperial
+// trajectory CSV writes them) or C were dropped without a word.
+TEST(MeasuredCsv, TemperaturesInDegreesCelsiusOrFahrenheitAreRead) {
+  const std::string csv =
+      "time_s,altitude_m,gas_temperature_F,film_temperature_C\n0,1260,50,10\n60,1560,-400,-273.15\n120,1860,32,0\n";
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const MeasuredReadReport r = read_measured_csv(csv, "degrees.csv", o);
+  ASSERT_EQ(r.flight.gas_temperature_K.size(), 3u);
+  EXPECT_NEAR(r.flight.gas_temperature_K[0], 283.15, 1e-9);
+  EXPECT_NEAR(r.flight.film_temperature_K[0], 283.15, 1e-9);
+  EXPECT_NEAR(r.flight.gas_temperature_K[2], 273.15, 1e-9);
+  EXPECT_TRUE(std::isnan(r.flight.gas_temperature_K[1]));
+  EXPECT_TRUE(std::isnan(r.flight.film_temperature_K[1]));
+  EXPECT_EQ(r.skipped_cells, 2);
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("gas_temperature_F \"-400\" is out of range (allowed: from -279 to 260 \u00b0F)"), std::string::npos)
+      << r.warnings[0];
+}
+
+// QA: a UTC record on the pad, released at launch.time_utc, every 60 s with
+// 10 m of noise: the pad's rows put release a few seconds off, the times
+// counted from there, and the 14.5 m this left against the model itself was
+// "explained" by a drag exponent of -0.001. launch.time_utc between the two
+// rows around the release found is taken.
+TEST(MeasuredCsv, AUtcPadRecordWhoseReleaseFallsBetweenTheRowsAroundTheLaunchTimeKeepsIt) {
+  const double launch = unix_seconds_from_iso8601("2026-09-15T20:40:00Z", "t");
+  test::Noise noise(3);
+  std::string csv = "time_utc,altitude_m\n";
+  for (double t = -1800.0; t <= 3000.0; t += 60.0)
+    csv += iso8601_from_unix_seconds(launch + t) + "," + format_number(1260.0 + std::max(0.0, 5.0 * t) + noise.gaussian(10.0)) + "\n";
+  MeasuredReadOptions o;
+  o.release_unix_s = launch;
+  const MeasuredReadReport r = read_measured_csv(csv, "pad-utc.csv", o);
+  ASSERT_FALSE(r.flight.time_s.empty());
+  EXPECT_EQ(r.flight.time_s.front(), 0.0);
+  EXPECT_EQ(r.flight.time_s[1], 60.0);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes.front().find("which lies between the same two rows (0 s and 60 s): the record cannot place it more closely, "
+                                 "so release is taken at launch.time_utc"),
+            std::string::npos)
+      << r.notes.front();
+}
+
 // A 1 Hz pad log with GPS wander (about 10 m, and one 33 m jump for a few
 // seconds, as EOSS-323 has): release is the start of the sustained climb, not
 // the first three rising rows on the pad (which once put t = 0 minutes early).
