@@ -113,6 +113,9 @@ with tempfile.TemporaryDirectory() as tmp:
     HIDDEN.insert(5, ('gas_ir', 'night.fly', None, None, None, False))
     HIDDEN.insert(6, ('venting_energy', 'night.fly', None, None, None, False))
     HIDDEN.insert(7, ('reflected_solar_at_night', 'night.fly', None, None, None, False))
+    # nothing hidden over 5 hours: the two models drift apart at float (10.5 m rms)
+    DURATION_S['none_night_5h'] = 18000.0
+    HIDDEN.append(('none_night_5h', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:

@@ -307,7 +307,7 @@ std::optional<double> noise_option(const Arguments& a) {
 }
 
 // The model's own accuracy for the diagnosis (DiagnosisOptions::model_accuracy_m).
-double model_accuracy_option(const Arguments& a, double fallback) {
+std::optional<double> model_accuracy_option(const Arguments& a, std::optional<double> fallback) {
   if (!a.options.count("--model-accuracy")) return fallback;
   const std::string& text = a.options.at("--model-accuracy");
   double v = 0.0;

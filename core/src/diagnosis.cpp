@@ -242,8 +242,10 @@ class Diagnoser {
         // The best fit flew once already; if not now, the first estimate stands.
       }
     }
-    out.model_accuracy_m = o_.model_accuracy_m;
-    out.tolerance_m = std::hypot(out.noise_m, o_.model_accuracy_m);
+    const double record_hours = (out.baseline.time_s.back() - out.baseline.time_s.front()) / 3600.0;
+    accuracy_m_ = o_.model_accuracy_m.value_or(std::max(5.0, 2.0 * record_hours));
+    out.model_accuracy_m = accuracy_m_;
+    out.tolerance_m = std::hypot(out.noise_m, accuracy_m_);
     const bool anything_to_explain =
         out.baseline.metrics.rmse_altitude_m > o_.unexplained_noise_factor * std::max(out.tolerance_m, 1e-9);
     const double explained_at = o_.explained_noise_factor * out.tolerance_m;
@@ -447,7 +449,7 @@ class Diagnoser {
 
   // What a residual is measured against: the noise, with the model's own accuracy.
   std::string tolerance_words() const {
-    return o_.model_accuracy_m > 0.0 ? "the noise and the model's accuracy" : "the noise";
+    return accuracy_m_ > 0.0 ? "the noise and the model's accuracy" : "the noise";
   }
 
   std::string reason_for(const EffectDiagnosis& e, const Diagnosis& d) const {
@@ -493,6 +495,7 @@ class Diagnoser {
   const MeasuredFlight& measured_;
   const DiagnosisOptions& o_;
   int simulations_ = 0;
+  double accuracy_m_ = 5.0;  // the model accuracy used (DiagnosisOptions::model_accuracy_m, or from the record)
   const Comparison* baseline_ = nullptr;  // the nominal model against the record
 };
 

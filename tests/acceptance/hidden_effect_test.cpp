@@ -311,7 +311,19 @@ TEST(HiddenEffect, NoEffectIsClaimedWhenNothingIsHidden) {
     print_ranking("null (oracle case a, 3 h, 5 m of noise every 10 s)", precise);
     EXPECT_FALSE(precise.explained_by.has_value());
     for (const EffectDiagnosis& e : precise.effects) EXPECT_FALSE(e.significant) << e.id;
-    EXPECT_NEAR(precise.tolerance_m, std::hypot(precise.noise_m, 5.0), 1e-9);
+    // The model's accuracy by default: 2 m per hour of the record, 5 m at least.
+    EXPECT_NEAR(precise.model_accuracy_m, 6.0, 0.01);
+    EXPECT_NEAR(precise.tolerance_m, std::hypot(precise.noise_m, precise.model_accuracy_m), 1e-9);
+  }
+  // Over 5 h the oracle's night flight and ours drift 10.5 m rms apart at
+  // float, and a leak of 0.008 %/h was claimed with 5 m for the model's
+  // accuracy (QA, 10 m of noise every 60 s); with 10 m for 5 h nothing is.
+  {
+    const Diagnosis five = diagnose(oracle_nominal("night.fly", 18000.0), oracle_flight("none_night_5h", sigma_m, 5));
+    print_ranking("null (oracle case a, 5 h, 10 m of noise every 36 s)", five);
+    EXPECT_FALSE(five.explained_by.has_value()) << *five.explained_by;
+    for (const EffectDiagnosis& e : five.effects) EXPECT_FALSE(e.significant) << e.id;
+    EXPECT_NEAR(five.model_accuracy_m, 2.0 * 5.0, 0.05);
   }
   // What Add applies is what the row reports (found by QA: a fit that did not
   // improve reported the nominal rmse with its starting point, 10.0 m, and

@@ -150,8 +150,13 @@ describe('ascent.d.ts: model against measurement', () => {
     }
     for (const c of d.correlations) expectShape(c, 'ResidualCorrelation');
     expect(d.effects[0].id).toBe('drag.froude');
-    expect(d.model_accuracy_m).toBe(5);
-    expect(d.tolerance_m).toBeCloseTo(Math.hypot(d.noise_m, 5), 9);
+    // By default 2 m per hour of the record (3 h here), 5 m at least; or as given.
+    const times = measured.time_s.filter((t) => t >= 0);
+    const hours = (times.at(-1) - times[0]) / 3600;
+    expect(d.model_accuracy_m).toBeCloseTo(Math.max(5, 2 * hours), 9);
+    expect(d.tolerance_m).toBeCloseTo(Math.hypot(d.noise_m, d.model_accuracy_m), 9);
+    const given = ascent.diagnose(scenario, measured, { effects: ['free_lift'], try_pairs: false, model_accuracy_m: 5 });
+    expect(given.result.model_accuracy_m).toBe(5);
     // An empty or unknown list of effects is refused, not read as the whole catalog.
     for (const effects of [[], ['no.such']])
       expect(ascent.diagnose(scenario, measured, { effects })).toMatchObject({ ok: false, error: { where: 'options.effects' } });

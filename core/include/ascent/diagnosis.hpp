@@ -23,11 +23,14 @@ struct DiagnosisOptions {
   double explained_noise_factor = 2.0;  // an effect explains the residual when rmse_after <= this * tolerance
   double min_reduction = 0.05;          // a significant effect lowers the rmse by more than this fraction
   // The model's own accuracy: what it leaves of a flight it describes
-  // exactly, added to the noise in quadrature to give the tolerance. It
-  // reproduces the seed's FROUDE to about 5 m rms (oracle case a, 3 h), and
-  // below that a few percent of solar heating "explained" a night flight
-  // with nothing hidden (QA: 7.5 m against 5 m of noise every 10 s).
-  double model_accuracy_m = 5.0;
+  // exactly, added to the noise in quadrature to give the tolerance. Unset,
+  // 2 m per hour of the record, 5 m at least: the model reproduces the
+  // seed's FROUDE to 5.6 m rms over oracle case a's 3 h and 10.5 m over 5 h
+  // (10.1 m by day), as the float's oscillation drifts in phase. Below that
+  // a few percent of solar heating "explained" a night flight with nothing
+  // hidden (QA: 7.5 m against 5 m of noise every 10 s), and over 5 h a leak
+  // of 0.008 %/h another (QA: 14.6 m against 10 m of noise).
+  std::optional<double> model_accuracy_m;
   double ambiguity_bic = 10.0;          // others that explain it with a BIC within this of the best's are as good
   bool try_pairs = true;
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
@@ -74,7 +77,7 @@ struct ResidualCorrelation {
 struct Diagnosis {
   Comparison baseline;
   double noise_m = 0.0;
-  double model_accuracy_m = 5.0;         // DiagnosisOptions::model_accuracy_m
+  double model_accuracy_m = 5.0;         // DiagnosisOptions::model_accuracy_m, as used
   double tolerance_m = 0.0;              // hypot(noise_m, model_accuracy_m): what the model may leave
   std::vector<EffectDiagnosis> effects;  // ranked, best (lowest bic_delta) first
   std::vector<ResidualCorrelation> correlations;
