@@ -88,6 +88,10 @@ with tempfile.TemporaryDirectory() as tmp:
         # effect's 3E6, so that it is drag.reynolds with drag.scale (0.887);
         # FROUDE's 0.5 s steps stop here too, so its 2 s settings
         ('drag_reynolds', 'night.fly', [(0.8 * 1e7 ** -0.1, 0.1, 0.0, 0.0)], None, None, True),
+        # two drag laws at once, each referred to another value than the
+        # catalog's: CD = 0.8*(Fr/0.2)**0.3*(VB/0.5)**-0.3, drag.froude 0.3 and
+        # drag.fractional_volume -0.3 with drag.scale 0.869
+        ('drag_froude_fv', 'night.fly', [(0.8 * 0.2 ** -0.3 * 0.5 ** 0.3, 0.0, 0.3, -0.3)], None, None, False),
         # convection.gas_film: GN1 = 0.5
         ('convection_gas_film', 'night.fly', None, cmv({11: 0.5}), None, False),
         # film_ir: CQ3 = CQ5 = 1.5

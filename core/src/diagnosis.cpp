@@ -331,6 +331,39 @@ class Diagnoser {
         });
         if (beats_singles) out.effects.push_back(std::move(p));
       }
+      // Two effects that share a partner they both lack (two drag laws,
+      // neither with drag.scale) with it as a third: QA's oracle CD = 0.8
+      // (Fr/0.2)^0.3 (VB/0.5)^-0.3 is drag.froude 0.3 and
+      // drag.fractional_volume -0.3 with drag.scale 0.869 (9.5 m), and was
+      // blamed on the fractional volume and film IR (15.3 m). The triple must
+      // beat its pair, and each pair of its members listed, by a BIC of 10.
+      const std::size_t listed = out.effects.size();
+      for (std::size_t i = 0; i < listed; ++i) {
+        if (out.effects[i].members.size() != 2) continue;
+        const Effect& ea = find_effect(out.effects[i].members[0], "");
+        const Effect& eb = find_effect(out.effects[i].members[1], "");
+        for (const std::string& partner : ea.partners()) {
+          const std::vector<std::string> theirs = eb.partners();
+          if (std::find(theirs.begin(), theirs.end(), partner) == theirs.end() || partner == ea.id() || partner == eb.id())
+            continue;
+          const Effect& ep = find_effect(partner, "");
+          const Candidate c = candidate_of({&ea, &eb, &ep}, nominal_);
+          std::vector<double> start;
+          for (const auto& p : out.effects[i].params) start.push_back(p.value);
+          for (const EffectParameter& p : ep.parameters(nominal_)) start.push_back(p.nominal);
+          EffectDiagnosis d = fit(c, start, rss_before, n);
+          const std::vector<std::string> members = d.members;
+          const bool earns = std::all_of(out.effects.begin(), out.effects.begin() + static_cast<long>(listed),
+                                         [&](const EffectDiagnosis& e) {
+                                           const bool within = std::all_of(e.members.begin(), e.members.end(), [&](const std::string& m) {
+                                             return std::find(members.begin(), members.end(), m) != members.end();
+                                           });
+                                           return !within || d.bic_delta < e.bic_delta - o_.significance_bic;
+                                         });
+          if (earns && std::all_of(d.applied.begin(), d.applied.end(), [&](const AppliedEffect& a) { return changes_model(a, nominal_); }))
+            out.effects.push_back(std::move(d));
+        }
+      }
       rank(out.effects);
     }
     for (EffectDiagnosis& d : out.effects) {
@@ -349,11 +382,16 @@ class Diagnoser {
     // name the others that do as well.
     if (best)
       for (const EffectDiagnosis& d : out.effects) {
-        const bool shares_effect =
-            std::any_of(d.members.begin(), d.members.end(), [&](const std::string& m) {
-              return std::find(best->members.begin(), best->members.end(), m) != best->members.end();
-            });
-        if (&d != best && !shares_effect && d.significant && d.explains_residual &&
+        // Not the best with more (a pair that contains it) or less; another
+        // combination that shares members with it is an alternative (QA: a
+        // VB law with a Reynolds or a Froude law and drag.scale, 4 apart).
+        const auto within = [](const EffectDiagnosis& small, const EffectDiagnosis& large) {
+          return std::all_of(small.members.begin(), small.members.end(), [&](const std::string& m) {
+            return std::find(large.members.begin(), large.members.end(), m) != large.members.end();
+          });
+        };
+        const bool nested = within(*best, d) || within(d, *best);
+        if (&d != best && !nested && d.significant && d.explains_residual &&
             d.bic_delta - best->bic_delta < o_.ambiguity_bic)
           out.also_explained_by.push_back(d.id);
       }

@@ -224,6 +224,32 @@ TEST(HiddenEffect, FitsWhoseMisfitHasValleysStartFromAGrid) {
   }
 }
 
+// Two drag laws at once, made by the oracle: CD = 0.8 (Fr/0.2)^0.3
+// (VB/0.5)^-0.3, which the catalog writes as drag.froude 0.3 and
+// drag.fractional_volume -0.3 with drag.scale 0.869. QA: without drag.scale
+// as a third member it was blamed on the fractional volume and film IR.
+TEST(HiddenEffect, TwoDragLawsReferredElsewhereAreFoundWithTheirCoefficient) {
+  const Diagnosis d = diagnose(oracle_nominal("night.fly"), oracle_flight("drag_froude_fv", sigma_m, 1985));
+  print_ranking("oracle drag_froude_fv (Fr/0.2)^0.3 (VB/0.5)^-0.3", d);
+  const auto truth = std::find_if(d.effects.begin(), d.effects.end(), [](const EffectDiagnosis& e) {
+    std::vector<std::string> m = e.members;
+    std::sort(m.begin(), m.end());
+    return m == std::vector<std::string>{"drag.fractional_volume", "drag.froude", "drag.scale"};
+  });
+  ASSERT_NE(truth, d.effects.end());
+  EXPECT_LE(truth - d.effects.begin(), 1);
+  EXPECT_TRUE(truth->significant);
+  EXPECT_LE(truth->rmse_after_m, 2.0 * sigma_m);
+  ASSERT_TRUE(d.explained_by.has_value());
+  const bool named = *d.explained_by == truth->id ||
+                     std::count(d.also_explained_by.begin(), d.also_explained_by.end(), truth->id) == 1;
+  EXPECT_TRUE(named) << *d.explained_by;
+  for (const FittedParameter& p : truth->params) {
+    if (p.name == "froude_exponent") EXPECT_NEAR(p.value, 0.3, 0.03);
+    if (p.name == "fractional_volume_exponent") EXPECT_NEAR(p.value, -0.3, 0.03);
+  }
+}
+
 // venting_energy spans the seed's two readings of Eq. (6a)'s flow work: at
 // its nominal value it is the scenario's own reading, and at +1 from the
 // seed's it is model.readings.venting_energy = open_system, exactly; and
