@@ -8,7 +8,7 @@
 // applied. While the form holds a value the page refuses (not a number),
 // the results are marked stale and the status names the field.
 import { CancelledError, EngineClient } from '../engine/client';
-import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
+import type { CatalogEffect, Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
@@ -16,7 +16,7 @@ import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { button, byTestId, h, message } from './dom';
 import { ScenarioForm, type FieldError, type PageError } from './form';
-import { clone, setPath } from './paths';
+import { clone, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
@@ -95,7 +95,29 @@ export class App {
       }),
       problem: (text) => this.report([text], true),
     });
+    this.form.setCatalogSource((scenario) => this.catalogFor(scenario));
     this.wire();
+  }
+
+  // The effect catalog for a scenario: venting_energy's and
+  // reflected_solar_at_night's nominal values are its model.readings (the
+  // catalog fetched at load is the default scenario's, and adding one of
+  // them at those values once changed a flight read with the seed's
+  // readings). A scenario the core refuses still gives its readings' catalog,
+  // on the default scenario; null if even that is refused (or cancelled).
+  private async catalogFor(scenario: ScenarioDocument): Promise<CatalogEffect[] | null> {
+    try {
+      const own = await this.engine.call('effectCatalog', scenario);
+      if (own.ok) return own.effects;
+      const readings = getPath(scenario, 'model.readings');
+      if (readings === undefined) return null;
+      const base = await this.engine.call('defaultScenario');
+      setPath(base as Record<string, unknown>, 'model.readings', clone(readings));
+      const onDefault = await this.engine.call('effectCatalog', base);
+      return onDefault.ok ? onDefault.effects : null;
+    } catch {
+      return null;
+    }
   }
 
   async start(): Promise<void> {

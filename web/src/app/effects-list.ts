@@ -23,6 +23,9 @@ export class EffectsList {
   private readonly menu: HTMLSelectElement;
   private catalog: CatalogEffect[] = [];
   private effects: AppliedEffect[] = [];
+  private scenario: ScenarioDocument | null = null;
+  // The catalog for a scenario (its nominal values are that scenario's), or null when it cannot be had.
+  catalogFor: ((scenario: ScenarioDocument) => Promise<CatalogEffect[] | null>) | null = null;
   private rendered = '';
   // The effect a Remove button took out, until the list is drawn without it.
   private removed: number | null = null;
@@ -34,8 +37,15 @@ export class EffectsList {
     this.list = h('ul', { class: 'effects-list', 'data-testid': 'model-effects' });
     const id = uniqueId('catalog');
     this.menu = h('select', { id, name: 'effect_catalog', 'data-testid': 'effect-catalog' });
-    const add = button('Add effect', () => {
-      const entry = this.catalog.find((e) => e.id === this.menu.value);
+    // The nominal values come from the catalog for the scenario shown: two
+    // effects' nominals are the scenario's own readings (venting_energy,
+    // reflected_solar_at_night), so the default scenario's would change the flight.
+    const add = button('Add effect', async () => {
+      const id = this.menu.value;
+      const scenario = this.scenario;
+      const catalog = (scenario && this.catalogFor ? await this.catalogFor(scenario) : null) ?? this.catalog;
+      if (scenario !== this.scenario) return; // the scenario changed meanwhile: nothing is added to another one
+      const entry = catalog.find((e) => e.id === id);
       if (entry) this.edit('model.effects', [...this.effects, nominalEffect(entry)]);
     });
     this.element = h(
@@ -55,6 +65,7 @@ export class EffectsList {
   }
 
   show(scenario: ScenarioDocument): void {
+    this.scenario = scenario;
     this.effects = effectsOf(scenario);
     const key = JSON.stringify(this.effects);
     if (key === this.rendered) return;

@@ -96,6 +96,11 @@ export class ScenarioForm {
     this.effects.setCatalog(catalog);
   }
 
+  // Where Add effect gets the catalog for the scenario shown (its nominal values).
+  setCatalogSource(source: (scenario: ScenarioDocument) => Promise<CatalogEffect[] | null>): void {
+    this.effects.catalogFor = source;
+  }
+
   show(scenario: ScenarioDocument, units: UnitSystem): void {
     const previous = this.scenario;
     const shownUnits = this.units;

@@ -1,0 +1,40 @@
+// Adding an effect from the catalog menu changes nothing until a parameter is
+// edited, also for the two effects whose nominal values are the scenario's
+// readings: on a scenario with model.readings "seed", venting_energy's
+// flow_work_factor is -1 and reflected_solar_at_night's factor 1 (the catalog
+// fetched at load is the default scenario's, and adding them at its values,
+// +1 and 0, once changed the flight at once).
+import { loadAscent } from '../../web/load-ascent.js';
+import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
+
+export const name = 'effect-nominal';
+
+export async function run({ browser, baseUrl, screenshotDir, assert }) {
+  const { context, page, problems } = await openPage(browser, baseUrl);
+  try {
+    await waitReady(page);
+    const scenario = (await loadAscent()).defaultScenario();
+    scenario.title = 'Seed readings';
+    scenario.model.readings = { ...scenario.model.readings, venting_energy: 'seed', reflected_solar_at_night: 'seed' };
+    let count = await runCount(page);
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'seed.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scenario)) });
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    const summary = page.getByTestId('summary');
+    const before = (await summary.textContent()) ?? '';
+    const expected = { venting_energy: ['flow_work_factor', '-1'], reflected_solar_at_night: ['night_reflected_factor', '1'] };
+    for (const [id, [param, nominal]] of Object.entries(expected)) {
+      await page.getByTestId('effect-catalog').selectOption(id);
+      count = await runCount(page);
+      await page.getByRole('button', { name: 'Add effect' }).click();
+      assert.match(await waitRunAfter(page, count), /^ready/);
+      const input = page.locator(`[data-effect-id="${id}"] input[name="model.effects[${id === 'venting_energy' ? 0 : 1}].params.${param}"]`);
+      assert.equal((await summary.textContent()) ?? '', before, `adding ${id} changed nothing`);
+      assert.equal(await input.inputValue(), nominal, `${id} ${param} at the scenario's reading`);
+    }
+    await page.getByTestId('model-effects').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${screenshotDir}effect-nominal.png` });
+    assertNoProblems(assert, problems);
+  } finally {
+    await context.close();
+  }
+}
