@@ -9,7 +9,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { exceedanceText, segmentTable, sentences } from '../../web/src/app/analysis';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
-import { groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
+import { defaultStopTime_s, groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
 import { describeSummary } from '../../web/src/app/status';
@@ -106,6 +106,16 @@ describe('the end of the run', () => {
     expect(allFields.find((f) => f.path === 'integration.stop_altitude_m')).toMatchObject({ kind: 'number', quantity: 'altitude', optional: true });
     expect(stopTimeNote(scenario)).toEqual({ text: '= 8 h', warning: false });
     expect(stopTimeNote({ ...scenario, integration: { stop_time_s: 5 * 86400 } } as ScenarioDocument)?.text).toBe('= 120 h (5 days)');
+  });
+  it("says the core's default stop time for a scenario without one (QA: an empty field, the flight cut at 3 h)", () => {
+    const doc = structuredClone(scenario);
+    delete (doc.integration as Record<string, unknown>).stop_time_s;
+    const run = ascent.simulate(doc) as SimulationSuccess;
+    expect(run.ok).toBe(true);
+    expect(run.summary.termination).toBe('stop_time');
+    expect(run.summary.final_time_s).toBeCloseTo(defaultStopTime_s, 6);
+    expect(stopTimeNote(doc)).toEqual({ text: 'empty: the default, 10800 s = 3 h', warning: false });
+    expect(stopTimeNote({ ...doc, integration: { ...doc.integration, stop_time_s: null } } as ScenarioDocument)?.text).toBe('empty: the default, 10800 s = 3 h');
   });
   it('says how a run ended when it did not land or float to the stop time', () => {
     // The default flight lands before the 8 h stop: as before.

@@ -15,9 +15,18 @@ export interface FieldNote {
 
 export type NoteRule = (scenario: ScenarioDocument, units: UnitSystem) => FieldNote | null;
 
-// "= 8 h", "= 120 h (5 days)": the stop time in the hours the summary speaks in.
+// The core's stop time when the scenario gives none (IntegrationSpec in
+// core/include/ascent/scenario.hpp): 3 h.
+export const defaultStopTime_s = 10800;
+
+// "= 8 h", "= 120 h (5 days)": the stop time in the hours the summary speaks
+// in; for none (a file or a link without it) the core's default, which the
+// run uses (QA: an empty field with no word while the flight stopped at 3 h).
+// The form shows none of it beside a value refused (form.ts).
 export function stopTimeNote(scenario: ScenarioDocument): FieldNote | null {
   const s = getPath(scenario, 'integration.stop_time_s');
+  if (s === undefined || s === null)
+    return { text: `empty: the default, ${defaultStopTime_s} s = ${defaultStopTime_s / 3600} h`, warning: false };
   if (typeof s !== 'number' || !Number.isFinite(s)) return null;
   const hours = Number((s / 3600).toPrecision(4));
   const days = s >= 2 * 86400 ? ` (${Number((s / 86400).toPrecision(4))} days)` : '';

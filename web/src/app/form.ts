@@ -130,12 +130,7 @@ export class ScenarioForm {
       const field = this.inputs.get(path)?.field;
       if (field?.kind === 'number') slot.textContent = unitLabel(field, units);
     }
-    for (const [path, slot] of this.noteSlots) {
-      const note = fieldNotes[path]?.(scenario, units) ?? null;
-      slot.textContent = note?.text ?? '';
-      slot.classList.toggle('field-warning', note?.warning === true);
-      slot.classList.toggle('hint', note !== null && !note.warning);
-    }
+    this.showNotes();
     this.showSun(scenario);
     this.controls.show(scenario, units);
     this.drag.show(scenario);
@@ -260,8 +255,22 @@ export class ScenarioForm {
     this.renderSummary();
   }
 
+  // The notes under fields, from the scenario; none beside a value the page
+  // or the core refuses (QA: "= 720 h (30 days)" stayed beside a refusal of
+  // 2592001 s, "= 0 h" beside 0, the previous value's hours after "abc").
+  private showNotes(): void {
+    for (const [path, slot] of this.noteSlots) {
+      const refused = Boolean(this.errorSlots.get(path)?.textContent);
+      const note = this.scenario && !refused ? (fieldNotes[path]?.(this.scenario, this.units) ?? null) : null;
+      slot.textContent = note?.text ?? '';
+      slot.classList.toggle('field-warning', note?.warning === true);
+      slot.classList.toggle('hint', note !== null && !note.warning);
+    }
+  }
+
   // The summary: the page's own refusals first, then the core's messages.
   private renderSummary(): void {
+    this.showNotes();
     const page = this.pageErrors().map((e) => `${e.path}: ${e.message} (${e.label}; the last run used the previous value)`);
     const lines = [...page, ...this.coreLines.filter((line) => !page.some((p) => p.startsWith(line.split(':')[0] + ':')))];
     this.summary.textContent = lines.join('\n');
