@@ -138,6 +138,7 @@ export class App {
       if (restored.replacedWork)
         this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
       this.showUnits();
+      window.addEventListener('hashchange', () => this.openPastedLink());
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
       if (catalog.ok) this.form.setCatalog(catalog.effects);
@@ -285,6 +286,44 @@ export class App {
     this.onUndo = null;
     this.uploadLog.replaceChildren(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
     this.uploadLog.classList.toggle('error', isError);
+  }
+
+  // A link pasted into this tab while it shows the page: opened as at load,
+  // over the work on screen (the link's scenario shown, the log says it
+  // replaced the earlier work, Undo brings that back). A link that cannot be
+  // read leaves the work as it was, and the address shows that work again.
+  private openPastedLink(): void {
+    const current: PageState = { scenario: this.scenario, units: this.units };
+    if (this.measured) current.measured = this.measured;
+    const restored = this.persistence.openedLink(current);
+    if (!restored) return;
+    const state = restored.state;
+    if (restored.error || !state) {
+      this.report([`the shared link was not read: ${restored.error ?? 'it holds no scenario'}; the work shown is kept`], true);
+      this.persist();
+      return;
+    }
+    const lines: (string | HTMLElement)[] = [];
+    if (restored.measuredFromStorage && state.measured)
+      lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
+    if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
+    if (restored.measuredLeftOut) lines.push(h('li', { 'data-testid': 'measured-left-out' }, leftOutText(restored.measuredLeftOut)));
+    this.form.clearRefusals();
+    this.newRevision();
+    const previous = this.measured;
+    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork));
+    else this.viewingLink = true;
+    const split = splitMeasured(state.scenario);
+    this.scenario = split.scenario;
+    this.measured = state.measured ?? split.measured ?? null;
+    this.units = state.units ?? this.units;
+    this.before = null;
+    this.reportItems(lines, Boolean(restored.measuredMissing));
+    if (restored.replacedWork)
+      this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
+    else if (this.measured === null) this.measurementChanged(previous, false);
+    this.showUnits();
+    void this.rerun();
   }
 
   // A link opened over other work saved in this browser: that work becomes

@@ -163,6 +163,7 @@ export class Persistence {
   restore(): Restored & { state: PageState | null; replacedWork?: PageState } {
     const store = storage();
     const saved = store ? loadSaved(store) : null;
+    this.written = window.location.hash;
     const restored = chooseRestored(window.location.hash, saved?.state ?? null, read(store, TRIMMED_HASH_KEY), {
       tab: readTab(storage('sessionStorage')),
       savedRef: saved?.measuredRef,
@@ -172,10 +173,31 @@ export class Persistence {
     return restored as Restored & { state: PageState | null; replacedWork?: PageState };
   }
 
+  // A link pasted into this tab's address bar while it shows the page (a
+  // hashchange the page did not make: it writes its own hash with
+  // replaceState, which fires none, and records it): restored as at load,
+  // with the work on screen as the work it replaces. Null when the hash is
+  // this tab's own or no link at all (QA: a pasted link was ignored).
+  openedLink(current: PageState): (Restored & { state: PageState | null; replacedWork?: PageState }) | null {
+    const hash = window.location.hash;
+    if (hash === this.written || decodeShare(hash) === null) return null;
+    const store = storage();
+    const restored = chooseRestored(hash, current, null, {
+      tab: null,
+      load: (id) => (store ? loadMeasured(store, id) : null),
+      idForHash: (h) => (store ? idForHash(store, h) : null),
+    });
+    return restored as Restored & { state: PageState | null; replacedWork?: PageState };
+  }
+
+  // The hash this page last wrote.
+  private written: string | null = null;
+
   // Keeps the hash, this tab's record and (when `local`: the state is the
   // user's work, not a link merely looked at) the stored state in step with the page.
   save(state: PageState, local = true): SaveReport {
     const { hash, measuredIncluded } = encodeShare(state);
+    this.written = hash;
     if (window.location.hash !== hash) history.replaceState(null, '', hash);
     const store = storage();
     let kept: MeasuredRef | undefined;
