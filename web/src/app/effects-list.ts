@@ -58,10 +58,17 @@ export class EffectsList {
     );
   }
 
+  // The menu, and the titles of the effects shown, in place: drawing the
+  // list again here threw away the core's message under a cell (the catalog
+  // arrives after the first run; QA: a link's refused flow_work_factor = 5
+  // was said in the status only, its cell not aria-invalid).
   setCatalog(catalog: CatalogEffect[]): void {
     this.catalog = catalog;
     this.menu.replaceChildren(...catalog.map((e) => h('option', { value: e.id, title: e.physics }, `${e.title} (${e.id})`)));
-    this.render();
+    for (const title of this.list.querySelectorAll<HTMLElement>('[data-effect-title]')) {
+      const entry = catalog.find((e) => e.id === title.dataset.effectTitle);
+      if (entry) title.textContent = entry.title;
+    }
   }
 
   show(scenario: ScenarioDocument): void {
@@ -101,7 +108,7 @@ export class EffectsList {
         return h(
           'li',
           { 'data-effect-id': id },
-          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, id), remove(i, id)),
+          h('div', { class: 'effect-head' }, h('span', { 'data-effect-title': id }, title), h('code', {}, id), remove(i, id)),
           h('table', { class: 'rows' }, h('tbody', {}, ...params)),
         );
       }),
