@@ -9,7 +9,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { exceedanceText, segmentTable, sentences } from '../../web/src/app/analysis';
 import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, temperatureChart } from '../../web/src/app/charts';
-import { defaultStopTime_s, groundPressureNote, stopTimeNote } from '../../web/src/app/field-notes';
+import { defaultStopTime_s, groundPressureNote, percentBeyond, stopTimeNote } from '../../web/src/app/field-notes';
+import { messageInDisplayUnits } from '../../web/src/lib/units';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
 import { describeSummary } from '../../web/src/app/status';
@@ -186,6 +187,12 @@ describe('a launch-site pressure far from the standard atmosphere at the launch 
       'the 1962 US Standard Atmosphere gives 871 hPa at 1260 m; 300 hPa is 66 % less, and the page warns beyond 10 %: check that this is the pressure at the launch site',
     );
     expect(groundPressureNote(at(101325), 'imperial')?.text).toMatch(/^1013\.25 mb is a sea-level pressure; the 1962 US Standard Atmosphere gives 871 mb at 4134 ft \(this is 16 % more/);
+    // Just past the threshold: not rounded to it (QA: "10 %" beside "the page warns beyond 10 %").
+    const standard = usStandard1962Pressure_Pa(geopotentialFromGeometric_m(1260));
+    expect(groundPressureNote(at(standard * 1.104), 'si')?.text).toMatch(/ is 10\.4 % more, and the page warns beyond 10 %/);
+    expect(groundPressureNote(at(standard * 0.8996), 'si')?.text).toMatch(/ is 10\.04 % less, and the page warns beyond 10 %/);
+    expect(groundPressureNote(at(standard * 1.16), 'si')?.text).toMatch(/ is 16 % more/);
+    expect(percentBeyond(10.6, 10)).toBe('11');
     // At sea level, a sea-level pressure is right.
     expect(groundPressureNote(at(101325, 0), 'si')).toBeNull();
     expect(groundPressureNote(at(110000, 0), 'si')).toBeNull();
@@ -286,5 +293,16 @@ describe('the comparison and the inversion in words', () => {
     expect(exceedanceText(c, 'imperial')).toContain(`(max ${(e.max_abs_error_m / 0.3048).toFixed(0)} ft)`);
     expect(exceedanceText(c, 'imperial')).not.toMatch(/\d m\)/);
     expect(exceedanceText({ ...c, exceedances: [] }, 'imperial')).toBe('The model stays within 3× the noise everywhere.');
+  });
+});
+
+describe('controls not carried out, in imperial units', () => {
+  it('gives the altitudes in whole feet, as the summary does (QA: "highest 65616.8 ft", "-3.28084 ft")', () => {
+    expect(messageInDisplayUnits('the balloon never rose through 40000 m (highest 20000 m)', 'altitude', 'imperial', 0)).toBe('the balloon never rose through 131234 ft (highest 65617 ft)');
+    expect(messageInDisplayUnits('below -1 m', 'altitude', 'imperial', 0)).toBe('below -3 ft');
+    expect(messageInDisplayUnits('at 0.1 m', 'altitude', 'imperial', 0)).toBe('at 0 ft');
+    expect(messageInDisplayUnits('highest 20000 m', 'altitude', 'si', 0)).toBe('highest 20000 m');
+    // Without decimals asked for, six digits as before.
+    expect(messageInDisplayUnits('highest 20000 m', 'altitude', 'imperial')).toBe('highest 65616.8 ft');
   });
 });

@@ -111,7 +111,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       /^Control 1 \(controls\[0\]\) was not carried out: the balloon never rose through 40000 m \(highest 32\d{3} m\)$/,
     );
     await page.getByTestId('unit-toggle').click();
-    assert.match((await notDone.textContent()) ?? '', /never rose through 131234 ft \(highest 10\d{4}(\.\d+)? ft\)$/);
+    assert.match((await notDone.textContent()) ?? '', /never rose through 131234 ft \(highest 10\d{4} ft\)$/, 'whole feet, as the summary has them');
     await page.getByTestId('unit-toggle').click();
     console.log(`  ${await summary.textContent()}`);
     assertNoProblems(assert, problems);

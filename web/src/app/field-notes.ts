@@ -39,6 +39,17 @@ export function stopTimeNote(scenario: ScenarioDocument): FieldNote | null {
 // pressure aloft, by more.
 export const groundPressureTolerance = 0.1;
 
+// A percentage past a threshold, whole unless rounding would make it the
+// threshold itself (QA: "10 %" beside "the page warns beyond 10 %" for
+// 10.4 %): then with the decimals that tell it from it.
+export function percentBeyond(percent: number, threshold: number): string {
+  for (let decimals = 0; decimals < 4; decimals += 1) {
+    const text = percent.toFixed(decimals);
+    if (Number(text) !== threshold) return text;
+  }
+  return percent.toFixed(4);
+}
+
 // A ground pressure the core takes but that cannot be the launch site's
 // (QA: 1013.25 hPa at a 1260 m site, or 300 hPa, passed without a word):
 // a warning naming the rule; nothing is refused.
@@ -53,7 +64,7 @@ export function groundPressureNote(scenario: ScenarioDocument, units: UnitSystem
   const alt = unit('altitude', units);
   const given = `${formatInput(hPa.toDisplay(p))} ${hPa.symbol}`;
   const there = `${hPa.toDisplay(standard).toFixed(0)} ${hPa.symbol} at ${alt.toDisplay(z).toFixed(0)} ${alt.symbol}`;
-  const percent = `${Math.round(Math.abs(off) * 100)} % ${off > 0 ? 'more' : 'less'}, and the page warns beyond ${groundPressureTolerance * 100} %`;
+  const percent = `${percentBeyond(Math.abs(off) * 100, groundPressureTolerance * 100)} % ${off > 0 ? 'more' : 'less'}, and the page warns beyond ${groundPressureTolerance * 100} %`;
   const seaLevel = Math.abs(p / usStandard1962Pressure_Pa(0) - 1) <= 0.05;
   const text = seaLevel
     ? `${given} is a sea-level pressure; the 1962 US Standard Atmosphere gives ${there} (this is ${percent}): check that this is the pressure at the launch site, not reduced to sea level (QNH)`

@@ -128,10 +128,13 @@ const CORE_SYMBOL: Partial<Record<Quantity, string>> = {
 /** A core message about a field of quantity q ("must be between 0.01 kg and
  *  50000 kg (got -2.26796 kg)") with its amounts in the units the field shows
  *  ("… 0.0220462 lb and 110231 lb (got -5 lb)"). Other text is left alone. */
-export function messageInDisplayUnits(message: string, q: Quantity, system: UnitSystem): string {
+// `decimals`: the converted amounts to that many decimals (altitudes as the
+// summary writes them, "65617 ft"), else to six significant digits.
+export function messageInDisplayUnits(message: string, q: Quantity, system: UnitSystem, decimals?: number): string {
   const core = CORE_SYMBOL[q];
   const u = unit(q, system);
   if (!core || u.symbol === core) return message;
   const amount = new RegExp(`([-+]?(?:\\d+\\.?\\d*|\\.\\d+)(?:e[-+]?\\d+)?) ${core.replace('/', '\\/')}(?![\\w/])`, 'g');
-  return message.replace(amount, (_, value: string) => `${Number(u.toDisplay(Number(value)).toPrecision(6))} ${u.symbol}`);
+  const shown = (v: number) => (decimals === undefined ? String(Number(v.toPrecision(6))) : v.toFixed(decimals).replace(/^-(0\.?0*)$/, '$1'));
+  return message.replace(amount, (_, value: string) => `${shown(u.toDisplay(Number(value)))} ${u.symbol}`);
 }
