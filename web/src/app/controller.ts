@@ -8,7 +8,7 @@
 // applied. While the form holds a value the page refuses (not a number),
 // the results are marked stale and the status names the field.
 import { CancelledError, EngineClient } from '../engine/client';
-import type { Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
+import type { CatalogEffect, Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
@@ -16,7 +16,7 @@ import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { button, byTestId, h, message } from './dom';
 import { ScenarioForm, type FieldError, type PageError } from './form';
-import { clone, setPath } from './paths';
+import { clone, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
@@ -95,7 +95,29 @@ export class App {
       }),
       problem: (text) => this.report([text], true),
     });
+    this.form.setCatalogSource((scenario) => this.catalogFor(scenario));
     this.wire();
+  }
+
+  // The effect catalog for a scenario: venting_energy's and
+  // reflected_solar_at_night's nominal values are its model.readings (the
+  // catalog fetched at load is the default scenario's, and adding one of
+  // them at those values once changed a flight read with the seed's
+  // readings). A scenario the core refuses still gives its readings' catalog,
+  // on the default scenario; null if even that is refused (or cancelled).
+  private async catalogFor(scenario: ScenarioDocument): Promise<CatalogEffect[] | null> {
+    try {
+      const own = await this.engine.call('effectCatalog', scenario);
+      if (own.ok) return own.effects;
+      const readings = getPath(scenario, 'model.readings');
+      if (readings === undefined) return null;
+      const base = await this.engine.call('defaultScenario');
+      setPath(base as Record<string, unknown>, 'model.readings', clone(readings));
+      const onDefault = await this.engine.call('effectCatalog', base);
+      return onDefault.ok ? onDefault.effects : null;
+    } catch {
+      return null;
+    }
   }
 
   async start(): Promise<void> {
@@ -116,6 +138,7 @@ export class App {
       if (restored.replacedWork)
         this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
       this.showUnits();
+      window.addEventListener('hashchange', () => this.openPastedLink());
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
       if (catalog.ok) this.form.setCatalog(catalog.effects);
@@ -263,6 +286,44 @@ export class App {
     this.onUndo = null;
     this.uploadLog.replaceChildren(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
     this.uploadLog.classList.toggle('error', isError);
+  }
+
+  // A link pasted into this tab while it shows the page: opened as at load,
+  // over the work on screen (the link's scenario shown, the log says it
+  // replaced the earlier work, Undo brings that back). A link that cannot be
+  // read leaves the work as it was, and the address shows that work again.
+  private openPastedLink(): void {
+    const current: PageState = { scenario: this.scenario, units: this.units };
+    if (this.measured) current.measured = this.measured;
+    const restored = this.persistence.openedLink(current);
+    if (!restored) return;
+    const state = restored.state;
+    if (restored.error || !state) {
+      this.report([`the shared link was not read: ${restored.error ?? 'it holds no scenario'}; the work shown is kept`], true);
+      this.persist();
+      return;
+    }
+    const lines: (string | HTMLElement)[] = [];
+    if (restored.measuredFromStorage && state.measured)
+      lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
+    if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
+    if (restored.measuredLeftOut) lines.push(h('li', { 'data-testid': 'measured-left-out' }, leftOutText(restored.measuredLeftOut)));
+    this.form.clearRefusals();
+    this.newRevision();
+    const previous = this.measured;
+    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork));
+    else this.viewingLink = true;
+    const split = splitMeasured(state.scenario);
+    this.scenario = split.scenario;
+    this.measured = state.measured ?? split.measured ?? null;
+    this.units = state.units ?? this.units;
+    this.before = null;
+    this.reportItems(lines, Boolean(restored.measuredMissing));
+    if (restored.replacedWork)
+      this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
+    else if (this.measured === null) this.measurementChanged(previous, false);
+    this.showUnits();
+    void this.rerun();
   }
 
   // A link opened over other work saved in this browser: that work becomes
@@ -449,7 +510,7 @@ export class App {
     this.notDone.replaceChildren(
       ...notDone.map((c) =>
         h('li', { 'data-control-index': String(c.index) },
-          `Control ${c.index + 1} (controls[${c.index}]) was not carried out: ${messageInDisplayUnits(c.reason, 'altitude', this.units)}`),
+          `Control ${c.index + 1} (controls[${c.index}]) was not carried out: ${messageInDisplayUnits(c.reason, 'altitude', this.units, 0)}`),
       ),
     );
     this.notDone.hidden = notDone.length === 0;

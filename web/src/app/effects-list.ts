@@ -23,6 +23,9 @@ export class EffectsList {
   private readonly menu: HTMLSelectElement;
   private catalog: CatalogEffect[] = [];
   private effects: AppliedEffect[] = [];
+  private scenario: ScenarioDocument | null = null;
+  // The catalog for a scenario (its nominal values are that scenario's), or null when it cannot be had.
+  catalogFor: ((scenario: ScenarioDocument) => Promise<CatalogEffect[] | null>) | null = null;
   private rendered = '';
   // The effect a Remove button took out, until the list is drawn without it.
   private removed: number | null = null;
@@ -34,8 +37,15 @@ export class EffectsList {
     this.list = h('ul', { class: 'effects-list', 'data-testid': 'model-effects' });
     const id = uniqueId('catalog');
     this.menu = h('select', { id, name: 'effect_catalog', 'data-testid': 'effect-catalog' });
-    const add = button('Add effect', () => {
-      const entry = this.catalog.find((e) => e.id === this.menu.value);
+    // The nominal values come from the catalog for the scenario shown: two
+    // effects' nominals are the scenario's own readings (venting_energy,
+    // reflected_solar_at_night), so the default scenario's would change the flight.
+    const add = button('Add effect', async () => {
+      const id = this.menu.value;
+      const scenario = this.scenario;
+      const catalog = (scenario && this.catalogFor ? await this.catalogFor(scenario) : null) ?? this.catalog;
+      if (scenario !== this.scenario) return; // the scenario changed meanwhile: nothing is added to another one
+      const entry = catalog.find((e) => e.id === id);
       if (entry) this.edit('model.effects', [...this.effects, nominalEffect(entry)]);
     });
     this.element = h(
@@ -48,13 +58,21 @@ export class EffectsList {
     );
   }
 
+  // The menu, and the titles of the effects shown, in place: drawing the
+  // list again here threw away the core's message under a cell (the catalog
+  // arrives after the first run; QA: a link's refused flow_work_factor = 5
+  // was said in the status only, its cell not aria-invalid).
   setCatalog(catalog: CatalogEffect[]): void {
     this.catalog = catalog;
     this.menu.replaceChildren(...catalog.map((e) => h('option', { value: e.id, title: e.physics }, `${e.title} (${e.id})`)));
-    this.render();
+    for (const title of this.list.querySelectorAll<HTMLElement>('[data-effect-title]')) {
+      const entry = catalog.find((e) => e.id === title.dataset.effectTitle);
+      if (entry) title.textContent = entry.title;
+    }
   }
 
   show(scenario: ScenarioDocument): void {
+    this.scenario = scenario;
     this.effects = effectsOf(scenario);
     const key = JSON.stringify(this.effects);
     if (key === this.rendered) return;
@@ -90,7 +108,7 @@ export class EffectsList {
         return h(
           'li',
           { 'data-effect-id': id },
-          h('div', { class: 'effect-head' }, h('span', {}, title), h('code', {}, id), remove(i, id)),
+          h('div', { class: 'effect-head' }, h('span', { 'data-effect-title': id }, title), h('code', {}, id), remove(i, id)),
           h('table', { class: 'rows' }, h('tbody', {}, ...params)),
         );
       }),
