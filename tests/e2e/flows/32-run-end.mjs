@@ -4,7 +4,7 @@
 // a record longer than the flight has the comparison's model drawn on past
 // the flight's end, and a note says so; the core's refusals sit under the fields.
 import { loadAscent } from '../../web/load-ascent.js';
-import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, commitValue, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'run-end';
 
@@ -26,15 +26,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const summary = page.getByTestId('summary');
     const stopTime = page.locator('input[name="integration.stop_time_s"]');
     const stopAltitude = page.locator('input[name="integration.stop_altitude_m"]');
-    // From an error shown, the next counted run (waitRunAfter would take the
-    // error already there as the outcome: CI once read the refusal before).
-    const set = async (input, value) => {
-      const count = await runCount(page);
-      const fromError = /^error/.test(await statusText(page));
-      await input.fill(value);
-      await input.press('Enter');
-      return fromError ? waitCountedRun(page, count) : waitRunAfter(page, count);
-    };
+    const set = (input, value) => commitValue(page, input, value);
     assert.equal(await stopTime.inputValue(), '28800');
     assert.equal(await stopAltitude.inputValue(), '');
     assert.equal(await page.locator('[data-note-for="integration.stop_time_s"]').textContent(), '= 8 h');

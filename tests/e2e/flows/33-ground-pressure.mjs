@@ -1,7 +1,7 @@
 // A ground pressure the core takes but that cannot be the launch site's
 // (1013.25 hPa at a 1260 m site, 300 hPa) gets a warning next to the field
 // that names the rule; the run goes ahead (QA: accepted without a word).
-import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, commitValue, openPage, waitReady } from './_support.mjs';
 
 export const name = 'ground-pressure';
 
@@ -9,15 +9,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const { context, page, problems } = await openPage(browser, baseUrl);
   try {
     await waitReady(page);
-    // From an error shown, the next counted run (waitRunAfter would return the error already there).
-    const set = async (path, value) => {
-      const count = await runCount(page);
-      const fromError = /^error/.test(await statusText(page));
-      const input = page.locator(`input[name="${path}"]`);
-      await input.fill(value);
-      await input.press('Enter');
-      return fromError ? waitCountedRun(page, count) : waitRunAfter(page, count);
-    };
+    const set = (path, value) => commitValue(page, page.locator(`input[name="${path}"]`), value);
     const warning = page.locator('[data-note-for="launch.pressure_Pa"]');
     const shown = async () => ((await warning.isVisible()) ? ((await warning.textContent()) ?? '') : '');
     assert.equal(await shown(), '', 'no warning without a ground pressure');

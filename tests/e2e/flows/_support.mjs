@@ -57,6 +57,18 @@ export async function waitCountedRun(page, after) {
   return statusText(page);
 }
 
+// Types a value into an input, commits it with Enter and returns the status
+// of the run it starts. From an error shown, the next counted run:
+// waitRunAfter would take the error already there as the outcome (clean-clone
+// CI once read the refusal before a valid value's run).
+export async function commitValue(page, input, value) {
+  const count = await runCount(page);
+  const fromError = /^error/.test(await statusText(page));
+  await input.fill(value);
+  await input.press('Enter');
+  return fromError ? waitCountedRun(page, count) : waitRunAfter(page, count);
+}
+
 export async function rmse(page) {
   const text = (await page.getByTestId('metric-rmse-altitude').textContent()) ?? '';
   return Number(text);
