@@ -31,6 +31,8 @@ add_library(ascent_core
   src/effects/gas_ir.cpp
   src/effects/solar_absorption.cpp
   src/effects/film_ir.cpp
+  src/effects/film_ir_absorption.cpp
+  src/effects/film_ir_emission.cpp
   src/effects/convection_gas_film.cpp
   src/effects/convection_film_air.cpp
   src/effects/film_mass.cpp

@@ -96,6 +96,11 @@ with tempfile.TemporaryDirectory() as tmp:
         ('convection_gas_film', 'night.fly', None, cmv({11: 0.5}), None, False),
         # film_ir: CQ3 = CQ5 = 1.5
         ('film_ir', 'night.fly', None, cmv({2: 1.5, 4: 1.5}), None, False),
+        # film_ir_emission: CQ5 = 1.4 alone; film_ir_absorption: CQ3 = 0.7 alone
+        # (the seed sets AR = ER, L1564 and L2442, so the .GAF's AYR changes nothing
+        # and its EYR scales Q3 and Q5 together, as film_ir does)
+        ('film_ir_emission', 'night.fly', None, cmv({4: 1.4}), None, False),
+        ('film_ir_absorption', 'night.fly', None, cmv({2: 0.7}), None, False),
         # free_lift: FL = 0.27 instead of 0.30
         ('free_lift', 'night.fly', None, None, 0.27, False),
         # convection.film_air: GN2 = GN3 = 2 (with 0.5 s steps FROUDE halves below 0.5 s

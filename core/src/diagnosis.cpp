@@ -251,13 +251,18 @@ class Diagnoser {
     const double explained_at = o_.explained_noise_factor * out.tolerance_m;
     const bool single_explains = !out.effects.empty() && out.effects.front().rmse_after_m <= explained_at;
     if (o_.try_pairs && anything_to_explain && !single_explains && out.effects.size() >= 2) {
-      // Pairs: the best single effect with every other one (forward selection,
-      // which finds a second effect that on its own ranks low), and the pairs
-      // among the next best singles.
+      // Pairs: each of the best two single effects with every other one
+      // (forward selection, which finds a second effect that on its own ranks
+      // low), and the pairs among the next best singles. Two anchors, as a
+      // third effect can mimic one of the true pair alone: a drag.froude 0.3
+      // with a 2 %/h leak over 3 h, where the film's emission alone (113 m)
+      // ranked above the leak alone (178 m) and drag.froude alone was 29th.
       std::vector<std::pair<std::size_t, std::size_t>> combos;
-      for (std::size_t b = 1; b < out.effects.size(); ++b) combos.push_back({0, b});
+      const std::size_t anchors = std::min(o_.pair_anchors, out.effects.size());
+      for (std::size_t a = 0; a < anchors; ++a)
+        for (std::size_t b = a + 1; b < out.effects.size(); ++b) combos.push_back({a, b});
       const std::size_t m = std::min(o_.pair_candidates, out.effects.size());
-      for (std::size_t a = 1; a < m; ++a)
+      for (std::size_t a = anchors; a < m; ++a)
         for (std::size_t b = a + 1; b < m; ++b) combos.push_back({a, b});
       // And each effect with its partners (Effect::partners), the better
       // ranked first: QA's CD = 0.8 (Re/1E7)^0.1, made by the oracle, is

@@ -95,6 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"gas_ir", "gas_ir", {{"gas_ir_factor", 3.0}}},
                       SyntheticCase{"solar_absorption", "solar_absorption", {{"solar_factor", 1.6}}},
                       SyntheticCase{"film_ir", "film_ir", {{"film_ir_factor", 1.5}}},
+                      SyntheticCase{"film_ir_absorption", "film_ir_absorption", {{"film_ir_absorption_factor", 0.6}}},
+                      SyntheticCase{"film_ir_emission", "film_ir_emission", {{"film_ir_emission_factor", 1.4}}},
                       SyntheticCase{"convection_gas_film", "convection.gas_film", {{"gas_film_factor", 0.5}}},
                       SyntheticCase{"convection_film_air", "convection.film_air", {{"film_air_factor", 2.0}}},
                       SyntheticCase{"film_mass", "film_mass", {{"envelope_fraction", 0.6}}},
@@ -153,6 +155,12 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                          ::testing::Values(OracleHiddenCase{"drag_froude", "night.fly", "drag.froude"},
                                            OracleHiddenCase{"convection_gas_film", "night.fly", "convection.gas_film"},
                                            OracleHiddenCase{"film_ir", "night.fly", "film_ir"},
+                                           // The film's IR emission alone (CQ5 = 1.4), which nothing
+                                           // explained (31 m left of 467 m), and its absorption alone
+                                           // (CQ3 = 0.7), which a free-lift error "explained" (17 m
+                                           // left under 10 m of noise) before the two effects.
+                                           OracleHiddenCase{"film_ir_emission", "night.fly", "film_ir_emission"},
+                                           OracleHiddenCase{"film_ir_absorption", "night.fly", "film_ir_absorption"},
                                            OracleHiddenCase{"free_lift", "night.fly", "free_lift"},
                                            OracleHiddenCase{"convection_film_air", "night.fly", "convection.film_air"},
                                            // The seed's AGAS = 1 at night over 3 h: the misfit is not

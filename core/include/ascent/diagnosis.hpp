@@ -33,6 +33,7 @@ struct DiagnosisOptions {
   std::optional<double> model_accuracy_m;
   double ambiguity_bic = 10.0;          // others that explain it with a BIC within this of the best's are as good
   bool try_pairs = true;
+  std::size_t pair_anchors = 2;         // each of the best this many single effects with every other one
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
   int max_iterations = 15;

@@ -16,6 +16,8 @@ std::unique_ptr<Effect> make_added_mass_effect();
 std::unique_ptr<Effect> make_gas_ir_effect();
 std::unique_ptr<Effect> make_solar_absorption_effect();
 std::unique_ptr<Effect> make_film_ir_effect();
+std::unique_ptr<Effect> make_film_ir_absorption_effect();
+std::unique_ptr<Effect> make_film_ir_emission_effect();
 std::unique_ptr<Effect> make_gas_film_convection_effect();
 std::unique_ptr<Effect> make_film_air_convection_effect();
 std::unique_ptr<Effect> make_film_mass_effect();
@@ -36,6 +38,8 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_gas_ir_effect());
     c.push_back(make_solar_absorption_effect());
     c.push_back(make_film_ir_effect());
+    c.push_back(make_film_ir_absorption_effect());
+    c.push_back(make_film_ir_emission_effect());
     c.push_back(make_gas_film_convection_effect());
     c.push_back(make_film_air_convection_effect());
     c.push_back(make_film_mass_effect());
