@@ -37,6 +37,8 @@ add_library(ascent_core
   src/effects/convection_film_air.cpp
   src/effects/film_mass.cpp
   src/effects/free_lift.cpp
+  src/effects/payload_mass.cpp
+  src/effects/air_temperature.cpp
   src/effects/gas_leak.cpp
   src/effects/vertical_air_motion.cpp
   src/effects/venting_energy.cpp

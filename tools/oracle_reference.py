@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
+  lift, payload or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -125,10 +125,22 @@ with tempfile.TemporaryDirectory() as tmp:
     # nothing hidden over 5 hours: the two models drift apart at float (10.5 m rms)
     DURATION_S['none_night_5h'] = 18000.0
     HIDDEN.append(('none_night_5h', 'night.fly', None, None, None, False))
+    # Input errors through the deck itself: payload_mass, WP (value 9) 5 % over
+    # the 2000 lb entered (FROUDE fills for FL of the true gross load);
+    # air_temperature, every sounding level above the launch site 3 K warmer
+    DECK_EDITS = {
+        'payload_mass': lambda lines: lines.__setitem__(9, '%-18.10E WP' % (1.05 * float(lines[9].split()[0]))),
+        'air_temperature': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (float(lines[i].split()[0]),
+                                          float(lines[i].split()[1]) + 3.0)) for i in range(30, 59)],
+    }
+    HIDDEN.insert(7, ('payload_mass', 'night.fly', None, None, None, False))
+    HIDDEN.insert(8, ('air_temperature', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:
             lines[11] = '%-18.10E FL' % free_lift
+        if name in DECK_EDITS:
+            DECK_EDITS[name](lines)
         open(os.path.join(cases, 'h_' + name + '.fly'), 'w').write('\n'.join(lines) + '\n')
         rfv = 'cd_const.rfv'
         if terms:

@@ -97,6 +97,43 @@ Atmosphere Atmosphere::with_reference_pressure(double geopotential_altitude_m, d
   return Atmosphere(levels_, geopotential_altitude_m, pressure_Pa, rule_);
 }
 
+// Not in the seed: a sounding's temperature error (effect air_temperature).
+Atmosphere Atmosphere::with_temperature_offsets(double from_m, double troposphere_K, double stratosphere_K) const {
+  constexpr double surface_layer_m = 500.0;
+  constexpr double tropopause_layer_m = 1000.0;
+  const double top_of_surface_layer = std::min(from_m + surface_layer_m, std::max(tropopause_m_, from_m));
+  const auto offset = [&](double h) {
+    if (h <= from_m) return 0.0;
+    if (h < top_of_surface_layer) return troposphere_K * (h - from_m) / (top_of_surface_layer - from_m);
+    if (h <= tropopause_m_) return troposphere_K;
+    if (h < tropopause_m_ + tropopause_layer_m)
+      return troposphere_K + (stratosphere_K - troposphere_K) * (h - tropopause_m_) / tropopause_layer_m;
+    return stratosphere_K;
+  };
+  // The offset's corners join the sounding's levels, so that the profile is
+  // exactly the sounding's plus the offset.
+  std::vector<double> heights;
+  for (const SoundingLevel& l : levels_) heights.push_back(l.geopotential_altitude_m);
+  const double bottom = heights.front();
+  const double top = heights.back();
+  for (double h : {from_m, top_of_surface_layer, tropopause_m_, tropopause_m_ + tropopause_layer_m})
+    if (h > bottom && h < top) heights.push_back(h);
+  std::sort(heights.begin(), heights.end());
+  std::vector<SoundingLevel> levels;
+  for (double h : heights) {
+    if (!levels.empty() && h - levels.back().geopotential_altitude_m < 1.0) continue;
+    levels.push_back({h, temperature_at_geopotential(h) + offset(h)});
+  }
+  Atmosphere air(std::move(levels), from_m, pressure_at_geopotential(from_m), rule_);
+  // The offsets do not move the tropopause, nor the IR model's constants
+  // (the first level, where they start, is the sounding's).
+  air.tropopause_m_ = tropopause_m_;
+  air.ir_ground_K_ = ir_ground_K_;
+  air.ir_top_K_ = ir_top_K_;
+  air.ir_gradient_K_per_m_ = ir_gradient_K_per_m_;
+  return air;
+}
+
 int Atmosphere::layer_index(double h) const {
   // Layer i spans levels i..i+1; below the first level layer 0 is extended
   // down, above the last level the air is isothermal (index n-1).

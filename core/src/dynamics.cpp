@@ -104,7 +104,8 @@ Scenario validated(const Scenario& s) {
 }
 }  // namespace
 
-Atmosphere build_atmosphere(const Scenario& s) {
+namespace {
+Atmosphere sounding_atmosphere(const Scenario& s) {
   const AtmosphereSpec& a = s.atmosphere;
   const std::optional<double>& site_pressure = s.launch.pressure_Pa;
   const double site_geopotential = geopotential_from_geometric(s.launch.elevation_m);
@@ -123,6 +124,15 @@ Atmosphere build_atmosphere(const Scenario& s) {
   // sea level (178 kPa), under a launch that may itself be below sea level.
   require_range("atmosphere.first_level_pressure_Pa", *a.first_level_pressure_Pa, 100.0, 200000.0, "Pa");
   return Atmosphere(a.levels, a.levels.front().geopotential_altitude_m, *a.first_level_pressure_Pa, a.tropopause);
+}
+}  // namespace
+
+Atmosphere build_atmosphere(const Scenario& s) {
+  const AtmosphereSpec& a = s.atmosphere;
+  Atmosphere air = sounding_atmosphere(s);
+  if (a.troposphere_offset_K == 0.0 && a.stratosphere_offset_K == 0.0) return air;
+  return air.with_temperature_offsets(geopotential_from_geometric(s.launch.elevation_m), a.troposphere_offset_K,
+                                      a.stratosphere_offset_K);
 }
 
 FlightModel::FlightModel(const Scenario& scenario)

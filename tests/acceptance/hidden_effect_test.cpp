@@ -101,6 +101,9 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"convection_film_air", "convection.film_air", {{"film_air_factor", 2.0}}},
                       SyntheticCase{"film_mass", "film_mass", {{"envelope_fraction", 0.6}}},
                       SyntheticCase{"free_lift", "free_lift", {{"free_lift_change", -0.03}}},
+                      SyntheticCase{"payload_mass", "payload_mass", {{"payload_mass_change_kg", 60.0}}},
+                      SyntheticCase{"air_temperature", "air_temperature",
+                                    {{"troposphere_offset_K", -2.0}, {"stratosphere_offset_K", 3.0}}},
                       SyntheticCase{"gas_leak", "gas_leak", {{"leak_fraction_per_hour", 0.02}}},
                       SyntheticCase{"vertical_air_motion", "vertical_air_motion",
                                     {{"amplitude_mps", 0.8}, {"period_s", 900.0}, {"phase_rad", 0.5}}},
@@ -162,6 +165,12 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            OracleHiddenCase{"film_ir_emission", "night.fly", "film_ir_emission"},
                                            OracleHiddenCase{"film_ir_absorption", "night.fly", "film_ir_absorption"},
                                            OracleHiddenCase{"free_lift", "night.fly", "free_lift"},
+                                           // Input errors in the deck: the payload 5 % heavier than
+                                           // entered, which a Reynolds law "explained" (16 m left under
+                                           // 10 m of noise), and the sounding 3 K warmer above the
+                                           // launch, blamed on the Reynolds number too (12 m).
+                                           OracleHiddenCase{"payload_mass", "night.fly", "payload_mass"},
+                                           OracleHiddenCase{"air_temperature", "night.fly", "air_temperature"},
                                            OracleHiddenCase{"convection_film_air", "night.fly", "convection.film_air"},
                                            // The seed's AGAS = 1 at night over 3 h: the misfit is not
                                            // monotone from off to on, and the fit from 0 stayed at 0 (QA).

@@ -129,6 +129,41 @@ TEST(Atmosphere, IrTemperatureFallsToTir1AtTheTropopause) {
   EXPECT_NEAR(a.at(30000.0).ir_temperature_K, 0.74 * tiro, 1e-9);
 }
 
+// The effect air_temperature's air: the standard atmosphere plus 0 K at the
+// launch (1,200 m), +2 K from 1,700 m to the tropopause (11 km) and -3 K from
+// 12 km; the pressure integrated from the launch by the trapezoid rule on
+// d(ln P)/dZ = -CC/T, independently of the layers' closed forms.
+TEST(Atmosphere, TemperatureOffsetsAddToTheSoundingAndKeepTheLaunchPressure) {
+  const Atmosphere base = Atmosphere::us_standard_1962();
+  const double launch = 1200.0;
+  const Atmosphere warm = base.with_temperature_offsets(launch, 2.0, -3.0);
+  const auto offset = [](double h) {
+    if (h <= 1200.0) return 0.0;
+    if (h < 1700.0) return 2.0 * (h - 1200.0) / 500.0;
+    if (h <= 11000.0) return 2.0;
+    if (h < 12000.0) return 2.0 - 5.0 * (h - 11000.0) / 1000.0;
+    return -3.0;
+  };
+  for (double h : {0.0, 1200.0, 1450.0, 1700.0, 6000.0, 11000.0, 11500.0, 12000.0, 25000.0, 40000.0})
+    EXPECT_NEAR(warm.temperature_at_geopotential(h), base.temperature_at_geopotential(h) + offset(h), 1e-9) << h;
+  EXPECT_NEAR(warm.pressure_at_geopotential(launch), base.pressure_at_geopotential(launch), 1e-9);
+  EXPECT_NEAR(warm.pressure_at_geopotential(500.0), base.pressure_at_geopotential(500.0), 1e-9);
+  double log_p = std::log(base.pressure_at_geopotential(launch));
+  const double dh = 1.0;
+  for (double h = launch; h < 30000.0 - 1e-9; h += dh)
+    log_p -= hydrostatic_constant_K_per_m * 0.5 *
+             (1.0 / warm.temperature_at_geopotential(h) + 1.0 / warm.temperature_at_geopotential(h + dh)) * dh;
+  EXPECT_NEAR(warm.pressure_at_geopotential(30000.0) / std::exp(log_p), 1.0, 1e-6);
+  // Air 2 K warmer throughout lifts the pressure levels: at 30 km some
+  // 2 K/T times the column's 29 km over the scale height (5 to 7 km) more,
+  // 3 to 4 %. Here the 18 km of 3 K colder stratosphere win: 2.8 % less.
+  const double warmer = base.with_temperature_offsets(launch, 2.0, 2.0).pressure_at_geopotential(30000.0);
+  EXPECT_NEAR(warmer / base.pressure_at_geopotential(30000.0), 1.035, 0.01);
+  EXPECT_NEAR(warm.pressure_at_geopotential(30000.0) / base.pressure_at_geopotential(30000.0), 0.972, 0.01);
+  // The tropopause stays where the sounding has it.
+  EXPECT_NEAR(warm.tropopause_geopotential_m(), 11000.0, 1e-9);
+}
+
 TEST(Atmosphere, RejectsLevelsThatDoNotIncrease) {
   try {
     Atmosphere({{0.0, 288.0}, {1000.0, 280.0}, {900.0, 281.0}}, 0.0, 101325.0);

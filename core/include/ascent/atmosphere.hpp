@@ -65,6 +65,15 @@ class Atmosphere {
   // measured launch-site pressure).
   Atmosphere with_reference_pressure(double geopotential_altitude_m, double pressure_Pa) const;
 
+  // The same air, warmer or colder than the sounding: the temperature plus an
+  // offset that is 0 at and below from_geopotential_m (the launch site, where
+  // the temperature is measured), rises to troposphere_K over the next 500 m,
+  // holds to the tropopause and goes to stratosphere_K over the 1,000 m above
+  // it. Piecewise linear, as the sounding; the pressure at from_geopotential_m
+  // is kept, and above it follows hydrostatically. The tropopause and the IR
+  // temperature model stay the sounding's.
+  Atmosphere with_temperature_offsets(double from_geopotential_m, double troposphere_K, double stratosphere_K) const;
+
   const std::vector<SoundingLevel>& levels() const { return levels_; }
   double tropopause_geopotential_m() const { return tropopause_m_; }
   TropopauseRule tropopause_rule() const { return rule_; }

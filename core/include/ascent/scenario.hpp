@@ -54,6 +54,10 @@ struct AtmosphereSpec {
   std::optional<double> first_level_pressure_Pa;   // pressure at levels[0] (the seed's PO)
   TropopauseRule tropopause = TropopauseRule::wmo;
   std::string source;                              // where the sounding came from
+  // The air warmer (+) or colder than the levels say, above the launch site
+  // (Atmosphere::with_temperature_offsets); set by the effect air_temperature.
+  double troposphere_offset_K = 0.0;
+  double stratosphere_offset_K = 0.0;
 };
 
 // Readings of the seed that its oracle README records as uncertain. Each
