@@ -172,7 +172,11 @@ class Diagnoser {
         if (x[j] <= q.lower + slack) at_bound = "lower";
         if (x[j] >= q.upper - slack) at_bound = "upper";
       }
-      const bool determined = improved && at_bound.empty() && j < f.standard_errors.size();
+      // An error bar wider than the prior's whole range says that the record
+      // does not pin the value down at all (QA: a 30 %/h leak fitted to a
+      // record after the model had landed, "+- 8e8").
+      const bool determined = improved && at_bound.empty() && j < f.standard_errors.size() &&
+                              !(f.standard_errors[j] > q.upper - q.lower);
       d.params.push_back({q.name, q.unit, x[j], determined ? f.standard_errors[j] : std::nan(""), q.nominal, at_bound});
     }
     d.applied = applied_of(c, x);

@@ -497,6 +497,30 @@ TEST(HiddenEffect, APairMemberThatChangesNothingIsNotApplied) {
   EXPECT_EQ(s.model.effects[0].id, "solar_absorption");
 }
 
+// Found by QA: a leak fitted to a record of a balloon already on the ground
+// (3 to 4 h, at the launch elevation) lands the model before the record
+// starts, and any larger leak does the same: its error was "+- 5e8 1/h".
+// An error bar wider than the prior's range is undetermined.
+TEST(HiddenEffect, AValueTheRecordDoesNotPinDownHasNoErrorBar) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 21600.0;
+  std::vector<double> t, z;
+  for (int i = 0; i <= 60; ++i) {
+    t.push_back(10800.0 + 60.0 * i);
+    z.push_back(nominal.launch.elevation_m);
+  }
+  DiagnosisOptions o;
+  o.only = {"gas_leak"};
+  o.try_pairs = false;
+  const Diagnosis d = diagnose(nominal, test::measured_from(t, z, 5.0, 1), o);
+  ASSERT_EQ(d.effects.size(), 1u);
+  const FittedParameter& p = d.effects[0].params[0];
+  EXPECT_GT(p.value, 0.1);
+  EXPECT_TRUE(p.at_bound.empty());
+  EXPECT_TRUE(std::isnan(p.sigma)) << p.sigma;
+  EXPECT_NE(d.effects[0].reason.find("error undetermined"), std::string::npos) << d.effects[0].reason;
+}
+
 // Found by QA: a pair with a vertical wind left at zero amplitude had no
 // error bars at all, its gas leak's included: the wind's period and phase
 // move nothing, and J^T J was singular. Only those are undetermined.
