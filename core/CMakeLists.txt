@@ -39,6 +39,7 @@ add_library(ascent_core
   src/effects/free_lift.cpp
   src/effects/payload_mass.cpp
   src/effects/air_temperature.cpp
+  src/effects/ballast_drop.cpp
   src/effects/gas_leak.cpp
   src/effects/vertical_air_motion.cpp
   src/effects/venting_energy.cpp

@@ -105,6 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"air_temperature", "air_temperature",
                                     {{"troposphere_offset_K", -2.0}, {"stratosphere_offset_K", 3.0}}},
                       SyntheticCase{"gas_leak", "gas_leak", {{"leak_fraction_per_hour", 0.02}}},
+                      SyntheticCase{"ballast_drop_ascent", "ballast_drop", {{"drop_mass_kg", 30.0}, {"drop_time_s", 4000.0}}},
+                      SyntheticCase{"ballast_drop_float", "ballast_drop", {{"drop_mass_kg", 40.0}, {"drop_time_s", 9500.0}}},
                       SyntheticCase{"vertical_air_motion", "vertical_air_motion",
                                     {{"amplitude_mps", 0.8}, {"period_s", 900.0}, {"phase_rad", 0.5}}},
                       // Found by trying the CLI: LM from the single best start ended in a 62 min

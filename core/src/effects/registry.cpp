@@ -24,6 +24,7 @@ std::unique_ptr<Effect> make_film_mass_effect();
 std::unique_ptr<Effect> make_free_lift_effect();
 std::unique_ptr<Effect> make_payload_mass_effect();
 std::unique_ptr<Effect> make_air_temperature_effect();
+std::unique_ptr<Effect> make_ballast_drop_effect();
 std::unique_ptr<Effect> make_gas_leak_effect();
 std::unique_ptr<Effect> make_vertical_air_motion_effect();
 std::unique_ptr<Effect> make_venting_energy_effect();
@@ -48,6 +49,7 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_free_lift_effect());
     c.push_back(make_payload_mass_effect());
     c.push_back(make_air_temperature_effect());
+    c.push_back(make_ballast_drop_effect());
     c.push_back(make_gas_leak_effect());
     c.push_back(make_vertical_air_motion_effect());
     c.push_back(make_venting_energy_effect());
