@@ -423,7 +423,8 @@ export interface FlightSummary {
   final_altitude_m: number;
   termination: EventKind;
   // Controls the flight never reached: the index into scenario.controls, and why.
-  controls_not_done: { index: number; reason: string }[];
+  // effect: the effect in model.effects that added the control (ballast_drop), null for the scenario's own
+  controls_not_done: { index: number; reason: string; effect: string | null }[];
   // The sun's angles at release (time 0): from launch.time_utc, or as given.
   sun_at_release: { greenwich_hour_angle_deg: number; declination_deg: number };
   events: FlightEvent[];

@@ -233,8 +233,12 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
               tidy(f.ballast_used_kg));
   for (const FlightEvent& e : r.events)
     std::printf("  %-13s t=%9.1f s  z=%8.1f m  %s\n", event_name(e.kind), e.time_s, e.altitude_m, e.description.c_str());
-  for (const FlightSummary::ControlNotDone& c : f.controls_not_done)
-    std::printf("  not done: controls[%zu]: %s\n", c.index, c.reason.c_str());
+  for (const FlightSummary::ControlNotDone& c : f.controls_not_done) {
+    if (c.effect.empty())
+      std::printf("  not done: controls[%zu]: %s\n", c.index, c.reason.c_str());
+    else
+      std::printf("  not done: the %s effect's control: %s\n", c.effect.c_str(), c.reason.c_str());
+  }
 }
 
 int simulate_command(const Arguments& a) {

@@ -20,7 +20,9 @@ ordered_json summary_to_json(const SimulationResult& r) {
   }
   ordered_json controls_not_done = ordered_json::array();
   for (const FlightSummary::ControlNotDone& c : s.controls_not_done)
-    controls_not_done.push_back({{"index", c.index}, {"reason", c.reason}});
+    controls_not_done.push_back({{"index", c.index},
+                                 {"reason", c.reason},
+                                 {"effect", c.effect.empty() ? ordered_json() : ordered_json(c.effect)}});
   return {{"time_to_float_s", optional(s.time_to_float_s)},
           {"float_altitude_m", optional(s.float_altitude_m)},
           {"reached_float", s.reached_float},

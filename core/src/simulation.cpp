@@ -343,7 +343,7 @@ class FlightRun::Impl {
                  format_number(std::round(summary_.max_altitude_m)) + " m)";
       else
         reason = "the balloon did not come down through " + format_number(*c.at_altitude_m) + " m before " + ended;
-      summary_.controls_not_done.push_back({i, reason});
+      summary_.controls_not_done.push_back({i, reason, c.effect});
     }
     return {std::move(trajectory_), std::move(events_), summary_, integrator_.stats()};
   }

@@ -587,6 +587,21 @@ TEST(Controls, ControlsTheFlightNeverReachesAreReported) {
             std::string::npos);
 }
 
+// A drop the effect ballast_drop adds is not one of the scenario's controls:
+// not done, it says which effect it came from (the page named it "Control 1"
+// of a scenario with none).
+TEST(Controls, AnEffectsControlNotDoneNamesTheEffect) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 3600.0;
+  s.model.effects.push_back({"ballast_drop", {{"drop_mass_kg", 20.0}, {"drop_time_s", 3500.0}}});
+  EXPECT_TRUE(simulate(FlightModel(s), {}).summary.controls_not_done.empty());
+  s.integration.stop_time_s = 3000.0;
+  const SimulationResult r = simulate(FlightModel(s), {});
+  ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
+  EXPECT_EQ(r.summary.controls_not_done[0].effect, "ballast_drop");
+  EXPECT_NE(r.summary.controls_not_done[0].reason.find(", before 3500 s"), std::string::npos);
+}
+
 TEST(Controls, StopAltitudeEndsTheFlightThere) {
   Scenario s = oracle_case_a();
   s.integration.stop_altitude_m = 15000.0;

@@ -105,6 +105,7 @@ struct Control {
   double mass_kg = 0.0;                   // ballast: mass to drop
   double rate_kgps = 0.0;                 // ballast: pour rate (0: the load's ballast rate)
   double duration_s = 0.0;                // valve: how long it stays open
+  std::string effect;                     // the effect that added it (model.effects), "" for the scenario's own
 };
 
 struct IntegrationSpec {

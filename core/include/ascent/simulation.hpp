@@ -42,8 +42,9 @@ struct FlightSummary {
   // Controls the flight never reached (QA: a drop at 40 km on a balloon that
   // floats at 32 km ran unsaid): the index into scenario.controls and why.
   struct ControlNotDone {
-    std::size_t index;
+    std::size_t index;   // in the scenario's controls, then those the effects add
     std::string reason;
+    std::string effect;  // the effect that added the control, "" for the scenario's own
   };
   std::vector<ControlNotDone> controls_not_done;
   SunAngles sun_at_release{};            // from launch.time_utc, or the angles as given

@@ -5,6 +5,7 @@
 
 #include "ascent/effects.hpp"
 #include "ascent/scenario.hpp"
+#include "ascent/simulation.hpp"
 
 namespace ascent {
 namespace {
@@ -65,7 +66,9 @@ class BallastDropEffect : public Effect {
     const double stop_s = std::max(s.integration.stop_time_s, 60.0);
     const double ballast_kg = std::max(s.load.ballast_mass_kg, 1.0);
     return {{"drop_mass_kg", "kg", 0.0, 0.0, ballast_kg, 0.01 * ballast_kg, "ballast dropped (at most the load's)"},
-            {"drop_time_s", "s", 0.5 * stop_s, 0.0, stop_s, stop_s / 200.0, "flight time the drop starts"}};
+            // Up to the longest flight, not this one's stop: a shorter stop
+            // time leaves the drop not done, and says so, rather than refused.
+            {"drop_time_s", "s", 0.5 * stop_s, 0.0, max_stop_time_s, stop_s / 200.0, "flight time the drop starts"}};
   }
   // A grid of times over the record and the residual's change points, each
   // with a small and a large drop: at zero mass the time moves nothing.
@@ -87,6 +90,7 @@ class BallastDropEffect : public Effect {
     drop.mass_kg = v[0];
     // Poured within a minute, whatever the load's rate.
     drop.rate_kgps = std::max(s.load.ballast_rate_kgps, v[0] / 60.0);
+    drop.effect = id();
     s.controls.push_back(drop);
   }
 };

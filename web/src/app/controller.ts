@@ -510,7 +510,7 @@ export class App {
     this.notDone.replaceChildren(
       ...notDone.map((c) =>
         h('li', { 'data-control-index': String(c.index) },
-          `Control ${c.index + 1} (controls[${c.index}]) was not carried out: ${messageInDisplayUnits(c.reason, 'altitude', this.units, 0)}`),
+          `${c.effect ? `The ${c.effect} effect's drop` : `Control ${c.index + 1} (controls[${c.index}])`} was not carried out: ${messageInDisplayUnits(c.reason, 'altitude', this.units, 0)}`),
       ),
     );
     this.notDone.hidden = notDone.length === 0;
