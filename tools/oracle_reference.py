@@ -122,6 +122,14 @@ with tempfile.TemporaryDirectory() as tmp:
     HIDDEN.insert(5, ('gas_ir', 'night.fly', None, None, None, False))
     HIDDEN.insert(6, ('venting_energy', 'night.fly', None, None, None, False))
     HIDDEN.insert(7, ('reflected_solar_at_night', 'night.fly', None, None, None, False))
+    # over 3 hours, where the misfit has narrow valleys at float and the fits
+    # from nominal went the wrong way (QA): CQ3 = 0.7, GN2 = GN3 = 0.5, and
+    # the sounding 5 K warmer above the launch (QA's tall+5b)
+    HIDDEN.append(('film_ir_absorption_3h', 'night.fly', None, cmv({2: 0.7}), None, False))
+    HIDDEN.append(('convection_film_air_3h', 'night.fly', None, cmv({12: 0.5, 13: 0.5}), None, False))
+    HIDDEN.append(('air_temperature_3h', 'night.fly', None, None, None, False))
+    for name in ('film_ir_absorption_3h', 'convection_film_air_3h', 'air_temperature_3h'):
+        DURATION_S[name] = 10800.0
     # nothing hidden over 5 hours: the two models drift apart at float (10.5 m rms)
     DURATION_S['none_night_5h'] = 18000.0
     HIDDEN.append(('none_night_5h', 'night.fly', None, None, None, False))
@@ -132,6 +140,10 @@ with tempfile.TemporaryDirectory() as tmp:
         'payload_mass': lambda lines: lines.__setitem__(9, '%-18.10E WP' % (1.05 * float(lines[9].split()[0]))),
         'air_temperature': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (float(lines[i].split()[0]),
                                           float(lines[i].split()[1]) + 3.0)) for i in range(30, 59)],
+        # (level 2, 750 m above the launch, only 3 K: FROUDE's steps fail on
+        # the 5 K inversion there)
+        'air_temperature_3h': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (float(lines[i].split()[0]),
+                                             float(lines[i].split()[1]) + (3.0 if i == 30 else 5.0))) for i in range(30, 59)],
     }
     HIDDEN.insert(7, ('payload_mass', 'night.fly', None, None, None, False))
     HIDDEN.insert(8, ('air_temperature', 'night.fly', None, None, None, False))

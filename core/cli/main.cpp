@@ -491,6 +491,18 @@ int synthesize_command(const Arguments& a) {
   o.diagnostics = false;
   o.stop_time_s = until;
   const SimulationResult r = simulate(FlightModel(s), o);
+  // A balloon that never leaves the ground gives no record (QA: a film IR
+  // emission of 5 wrote one row and exited 0, and diagnose then said it
+  // needs 5 points).
+  if (r.summary.max_altitude_m < s.launch.elevation_m + 1.0)
+    throw InputError(a.options.count("--effect") ? "--effect" : "load.free_lift_fraction",
+                     "the balloon does not lift off (it " +
+                         std::string(r.summary.termination == "landed" ? "is on the ground" : "has not risen") +
+                         " at " + format_number(std::round(r.summary.final_time_s)) +
+                         " s): no record is written; a smaller change leaves it some free lift");
+  if (r.summary.termination == "landed" && r.summary.final_time_s < until - interval)
+    std::fprintf(stderr, "ascent: note: the flight landed at %.0f s, so the record ends there, before --until %s s\n",
+                 r.summary.final_time_s, format_number(until).c_str());
   std::mt19937 engine(seed);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::ostringstream csv;

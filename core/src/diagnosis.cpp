@@ -17,6 +17,28 @@ namespace {
 // LM runs from this many of an effect's best starting points.
 constexpr std::size_t fits_from_starts = 3;
 
+// Points over a parameter's prior range, its nominal value first: a factor
+// (nominal 1) in ratios of 1.2 from 0.25 to 4, a change from nominal in
+// steps of 1 to 64 times its typical step either way.
+std::vector<std::vector<double>> range_starts(const EffectParameter& q) {
+  std::vector<std::vector<double>> starts{{q.nominal}};
+  const auto add = [&](double v) {
+    if (v >= q.lower && v <= q.upper) starts.push_back({v});
+  };
+  if (q.nominal == 1.0 && q.lower >= 0.0) {
+    for (double f = 1.2; f <= 4.0 + 1e-9; f *= 1.2) {
+      add(f);
+      add(1.0 / f);
+    }
+  } else {
+    for (double k = 1.0; k <= 64.0; k *= 2.0) {
+      add(q.nominal + k * q.step);
+      add(q.nominal - k * q.step);
+    }
+  }
+  return starts;
+}
+
 // "a, b and c", or "a, b, c, d and 3 more".
 std::string listed(const std::vector<std::string>& ids) {
   const std::size_t shown = ids.size() > 5 ? 4 : ids.size();
@@ -192,18 +214,28 @@ class Diagnoser {
     const Candidate c = candidate_of({&e}, nominal_);
     std::vector<double> nominal;
     for (const EffectParameter& q : c.params) nominal.push_back(q.nominal);
-    const std::vector<std::vector<double>> starts =
+    std::vector<std::vector<double>> starts =
         e.starting_points(nominal_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m,
                                                    baseline_->measured_float
                                                        ? std::optional<double>(baseline_->measured_float->time_s)
                                                        : std::nullopt});
+    // A one-parameter effect without starts of its own is first looked at
+    // over its range, and fitted from the best point (QA: over 3 h of float
+    // the misfit has narrow valleys, and from its nominal value the fit went
+    // the wrong way: the oracle's CQ3 = 0.7 at night was fitted as 1.09,
+    // 298 m left where 0.7 leaves 10 m; GN2 = GN3 = 0.5 as 2.99).
+    std::size_t tries = fits_from_starts;
+    if (starts.empty() && c.params.size() == 1) {
+      starts = range_starts(c.params[0]);
+      tries = 1;
+    }
     if (starts.empty()) return fit(c, nominal, rss_before, n);
     std::vector<std::pair<double, std::size_t>> ranked;
     std::vector<double> r;
     for (std::size_t i = 0; i < starts.size(); ++i)
       if (residuals(c, starts[i], r)) ranked.push_back({sum_of_squares(r), i});
     if (ranked.empty()) return fit(c, nominal, rss_before, n);
-    const std::size_t tries = std::min<std::size_t>(fits_from_starts, ranked.size());
+    tries = std::min<std::size_t>(tries, ranked.size());
     std::partial_sort(ranked.begin(), ranked.begin() + static_cast<long>(tries), ranked.end());
     const int before = simulations_;
     EffectDiagnosis best = fit(c, starts[ranked[0].second], rss_before, n);

@@ -277,6 +277,17 @@ TEST_F(Cli, FlagValuesOutOfRangeExitWithCodeTwoAndNameTheFlag) {
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
+// Found by QA: an effect that keeps the balloon on the ground wrote a
+// one-row record and exited 0; diagnose then asked for 5 points.
+TEST_F(Cli, SynthesizeOfABalloonThatDoesNotLiftOffIsRefused) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);  // free lift 0.12
+  expect_refused({
+      {"synthesize '" + path("s.json") + "' --effect free_lift:free_lift_change=-0.2 --out '" + path("m.csv") + "'",
+       "--effect: the balloon does not lift off (it is on the ground at 0 s): no record is written"},
+  });
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+}
+
 // Found by QA: CLI numbers were read by strtod, which takes hexadecimal
 // (--until 0x10 ran 16 s) while the CSV reader refuses 0x10.
 TEST_F(Cli, NumericFlagsAreDecimalNumbersOnly) {

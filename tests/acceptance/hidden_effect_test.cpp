@@ -180,7 +180,14 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            // The seed's uncertain venting sign read as the open
                                            // system (KVENT = 1): 134 m of misfit at float, which
                                            // no effect explained (a 15 min wave left 31 m).
-                                           OracleHiddenCase{"venting_energy", "night.fly", "venting_energy", 10800.0}),
+                                           OracleHiddenCase{"venting_energy", "night.fly", "venting_energy", 10800.0},
+                                           // Over 3 h the misfit has narrow valleys at float, and the
+                                           // fits from nominal went the wrong way (QA): CQ3 = 0.7 was
+                                           // fitted as 1.09 (298 m left), GN2 = GN3 = 0.5 as 2.99
+                                           // (3563 m), the sounding 5 K warmer as 4.6 K and 0.6 K (36 m).
+                                           OracleHiddenCase{"film_ir_absorption_3h", "night.fly", "film_ir_absorption", 10800.0},
+                                           OracleHiddenCase{"convection_film_air_3h", "night.fly", "convection.film_air", 10800.0},
+                                           OracleHiddenCase{"air_temperature_3h", "night.fly", "air_temperature", 10800.0}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);
                          });

@@ -24,6 +24,15 @@ class AirTemperatureEffect : public Effect {
     return {{"troposphere_offset_K", "K", 0.0, -15.0, 15.0, 0.5, "added to the sounding from 500 m above the launch to the tropopause"},
             {"stratosphere_offset_K", "K", 0.0, -15.0, 15.0, 0.5, "added to the sounding from 1,000 m above the tropopause"}};
   }
+  // A grid of the two offsets: over 3 h of float the misfit has narrow
+  // valleys (QA: the oracle's sounding 5 K warmer was fitted as 4.6 K and
+  // 0.6 K from the nominal start, 36 m left where 5 K and 5 K leave 12 m).
+  std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
+    std::vector<std::vector<double>> starts;
+    for (double troposphere : {-6.0, -3.0, 0.0, 3.0, 6.0})
+      for (double stratosphere : {-6.0, -3.0, 0.0, 3.0, 6.0}) starts.push_back({troposphere, stratosphere});
+    return starts;
+  }
   void configure(const std::vector<double>& v, Scenario& s) const override {
     s.atmosphere.troposphere_offset_K += v[0];
     s.atmosphere.stratosphere_offset_K += v[1];
