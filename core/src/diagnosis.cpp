@@ -18,7 +18,7 @@ namespace {
 constexpr std::size_t fits_from_starts = 3;
 
 // Points over a parameter's prior range, its nominal value first: a factor
-// (nominal 1) in ratios of 1.2 from 0.25 to 4, a change from nominal in
+// (nominal 1) at 1.2^-7 to 1.2^7 (0.28 to 3.6), a change from nominal in
 // steps of 1 to 64 times its typical step either way.
 std::vector<std::vector<double>> range_starts(const EffectParameter& q) {
   std::vector<std::vector<double>> starts{{q.nominal}};
