@@ -38,6 +38,8 @@ add_library(ascent_core
   src/effects/film_mass.cpp
   src/effects/free_lift.cpp
   src/effects/payload_mass.cpp
+  src/effects/balloon_mass.cpp
+  src/effects/launch_pressure.cpp
   src/effects/air_temperature.cpp
   src/effects/ballast_drop.cpp
   src/effects/gas_leak.cpp

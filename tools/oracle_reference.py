@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift, payload or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
+  lift, payload, balloon weight, launch pressure or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -135,9 +135,13 @@ with tempfile.TemporaryDirectory() as tmp:
     HIDDEN.append(('none_night_5h', 'night.fly', None, None, None, False))
     # Input errors through the deck itself: payload_mass, WP (value 9) 5 % over
     # the 2000 lb entered (FROUDE fills for FL of the true gross load);
+    # balloon_mass, WB (value 8) 10 % over, on the day deck;
+    # launch_pressure, PO (value 14) 10 mb under the 871.9 mb entered;
     # air_temperature, every sounding level above the launch site 3 K warmer
     DECK_EDITS = {
         'payload_mass': lambda lines: lines.__setitem__(9, '%-18.10E WP' % (1.05 * float(lines[9].split()[0]))),
+        'balloon_mass': lambda lines: lines.__setitem__(8, '%-18.10E WB' % (1.10 * float(lines[8].split()[0]))),
+        'launch_pressure': lambda lines: lines.__setitem__(14, '%-18.10E PO' % (float(lines[14].split()[0]) - 10.0)),
         'air_temperature': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (float(lines[i].split()[0]),
                                           float(lines[i].split()[1]) + 3.0)) for i in range(30, 59)],
         # (level 2, 750 m above the launch, only 3 K: FROUDE's steps fail on
@@ -147,6 +151,8 @@ with tempfile.TemporaryDirectory() as tmp:
     }
     HIDDEN.insert(7, ('payload_mass', 'night.fly', None, None, None, False))
     HIDDEN.insert(8, ('air_temperature', 'night.fly', None, None, None, False))
+    HIDDEN.append(('balloon_mass', 'day.fly', None, None, None, False))
+    HIDDEN.append(('launch_pressure', 'night.fly', None, None, None, False))
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:

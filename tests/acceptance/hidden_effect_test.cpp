@@ -102,6 +102,10 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"film_mass", "film_mass", {{"envelope_fraction", 0.6}}},
                       SyntheticCase{"free_lift", "free_lift", {{"free_lift_change", -0.03}}},
                       SyntheticCase{"payload_mass", "payload_mass", {{"payload_mass_change_kg", 60.0}}},
+                      // The envelope 10 % heavier (the default's is 300 kg, from its film gauge).
+                      SyntheticCase{"balloon_mass", "balloon_mass", {{"balloon_mass_change_kg", 30.0}}},
+                      // The station pressure 8 hPa low (of 870 hPa at the launch).
+                      SyntheticCase{"launch_pressure", "launch_pressure", {{"launch_pressure_change_Pa", -800.0}}},
                       SyntheticCase{"air_temperature", "air_temperature",
                                     {{"troposphere_offset_K", -2.0}, {"stratosphere_offset_K", 3.0}}},
                       SyntheticCase{"gas_leak", "gas_leak", {{"leak_fraction_per_hour", 0.02}}},
@@ -187,7 +191,18 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            // (3563 m), the sounding 5 K warmer as 4.6 K and 0.6 K (36 m).
                                            OracleHiddenCase{"film_ir_absorption_3h", "night.fly", "film_ir_absorption", 10800.0},
                                            OracleHiddenCase{"convection_film_air_3h", "night.fly", "convection.film_air", 10800.0},
-                                           OracleHiddenCase{"air_temperature_3h", "night.fly", "air_temperature", 10800.0}),
+                                           OracleHiddenCase{"air_temperature_3h", "night.fly", "air_temperature", 10800.0},
+                                           // The balloon 10 % heavier than the deck's WB (QA: over 90 min
+                                           // of the day flight WB x 0.9 was blamed on the air's
+                                           // temperature, 16.5 m left, and over 3 h WB x 1.1 on a
+                                           // payload error with the film's emission, 14.1 m, before
+                                           // the balloon_mass effect).
+                                           OracleHiddenCase{"balloon_mass", "day.fly", "balloon_mass"},
+                                           // The deck's launch pressure PO 10 mb under the true one (QA:
+                                           // over 90 min blamed on a fractional-volume drag law, 10.8 m
+                                           // left, over 3 h on a payload error, 12.1 m, before the
+                                           // launch_pressure effect).
+                                           OracleHiddenCase{"launch_pressure", "night.fly", "launch_pressure"}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);
                          });
@@ -575,6 +590,28 @@ TEST(HiddenEffect, EffectsThatExplainASmallResidualAlikeAreNamedTogether) {
   }
   EXPECT_TRUE(truth_named) << d.why;
   EXPECT_NE(d.effects.front().reason.find("about as well"), std::string::npos) << d.effects.front().reason;
+}
+
+// balloon_mass changes the envelope's weight, not its design: the default
+// derives its mass (and from it sigma and the gore length) from the film
+// gauge, and a heavier film of the same balloon keeps the gores it was cut to.
+TEST(HiddenEffect, TheBalloonMassEffectChangesTheWeightButNotTheDesign) {
+  Scenario nominal = default_scenario();
+  const BalloonSpec entered = FlightModel(nominal).scenario().balloon;
+  const BalloonSpec heavier =
+      FlightModel(test::with_effect(nominal, "balloon_mass", {{"balloon_mass_change_kg", 30.0}})).scenario().balloon;
+  EXPECT_DOUBLE_EQ(heavier.balloon_mass_kg, entered.balloon_mass_kg + 30.0);
+  EXPECT_EQ(heavier.gore_length_m, entered.gore_length_m);
+  EXPECT_EQ(heavier.design_sigma, entered.design_sigma);
+  EXPECT_EQ(heavier.cap_length_m, entered.cap_length_m);
+  // At its nominal value it changes nothing.
+  nominal.integration.stop_time_s = 10800.0;
+  const MeasuredFlight reference = test::synthesize(nominal, 0.0, 1);
+  const MeasuredFlight at_nominal =
+      test::synthesize(test::with_effect(nominal, "balloon_mass", {{"balloon_mass_change_kg", 0.0}}), 0.0, 1);
+  ASSERT_EQ(at_nominal.altitude_m.size(), reference.altitude_m.size());
+  for (std::size_t i = 0; i < reference.altitude_m.size(); ++i)
+    ASSERT_EQ(at_nominal.altitude_m[i], reference.altitude_m[i]) << i;
 }
 
 TEST(HiddenEffect, AddedMassMovesAltitudeLessThanTheNoiseAndIsNotClaimed) {
