@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <set>
 #include <cstdio>
 #include <limits>
 
@@ -317,13 +319,13 @@ class Diagnoser {
       const auto single_of = [&](const std::string& id) {
         return std::find_if(out.effects.begin(), out.effects.end(), [&](const EffectDiagnosis& e) { return e.id == id; });
       };
-      for (const auto& [a, b] : combos) {
-        const Effect& ea = find_effect(out.effects[a].id, "");
-        const Effect& eb = find_effect(out.effects[b].id, "");
+      // A pair fitted from the first member's values and the second's nominal
+      // ones (its single fit absorbed the first one's error), or nothing when
+      // a member does not earn its place.
+      const auto fit_pair = [&](const Effect& ea, const std::vector<double>& start_a,
+                                const Effect& eb) -> std::optional<EffectDiagnosis> {
         const Candidate c = candidate_of({&ea, &eb}, nominal_);
-        std::vector<double> start;
-        for (const auto& p : out.effects[a].params) start.push_back(p.value);
-        // The second effect starts from nominal: its single fit absorbed the first one's error.
+        std::vector<double> start = start_a;
         for (const EffectParameter& p : eb.parameters(nominal_)) start.push_back(p.nominal);
         EffectDiagnosis d = fit(c, start, rss_before, n);
         // Each member must earn its place: a pair whose one member alone, at
@@ -353,7 +355,19 @@ class Diagnoser {
           if (rss_alone < rss_single && (known == better_singles.end() || rss_alone < known->second.first))
             better_singles[member.id()] = {rss_alone, x};
         }
-        if (earns) pairs.push_back(std::move(d));
+        if (!earns) return std::nullopt;
+        return d;
+      };
+      std::set<std::pair<std::string, std::string>> tried;
+      const auto note_tried = [&](const std::string& a, const std::string& b) {
+        return tried.insert({std::min(a, b), std::max(a, b)}).second;
+      };
+      for (const auto& [a, b] : combos) {
+        note_tried(out.effects[a].id, out.effects[b].id);
+        std::vector<double> start;
+        for (const auto& p : out.effects[a].params) start.push_back(p.value);
+        if (auto d = fit_pair(find_effect(out.effects[a].id, ""), start, find_effect(out.effects[b].id, "")))
+          pairs.push_back(std::move(*d));
       }
       // The single fits again from the better points the pairs found.
       for (const auto& better : better_singles) {
@@ -366,11 +380,49 @@ class Diagnoser {
         }
       }
       // And a pair must beat each member's own best single fit by as much.
-      for (auto& p : pairs) {
-        const bool beats_singles = std::all_of(p.members.begin(), p.members.end(), [&](const std::string& id) {
+      const auto beats_singles = [&](const EffectDiagnosis& p) {
+        return std::all_of(p.members.begin(), p.members.end(), [&](const std::string& id) {
           return p.bic_delta < single_of(id)->bic_delta - o_.significance_bic;
         });
-        if (beats_singles) out.effects.push_back(std::move(p));
+      };
+      for (auto& p : pairs)
+        if (beats_singles(p)) out.effects.push_back(std::move(p));
+      // Swaps (floating selection): while the best pair leaves more than the
+      // record's tolerance, each of its members is kept and paired with every
+      // other effect, from its value in the pair. Two hidden effects need not
+      // be among the best singles: QA's free lift +0.03 with the film's
+      // emission x1.5 was fitted as solar absorption with the free lift
+      // (44.6 m left), the film's emission never tried with the free lift.
+      const std::size_t singles = out.effects.size() - [&] {
+        std::size_t k = 0;
+        for (const EffectDiagnosis& e : out.effects) k += e.members.size() == 2 ? 1 : 0;
+        return k;
+      }();
+      for (std::size_t round = 0; round < o_.pair_swap_rounds; ++round) {
+        const EffectDiagnosis* best_pair = nullptr;
+        for (const EffectDiagnosis& e : out.effects)
+          if (e.members.size() == 2 && (!best_pair || e.bic_delta < best_pair->bic_delta)) best_pair = &e;
+        if (!best_pair || best_pair->rmse_after_m <= explained_at) break;
+        const EffectDiagnosis anchor = *best_pair;
+        std::vector<EffectDiagnosis> found;
+        for (std::size_t k = 0; k < 2; ++k) {
+          const Effect& keep = find_effect(anchor.members[k], "");
+          std::vector<double> start;
+          for (const EffectParameter& q : candidate_of({&keep}, nominal_).params)
+            start.push_back(anchor.applied[k].params.at(q.name));
+          for (std::size_t j = 0; j < singles; ++j) {
+            const std::string& other = out.effects[j].id;
+            if (out.effects[j].members.size() == 2 || other == keep.id() || !note_tried(keep.id(), other)) continue;
+            if (auto d = fit_pair(keep, start, find_effect(other, "")); d && beats_singles(*d))
+              found.push_back(std::move(*d));
+          }
+        }
+        bool better = false;
+        for (EffectDiagnosis& d : found) {
+          better = better || d.bic_delta < anchor.bic_delta - o_.significance_bic;
+          out.effects.push_back(std::move(d));
+        }
+        if (!better) break;
       }
       // Two effects that share a partner they both lack (two drag laws,
       // neither with drag.scale) with it as a third: QA's oracle CD = 0.8
@@ -396,8 +448,8 @@ class Diagnoser {
           const std::vector<std::string> members = d.members;
           const bool earns = std::all_of(out.effects.begin(), out.effects.begin() + static_cast<long>(listed),
                                          [&](const EffectDiagnosis& e) {
-                                           const bool within = std::all_of(e.members.begin(), e.members.end(), [&](const std::string& m) {
-                                             return std::find(members.begin(), members.end(), m) != members.end();
+                                           const bool within = std::all_of(e.members.begin(), e.members.end(), [&](const std::string& id) {
+                                             return std::find(members.begin(), members.end(), id) != members.end();
                                            });
                                            return !within || d.bic_delta < e.bic_delta - o_.significance_bic;
                                          });

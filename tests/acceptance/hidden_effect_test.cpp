@@ -434,6 +434,34 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
   EXPECT_GE(small, 1);
 }
 
+// Found by QA: two effects neither of which is among the best two singles.
+// A free lift 0.03 over with the film's IR emission x1.5 was fitted as solar
+// absorption with the free lift (44.6 m left under 10 m of noise): the film's
+// emission was never tried with the free lift. Now the best pair's members
+// are each paired with every other effect while the pair leaves too much.
+// So are a drag 30 % over and the solar heating 50 % over (56.8 m left, as a
+// vertical wind with the gas's IR).
+TEST(HiddenEffect, TwoEffectsNeitherAmongTheBestSinglesAreFoundByTheirPair) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 10800.0;
+  struct Two {
+    const char* a;
+    std::map<std::string, double> pa;
+    const char* b;
+    std::map<std::string, double> pb;
+  };
+  for (const Two& c : {Two{"free_lift", {{"free_lift_change", 0.03}}, "film_ir_emission", {{"film_ir_emission_factor", 1.5}}},
+                       Two{"drag.scale", {{"factor", 1.3}}, "solar_absorption", {{"solar_factor", 1.5}}}}) {
+    const Scenario truth = test::with_effect(test::with_effect(nominal, c.a, c.pa), c.b, c.pb);
+    const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 7));
+    print_ranking(std::string(c.a) + " with " + c.b, d);
+    ASSERT_TRUE(d.explained_by.has_value()) << c.a << " with " << c.b;
+    EXPECT_TRUE(*d.explained_by == std::string(c.a) + "+" + c.b || *d.explained_by == std::string(c.b) + "+" + c.a)
+        << *d.explained_by;
+    EXPECT_LT(d.effects.front().rmse_after_m, 2.0 * sigma_m) << *d.explained_by;
+  }
+}
+
 // Found by QA: on records longer than 3 h a vertical wind was not found (5 h:
 // fitted as a 63 min wave, 130 m left of 10 m of noise; the whole flight: a
 // 6 min one). The fit now starts from the residual's strongest periods too,

@@ -35,6 +35,7 @@ struct DiagnosisOptions {
   bool try_pairs = true;
   std::size_t pair_anchors = 2;         // each of the best this many single effects with every other one
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
+  std::size_t pair_swap_rounds = 2;     // while the best pair does not explain: its members with every other effect
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
   int max_iterations = 15;
   // The fits search at this integration tolerance (or the scenario's, if
