@@ -29,13 +29,15 @@ class LaunchPressureEffect : public Effect {
   }
   std::vector<EffectParameter> parameters(const Scenario& s) const override {
     const double p = launch_pressure_Pa(s);
-    // launch.pressure_Pa is held to 30 to 110 kPa.
-    return {{"launch_pressure_change_Pa", "Pa", 0.0, std::max(-10000.0, 30000.0 - p), std::min(10000.0, 110000.0 - p),
-             100.0, "added to the pressure at the launch site"}};
+    // launch.pressure_Pa is held to 30 to 110 kPa; a sounding's own launch
+    // pressure may lie beyond (a launch below sea level), and 0 stays allowed.
+    const double lower = std::min(0.0, std::max(-10000.0, 30000.0 - p));
+    const double upper = std::max(0.0, std::min(10000.0, 110000.0 - p));
+    return {{"launch_pressure_change_Pa", "Pa", 0.0, lower, upper, 100.0, "added to the pressure at the launch site"}};
   }
   // VIRON: P from PX at the launch, hydrostatic above and below it.
   void configure(const std::vector<double>& v, Scenario& s) const override {
-    s.launch.pressure_Pa = launch_pressure_Pa(s) + v[0];
+    if (v[0] != 0.0) s.launch.pressure_Pa = launch_pressure_Pa(s) + v[0];
   }
 };
 
