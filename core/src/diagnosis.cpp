@@ -387,9 +387,10 @@ class Diagnoser {
       };
       for (auto& p : pairs)
         if (beats_singles(p)) out.effects.push_back(std::move(p));
-      // Swaps (floating selection): while the best pair leaves more than the
-      // record's tolerance, each of its members is kept and paired with every
-      // other effect, from its value in the pair. Two hidden effects need not
+      // Swaps (floating selection): while the best pair leaves more than
+      // explains the record (twice its tolerance), each of its members is kept
+      // at its value in the pair and paired with every effect not yet tried
+      // with it, for at most pair_swap_rounds rounds. Two hidden effects need not
       // be among the best singles: QA's free lift +0.03 with the film's
       // emission x1.5 was fitted as solar absorption with the free lift
       // (44.6 m left), the film's emission never tried with the free lift.
