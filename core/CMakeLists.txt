@@ -30,6 +30,7 @@ add_library(ascent_core
   src/effects/added_mass.cpp
   src/effects/gas_ir.cpp
   src/effects/solar_absorption.cpp
+  src/effects/albedo.cpp
   src/effects/film_ir.cpp
   src/effects/film_ir_absorption.cpp
   src/effects/film_ir_emission.cpp

@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift, payload, balloon weight, launch pressure or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir and the two readings) (noise-free; the test
+  lift, payload, balloon weight, launch pressure or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir, the two readings, the albedo and the three _3h cases) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -153,6 +153,10 @@ with tempfile.TemporaryDirectory() as tmp:
     HIDDEN.insert(8, ('air_temperature', 'night.fly', None, None, None, False))
     HIDDEN.append(('balloon_mass', 'day.fly', None, None, None, False))
     HIDDEN.append(('launch_pressure', 'night.fly', None, None, None, False))
+    # albedo: CQ6 = 4 on the day deck over 3 hours, a bright cloud deck below
+    # (RL 0.53 for the latitude model's 0.13, on the film; Q9 is off with AGAS = 0)
+    HIDDEN.append(('albedo', 'day.fly', None, cmv({5: 4.0}), None, False))
+    DURATION_S['albedo'] = 10800.0
     for name, deck, terms, cmv_values, free_lift, coarse in HIDDEN:
         lines = open(os.path.join(cases, deck)).read().splitlines()
         if free_lift is not None:

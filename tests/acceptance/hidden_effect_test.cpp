@@ -17,6 +17,7 @@
 #include "ascent/deck_io.hpp"
 #include "ascent/diagnosis.hpp"
 #include "ascent/fitting.hpp"
+#include "ascent/sun.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
 
@@ -94,6 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                                     {{"fractional_volume_exponent", -0.15}}},
                       SyntheticCase{"gas_ir", "gas_ir", {{"gas_ir_factor", 3.0}}},
                       SyntheticCase{"solar_absorption", "solar_absorption", {{"solar_factor", 1.6}}},
+                      // A cloud deck below: RL 0.3 where the latitude model has 0.12.
+                      SyntheticCase{"albedo", "albedo", {{"albedo", 0.3}}},
                       SyntheticCase{"film_ir", "film_ir", {{"film_ir_factor", 1.5}}},
                       SyntheticCase{"film_ir_absorption", "film_ir_absorption", {{"film_ir_absorption_factor", 0.6}}},
                       SyntheticCase{"film_ir_emission", "film_ir_emission", {{"film_ir_emission_factor", 1.4}}},
@@ -224,6 +227,32 @@ TEST(HiddenEffect, TheOraclesNightReflectedSolarReadingIsFound) {
   ASSERT_TRUE(d.explained_by.has_value());
   const bool named = *d.explained_by == "reflected_solar_at_night" ||
                      std::count(d.also_explained_by.begin(), d.also_explained_by.end(), "reflected_solar_at_night") == 1;
+  EXPECT_TRUE(named) << *d.explained_by;
+}
+
+// A bright cloud deck below the oracle's day flight: CQ6 = 4, RL 0.457 where
+// FROUDE's latitude model has 0.114 at 32.85 deg (3 h). On the seed's printed
+// defaults the sunlight from below and the direct sunlight act on the altitude
+// alike, and the two models' own difference (about 5 m rms over 3 h) is as large
+// as what tells them apart: albedo fitted at its true RL leaves 10.2 m,
+// solar_absorption at 1.5 10.1 m. So the albedo must be named, first or with
+// the film's absorptance, at its true value. Before the albedo effect, QA's
+// CQ6 = 2 was blamed on the direct sunlight (solar_absorption at 1.17, 13 m
+// left under 10 m of noise). On the default flight they are 9.8 against 45 m
+// apart (the synthetic case above).
+TEST(HiddenEffect, TheOraclesCloudDeckIsNamedAtItsAlbedo) {
+  const Diagnosis d = diagnose(oracle_nominal("day.fly", 10800.0), oracle_flight("albedo", sigma_m, 1985));
+  print_ranking("oracle albedo (CQ6 = 4)", d);
+  const auto found =
+      std::find_if(d.effects.begin(), d.effects.end(), [](const EffectDiagnosis& e) { return e.id == "albedo"; });
+  ASSERT_NE(found, d.effects.end());
+  EXPECT_LE(found - d.effects.begin(), 1);
+  EXPECT_TRUE(found->significant);
+  EXPECT_TRUE(found->explains_residual);
+  EXPECT_NEAR(found->params.at(0).value, 4.0 * albedo_for_latitude(32.85), 0.03);
+  ASSERT_TRUE(d.explained_by.has_value());
+  const bool named = *d.explained_by == "albedo" ||
+                     std::count(d.also_explained_by.begin(), d.also_explained_by.end(), "albedo") == 1;
   EXPECT_TRUE(named) << *d.explained_by;
 }
 

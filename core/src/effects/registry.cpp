@@ -15,6 +15,7 @@ std::unique_ptr<Effect> make_drag_fractional_volume_effect();
 std::unique_ptr<Effect> make_added_mass_effect();
 std::unique_ptr<Effect> make_gas_ir_effect();
 std::unique_ptr<Effect> make_solar_absorption_effect();
+std::unique_ptr<Effect> make_albedo_effect();
 std::unique_ptr<Effect> make_film_ir_effect();
 std::unique_ptr<Effect> make_film_ir_absorption_effect();
 std::unique_ptr<Effect> make_film_ir_emission_effect();
@@ -42,6 +43,7 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_added_mass_effect());
     c.push_back(make_gas_ir_effect());
     c.push_back(make_solar_absorption_effect());
+    c.push_back(make_albedo_effect());
     c.push_back(make_film_ir_effect());
     c.push_back(make_film_ir_absorption_effect());
     c.push_back(make_film_ir_emission_effect());
