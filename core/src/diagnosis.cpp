@@ -116,7 +116,7 @@ bool changes_model(const AppliedEffect& a, const Scenario& scenario) {
 class Diagnoser {
  public:
   Diagnoser(const Scenario& nominal, const MeasuredFlight& measured, const DiagnosisOptions& o)
-      : nominal_(nominal), measured_(measured), o_(o) {}
+      : nominal_(nominal), applied_(with_effects_applied(nominal)), measured_(measured), o_(o) {}
 
   // The altitude errors with the effects of c at x. The search runs at a
   // looser integration tolerance (o_.search_relative_tolerance) than the
@@ -213,11 +213,11 @@ class Diagnoser {
   // vertical wind of 1 m/s and 30 min, whose best grid point (at 0.3 m/s)
   // lay in the valley of a 62 min wave: 157 m left where the truth gives 9.8 m.
   EffectDiagnosis fit_single(const Effect& e, double rss_before, std::size_t n) {
-    const Candidate c = candidate_of({&e}, nominal_);
+    const Candidate c = candidate_of({&e}, applied_);
     std::vector<double> nominal;
     for (const EffectParameter& q : c.params) nominal.push_back(q.nominal);
     std::vector<std::vector<double>> starts =
-        e.starting_points(nominal_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m,
+        e.starting_points(applied_, RecordResidual{baseline_->time_s, baseline_->altitude_error_m,
                                                    baseline_->measured_float
                                                        ? std::optional<double>(baseline_->measured_float->time_s)
                                                        : std::nullopt});
@@ -324,9 +324,9 @@ class Diagnoser {
       // a member does not earn its place.
       const auto fit_pair = [&](const Effect& ea, const std::vector<double>& start_a,
                                 const Effect& eb) -> std::optional<EffectDiagnosis> {
-        const Candidate c = candidate_of({&ea, &eb}, nominal_);
+        const Candidate c = candidate_of({&ea, &eb}, applied_);
         std::vector<double> start = start_a;
-        for (const EffectParameter& p : eb.parameters(nominal_)) start.push_back(p.nominal);
+        for (const EffectParameter& p : eb.parameters(applied_)) start.push_back(p.nominal);
         EffectDiagnosis d = fit(c, start, rss_before, n);
         // Each member must earn its place: a pair whose one member alone, at
         // the pair's values, does as well (BIC within significance_bic) is
@@ -339,12 +339,12 @@ class Diagnoser {
         bool earns = true;
         for (std::size_t k = 0; k < 2; ++k) {
           const Effect& member = k == 0 ? ea : eb;
-          const Candidate alone = candidate_of({&member}, nominal_);
+          const Candidate alone = candidate_of({&member}, applied_);
           std::vector<double> x;
           for (const EffectParameter& q : alone.params) x.push_back(d.applied[k].params.at(q.name));
           double rss_alone = rss_pair;
           std::vector<double> r;
-          if (changes_model(d.applied[1 - k], nominal_))
+          if (changes_model(d.applied[1 - k], applied_))
             rss_alone = residuals(alone, x, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
           if (bayesian_information_criterion(rss_alone, n, alone.params.size()) > bic_pair + o_.significance_bic)
             continue;
@@ -372,7 +372,7 @@ class Diagnoser {
       // The single fits again from the better points the pairs found.
       for (const auto& better : better_singles) {
         const Effect& e = find_effect(better.first, "");
-        EffectDiagnosis refit = fit(candidate_of({&e}, nominal_), better.second.second, rss_before, n);
+        EffectDiagnosis refit = fit(candidate_of({&e}, applied_), better.second.second, rss_before, n);
         const auto single = single_of(better.first);
         if (refit.rmse_after_m < single->rmse_after_m) {
           refit.simulations += single->simulations;
@@ -409,7 +409,7 @@ class Diagnoser {
         for (std::size_t k = 0; k < 2; ++k) {
           const Effect& keep = find_effect(anchor.members[k], "");
           std::vector<double> start;
-          for (const EffectParameter& q : candidate_of({&keep}, nominal_).params)
+          for (const EffectParameter& q : candidate_of({&keep}, applied_).params)
             start.push_back(anchor.applied[k].params.at(q.name));
           for (std::size_t j = 0; j < singles; ++j) {
             const std::string& other = out.effects[j].id;
@@ -441,10 +441,10 @@ class Diagnoser {
           if (std::find(theirs.begin(), theirs.end(), partner) == theirs.end() || partner == ea.id() || partner == eb.id())
             continue;
           const Effect& ep = find_effect(partner, "");
-          const Candidate c = candidate_of({&ea, &eb, &ep}, nominal_);
+          const Candidate c = candidate_of({&ea, &eb, &ep}, applied_);
           std::vector<double> start;
           for (const auto& p : out.effects[i].params) start.push_back(p.value);
-          for (const EffectParameter& p : ep.parameters(nominal_)) start.push_back(p.nominal);
+          for (const EffectParameter& p : ep.parameters(applied_)) start.push_back(p.nominal);
           EffectDiagnosis d = fit(c, start, rss_before, n);
           const std::vector<std::string> members = d.members;
           const bool earns = std::all_of(out.effects.begin(), out.effects.begin() + static_cast<long>(listed),
@@ -454,7 +454,7 @@ class Diagnoser {
                                            });
                                            return !within || d.bic_delta < e.bic_delta - o_.significance_bic;
                                          });
-          if (earns && std::all_of(d.applied.begin(), d.applied.end(), [&](const AppliedEffect& a) { return changes_model(a, nominal_); }))
+          if (earns && std::all_of(d.applied.begin(), d.applied.end(), [&](const AppliedEffect& a) { return changes_model(a, applied_); }))
             out.effects.push_back(std::move(d));
         }
       }
@@ -518,7 +518,7 @@ class Diagnoser {
         {"fractional_volume", &c.fractional_volume, "the fractional volume",
          "drag or film mass that change with the bubble's shape (drag.fractional_volume, film_mass)"},
         {"solar_elevation_deg", &c.solar_elevation_deg, "the sun",
-         "heating by the sun (solar_absorption, gas_ir)"},
+         "heating by the sun (solar_absorption, albedo, gas_ir)"},
         {"time_s", &c.time_s, "time", "something that accumulates, such as lost gas (gas_leak)"},
     };
     // The ascent only: at float the ascent rate is noise about zero.
@@ -624,6 +624,10 @@ class Diagnoser {
   }
 
   const Scenario& nominal_;
+  // The nominal scenario with its own effects applied: the candidates' parameters
+  // (nominal values, ranges, starting points) are read against it, as FlightModel
+  // reads those of an effect added after the scenario's own.
+  const Scenario applied_;
   const MeasuredFlight& measured_;
   const DiagnosisOptions& o_;
   int simulations_ = 0;

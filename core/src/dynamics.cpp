@@ -16,17 +16,6 @@ constexpr double ir_area_specific_lift_kgpm3 = 0.00626 * units::kgpm3_per_lbpft3
 // FROUDE's RA = 53.35 ft/R, the gas constant of air in Eq. (7).
 constexpr double seed_air_gas_constant_JpkgK = 53.35 * units::Jpkg_K_per_ft_R;
 
-// Applies the scenario's effects that change its model, in order.
-Scenario configured(const Scenario& s) {
-  Scenario out = s;
-  for (std::size_t i = 0; i < s.model.effects.size(); ++i) {
-    const std::string field = "model.effects[" + std::to_string(i) + "]";
-    const Effect& effect = find_effect(s.model.effects[i].id, field + ".id");
-    effect.configure(effect_values(effect, s.model.effects[i], out, field), out);
-  }
-  return out;
-}
-
 Scenario validated(const Scenario& s) {
   Scenario out = s;
   const LoadSpec& load = s.load;
@@ -136,7 +125,7 @@ Atmosphere build_atmosphere(const Scenario& s) {
 }
 
 FlightModel::FlightModel(const Scenario& scenario)
-    : scenario_(validated(configured(scenario))),
+    : scenario_(validated(with_effects_applied(scenario))),
       atmosphere_(build_atmosphere(scenario_)),
       envelope_(scenario_.balloon, scenario_.model.film.density_kgpm3) {
   const LaunchSpec& l = scenario_.launch;
@@ -163,7 +152,7 @@ FlightModel::FlightModel(const Scenario& scenario)
                                                format_number(atmosphere_.levels().front().geopotential_altitude_m) +
                                                " to " + format_number(top) + " m)");
   // Effects that add physics the seed lacks. Their parameter values are read
-  // against the scenario as given (the same reading configured() used).
+  // against the scenario as given.
   for (std::size_t i = 0; i < scenario.model.effects.size(); ++i) {
     const std::string field = "model.effects[" + std::to_string(i) + "]";
     const Effect& effect = find_effect(scenario.model.effects[i].id, field + ".id");

@@ -600,10 +600,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       std::size_t end = i;  // one past a run of glitches starting at i, if any
       if (!kept.empty() && i + 1 < clean.size()) {
         const Row& before = kept.back();
-        const double in = speed(before, clean[i]);
-        for (std::size_t j = i + 1; j < clean.size() && j <= i + 6 && end == i && std::abs(in) > glitch_speed_mps; ++j) {
-          const double out = speed(clean[j - 1], clean[j]);
-          if (std::abs(out) > glitch_speed_mps && out * in < 0.0 && std::abs(speed(before, clean[j])) < glitch_speed_mps)
+        const double rate_in = speed(before, clean[i]);
+        for (std::size_t j = i + 1; j < clean.size() && j <= i + 6 && end == i && std::abs(rate_in) > glitch_speed_mps;
+             ++j) {
+          const double rate_out = speed(clean[j - 1], clean[j]);
+          if (std::abs(rate_out) > glitch_speed_mps && rate_out * rate_in < 0.0 &&
+              std::abs(speed(before, clean[j])) < glitch_speed_mps)
             end = j;
         }
       }
@@ -621,10 +623,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       bool any = false;
       for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
         const Row &a = kept[k - 1], &r = kept[k], &b = kept[k + 1];
-        const double in = speed(a, r), out = speed(r, b);
+        const double rate_in = speed(a, r), rate_out = speed(r, b);
         // Off and back: the jumps of opposite signs, the neighbours' chord
         // slower than half of either (a burst's apex is slow up, fast down).
-        if (!(in * out < 0.0 && std::abs(speed(a, b)) < 0.5 * std::min(std::abs(in), std::abs(out)))) continue;
+        if (!(rate_in * rate_out < 0.0 &&
+              std::abs(speed(a, b)) < 0.5 * std::min(std::abs(rate_in), std::abs(rate_out))))
+          continue;
         const double line_z = a.z + (b.z - a.z) * (r.t - a.t) / std::max(b.t - a.t, 1e-9);
         off_m[k] = std::abs(r.z - line_z);
         off_row[k] = off_m[k] > glitch_speed_mps * std::min(r.t - a.t, b.t - r.t);

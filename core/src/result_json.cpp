@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ascent/effects.hpp"
+#include "ascent/error.hpp"
+
 namespace ascent {
 
 using nlohmann::ordered_json;
@@ -186,10 +189,18 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
 }
 
 ordered_json effect_catalog_to_json(const Scenario& scenario) {
+  // One more effect is read against the scenario's own effects applied (an
+  // albedo of 0.3 in the model is the nominal of another); with an effect the
+  // scenario itself gets wrong, which its run reports, against the scenario as given.
+  Scenario base = scenario;
+  try {
+    base = with_effects_applied(scenario);
+  } catch (const InputError&) {
+  }
   ordered_json list = ordered_json::array();
   for (const auto& e : effect_catalog()) {
     ordered_json params = ordered_json::array();
-    for (const EffectParameter& p : e->parameters(scenario))
+    for (const EffectParameter& p : e->parameters(base))
       params.push_back({{"name", p.name}, {"unit", p.unit}, {"nominal", p.nominal}, {"lower", p.lower},
                         {"upper", p.upper}, {"meaning", p.meaning}});
     list.push_back({{"id", e->id()}, {"title", e->title()}, {"physics", e->physics()}, {"params", params}});

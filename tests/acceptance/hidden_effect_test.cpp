@@ -12,11 +12,13 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/diagnosis.hpp"
 #include "ascent/fitting.hpp"
+#include "ascent/result_json.hpp"
 #include "ascent/sun.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
@@ -669,6 +671,36 @@ TEST(HiddenEffect, TheBalloonMassEffectChangesTheWeightButNotTheDesign) {
   ASSERT_EQ(at_nominal.altitude_m.size(), reference.altitude_m.size());
   for (std::size_t i = 0; i < reference.altitude_m.size(); ++i)
     ASSERT_EQ(at_nominal.altitude_m[i], reference.altitude_m[i]) << i;
+}
+
+// An effect whose nominal value is the scenario's own (the albedo, the two
+// readings) reads it with the scenario's effects applied: a model that holds
+// an albedo of 0.3 already offers 0.3, not the latitude model's 0.12, as the
+// albedo that changes nothing, in the catalog and in the diagnosis, so that
+// adding it again at its nominal value (the page's "Add effect") or a fit
+// that leaves it there does not undo the first.
+TEST(HiddenEffect, AnEffectAddedAgainReadsItsNominalFromTheModelsOwn) {
+  Scenario model = test::with_effect(default_scenario(), "albedo", {{"albedo", 0.3}});
+  model.integration.stop_time_s = 10800.0;
+  const std::vector<EffectParameter> p = find_effect("albedo", "").parameters(with_effects_applied(model));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NEAR(p[0].nominal, 0.3, 1e-12);
+  const nlohmann::ordered_json catalog = effect_catalog_to_json(model);
+  for (const auto& e : catalog)
+    if (e["id"] == "albedo") EXPECT_NEAR(e["params"][0]["nominal"].get<double>(), 0.3, 1e-12);
+  const MeasuredFlight reference = test::synthesize(model, 0.0, 1);
+  const MeasuredFlight again = test::synthesize(test::with_effect(model, "albedo", {{"albedo", p[0].nominal}}), 0.0, 1);
+  ASSERT_EQ(again.altitude_m.size(), reference.altitude_m.size());
+  for (std::size_t i = 0; i < reference.altitude_m.size(); ++i)
+    ASSERT_NEAR(again.altitude_m[i], reference.altitude_m[i], 1e-6) << i;
+  // The model's own record: nothing to explain, and the albedo's fit stays at 0.3.
+  const Diagnosis d = diagnose(model, test::synthesize(model, sigma_m, 20261213));
+  EXPECT_FALSE(d.explained_by.has_value());
+  for (const EffectDiagnosis& e : d.effects)
+    if (e.id == "albedo") {
+      EXPECT_NEAR(e.params.at(0).nominal, 0.3, 1e-12);
+      EXPECT_NEAR(e.params.at(0).value, 0.3, 0.02);
+    }
 }
 
 TEST(HiddenEffect, AddedMassMovesAltitudeLessThanTheNoiseAndIsNotClaimed) {

@@ -173,6 +173,13 @@ describe('ascent.d.ts: model against measurement', () => {
       expectShape(effect, 'CatalogEffect');
       for (const p of effect.params) expectShape(p, 'CatalogParameter');
     }
+    // One more effect's nominal is read with the model's own effects applied:
+    // with an albedo of 0.3 in the model, adding another at its nominal changes nothing.
+    const withAlbedo = structuredClone(scenario);
+    withAlbedo.model = { ...withAlbedo.model, effects: [{ id: 'albedo', params: { albedo: 0.3 } }] };
+    const nominalOf = (c) => c.effects.find((e) => e.id === 'albedo').params[0].nominal;
+    expect(nominalOf(ascent.effectCatalog(withAlbedo))).toBeCloseTo(0.3, 12);
+    expect(nominalOf(ascent.effectCatalog(scenario))).toBeLessThan(0.2);
   });
 
   it('applies seed files and names their faults', () => {

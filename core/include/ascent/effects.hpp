@@ -83,6 +83,13 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog();
 // Throws InputError naming the field and listing the ids when unknown.
 const Effect& find_effect(const std::string& id, const std::string& field);
 
+// The scenario with its model.effects' configure() applied to its model, in
+// order, each effect's values read against the scenario the ones before it
+// left (as FlightModel does); the list itself stays. An effect added after
+// them reads its parameters (nominal values, ranges) against this: an albedo
+// of 0.3 already in the model is the nominal albedo of one more.
+Scenario with_effects_applied(const Scenario& s);
+
 // The parameter values of an applied effect in parameters() order: missing
 // ones take their nominal value; unknown names and out-of-range values throw.
 std::vector<double> effect_values(const Effect& effect, const AppliedEffect& applied, const Scenario& scenario,

@@ -73,6 +73,16 @@ const Effect& find_effect(const std::string& id, const std::string& field) {
   throw InputError(field, "unknown effect " + quoted(id) + " (known: " + ids + ")");
 }
 
+Scenario with_effects_applied(const Scenario& s) {
+  Scenario out = s;
+  for (std::size_t i = 0; i < s.model.effects.size(); ++i) {
+    const std::string field = "model.effects[" + std::to_string(i) + "]";
+    const Effect& effect = find_effect(s.model.effects[i].id, field + ".id");
+    effect.configure(effect_values(effect, s.model.effects[i], out, field), out);
+  }
+  return out;
+}
+
 void Effect::configure(const std::vector<double>&, Scenario&) const {}
 
 std::vector<std::shared_ptr<const Perturbation>> Effect::perturbations(const std::vector<double>&) const { return {}; }
