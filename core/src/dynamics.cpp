@@ -143,7 +143,7 @@ FlightModel::FlightModel(const Scenario& scenario)
   const SeedReadings& r = scenario_.model.readings;
   solar_options_ = {seed_solar_constant_Wpm2(), scenario_.model.solar_radiation_factor, !r.air_mass_from_launch_site,
                     scenario_.model.night_reflected_solar_factor.value_or(r.reflected_solar_at_night ? 1.0 : 0.0)};
-  albedo_ = albedo_for_latitude(l.latitude_deg);
+  albedo_ = scenario_.model.albedo.value_or(albedo_for_latitude(l.latitude_deg));
   launch_pressure_Pa_ = atmosphere_.pressure_Pa(l.elevation_m);
   const double top = geometric_from_geopotential(atmosphere_.levels().back().geopotential_altitude_m);
   if (l.elevation_m < geometric_from_geopotential(atmosphere_.levels().front().geopotential_altitude_m) - 2000.0 ||

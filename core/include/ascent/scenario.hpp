@@ -91,6 +91,9 @@ struct ModelSpec {
   // horizon: 1 the seed, 0 none (effect reflected_solar_at_night); unset,
   // readings.reflected_solar_at_night decides.
   std::optional<double> night_reflected_solar_factor;
+  // The albedo RL that Q6 and Q9 act on (effect albedo); unset, FROUDE's
+  // latitude model for the launch latitude.
+  std::optional<double> albedo;
   std::vector<AppliedEffect> effects;  // effects added to the model, applied in order
 };
 

@@ -8,10 +8,8 @@
 namespace ascent {
 namespace {
 
-// The albedo that Q6 and Q9 act on: FROUDE's RL for the launch latitude times CQ6.
-double effective_albedo(const Scenario& s) {
-  return albedo_for_latitude(s.launch.latitude_deg) * s.model.heat.correction[5];
-}
+// The albedo RL that Q6 and Q9 act on: FROUDE's for the launch latitude, unless an albedo effect set it.
+double albedo_of(const Scenario& s) { return s.model.albedo.value_or(albedo_for_latitude(s.launch.latitude_deg)); }
 
 class AlbedoEffect : public Effect {
  public:
@@ -27,22 +25,12 @@ class AlbedoEffect : public Effect {
            "by day at the same angle.";
   }
   std::vector<EffectParameter> parameters(const Scenario& s) const override {
-    return {{"albedo", "", effective_albedo(s), 0.0, 1.0, 0.02,
-             "the albedo RL that Q6 and Q9 act on (nominal: FROUDE's for the launch latitude, times CQ6)"}};
+    return {{"albedo", "", albedo_of(s), 0.0, 1.0, 0.02,
+             "the albedo RL that Q6 and Q9 act on (nominal: FROUDE's for the launch latitude)"}};
   }
-  // Q6, Q9, Section 2.2.6 and 2.2.9: both are proportional to RL, so CQ6 and CQ9 scale by the new RL over the old.
+  // Q6, Q9, Section 2.2.6 and 2.2.9: both are proportional to RL (CQ6 and CQ9 still scale them).
   void configure(const std::vector<double>& v, Scenario& s) const override {
-    const double before = effective_albedo(s);
-    if (v[0] == before) return;
-    auto& cq = s.model.heat.correction;
-    if (before > 0.0) {
-      const double ratio = v[0] / before;
-      cq[5] *= ratio;
-      cq[8] *= ratio;
-    } else {
-      // Q6 switched off (CQ6 = 0): the albedo applies to the film alone, and Q9 keeps its own CQ9.
-      cq[5] = v[0] / albedo_for_latitude(s.launch.latitude_deg);
-    }
+    if (v[0] != albedo_of(s)) s.model.albedo = v[0];
   }
 };
 

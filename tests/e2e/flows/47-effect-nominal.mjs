@@ -31,6 +31,24 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       assert.equal((await summary.textContent()) ?? '', before, `adding ${id} changed nothing`);
       assert.equal(await input.inputValue(), nominal, `${id} ${param} at the scenario's reading`);
     }
+    // The albedo's nominal is the model's own, with its effects applied: with
+    // an albedo of 0.4 already in the model, another starts at 0.4, not at the
+    // latitude model's 0.3 (60 deg), and adding it changes nothing.
+    const cloudy = (await loadAscent()).defaultScenario();
+    cloudy.title = 'Cloud deck';
+    cloudy.launch.latitude_deg = 60;
+    cloudy.model.effects = [{ id: 'albedo', params: { albedo: 0.4 } }];
+    count = await runCount(page);
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'cloudy.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(cloudy)) });
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    const cloudyBefore = (await summary.textContent()) ?? '';
+    await page.getByTestId('effect-catalog').selectOption('albedo');
+    count = await runCount(page);
+    await page.getByRole('button', { name: 'Add effect' }).click();
+    assert.match(await waitRunAfter(page, count), /^ready/);
+    const second = page.locator('[data-effect-id="albedo"] input[name="model.effects[1].params.albedo"]');
+    assert.equal(await second.inputValue(), '0.4', 'the second albedo at the model\'s own');
+    assert.equal((await summary.textContent()) ?? '', cloudyBefore, 'adding the albedo again changed nothing');
     await page.getByTestId('model-effects').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}effect-nominal.png` });
     assertNoProblems(assert, problems);
