@@ -49,6 +49,18 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const second = page.locator('[data-effect-id="albedo"] input[name="model.effects[1].params.albedo"]');
     assert.equal(await second.inputValue(), '0.4', 'the second albedo at the model\'s own');
     assert.equal((await summary.textContent()) ?? '', cloudyBefore, 'adding the albedo again changed nothing');
+    // While the core refuses a field (a negative payload), the catalog is the
+    // default scenario's with this one's latitude and effects: a third albedo
+    // also starts at 0.4.
+    const payload = page.locator('input[name="load.payload_mass_kg"]');
+    await payload.fill('-5');
+    await payload.dispatchEvent('change');
+    await page.locator('[data-error-for="load.payload_mass_kg"]').filter({ hasText: /\S/ }).waitFor({ timeout: 15000 });
+    await page.getByTestId('effect-catalog').selectOption('albedo');
+    await page.getByRole('button', { name: 'Add effect' }).click();
+    const third = page.locator('[data-effect-id="albedo"] input[name="model.effects[2].params.albedo"]');
+    await third.waitFor({ timeout: 15000 });
+    assert.equal(await third.inputValue(), '0.4', 'the third albedo, added while the payload is refused, at the model\'s own');
     await page.getByTestId('model-effects').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}effect-nominal.png` });
     assertNoProblems(assert, problems);

@@ -100,21 +100,28 @@ export class App {
   }
 
   // The effect catalog for a scenario: venting_energy's and
-  // reflected_solar_at_night's nominal values are its model.readings (the
-  // catalog fetched at load is the default scenario's, and adding one of
-  // them at those values once changed a flight read with the seed's
-  // readings). A scenario the core refuses still gives its readings' catalog,
-  // on the default scenario; null if even that is refused (or cancelled).
+  // reflected_solar_at_night's nominal values are its model.readings, the
+  // albedo's its latitude and the albedo effects in its model (the catalog
+  // fetched at load is the default scenario's, and adding one of them at
+  // those values once changed a flight read with the seed's readings). A
+  // scenario the core refuses still gives the catalog of the default scenario
+  // with what of these the core takes: its readings, latitude and effects,
+  // then without the effects, then the readings alone; null if even that is
+  // refused (or cancelled).
   private async catalogFor(scenario: ScenarioDocument): Promise<CatalogEffect[] | null> {
     try {
       const own = await this.engine.call('effectCatalog', scenario);
       if (own.ok) return own.effects;
-      const readings = getPath(scenario, 'model.readings');
-      if (readings === undefined) return null;
       const base = await this.engine.call('defaultScenario');
-      setPath(base as Record<string, unknown>, 'model.readings', clone(readings));
-      const onDefault = await this.engine.call('effectCatalog', base);
-      return onDefault.ok ? onDefault.effects : null;
+      for (const paths of [['model.readings', 'launch.latitude_deg', 'model.effects'], ['model.readings', 'launch.latitude_deg'], ['model.readings']]) {
+        const trial = clone(base) as Record<string, unknown>;
+        const taken = paths.filter((path) => getPath(scenario, path) !== undefined);
+        if (taken.length === 0) continue;
+        for (const path of taken) setPath(trial, path, clone(getPath(scenario, path)));
+        const onDefault = await this.engine.call('effectCatalog', trial as ScenarioDocument);
+        if (onDefault.ok) return onDefault.effects;
+      }
+      return null;
     } catch {
       return null;
     }
