@@ -695,6 +695,12 @@ TEST(HiddenEffect, AnEffectAddedAgainReadsItsNominalFromTheModelsOwn) {
   ASSERT_EQ(again.altitude_m.size(), reference.altitude_m.size());
   for (std::size_t i = 0; i < reference.altitude_m.size(); ++i)
     ASSERT_NEAR(again.altitude_m[i], reference.altitude_m[i], 1e-6) << i;
+  // The two readings' effects alike: a factor already set in the model is the nominal of one more.
+  const Scenario set = test::with_effect(test::with_effect(model, "venting_energy", {{"flow_work_factor", 0.5}}),
+                                         "reflected_solar_at_night", {{"night_reflected_factor", 0.25}});
+  const Scenario set_applied = with_effects_applied(set);
+  EXPECT_EQ(find_effect("venting_energy", "").parameters(set_applied).at(0).nominal, 0.5);
+  EXPECT_EQ(find_effect("reflected_solar_at_night", "").parameters(set_applied).at(0).nominal, 0.25);
   // The model's own record: nothing to explain, and the albedo's fit stays at 0.3.
   const Diagnosis d = diagnose(model, test::synthesize(model, sigma_m, 20261213));
   EXPECT_FALSE(d.explained_by.has_value());

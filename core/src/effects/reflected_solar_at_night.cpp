@@ -20,8 +20,11 @@ class ReflectedSolarAtNightEffect : public Effect {
            "vents more; one read with none floats higher (the oracle's case a vents 24.9 lb instead of 15.2).";
   }
   std::vector<EffectParameter> parameters(const Scenario& s) const override {
-    // Nominal: the scenario's own reading, so that the nominal values change nothing.
-    return {{"night_reflected_factor", "", s.model.readings.reflected_solar_at_night ? 1.0 : 0.0, -1.0, 2.0, 0.05,
+    // Nominal: the scenario's own reading, or the factor a reflected_solar_at_night
+    // effect already in its model set, so that the nominal values change nothing.
+    return {{"night_reflected_factor", "",
+             s.model.night_reflected_solar_factor.value_or(s.model.readings.reflected_solar_at_night ? 1.0 : 0.0),
+             -1.0, 2.0, 0.05,
              "the share of the printed Q6 and Q9 kept while the sun is below the horizon: 1 FROUDE's (negative), "
              "0 none"}};
   }

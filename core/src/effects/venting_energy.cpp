@@ -20,8 +20,10 @@ class VentingEnergyEffect : public Effect {
            "higher after its first overshoot (the oracle's case a vents 4.5 lb instead of 15.2 lb).";
   }
   std::vector<EffectParameter> parameters(const Scenario& s) const override {
-    // Nominal: the scenario's own reading, so that the nominal values change nothing.
-    return {{"flow_work_factor", "", s.model.readings.venting_heats_gas ? -1.0 : 1.0, -2.0, 2.0, 0.1,
+    // Nominal: the scenario's own reading, or the factor a venting_energy effect
+    // already in its model set, so that the nominal values change nothing.
+    return {{"flow_work_factor", "",
+             s.model.venting_flow_work_factor.value_or(s.model.readings.venting_heats_gas ? -1.0 : 1.0), -2.0, 2.0, 0.1,
              "Eq. (6a)'s flow work is Pg*D[Wg]/SWG times this: +1 the open-system balance (the gas cools as it "
              "vents), -1 FROUDE's printed sign (it heats)"}};
   }
