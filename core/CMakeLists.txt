@@ -42,6 +42,7 @@ add_library(ascent_core
   src/effects/balloon_mass.cpp
   src/effects/launch_pressure.cpp
   src/effects/air_temperature.cpp
+  src/effects/tropopause.cpp
   src/effects/ballast_drop.cpp
   src/effects/gas_leak.cpp
   src/effects/vertical_air_motion.cpp

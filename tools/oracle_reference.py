@@ -8,7 +8,7 @@ copy and runs it:
   ascent by tests/acceptance/oracle_test.cpp);
 - hidden-effect flights: case (a) or (b) with one effect switched on through
   FROUDE's own inputs (an .RFV drag model, a .CMV coefficient, the deck's free
-  lift, payload, balloon weight, launch pressure or sounding, a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir, the two readings, the albedo and the three _3h cases) (noise-free; the test
+  lift, payload, balloon weight, launch pressure or sounding (its temperatures, its tropopause), a control-file switch), sampled every 36 s over the first 90 minutes (3 hours for gas_ir, the two readings, the albedo and the three _3h cases) (noise-free; the test
   adds the noise). tests/acceptance/hidden_effect_test.cpp diagnoses them
   against the nominal case, so the generator is not the code under test.
 
@@ -148,11 +148,16 @@ with tempfile.TemporaryDirectory() as tmp:
         # the 5 K inversion there)
         'air_temperature_3h': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (float(lines[i].split()[0]),
                                              float(lines[i].split()[1]) + (3.0 if i == 30 else 5.0))) for i in range(30, 59)],
+        # tropopause: 2 km higher, the lapse rate of 6.5 K/km going on from 11 to 13 km
+        # (203.65 K where the deck has 216.65 K; its 15 km level as it is)
+        'tropopause': lambda lines: [lines.__setitem__(i, '%10.5f %9.4f' % (13.0, 203.65)) for i in range(30, 59)
+                                     if abs(float(lines[i].split()[0]) - 13.0) < 1e-6],
     }
     HIDDEN.insert(7, ('payload_mass', 'night.fly', None, None, None, False))
     HIDDEN.insert(8, ('air_temperature', 'night.fly', None, None, None, False))
     HIDDEN.append(('balloon_mass', 'day.fly', None, None, None, False))
     HIDDEN.append(('launch_pressure', 'night.fly', None, None, None, False))
+    HIDDEN.append(('tropopause', 'night.fly', None, None, None, False))
     # albedo: CQ6 = 4 on the day deck over 3 hours, a bright cloud deck below
     # (RL 0.53 for the latitude model's 0.13, on the film; Q9 is off with AGAS = 0)
     HIDDEN.append(('albedo', 'day.fly', None, cmv({5: 4.0}), None, False))

@@ -134,6 +134,53 @@ Atmosphere Atmosphere::with_temperature_offsets(double from_m, double tropospher
   return air;
 }
 
+// Not in the seed: the tropopause higher or lower than the sounding's (effect tropopause).
+Atmosphere Atmosphere::with_tropopause_shift(double from_m, double shift_m) const {
+  if (shift_m == 0.0) return *this;
+  const double old_top = tropopause_m_;
+  // Guard: the range of the effect keeps the new tropopause this far above the launch.
+  const double lowest = std::max(from_m, levels_.front().geopotential_altitude_m) + 1000.0;
+  const double shift = std::max(shift_m, std::min(0.0, lowest - old_top));
+  const double new_top = old_top + shift;
+  const double rejoin_from = old_top + std::abs(shift);
+  const double rejoin_to = rejoin_from + tropopause_rejoin_layer_m;
+  // The lapse rate of the layer just below the sounding's tropopause.
+  double lapse_K_per_m = 6.5e-3;
+  for (std::size_t i = 1; i < levels_.size(); ++i) {
+    if (levels_[i].geopotential_altitude_m < old_top) continue;
+    const double dh = levels_[i].geopotential_altitude_m - levels_[i - 1].geopotential_altitude_m;
+    const double cooling = (levels_[i - 1].temperature_K - levels_[i].temperature_K) / dh;
+    if (levels_[i].geopotential_altitude_m == old_top && cooling > 0.0) lapse_K_per_m = cooling;
+    break;
+  }
+  const double top_K =
+      shift > 0.0 ? temperature_at_geopotential(old_top) - lapse_K_per_m * shift : temperature_at_geopotential(new_top);
+  const double bottom = std::min(old_top, new_top);
+  // Added to the sounding: the new troposphere's (or the isothermal air's)
+  // difference from it, then that difference at rejoin_from falling linearly
+  // to 0 over the rejoin layer, so that a small shift changes the sounding
+  // little, whatever levels it has above its tropopause.
+  const double rejoin_offset_K = top_K - temperature_at_geopotential(rejoin_from);
+  const auto shifted = [&](double h) {
+    const double t = temperature_at_geopotential(h);
+    if (h <= bottom || h >= rejoin_to) return t;
+    if (shift > 0.0 && h <= new_top) return temperature_at_geopotential(old_top) - lapse_K_per_m * (h - old_top);
+    if (shift < 0.0 && h <= rejoin_from) return top_K;
+    return t + rejoin_offset_K * (rejoin_to - h) / tropopause_rejoin_layer_m;
+  };
+  // The sounding's levels and the corners of the change.
+  std::vector<double> heights;
+  for (const SoundingLevel& l : levels_) heights.push_back(l.geopotential_altitude_m);
+  for (double h : {bottom, new_top, rejoin_from, rejoin_to}) heights.push_back(h);
+  std::sort(heights.begin(), heights.end());
+  std::vector<SoundingLevel> levels;
+  for (double h : heights) {
+    if (!levels.empty() && h - levels.back().geopotential_altitude_m < 1.0) continue;
+    levels.push_back({h, shifted(h)});
+  }
+  return Atmosphere(std::move(levels), from_m, pressure_at_geopotential(from_m), rule_);
+}
+
 int Atmosphere::layer_index(double h) const {
   // Layer i spans levels i..i+1; below the first level layer 0 is extended
   // down, above the last level the air is isothermal (index n-1).

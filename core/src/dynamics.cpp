@@ -118,10 +118,10 @@ Atmosphere sounding_atmosphere(const Scenario& s) {
 
 Atmosphere build_atmosphere(const Scenario& s) {
   const AtmosphereSpec& a = s.atmosphere;
-  Atmosphere air = sounding_atmosphere(s);
+  const double site_geopotential = geopotential_from_geometric(s.launch.elevation_m);
+  Atmosphere air = sounding_atmosphere(s).with_tropopause_shift(site_geopotential, a.tropopause_shift_m);
   if (a.troposphere_offset_K == 0.0 && a.stratosphere_offset_K == 0.0) return air;
-  return air.with_temperature_offsets(geopotential_from_geometric(s.launch.elevation_m), a.troposphere_offset_K,
-                                      a.stratosphere_offset_K);
+  return air.with_temperature_offsets(site_geopotential, a.troposphere_offset_K, a.stratosphere_offset_K);
 }
 
 FlightModel::FlightModel(const Scenario& scenario)

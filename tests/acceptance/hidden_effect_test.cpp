@@ -113,6 +113,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SyntheticCase{"launch_pressure", "launch_pressure", {{"launch_pressure_change_Pa", -800.0}}},
                       SyntheticCase{"air_temperature", "air_temperature",
                                     {{"troposphere_offset_K", -2.0}, {"stratosphere_offset_K", 3.0}}},
+                      // The tropopause 1.5 km higher (and 10 K colder) than the sounding's.
+                      SyntheticCase{"tropopause", "tropopause", {{"tropopause_shift_m", 1500.0}}},
                       SyntheticCase{"gas_leak", "gas_leak", {{"leak_fraction_per_hour", 0.02}}},
                       SyntheticCase{"ballast_drop_ascent", "ballast_drop", {{"drop_mass_kg", 30.0}, {"drop_time_s", 4000.0}}},
                       SyntheticCase{"ballast_drop_float", "ballast_drop", {{"drop_mass_kg", 40.0}, {"drop_time_s", 9500.0}}},
@@ -207,7 +209,11 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            // over 90 min blamed on a fractional-volume drag law, 10.8 m
                                            // left, over 3 h on a payload error, 12.1 m, before the
                                            // launch_pressure effect).
-                                           OracleHiddenCase{"launch_pressure", "night.fly", "launch_pressure"}),
+                                           OracleHiddenCase{"launch_pressure", "night.fly", "launch_pressure"},
+                                           // The deck's tropopause 2 km higher, its 13 km level 13 K
+                                           // colder (QA's tpup13: "something else is missing", 32 to 45 m
+                                           // left by the best pairs, before the tropopause effect).
+                                           OracleHiddenCase{"tropopause", "night.fly", "tropopause"}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);
                          });

@@ -164,6 +164,51 @@ TEST(Atmosphere, TemperatureOffsetsAddToTheSoundingAndKeepTheLaunchPressure) {
   EXPECT_NEAR(warm.tropopause_geopotential_m(), 11000.0, 1e-9);
 }
 
+// The 1962 standard's tropopause (11 km, 216.65 K, 6.5 K/km below it) moved.
+TEST(Atmosphere, ATropopauseShiftMovesTheTropopauseAndRejoinsTheSounding) {
+  const Atmosphere base = Atmosphere::us_standard_1962();
+  const double launch = 1200.0;
+  // 2 km higher: the lapse rate goes on to 13 km (203.65 K), back to the sounding at 15 km.
+  const Atmosphere higher = base.with_tropopause_shift(launch, 2000.0);
+  const auto raised = [&](double h) {
+    if (h <= 11000.0 || h >= 15000.0) return base.temperature_at_geopotential(h);
+    if (h <= 13000.0) return 216.65 - 6.5e-3 * (h - 11000.0);
+    return 203.65 + 13.0 * (h - 13000.0) / 2000.0;
+  };
+  for (double h : {0.0, 1200.0, 6000.0, 11000.0, 12000.0, 13000.0, 14000.0, 15000.0, 25000.0, 40000.0})
+    EXPECT_NEAR(higher.temperature_at_geopotential(h), raised(h), 1e-9) << h;
+  EXPECT_NEAR(higher.tropopause_geopotential_m(), 13000.0, 1e-9);
+  // 1 km lower: isothermal at 10 km's 223.15 K up to 12 km, back to the sounding at 14 km.
+  const Atmosphere lower = base.with_tropopause_shift(launch, -1000.0);
+  const auto lowered = [&](double h) {
+    if (h <= 10000.0 || h >= 14000.0) return base.temperature_at_geopotential(h);
+    if (h <= 12000.0) return 223.15;
+    return 223.15 - 6.5 * (h - 12000.0) / 2000.0;
+  };
+  for (double h : {0.0, 9000.0, 10000.0, 11000.0, 12000.0, 13000.0, 14000.0, 20000.0})
+    EXPECT_NEAR(lower.temperature_at_geopotential(h), lowered(h), 1e-9) << h;
+  EXPECT_NEAR(lower.tropopause_geopotential_m(), 10000.0, 1e-9);
+  // The launch pressure stays; above the layer a colder one lowers the
+  // pressure levels and a warmer one lifts them.
+  for (const Atmosphere* a : {&higher, &lower})
+    EXPECT_NEAR(a->pressure_at_geopotential(launch) / base.pressure_at_geopotential(launch), 1.0, 1e-12);
+  EXPECT_LT(higher.pressure_at_geopotential(30000.0), base.pressure_at_geopotential(30000.0));
+  EXPECT_GT(lower.pressure_at_geopotential(30000.0), base.pressure_at_geopotential(30000.0));
+  // The WMO rule finds the moved tropopause too; no shift is the sounding itself.
+  const Atmosphere wmo(Atmosphere::us_standard_1962_levels(), 0.0, 101325.0, TropopauseRule::wmo);
+  EXPECT_NEAR(wmo.with_tropopause_shift(launch, 2000.0).tropopause_geopotential_m(), 13000.0, 1e-9);
+  EXPECT_EQ(base.with_tropopause_shift(launch, 0.0).levels().size(), base.levels().size());
+  // A small shift changes a sounding with levels above its tropopause little.
+  const Atmosphere wavy({{0.0, 288.15}, {11000.0, 216.65}, {11800.0, 220.0}, {20000.0, 216.65}}, 0.0, 101325.0,
+                        TropopauseRule::first_warming);
+  for (double shift : {-1.0, 1.0})
+    for (double h : {11400.0, 11800.0, 12500.0})
+      EXPECT_NEAR(wavy.with_tropopause_shift(launch, shift).temperature_at_geopotential(h),
+                  wavy.temperature_at_geopotential(h), 0.02) << shift << " " << h;
+  // A shift that would put the tropopause under the launch stops 1,000 m above it.
+  EXPECT_NEAR(base.with_tropopause_shift(launch, -20000.0).tropopause_geopotential_m(), 2200.0, 1e-9);
+}
+
 TEST(Atmosphere, RejectsLevelsThatDoNotIncrease) {
   try {
     Atmosphere({{0.0, 288.0}, {1000.0, 280.0}, {900.0, 281.0}}, 0.0, 101325.0);

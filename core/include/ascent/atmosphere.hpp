@@ -74,6 +74,19 @@ class Atmosphere {
   // temperature model stay the sounding's.
   Atmosphere with_temperature_offsets(double from_geopotential_m, double troposphere_K, double stratosphere_K) const;
 
+  // The same sounding with its tropopause shift_m higher (+) or lower. Higher:
+  // the troposphere's lapse rate (that of the layer below the tropopause, or
+  // 6.5 K/km if that layer does not cool) goes on to the new tropopause, which
+  // is colder. Lower: the new tropopause keeps the sounding's temperature there
+  // and the air above it is isothermal up to |shift_m| above the old one. The
+  // difference from the sounding there then falls linearly to 0 over
+  // tropopause_rejoin_layer_m.
+  // Piecewise linear, as the sounding; the pressure at from_geopotential_m is
+  // kept (the new tropopause stays at least 1,000 m above it), and the
+  // tropopause and the IR temperature model are found afresh from the levels.
+  static constexpr double tropopause_rejoin_layer_m = 2000.0;
+  Atmosphere with_tropopause_shift(double from_geopotential_m, double shift_m) const;
+
   const std::vector<SoundingLevel>& levels() const { return levels_; }
   double tropopause_geopotential_m() const { return tropopause_m_; }
   TropopauseRule tropopause_rule() const { return rule_; }

@@ -58,6 +58,9 @@ struct AtmosphereSpec {
   // (Atmosphere::with_temperature_offsets); set by the effect air_temperature.
   double troposphere_offset_K = 0.0;
   double stratosphere_offset_K = 0.0;
+  // The tropopause higher (+) or lower than the levels', before the offsets
+  // (Atmosphere::with_tropopause_shift); set by the effect tropopause.
+  double tropopause_shift_m = 0.0;
 };
 
 // Readings of the seed that its oracle README records as uncertain. Each

@@ -26,6 +26,7 @@ std::unique_ptr<Effect> make_free_lift_effect();
 std::unique_ptr<Effect> make_payload_mass_effect();
 std::unique_ptr<Effect> make_balloon_mass_effect();
 std::unique_ptr<Effect> make_air_temperature_effect();
+std::unique_ptr<Effect> make_tropopause_effect();
 std::unique_ptr<Effect> make_launch_pressure_effect();
 std::unique_ptr<Effect> make_ballast_drop_effect();
 std::unique_ptr<Effect> make_gas_leak_effect();
@@ -54,6 +55,7 @@ const std::vector<std::unique_ptr<Effect>>& effect_catalog() {
     c.push_back(make_payload_mass_effect());
     c.push_back(make_balloon_mass_effect());
     c.push_back(make_air_temperature_effect());
+    c.push_back(make_tropopause_effect());
     c.push_back(make_launch_pressure_effect());
     c.push_back(make_ballast_drop_effect());
     c.push_back(make_gas_leak_effect());
