@@ -15,7 +15,10 @@ seed() {  # seed BYTE NAME FILE
 for deck in "$fixtures"/*.fly; do seed 0 "fly_$(basename "$deck" .fly)" "$deck"; done
 if [ -x "$cli" ]; then
   "$cli" example default --to "$out/default.json.tmp" && seed 1 json_default "$out/default.json.tmp"
-  rm -f "$out/default.json.tmp"
+  # The same with effects in the model, whose parameters reshape the sounding and the sun.
+  sed 's/"model": {/"model": {"effects": [{"id": "tropopause", "params": {"tropopause_shift_m": -800}}, {"id": "air_temperature", "params": {"troposphere_offset_K": 2}}, {"id": "albedo", "params": {"albedo": 0.4}}],/' \
+    "$out/default.json.tmp" > "$out/effects.json.tmp" && seed 1 json_effects "$out/effects.json.tmp"
+  rm -f "$out/default.json.tmp" "$out/effects.json.tmp"
 fi
 for rfv in "$fixtures"/*.rfv; do seed 2 "rfv_$(basename "$rfv" .rfv)" "$rfv"; done
 seed 3 cmv_carlson "$fixtures/carlson.cmv"

@@ -144,13 +144,17 @@ Atmosphere Atmosphere::with_tropopause_shift(double from_m, double shift_m) cons
   const double new_top = old_top + shift;
   const double rejoin_from = old_top + std::abs(shift);
   const double rejoin_to = rejoin_from + tropopause_rejoin_layer_m;
-  // The lapse rate of the layer just below the sounding's tropopause.
+  // The lapse rate of the layer just below the sounding's tropopause, at
+  // most the dry adiabatic 9.8 K/km (a steeper layer is a surface layer's or
+  // the sounding's error, and would cool the new tropopause without bound).
+  constexpr double dry_adiabatic_K_per_m = 9.8e-3;
   double lapse_K_per_m = 6.5e-3;
   for (std::size_t i = 1; i < levels_.size(); ++i) {
     if (levels_[i].geopotential_altitude_m < old_top) continue;
     const double dh = levels_[i].geopotential_altitude_m - levels_[i - 1].geopotential_altitude_m;
     const double cooling = (levels_[i - 1].temperature_K - levels_[i].temperature_K) / dh;
-    if (levels_[i].geopotential_altitude_m == old_top && cooling > 0.0) lapse_K_per_m = cooling;
+    if (levels_[i].geopotential_altitude_m == old_top && cooling > 0.0)
+      lapse_K_per_m = std::min(cooling, dry_adiabatic_K_per_m);
     break;
   }
   const double top_K =

@@ -205,6 +205,10 @@ TEST(Atmosphere, ATropopauseShiftMovesTheTropopauseAndRejoinsTheSounding) {
     for (double h : {11400.0, 11800.0, 12500.0})
       EXPECT_NEAR(wavy.with_tropopause_shift(launch, shift).temperature_at_geopotential(h),
                   wavy.temperature_at_geopotential(h), 0.02) << shift << " " << h;
+  // A layer below the tropopause steeper than the dry adiabat goes on at 9.8 K/km.
+  const Atmosphere steep({{0.0, 288.15}, {10000.0, 240.0}, {10500.0, 220.0}, {20000.0, 220.0}}, 0.0, 101325.0,
+                         TropopauseRule::first_warming);
+  EXPECT_NEAR(steep.with_tropopause_shift(launch, 3000.0).temperature_at_geopotential(13500.0), 220.0 - 29.4, 1e-9);
   // A shift that would put the tropopause under the launch stops 1,000 m above it.
   EXPECT_NEAR(base.with_tropopause_shift(launch, -20000.0).tropopause_geopotential_m(), 2200.0, 1e-9);
 }

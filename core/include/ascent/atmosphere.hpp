@@ -75,8 +75,8 @@ class Atmosphere {
   Atmosphere with_temperature_offsets(double from_geopotential_m, double troposphere_K, double stratosphere_K) const;
 
   // The same sounding with its tropopause shift_m higher (+) or lower. Higher:
-  // the troposphere's lapse rate (that of the layer below the tropopause, or
-  // 6.5 K/km if that layer does not cool) goes on to the new tropopause, which
+  // the troposphere's lapse rate (that of the layer below the tropopause, at
+  // most 9.8 K/km, or 6.5 K/km if it does not cool) goes on to the new tropopause, which
   // is colder. Lower: the new tropopause keeps the sounding's temperature there
   // and the air above it is isothermal up to |shift_m| above the old one. The
   // difference from the sounding there then falls linearly to 0 over
