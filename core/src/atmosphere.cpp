@@ -135,41 +135,59 @@ Atmosphere Atmosphere::with_temperature_offsets(double from_m, double tropospher
 }
 
 // Not in the seed: the tropopause higher or lower than the sounding's (effect tropopause).
+double Atmosphere::cold_point_geopotential_m() const {
+  // The profile is piecewise linear: its coldest point is a level (or the tropopause itself).
+  double coldest = tropopause_m_;
+  double coldest_K = temperature_at_geopotential(tropopause_m_);
+  for (const SoundingLevel& l : levels_)
+    if (l.geopotential_altitude_m > tropopause_m_ && l.geopotential_altitude_m <= tropopause_m_ + cold_point_window_m &&
+        l.temperature_K < coldest_K) {
+      coldest = l.geopotential_altitude_m;
+      coldest_K = l.temperature_K;
+    }
+  return coldest;
+}
+
 Atmosphere Atmosphere::with_tropopause_shift(double from_m, double shift_m) const {
   if (shift_m == 0.0) return *this;
-  const double old_top = tropopause_m_;
+  const double old_top = cold_point_geopotential_m();
   // Guard: the range of the effect keeps the new tropopause this far above the launch.
   const double lowest = std::max(from_m, levels_.front().geopotential_altitude_m) + 1000.0;
   const double shift = std::max(shift_m, std::min(0.0, lowest - old_top));
   const double new_top = old_top + shift;
   const double rejoin_from = old_top + std::abs(shift);
   const double rejoin_to = rejoin_from + tropopause_rejoin_layer_m;
-  // The lapse rate of the layer just below the sounding's tropopause, at
-  // most the dry adiabatic 9.8 K/km (a steeper layer is a surface layer's or
-  // the sounding's error, and would cool the new tropopause without bound).
+  // The troposphere's lapse rate: its mean over the 2 km below the cold
+  // point (a single thin layer of a radiosonde's is noise), at most the
+  // dry adiabatic 9.8 K/km (a steeper one is the sounding's error, and would
+  // cool the new tropopause without bound), 6.5 K/km if that air does not cool.
   constexpr double dry_adiabatic_K_per_m = 9.8e-3;
+  const double below = std::max(old_top - 2000.0, levels_.front().geopotential_altitude_m);
   double lapse_K_per_m = 6.5e-3;
-  for (std::size_t i = 1; i < levels_.size(); ++i) {
-    if (levels_[i].geopotential_altitude_m < old_top) continue;
-    const double dh = levels_[i].geopotential_altitude_m - levels_[i - 1].geopotential_altitude_m;
-    const double cooling = (levels_[i - 1].temperature_K - levels_[i].temperature_K) / dh;
-    if (levels_[i].geopotential_altitude_m == old_top && cooling > 0.0)
-      lapse_K_per_m = std::min(cooling, dry_adiabatic_K_per_m);
-    break;
+  if (old_top > below) {
+    const double cooling = (temperature_at_geopotential(below) - temperature_at_geopotential(old_top)) / (old_top - below);
+    if (cooling > 0.0) lapse_K_per_m = std::min(cooling, dry_adiabatic_K_per_m);
   }
   const double top_K =
       shift > 0.0 ? temperature_at_geopotential(old_top) - lapse_K_per_m * shift : temperature_at_geopotential(new_top);
   const double bottom = std::min(old_top, new_top);
-  // Added to the sounding: the new troposphere's (or the isothermal air's)
-  // difference from it, then that difference at rejoin_from falling linearly
-  // to 0 over the rejoin layer, so that a small shift changes the sounding
-  // little, whatever levels it has above its tropopause.
-  const double rejoin_offset_K = top_K - temperature_at_geopotential(rejoin_from);
+  // The raised troposphere, where the sounding is not colder already, or the
+  // isothermal air above the lowered tropopause, where it is not warmer: a
+  // tropopause moved up cools the air and one moved down warms it, whatever
+  // the sounding.
+  const auto moved = [&](double h) {
+    const double t = temperature_at_geopotential(h);
+    return shift > 0.0 ? std::min(t, temperature_at_geopotential(old_top) - lapse_K_per_m * (h - old_top))
+                       : std::max(t, top_K);
+  };
+  // Then that difference from the sounding at rejoin_from falls linearly to 0
+  // over the rejoin layer, so that a small shift changes the sounding little,
+  // whatever levels it has above its tropopause.
+  const double rejoin_offset_K = moved(rejoin_from) - temperature_at_geopotential(rejoin_from);
   const auto shifted = [&](double h) {
     const double t = temperature_at_geopotential(h);
     if (h <= bottom || h >= rejoin_to) return t;
-    if (shift > 0.0 && h <= new_top) return temperature_at_geopotential(old_top) - lapse_K_per_m * (h - old_top);
-    if (shift < 0.0 && h <= rejoin_from) return top_K;
+    if (h <= rejoin_from) return moved(h);
     return t + rejoin_offset_K * (rejoin_to - h) / tropopause_rejoin_layer_m;
   };
   // The sounding's levels and the corners of the change.

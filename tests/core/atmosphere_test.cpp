@@ -205,6 +205,22 @@ TEST(Atmosphere, ATropopauseShiftMovesTheTropopauseAndRejoinsTheSounding) {
     for (double h : {11400.0, 11800.0, 12500.0})
       EXPECT_NEAR(wavy.with_tropopause_shift(launch, shift).temperature_at_geopotential(h),
                   wavy.temperature_at_geopotential(h), 0.02) << shift << " " << h;
+  // A WMO tropopause need not be the coldest level (a radiosonde's cools on
+  // above it, then warms): the shift moves the cold point above it, and moved
+  // up it cools the air, moved down it warms it.
+  const Atmosphere cold_above({{0.0, 288.15}, {9000.0, 229.65}, {10000.0, 228.65}, {10100.0, 228.5},
+                               {11000.0, 220.0}, {12100.0, 227.0}, {20000.0, 225.0}},
+                              0.0, 101325.0, TropopauseRule::wmo);
+  ASSERT_NEAR(cold_above.tropopause_geopotential_m(), 10000.0, 1e-9);
+  const Atmosphere up = cold_above.with_tropopause_shift(launch, 1000.0);
+  const Atmosphere down = cold_above.with_tropopause_shift(launch, -1000.0);
+  for (double h = 0.0; h <= 20000.0; h += 100.0) {
+    EXPECT_LE(up.temperature_at_geopotential(h), cold_above.temperature_at_geopotential(h) + 1e-9) << h;
+    EXPECT_GE(down.temperature_at_geopotential(h), cold_above.temperature_at_geopotential(h) - 1e-9) << h;
+  }
+  EXPECT_NEAR(cold_above.cold_point_geopotential_m(), 11000.0, 1e-9);
+  EXPECT_LT(up.temperature_at_geopotential(11500.0), cold_above.temperature_at_geopotential(11500.0) - 4.0);
+  EXPECT_GT(down.temperature_at_geopotential(10500.0), cold_above.temperature_at_geopotential(10500.0) + 3.0);
   // A layer below the tropopause steeper than the dry adiabat goes on at 9.8 K/km.
   const Atmosphere steep({{0.0, 288.15}, {10000.0, 240.0}, {10500.0, 220.0}, {20000.0, 220.0}}, 0.0, 101325.0,
                          TropopauseRule::first_warming);

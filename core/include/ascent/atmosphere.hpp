@@ -74,21 +74,27 @@ class Atmosphere {
   // temperature model stay the sounding's.
   Atmosphere with_temperature_offsets(double from_geopotential_m, double troposphere_K, double stratosphere_K) const;
 
-  // The same sounding with its tropopause shift_m higher (+) or lower. Higher:
-  // the troposphere's lapse rate (that of the layer below the tropopause, at
-  // most 9.8 K/km, or 6.5 K/km if it does not cool) goes on to the new tropopause, which
-  // is colder. Lower: the new tropopause keeps the sounding's temperature there
-  // and the air above it is isothermal up to |shift_m| above the old one. The
-  // difference from the sounding there then falls linearly to 0 over
-  // tropopause_rejoin_layer_m.
-  // Piecewise linear, as the sounding; the pressure at from_geopotential_m is
-  // kept (the new tropopause stays at least 1,000 m above it), and the
-  // tropopause and the IR temperature model are found afresh from the levels.
+  // The same sounding with its tropopause, the cold point above it (below),
+  // shift_m higher (+) or lower. Higher: the troposphere's lapse rate (its
+  // mean over the 2 km below the cold point, at most 9.8 K/km, or 6.5 K/km if
+  // that air does not cool) goes on to the new tropopause, which is colder,
+  // wherever the sounding is not colder already. Lower: the new tropopause
+  // keeps the sounding's temperature there and the air above it is isothermal
+  // up to |shift_m| above the old one, wherever the sounding is not warmer.
+  // The difference from the sounding there then falls linearly to 0 over
+  // tropopause_rejoin_layer_m. Piecewise linear, as the sounding; the
+  // pressure at from_geopotential_m is kept (the new tropopause stays at
+  // least 1,000 m above it), and the tropopause and the IR temperature model
+  // are found afresh from the levels.
   static constexpr double tropopause_rejoin_layer_m = 2000.0;
   Atmosphere with_tropopause_shift(double from_geopotential_m, double shift_m) const;
 
   const std::vector<SoundingLevel>& levels() const { return levels_; }
   double tropopause_geopotential_m() const { return tropopause_m_; }
+  // The coldest point from the tropopause to cold_point_window_m above it (a
+  // WMO tropopause, where the lapse rate falls to 2 K/km, may lie below it).
+  static constexpr double cold_point_window_m = 3000.0;
+  double cold_point_geopotential_m() const;
   TropopauseRule tropopause_rule() const { return rule_; }
   // IR model constants (VIRON's TIRO, TIR1, DTI).
   double ir_temperature_ground_K() const { return ir_ground_K_; }
