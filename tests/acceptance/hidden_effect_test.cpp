@@ -211,8 +211,8 @@ INSTANTIATE_TEST_SUITE_P(Oracle, OracleHiddenEffect,
                                            // launch_pressure effect).
                                            OracleHiddenCase{"launch_pressure", "night.fly", "launch_pressure"},
                                            // The deck's tropopause 2 km higher, its 13 km level 13 K
-                                           // colder (QA's tpup13: "something else is missing", 32 to 45 m
-                                           // left by the best pairs, before the tropopause effect).
+                                           // colder (QA's tpup13: "something else is missing", 31.9 to
+                                           // 37.1 m left by the best pairs, before the tropopause effect).
                                            OracleHiddenCase{"tropopause", "night.fly", "tropopause"}),
                          [](const ::testing::TestParamInfo<OracleHiddenCase>& info) {
                            return std::string(info.param.flight);

@@ -219,6 +219,8 @@ TEST(Atmosphere, ATropopauseShiftMovesTheTropopauseAndRejoinsTheSounding) {
     EXPECT_GE(down.temperature_at_geopotential(h), cold_above.temperature_at_geopotential(h) - 1e-9) << h;
   }
   EXPECT_NEAR(cold_above.cold_point_geopotential_m(), 11000.0, 1e-9);
+  // Up from 11 km at the mean 4.8 K/km of 9 to 11 km: 217.6 K at 11.5 km, where
+  // the sounding has 223.2 K; down to 10 km: its 228.65 K, where it has 224.7 K at 10.5 km.
   EXPECT_LT(up.temperature_at_geopotential(11500.0), cold_above.temperature_at_geopotential(11500.0) - 4.0);
   EXPECT_GT(down.temperature_at_geopotential(10500.0), cold_above.temperature_at_geopotential(10500.0) + 3.0);
   // A layer below the tropopause steeper than the dry adiabat goes on at 9.8 K/km.

@@ -74,8 +74,8 @@ class Atmosphere {
   // temperature model stay the sounding's.
   Atmosphere with_temperature_offsets(double from_geopotential_m, double troposphere_K, double stratosphere_K) const;
 
-  // The same sounding with its tropopause, the cold point above it (below),
-  // shift_m higher (+) or lower. Higher: the troposphere's lapse rate (its
+  // The same sounding with its tropopause (its cold point,
+  // cold_point_geopotential_m) shift_m higher (+) or lower. Higher: the troposphere's lapse rate (its
   // mean over the 2 km below the cold point, at most 9.8 K/km, or 6.5 K/km if
   // that air does not cool) goes on to the new tropopause, which is colder,
   // wherever the sounding is not colder already. Lower: the new tropopause
