@@ -26,5 +26,6 @@ ascent_add_test(venting_test core/venting_test.cpp)
 ascent_add_test(integrator_test core/integrator_test.cpp)
 ascent_add_test(deck_io_test core/deck_io_test.cpp)
 ascent_add_test(scenario_json_test core/scenario_json_test.cpp)
+ascent_add_test(error_test core/error_test.cpp)
 
 add_subdirectory(acceptance)

@@ -589,10 +589,12 @@ class Diagnoser {
     for (const FittedParameter& p : e.params)
     {
       const std::string unit = p.unit.empty() ? "" : " " + p.unit;
-      params += (params.empty() ? "" : ", ") + p.name + " = " + format_number(p.value) +
+      const bool has_error = p.at_bound.empty() && !std::isnan(p.sigma);
+      const ValueWithError shown = has_error ? format_with_error(p.value, p.sigma) : ValueWithError{format_number(p.value), ""};
+      params += (params.empty() ? "" : ", ") + p.name + " = " + shown.value +
                 (!p.at_bound.empty()      ? unit + " (at the " + p.at_bound + " bound of its range)"
                  : std::isnan(p.sigma) ? unit + " (error undetermined)"
-                                       : " +- " + format_number(p.sigma) + unit);
+                                       : " +- " + shown.error + unit);
     }
     std::vector<std::string> pinned;
     for (const FittedParameter& p : e.params)

@@ -11,6 +11,31 @@ std::string format_number(double value) {
   return buffer;
 }
 
+ValueWithError format_with_error(double value, double sigma) {
+  char value_text[64];
+  char error_text[64];
+  if (!std::isfinite(value) || !std::isfinite(sigma) || !(sigma >= 1e-9 && sigma < 1e6) || !(std::abs(value) < 1e12)) {
+    std::snprintf(error_text, sizeof error_text, "%.2g", sigma);
+    return {format_number(value), error_text};
+  }
+  // The decimal place of the error's second significant digit, after its
+  // rounding (0.0996 is 0.10, to two decimals, not 0.100).
+  int decimals = 1 - static_cast<int>(std::floor(std::log10(sigma)));
+  if (std::round(sigma * std::pow(10.0, decimals)) >= 100.0) --decimals;
+  if (decimals >= 0) {
+    std::snprintf(value_text, sizeof value_text, "%.*f", decimals, value);
+    std::snprintf(error_text, sizeof error_text, "%.*f", decimals, sigma);
+  } else {
+    const double unit = std::pow(10.0, -decimals);
+    std::snprintf(value_text, sizeof value_text, "%.0f", std::round(value / unit) * unit);
+    std::snprintf(error_text, sizeof error_text, "%.0f", std::round(sigma / unit) * unit);
+  }
+  // A value that rounds to zero is "0.00", not "-0.00".
+  std::string shown = value_text;
+  if (shown.front() == '-' && shown.find_first_not_of("-0.") == std::string::npos) shown.erase(0, 1);
+  return {shown, error_text};
+}
+
 namespace {
 
 constexpr std::size_t quoted_characters = 40;

@@ -4,7 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { getPath, parsePath, setPath } from '../../web/src/app/paths';
-import { formatInput, parseNumber } from '../../web/src/app/numbers';
+import { formatInput, formatWithError, parseNumber } from '../../web/src/app/numbers';
 import { allFields } from '../../web/src/app/fields';
 import { newControl, rekind, retrigger } from '../../web/src/app/controls-editor';
 import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
@@ -53,6 +53,36 @@ describe('numbers', () => {
     expect(formatInput(2.032e-5)).toBe('0.00002032');
     expect(formatInput(1e-9)).toBe('1e-9');
     expect(formatInput(0)).toBe('0');
+  });
+});
+
+describe('fitted values with their errors', () => {
+  // The cases of tests/core/error_test.cpp: the page writes them as the core does.
+  const shown = (value: number, sigma: number) => {
+    const s = formatWithError(value, sigma);
+    return `${s.value} ± ${s.error}`;
+  };
+  it('give the error two significant digits and the value its decimal place', () => {
+    expect(shown(1.96447, 0.0192661)).toBe('1.964 ± 0.019');
+    expect(shown(-1975.3, 20.7669)).toBe('-1975 ± 21');
+    expect(shown(7.02757, 0.235863)).toBe('7.03 ± 0.24');
+    expect(shown(0.300579, 0.000196982)).toBe('0.30058 ± 0.00020');
+    expect(shown(4.990325061972199, 0.00041628704563077763)).toBe('4.99033 ± 0.00042');
+    expect(shown(6024.52, 130.4)).toBe('6020 ± 130');
+    expect(shown(-31987, 1540)).toBe('-32000 ± 1500');
+  });
+  it('keep two digits when the rounding carries, and no sign on a zero', () => {
+    expect(shown(1.23456, 0.0996)).toBe('1.23 ± 0.10');
+    expect(shown(512, 99.7)).toBe('510 ± 100');
+    expect(shown(3, 0.995)).toBe('3.0 ± 1.0');
+    expect(shown(-0.0004, 0.021)).toBe('0.000 ± 0.021');
+    expect(shown(-3, 150)).toBe('0 ± 150');
+  });
+  it('leave values alone whose errors are outside 1e-9 to 1e6', () => {
+    expect(shown(0.002, 5e8)).toBe('0.002 ± 5.0e+8');
+    expect(shown(0.5, 0)).toBe('0.5 ± 0');
+    expect(shown(2.5, 1e-12)).toBe('2.5 ± 1.0e-12');
+    expect(shown(1, Number.NaN)).toBe('1 ± NaN');
   });
 });
 

@@ -27,6 +27,17 @@ class ModelError : public std::runtime_error {
 // Formats a number for messages without trailing noise ("0.3", "1e+06").
 std::string format_number(double value);
 
+// A fitted value and its standard error as a measurement is written: the
+// error to two significant digits and the value to the same decimal place
+// ("1.964" and "0.019", "-1975" and "21", "6020" and "130"). An error that is
+// not positive and finite, or outside 1e-9..1e6, leaves both as format_number
+// gives them (the error to two significant digits).
+struct ValueWithError {
+  std::string value;
+  std::string error;
+};
+ValueWithError format_with_error(double value, double sigma);
+
 // Text from an input, quoted for a message: whole up to 40 characters, else
 // its first 40 then its length ("1111..."... (5000000 characters)), so that a
 // 5 MB cell is not echoed whole.

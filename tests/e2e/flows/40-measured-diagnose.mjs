@@ -35,6 +35,13 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.ok((await unchanged.count()) > 0, 'the example has fits that do not improve');
     for (const disabled of await unchanged.getByTestId('add-effect').evaluateAll((els) => els.map((e) => e.disabled))) assert.equal(disabled, true);
     assert.equal(await rows.first().getByTestId('add-effect').isDisabled(), false);
+    // A fitted value is written as a measurement: its error to two significant
+    // digits and the value to the same place (it was "0.300579 ± 0.000196982").
+    const froude = (await rows.first().locator('.effect-params li').first().textContent()) ?? '';
+    const written = froude.match(/^froude_exponent = (-?\d+(?:\.(\d+))?) ± (\d+(?:\.(\d+))?)$/);
+    assert.ok(written, froude);
+    assert.equal((written[2] ?? '').length, (written[4] ?? '').length, `the value and its error to one decimal place: ${froude}`);
+    assert.match(written[3].replace('.', '').replace(/^0+/, ''), /^\d\d?$/, `the error to two significant digits: ${froude}`);
     await page.getByTestId('effect-list').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}diagnosis.png`, fullPage: false });
 

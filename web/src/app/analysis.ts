@@ -5,7 +5,7 @@ import type { Comparison, DiagnosedEffect, Diagnosis, DragFit, DragInversion, Dr
 import { formatNumber, type Chart, type ChartSpec } from '../plots';
 import { figureChart } from './plots-board';
 import { button, byTestId, h } from './dom';
-import { fixed } from './numbers';
+import { fixed, formatWithError } from './numbers';
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 
 // " (1446 ft)" after a metric given in SI, when the page shows imperial units;
@@ -111,7 +111,7 @@ export class AnalysisPanel {
 
   private effectRow(effect: DiagnosedEffect, rank: number, revision: number): HTMLElement {
     const params = Object.entries(effect.params).map(([name, p]) =>
-      h('li', { 'data-at-bound': p.at_bound ?? undefined }, `${name} = ${formatNumber(p.value)}${p.sigma !== null && p.sigma !== undefined ? ` ± ${formatNumber(p.sigma)}` : ''}${p.unit ? ` ${p.unit}` : ''}${p.at_bound ? ` (at the ${p.at_bound} bound of its range)` : ''}`),
+      h('li', { 'data-at-bound': p.at_bound ?? undefined }, `${name} = ${shownWithError(p.value, p.sigma)}${p.unit ? ` ${p.unit}` : ''}${p.at_bound ? ` (at the ${p.at_bound} bound of its range)` : ''}`),
     );
     const add = button('Add to the model', () => this.actions.addEffect(effect, revision), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
     // A fit that does not improve on the model is reported at its nominal
@@ -222,4 +222,11 @@ function scatter(intervals: DragInterval[], key: keyof DragInterval, name: strin
   const series = [{ label: 'CD (inverted)', color: '#1f5fbf', points: true, values: Float64Array.from(sorted, (i) => i.drag_coefficient) }];
   if (fit) series.push({ label: 'CD (regression)', color: '#c0392b', points: true, values: Float64Array.from(sorted, (i) => fitted(fit, i)) });
   return { xLabel: name, yLabel: 'CD', compactX: key === 'reynolds_number', tables: [{ x, series }] };
+}
+
+// "1.964 ± 0.019", or the value alone when its error is undetermined.
+function shownWithError(value: number, sigma: number | null | undefined): string {
+  if (sigma === null || sigma === undefined) return formatNumber(value);
+  const shown = formatWithError(value, sigma);
+  return `${shown.value} ± ${shown.error}`;
 }

@@ -34,3 +34,32 @@ export function formatInput(value: number): string {
 export function fixed(value: number | null | undefined, digits: number): string {
   return value === null || value === undefined || !Number.isFinite(value) ? '–' : value.toFixed(digits);
 }
+
+// A fitted value and its standard error as a measurement is written, by the
+// core's rule (format_with_error): the error to two significant digits and the
+// value to the same decimal place ("1.964 ± 0.019", "-1975 ± 21",
+// "6020 ± 130"). An error that is not positive and finite, or outside
+// 1e-9..1e6, leaves the value to five significant digits and the error to two
+// ("5.0e+8").
+export function formatWithError(value: number, sigma: number): { value: string; error: string } {
+  if (!Number.isFinite(value) || !Number.isFinite(sigma) || !(sigma >= 1e-9 && sigma < 1e6) || !(Math.abs(value) < 1e12))
+    return {
+      value: String(Number(value.toPrecision(5))),
+      error: Math.abs(sigma) >= 1e6 || (sigma !== 0 && Math.abs(sigma) < 1e-3) ? sigma.toExponential(1) : String(Number(sigma.toPrecision(2))),
+    };
+  let decimals = 1 - Math.floor(Math.log10(sigma));
+  if (Math.round(sigma * 10 ** decimals) >= 100) decimals -= 1;
+  let shown: string;
+  let error: string;
+  if (decimals >= 0) {
+    shown = value.toFixed(decimals);
+    error = sigma.toFixed(decimals);
+  } else {
+    const step = 10 ** -decimals;
+    shown = (Math.round(value / step) * step).toFixed(0);
+    error = (Math.round(sigma / step) * step).toFixed(0);
+  }
+  // A value that rounds to zero is "0.00", not "-0.00".
+  if (/^-[0.]+$/.test(shown)) shown = shown.slice(1);
+  return { value: shown, error };
+}

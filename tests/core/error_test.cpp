@@ -1,0 +1,54 @@
+// Message formatting (error.hpp): fitted values with their standard errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ascent/error.hpp"
+
+namespace ascent {
+namespace {
+
+std::string shown(double value, double sigma) {
+  const ValueWithError v = format_with_error(value, sigma);
+  return v.value + " +- " + v.error;
+}
+
+TEST(FormatWithError, TheErrorHasTwoSignificantDigitsAndTheValueItsDecimalPlace) {
+  // Figures from the page's diagnosis of the example flight, as the fit gave them.
+  EXPECT_EQ(shown(1.96447, 0.0192661), "1.964 +- 0.019");
+  EXPECT_EQ(shown(-1975.3, 20.7669), "-1975 +- 21");
+  EXPECT_EQ(shown(7.02757, 0.235863), "7.03 +- 0.24");
+  EXPECT_EQ(shown(0.300579, 0.000196982), "0.30058 +- 0.00020");
+  EXPECT_EQ(shown(6024.52, 13.0806), "6025 +- 13");
+  EXPECT_EQ(shown(4.990325061972199, 0.00041628704563077763), "4.99033 +- 0.00042");
+}
+
+TEST(FormatWithError, ErrorsOfHundredsRoundTheValueToTens) {
+  EXPECT_EQ(shown(6024.52, 130.4), "6020 +- 130");
+  EXPECT_EQ(shown(-31987.0, 1540.0), "-32000 +- 1500");
+}
+
+TEST(FormatWithError, RoundingThatCarriesKeepsTwoDigits) {
+  EXPECT_EQ(shown(1.23456, 0.0996), "1.23 +- 0.10");
+  EXPECT_EQ(shown(512.0, 99.7), "510 +- 100");
+  EXPECT_EQ(shown(3.0, 0.995), "3.0 +- 1.0");
+}
+
+TEST(FormatWithError, AValueThatRoundsToZeroHasNoSign) {
+  EXPECT_EQ(shown(-0.0004, 0.021), "0.000 +- 0.021");
+  EXPECT_EQ(shown(-3.0, 150.0), "0 +- 150");
+}
+
+TEST(FormatWithError, ErrorsOutsideTheRangeKeepTheValueAsItWas) {
+  // A leak fitted to a record of a balloon on the ground once had "+- 5e8".
+  EXPECT_EQ(shown(0.002, 5e8), "0.002 +- 5e+08");
+  EXPECT_EQ(shown(0.5, 0.0), "0.5 +- 0");
+  EXPECT_EQ(shown(2.5, 1e-12), "2.5 +- 1e-12");
+  EXPECT_EQ(format_with_error(1.0, std::numeric_limits<double>::quiet_NaN()).value, "1");
+  EXPECT_EQ(format_with_error(std::numeric_limits<double>::infinity(), 1.0).value, "inf");
+  EXPECT_EQ(shown(1e13, 2.0), "1e+13 +- 2");
+}
+
+}  // namespace
+}  // namespace ascent
