@@ -24,6 +24,8 @@ double air_conductivity_WpmK(double t) {
 namespace {
 // VIRON treats a layer as isothermal when its temperature change is below 0.01 K.
 constexpr double isothermal_threshold_K = 0.01;
+// The dry adiabatic lapse rate, g0/cp of dry air.
+constexpr double dry_adiabatic_K_per_m = 9.8e-3;
 }  // namespace
 
 Atmosphere::Atmosphere(std::vector<SoundingLevel> levels, double reference_geopotential_m,
@@ -43,6 +45,16 @@ Atmosphere::Atmosphere(std::vector<SoundingLevel> levels, double reference_geopo
                            format_number(levels_[i].geopotential_altitude_m) + " m");
   }
   require_above("atmosphere.reference_pressure_Pa", reference_pressure_Pa, 0.0, "Pa");
+  // Not in the seed: VIRON carries the first layer's lapse rate down below
+  // the first level (the air-mass altitude of a sunset ray, ZZ, lies under the
+  // launch), and a steep first layer made the air there colder than 0 K: a
+  // sounding 0.8 m apart with 0.3 K of noise gave NaN at 1000 m, and its
+  // flight stopped at sunset. An inversion is not carried down, nor a lapse
+  // steeper than the dry adiabat.
+  below_first_K_per_m_ =
+      std::clamp((levels_[1].temperature_K - levels_[0].temperature_K) /
+                     (levels_[1].geopotential_altitude_m - levels_[0].geopotential_altitude_m),
+                 -dry_adiabatic_K_per_m, 0.0);
 
   log_pressure_.assign(levels_.size(), 0.0);
   for (std::size_t i = 1; i < levels_.size(); ++i)
@@ -161,7 +173,6 @@ Atmosphere Atmosphere::with_tropopause_shift(double from_m, double shift_m) cons
   // point (a single thin layer of a radiosonde's is noise), at most the
   // dry adiabatic 9.8 K/km (a steeper one is the sounding's error, and would
   // cool the new tropopause without bound), 6.5 K/km if that air does not cool.
-  constexpr double dry_adiabatic_K_per_m = 9.8e-3;
   const double below = std::max(old_top - 2000.0, levels_.front().geopotential_altitude_m);
   double lapse_K_per_m = 6.5e-3;
   if (old_top > below) {
@@ -212,36 +223,41 @@ int Atmosphere::layer_index(double h) const {
   return std::clamp(i, 0, static_cast<int>(levels_.size()) - 1);
 }
 
+double Atmosphere::layer_lapse_K_per_m(int i, double h, bool& isothermal) const {
+  const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
+  if (i == 0 && h < base.geopotential_altitude_m) {
+    isothermal = below_first_K_per_m_ == 0.0 ||
+                 std::abs(levels_[1].temperature_K - base.temperature_K) < isothermal_threshold_K;
+    return below_first_K_per_m_;
+  }
+  isothermal = true;
+  if (static_cast<std::size_t>(i) + 1 >= levels_.size()) return 0.0;
+  const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
+  const double dT = top.temperature_K - base.temperature_K;
+  // VIRON: RR = DY/DX, a layer of constant lapse rate unless |DY| < 0.01 K.
+  isothermal = std::abs(dT) < isothermal_threshold_K;
+  return dT / (top.geopotential_altitude_m - base.geopotential_altitude_m);
+}
+
 double Atmosphere::log_pressure_in_layer(int i, double h) const {
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
   const double dh = h - base.geopotential_altitude_m;
-  if (static_cast<std::size_t>(i) + 1 < levels_.size()) {
-    const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
-    const double dT = top.temperature_K - base.temperature_K;
-    if (std::abs(dT) >= isothermal_threshold_K) {
-      // VIRON: P = PX*(E(JX,2)/TK)**(CC/RR), a layer of constant lapse rate.
-      const double lapse = dT / (top.geopotential_altitude_m - base.geopotential_altitude_m);
-      const double t = base.temperature_K + lapse * dh;
-      return log_pressure_[static_cast<std::size_t>(i)] +
-             (hydrostatic_constant_K_per_m / lapse) * std::log(base.temperature_K / t);
-    }
-  }
+  bool isothermal = true;
+  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
   // VIRON: P = PX*EXP(-CC*DX/E(JX,2)), an isothermal layer.
-  return log_pressure_[static_cast<std::size_t>(i)] - hydrostatic_constant_K_per_m * dh / base.temperature_K;
+  if (isothermal) return log_pressure_[static_cast<std::size_t>(i)] - hydrostatic_constant_K_per_m * dh / base.temperature_K;
+  // VIRON: P = PX*(E(JX,2)/TK)**(CC/RR), a layer of constant lapse rate.
+  const double t = base.temperature_K + lapse * dh;
+  return log_pressure_[static_cast<std::size_t>(i)] + (hydrostatic_constant_K_per_m / lapse) * std::log(base.temperature_K / t);
 }
 
 // VIRON's P(X) differentiated: d(ln P)/dX = -CC/T in either kind of layer.
 double Atmosphere::log_pressure_slope_in_layer(int i, double h) const {
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
-  if (static_cast<std::size_t>(i) + 1 < levels_.size()) {
-    const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
-    const double dT = top.temperature_K - base.temperature_K;
-    if (std::abs(dT) >= isothermal_threshold_K) {
-      const double lapse = dT / (top.geopotential_altitude_m - base.geopotential_altitude_m);
-      return -hydrostatic_constant_K_per_m / (base.temperature_K + lapse * (h - base.geopotential_altitude_m));
-    }
-  }
-  return -hydrostatic_constant_K_per_m / base.temperature_K;
+  bool isothermal = true;
+  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
+  if (isothermal) return -hydrostatic_constant_K_per_m / base.temperature_K;
+  return -hydrostatic_constant_K_per_m / (base.temperature_K + lapse * (h - base.geopotential_altitude_m));
 }
 
 double Atmosphere::temperature_at_geopotential(double h) const { return temperature_in_layer(layer_index(h), h); }
@@ -249,10 +265,8 @@ double Atmosphere::temperature_at_geopotential(double h) const { return temperat
 // VIRON: the temperature linear in geopotential altitude within layer i.
 double Atmosphere::temperature_in_layer(int i, double h) const {
   const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
-  if (static_cast<std::size_t>(i) + 1 >= levels_.size()) return base.temperature_K;
-  const SoundingLevel& top = levels_[static_cast<std::size_t>(i) + 1];
-  const double lapse =
-      (top.temperature_K - base.temperature_K) / (top.geopotential_altitude_m - base.geopotential_altitude_m);
+  bool isothermal = true;
+  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
   return base.temperature_K + lapse * (h - base.geopotential_altitude_m);
 }
 

@@ -244,6 +244,27 @@ TEST(Integration, ASoundingFromFarBelowSeaLevelFliesALaunchBelowIt) {
   EXPECT_GT(r.summary.final_altitude_m, 10000.0);
 }
 
+TEST(Integration, ADenseNoisySoundingFliesThroughSunset) {
+  // Found on the page: 50,000 levels 0.8 m apart, each up to 0.37 K off the
+  // standard lapse. Its first layer warms by 0.31 K, which VIRON carried down
+  // to the sunset ray's air-mass altitude under the launch: the pressure there
+  // was NaN, and the flight stopped at t = 16,776 s with "the integrator's
+  // step fell below 1e-07 s".
+  Scenario s = default_scenario();
+  s.atmosphere.kind = AtmosphereSpec::Kind::sounding;
+  s.atmosphere.levels.clear();
+  for (int i = 0; i < 50000; ++i) {
+    const double h = 1260.0 + 0.8 * i;
+    s.atmosphere.levels.push_back({h, 288.15 - 0.0065 * std::min(h - 1260.0, 11000.0) + 0.37 * std::sin(i)});
+  }
+  s.atmosphere.first_level_pressure_Pa = 87000.0;
+  const SimulationResult r = fly(s, 20000.0);
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  EXPECT_TRUE(r.summary.reached_float);
+  ASSERT_TRUE(r.summary.float_altitude_m.has_value());
+  EXPECT_LT(r.summary.final_altitude_m, *r.summary.float_altitude_m - 5000.0) << "it sinks after sunset";
+}
+
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
   // 8 h at 1 ms would be 29 million rows of 48 columns (11 GB); it was a
   // std::bad_alloc after minutes. The message says what interval would do.

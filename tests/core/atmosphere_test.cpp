@@ -100,6 +100,36 @@ TEST(Atmosphere, PressureGradientIsTheSlopeOfThePressure) {
               1e-6 * std::abs(air.pressure_gradient_Pa_per_m));
 }
 
+TEST(Atmosphere, BelowTheFirstLevelTheFirstLayerGoesOnWithinTheDryAdiabatAndNoInversion) {
+  // VIRON's extension of the first layer, where it is a plausible lapse rate:
+  // the seed's decks start at -6.5 K/km, and nothing changes for them.
+  const Atmosphere standard_first({{1249.45, 280.0286}, {2000.0, 275.15}, {11000.0, 216.65}}, 1249.45, 87000.0);
+  const double lapse = (275.15 - 280.0286) / (2000.0 - 1249.45);
+  EXPECT_NEAR(standard_first.temperature_at_geopotential(249.45), 280.0286 - lapse * 1000.0, 1e-9);
+  EXPECT_NEAR(standard_first.pressure_at_geopotential(249.45),
+              87000.0 * std::pow(280.0286 / (280.0286 - lapse * 1000.0), hydrostatic_constant_K_per_m / lapse), 1e-6);
+  // A first layer 0.8 m thick that warms by 0.31 K (a dense radiosonde's
+  // noise, or a surface inversion) carried down 1,260 m would reach -200 K:
+  // the pressure was NaN at 1,000 m and a flight's sunset ray stopped it.
+  // Below the sounding the air is isothermal instead.
+  const Atmosphere inversion({{1260.0, 288.15}, {1260.8, 288.456}, {11000.0, 225.0}}, 1260.0, 87000.0);
+  for (double h : {1000.0, 0.0, -3000.0}) {
+    EXPECT_DOUBLE_EQ(inversion.temperature_at_geopotential(h), 288.15) << "X = " << h;
+    EXPECT_NEAR(inversion.pressure_at_geopotential(h),
+                87000.0 * std::exp(hydrostatic_constant_K_per_m * (1260.0 - h) / 288.15), 1e-6 * 87000.0)
+        << "X = " << h;
+    EXPECT_TRUE(std::isfinite(inversion.at(geometric_from_geopotential(h)).pressure_gradient_Pa_per_m)) << "X = " << h;
+  }
+  // A superadiabatic first layer (an afternoon's 20 K/km near the ground)
+  // goes on at the dry adiabat's 9.8 K/km.
+  const Atmosphere superadiabatic({{1260.0, 300.0}, {1310.0, 299.0}, {11000.0, 225.0}}, 1260.0, 87000.0);
+  EXPECT_NEAR(superadiabatic.temperature_at_geopotential(260.0), 309.8, 1e-9);
+  EXPECT_NEAR(superadiabatic.pressure_at_geopotential(260.0),
+              87000.0 * std::pow(300.0 / 309.8, hydrostatic_constant_K_per_m / -9.8e-3), 1e-6);
+  // Above the first level nothing changes.
+  EXPECT_NEAR(superadiabatic.temperature_at_geopotential(1285.0), 299.5, 1e-9);
+}
+
 TEST(Atmosphere, ReferencePressureCanBePinnedAtTheLaunchSite) {
   const Atmosphere standard = Atmosphere::us_standard_1962();
   const double h = 1250.0;

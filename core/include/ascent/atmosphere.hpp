@@ -102,12 +102,19 @@ class Atmosphere {
 
  private:
   int layer_index(double geopotential_m) const;
+  // dT/dX of layer i at X, and whether VIRON takes it as isothermal; below the
+  // first level, the first layer's, bounded (below_first_K_per_m_).
+  double layer_lapse_K_per_m(int i, double geopotential_m, bool& isothermal) const;
   double log_pressure_in_layer(int i, double geopotential_m) const;
   double log_pressure_slope_in_layer(int i, double geopotential_m) const;
   double temperature_in_layer(int i, double geopotential_m) const;
 
   std::vector<SoundingLevel> levels_;
   std::vector<double> log_pressure_;  // ln(Pa) at each level
+  // dT/dX below the first level: the first layer's, from 0 (no inversion) to
+  // the dry adiabat's -9.8 K/km, so the air below the sounding stays warmer
+  // than 0 K however deep it goes.
+  double below_first_K_per_m_ = 0.0;
   TropopauseRule rule_;
   double tropopause_m_ = 0.0;
   double ir_ground_K_ = 0.0;
