@@ -3,7 +3,7 @@
 // values and the ranges they quote (checked against the core), restoring a
 // measurement too large for the link, the launch fields a sounding may change,
 // and the deck error named by the uploaded file once.
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { flatRange, isFlatRange, safeRange } from '../../web/src/lib/ranges';
@@ -219,6 +219,44 @@ describe('the launch and a sounding', () => {
       doc.launch = { ...(doc.launch as object), ...l };
       const result = ascent.simulate(doc as ScenarioDocument, { until_s: 600 });
       expect(result.ok ? 'ok' : result.error.message, f).toBe('ok');
+    }
+  });
+});
+
+// Every sounding under ../shared/data, put in as the page does (soundingForLaunch:
+// the launch moves to a station whose sounding does not reach down to it),
+// flies the default balloon for 8 hours, through float and, for most, sunset:
+// a noisy first layer once ended a flight at sunset (the air under the
+// launch, where the sunset ray's air mass is found, colder than 0 K).
+const SOUNDING_FOLDERS = ['wyoming-siphon', 'astra-wyoming-camborne', 'sharppy-spc-uwyo', 'igra2-siphon', 'noaa-raob-and-wyoming-hilo'];
+describe.skipIf(!existsSync(SHARED))('real soundings fly', () => {
+  const files = SOUNDING_FOLDERS.filter((d) => existsSync(`${SHARED}/${d}`)).flatMap((d) =>
+    readdirSync(`${SHARED}/${d}`).filter((f) => f !== 'SOURCE.md').map((f) => `${d}/${f}`),
+  );
+  it.each(files)('%s', (file) => {
+    const name = file.split('/').pop()!;
+    const parsed = parseSounding(readFileSync(`${SHARED}/${file}`, 'utf8'), name);
+    expect(parsed.ok ? 'ok' : parsed.error, file).toBe('ok');
+    if (!parsed.ok) return;
+    const doc = clone(scenario) as Record<string, unknown>;
+    const { atmosphere, launch } = soundingForLaunch(parsed.sounding, doc.launch as Record<string, unknown>);
+    doc.atmosphere = atmosphere;
+    doc.launch = launch;
+    const result = ascent.simulate(doc as ScenarioDocument, { until_s: 28800 });
+    expect(result.ok ? 'ok' : result.error.message, file).toBe('ok');
+    if (!result.ok) return;
+    const { summary, columns } = result as SimulationSuccess;
+    expect(summary.reached_float, file).toBe(true);
+    const release = Array.from(columns.time_s).findIndex((t) => t >= 0);
+    if (columns.solar_elevation_deg[release]! > 0) {
+      // By day the envelope fills near 32 km (31.8 to 32.5 km) and the flight lands after sunset.
+      expect(summary.envelope_full, file).toBe(true);
+      expect(summary.float_altitude_m!, file).toBeGreaterThan(31000);
+    } else {
+      // At night the gas runs 20 K colder than the air and the 12 % free lift
+      // is not enough: the Camborne sounding (the launch moved to 50.2 N,
+      // 20 degrees after sunset) stalls at 17.0 km, above its tropopause.
+      expect(summary.max_altitude_m, file).toBeGreaterThan(15000);
     }
   });
 });
