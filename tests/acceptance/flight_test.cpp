@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <tuple>
 #include <vector>
 
@@ -263,6 +264,57 @@ TEST(Integration, ADenseNoisySoundingFliesThroughSunset) {
   EXPECT_TRUE(r.summary.reached_float);
   ASSERT_TRUE(r.summary.float_altitude_m.has_value());
   EXPECT_LT(r.summary.final_altitude_m, *r.summary.float_altitude_m - 5000.0) << "it sinks after sunset";
+}
+
+TEST(Integration, RandomSoundingsFlyEightHoursWithoutAModelError) {
+  // Soundings of 2 to 50,000 levels from -500 to 3,000 m, a troposphere of
+  // 4 to 9.8 K/km to a tropopause at 8 to 18 km, a stratosphere warming by
+  // up to 3 K/km, in half of them up to 3 K of noise per level, in a third a
+  // surface inversion of up to 15 K over up to 500 m, under the default
+  // balloon anywhere on Earth (so by day and by night), for 8 hours. With
+  // VIRON's first layer carried down unbounded, 7 of these 400 stopped with
+  // "the integrator's step fell below 1e-07 s" (86 of 4,000 in a longer run),
+  // among them number 280: 25,134 levels without noise whose first 40 m warm
+  // by 11.7 K, a launch at 1,315 m.
+  std::mt19937_64 bits(20261213);
+  const auto uniform = [&] { return static_cast<double>(bits() >> 11) * 0x1.0p-53; };
+  int flown = 0;
+  for (int k = 0; k < 400; ++k) {
+    Scenario s = default_scenario();
+    const int n = static_cast<int>(std::exp(std::log(2.0) + uniform() * std::log(25000.0)));
+    const double h0 = -500.0 + uniform() * 3500.0, top = 20000.0 + uniform() * 40000.0;
+    const double lapse = 4e-3 + uniform() * 5.8e-3, tropopause = 8000.0 + uniform() * 10000.0;
+    const double warming = uniform() * 3e-3, surface_K = 250.0 + uniform() * 60.0;
+    const double noise = uniform() < 0.5 ? 0.0 : uniform() * 3.0;
+    const double inversion_m = uniform() < 0.3 ? uniform() * 500.0 : 0.0, inversion_K = uniform() * 15.0;
+    s.atmosphere.kind = AtmosphereSpec::Kind::sounding;
+    s.atmosphere.levels.clear();
+    for (int i = 0; i < n; ++i) {
+      const double h = h0 + (top - h0) * i / (n - 1.0);
+      double t = surface_K - lapse * std::min(h - h0, tropopause - h0) + warming * std::max(0.0, h - tropopause);
+      if (h - h0 < inversion_m) t -= inversion_K * (1.0 - (h - h0) / inversion_m);
+      s.atmosphere.levels.push_back({h, std::clamp(t + noise * (2.0 * uniform() - 1.0), 150.0, 350.0)});
+    }
+    s.atmosphere.first_level_pressure_Pa = 101325.0 * std::exp(-h0 / 8000.0) * (0.95 + 0.1 * uniform());
+    s.launch.pressure_Pa.reset();
+    s.launch.elevation_m = std::max(geometric_from_geopotential(h0), -500.0);
+    s.launch.longitude_deg = -180.0 + 360.0 * uniform();
+    s.launch.latitude_deg = -70.0 + 140.0 * uniform();
+    SCOPED_TRACE("sounding " + std::to_string(k) + ": " + std::to_string(n) + " levels from " + format_number(h0) +
+                 " m, noise " + format_number(noise) + " K, " +
+                 (inversion_m > 0.0 ? "inversion " + format_number(inversion_K) + " K over " + format_number(inversion_m) + " m"
+                                    : "no inversion"));
+    try {
+      const SimulationResult r = fly(s, 28800.0);
+      EXPECT_TRUE(r.summary.termination == "stop_time" || r.summary.termination == "landed") << r.summary.termination;
+      ++flown;
+    } catch (const InputError&) {
+      // A first-level pressure that, with its sounding, puts the launch out of range.
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GT(flown, 380);
 }
 
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
