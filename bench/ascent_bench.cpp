@@ -101,6 +101,10 @@ void print_figures() {
   std::printf("diagnose_3h_300_points_simulations: %d simulations\n", d.simulations);
   std::printf("diagnose_3h_300_points_top_effect: %s (rmse %.1f m -> %.1f m)\n", d.effects.front().id.c_str(),
               d.effects.front().rmse_before_m, d.effects.front().rmse_after_m);
+  // The same on one thread, as the page's Web Worker runs it.
+  DiagnosisOptions one;
+  one.threads = 1;
+  std::printf("diagnose_3h_300_points_one_thread_ms: %.0f ms\n", median_ms(3, [&] { d = diagnose(s, measured, one); }));
 }
 
 }  // namespace

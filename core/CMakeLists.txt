@@ -53,6 +53,13 @@ add_library(ascent::core ALIAS ascent_core)
 target_include_directories(ascent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ascent_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_features(ascent_core PUBLIC cxx_std_17)
+# The diagnosis fits its single effects on every core, natively; in
+# WebAssembly the page runs it in one Web Worker, without threads.
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+  target_link_libraries(ascent_core PUBLIC Threads::Threads)
+  target_compile_definitions(ascent_core PRIVATE ASCENT_THREADS=1)
+endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(ascent_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 endif()

@@ -1,11 +1,17 @@
 #include "ascent/diagnosis.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <optional>
 #include <set>
 #include <cstdio>
+#if ASCENT_THREADS
+#include <system_error>
+#include <thread>
+#endif
 #include <limits>
 
 #include "ascent/error.hpp"
@@ -249,6 +255,54 @@ class Diagnoser {
     return best;
   }
 
+  // The single effects' fits, in the catalog's order. Each depends on its
+  // effect, the record and the nominal model alone, so they are shared out
+  // among threads, each fitting with a copy of this diagnoser (its own count
+  // of simulations), and the results are the same in any order.
+  std::vector<EffectDiagnosis> fit_singles(const std::vector<const Effect*>& effects, double rss_before,
+                                           std::size_t n) {
+    std::vector<EffectDiagnosis> fits(effects.size());
+    std::size_t workers = 1;
+#if ASCENT_THREADS
+    workers = o_.threads > 0 ? o_.threads : std::max(1u, std::thread::hardware_concurrency());
+#endif
+    workers = std::min(workers, effects.size());
+    if (workers <= 1) {
+      for (std::size_t i = 0; i < effects.size(); ++i) fits[i] = fit_single(*effects[i], rss_before, n);
+      return fits;
+    }
+#if ASCENT_THREADS
+    std::atomic<std::size_t> next{0};
+    std::vector<int> simulations(workers, 0);
+    std::vector<std::exception_ptr> errors(workers);
+    const auto work = [&](std::size_t w) {
+      Diagnoser own = *this;
+      own.simulations_ = 0;
+      try {
+        for (std::size_t i = next++; i < effects.size(); i = next++) fits[i] = own.fit_single(*effects[i], rss_before, n);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+      simulations[w] = own.simulations_;
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t w = 1; w < workers; ++w) {
+      try {
+        threads.emplace_back(work, w);
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: the ones running take the rest
+      }
+    }
+    work(0);
+    for (std::thread& t : threads) t.join();
+    for (std::size_t w = 0; w < workers; ++w) {
+      simulations_ += simulations[w];
+      if (errors[w]) std::rethrow_exception(errors[w]);
+    }
+#endif
+    return fits;
+  }
+
   Diagnosis run() {
     Diagnosis out;
     const FlightModel base(nominal_);
@@ -258,10 +312,11 @@ class Diagnoser {
     out.noise_m = out.baseline.noise_m;
     const std::size_t n = out.baseline.altitude_error_m.size();
     const double rss_before = sum_of_squares(out.baseline.altitude_error_m);
-    for (const auto& e : effect_catalog()) {
-      if (!o_.only.empty() && std::find(o_.only.begin(), o_.only.end(), e->id()) == o_.only.end()) continue;
-      out.effects.push_back(fit_single(*e, rss_before, n));
-    }
+    std::vector<const Effect*> candidates;
+    for (const auto& e : effect_catalog())
+      if (o_.only.empty() || std::find(o_.only.begin(), o_.only.end(), e->id()) != o_.only.end())
+        candidates.push_back(e.get());
+    out.effects = fit_singles(candidates, rss_before, n);
     rank(out.effects);
     // The noise again, from the best single fit's residual when that is
     // less: on a sparse record the nominal model's misfit is curved on the

@@ -540,6 +540,43 @@ TEST(HiddenEffect, ASolarFactorIsFoundOnTheWholeFlight) {
   expect_found(d, "solar_absorption", sigma_m);
 }
 
+// The single fits run on several threads (DiagnosisOptions::threads, one
+// per core by default); each fit depends on its effect and the record alone,
+// so the diagnosis is the same to the last bit with one thread or three, on
+// a record whose singles do not explain it (the pairs then start from them).
+TEST(HiddenEffect, TheDiagnosisIsTheSameOnOneThreadOrSeveral) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 5400.0;
+  Scenario truth = test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}});
+  truth = test::with_effect(truth, "gas_leak", {{"leak_fraction_per_hour", 0.02}});
+  const MeasuredFlight measured = test::synthesize(truth, sigma_m, 7, 271, 5400.0);
+  DiagnosisOptions one;
+  one.threads = 1;
+  DiagnosisOptions three;
+  three.threads = 3;
+  const Diagnosis a = diagnose(nominal, measured, one);
+  const Diagnosis b = diagnose(nominal, measured, three);
+  EXPECT_EQ(a.simulations, b.simulations);
+  EXPECT_EQ(a.explained_by, b.explained_by);
+  EXPECT_EQ(a.why, b.why);
+  ASSERT_EQ(a.effects.size(), b.effects.size());
+  EXPECT_GT(a.effects.size(), effect_catalog().size()) << "the pairs ran";
+  for (std::size_t i = 0; i < a.effects.size(); ++i) {
+    const EffectDiagnosis& x = a.effects[i];
+    const EffectDiagnosis& y = b.effects[i];
+    EXPECT_EQ(x.id, y.id) << i;
+    EXPECT_EQ(x.rmse_after_m, y.rmse_after_m) << x.id;
+    EXPECT_EQ(x.simulations, y.simulations) << x.id;
+    EXPECT_EQ(x.reason, y.reason) << x.id;
+    ASSERT_EQ(x.params.size(), y.params.size()) << x.id;
+    for (std::size_t j = 0; j < x.params.size(); ++j) {
+      EXPECT_EQ(x.params[j].value, y.params[j].value) << x.id << " " << x.params[j].name;
+      EXPECT_EQ(std::isnan(x.params[j].sigma), std::isnan(y.params[j].sigma)) << x.id;
+      if (!std::isnan(x.params[j].sigma)) EXPECT_EQ(x.params[j].sigma, y.params[j].sigma) << x.id;
+    }
+  }
+}
+
 // Found by QA: on a sparse record (every 600 s, 4.5 h to the night descent)
 // twice the solar heating stalled at 2.05 in its jagged valley, 351 m left,
 // and pairs with a second member near nominal (a fractional-volume exponent

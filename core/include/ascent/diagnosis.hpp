@@ -42,6 +42,10 @@ struct DiagnosisOptions {
   // looser) and report rmse at the scenario's own: 1e-5 moves a 3-hour
   // altitude by about a metre, well inside a flight record's noise.
   double search_relative_tolerance = 1e-5;
+  // Threads for the single effects' fits, which are independent of one
+  // another (the results do not depend on it): 0 for one per core, 1 for the
+  // calling thread alone. A build without threads (WebAssembly) uses one.
+  unsigned threads = 0;
 };
 
 struct FittedParameter {
