@@ -255,21 +255,20 @@ class Diagnoser {
     return best;
   }
 
-  // The single effects' fits, in the catalog's order. Each depends on its
-  // effect, the record and the nominal model alone, so they are shared out
-  // among threads, each fitting with a copy of this diagnoser (its own count
-  // of simulations), and the results are the same in any order.
-  std::vector<EffectDiagnosis> fit_singles(const std::vector<const Effect*>& effects, double rss_before,
-                                           std::size_t n) {
-    std::vector<EffectDiagnosis> fits(effects.size());
+  // task(own, i) for i = 0 .. count-1, each with `own` a diagnoser of its
+  // thread: a copy of this one with its own count of simulations, added to
+  // this one's after. The tasks must not depend on one another; their results
+  // are then the same on any number of threads (DiagnosisOptions::threads).
+  template <class Task>
+  void on_threads(std::size_t count, Task&& task) {
     std::size_t workers = 1;
 #if ASCENT_THREADS
     workers = o_.threads > 0 ? o_.threads : std::max(1u, std::thread::hardware_concurrency());
 #endif
-    workers = std::min(workers, effects.size());
+    workers = std::min(workers, count);
     if (workers <= 1) {
-      for (std::size_t i = 0; i < effects.size(); ++i) fits[i] = fit_single(*effects[i], rss_before, n);
-      return fits;
+      for (std::size_t i = 0; i < count; ++i) task(*this, i);
+      return;
     }
 #if ASCENT_THREADS
     std::atomic<std::size_t> next{0};
@@ -279,7 +278,7 @@ class Diagnoser {
       Diagnoser own = *this;
       own.simulations_ = 0;
       try {
-        for (std::size_t i = next++; i < effects.size(); i = next++) fits[i] = own.fit_single(*effects[i], rss_before, n);
+        for (std::size_t i = next++; i < count; i = next++) task(own, i);
       } catch (...) {
         errors[w] = std::current_exception();
       }
@@ -300,6 +299,57 @@ class Diagnoser {
       if (errors[w]) std::rethrow_exception(errors[w]);
     }
 #endif
+  }
+
+  // A pair fitted from the first member's values and the second's nominal
+  // ones (its single fit absorbed the first one's error). Each member must
+  // earn its place: a pair whose one member alone, at the pair's values, does
+  // as well (BIC within significance_bic) is that member's single fit at a
+  // better point, not a pair (QA: on a sparse record, 600 s, twice the solar
+  // heating stalled at 2.05, 351 m left, and "solar + a fractional-volume
+  // exponent of 0.0001" explained it; a member left at nominal repeated the
+  // other's single fit). Such a member is returned in `alone`, with its rss
+  // and values there, and the pair is not.
+  struct MemberAlone {
+    std::string id;
+    double rss;
+    std::vector<double> values;
+  };
+  struct PairTry {
+    std::optional<EffectDiagnosis> pair;
+    std::vector<MemberAlone> alone;
+  };
+  PairTry try_pair(const Effect& ea, const std::vector<double>& start_a, const Effect& eb, double rss_before,
+                   std::size_t n) {
+    const Candidate c = candidate_of({&ea, &eb}, applied_);
+    std::vector<double> start = start_a;
+    for (const EffectParameter& p : eb.parameters(applied_)) start.push_back(p.nominal);
+    EffectDiagnosis d = fit(c, start, rss_before, n);
+    const double rss_pair = d.rmse_after_m * d.rmse_after_m * static_cast<double>(n);
+    const double bic_pair = bayesian_information_criterion(rss_pair, n, c.params.size());
+    PairTry out;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Effect& member = k == 0 ? ea : eb;
+      const Candidate alone = candidate_of({&member}, applied_);
+      std::vector<double> x;
+      for (const EffectParameter& q : alone.params) x.push_back(d.applied[k].params.at(q.name));
+      double rss_alone = rss_pair;
+      std::vector<double> r;
+      if (changes_model(d.applied[1 - k], applied_))
+        rss_alone = residuals(alone, x, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
+      if (bayesian_information_criterion(rss_alone, n, alone.params.size()) > bic_pair + o_.significance_bic)
+        continue;
+      out.alone.push_back({member.id(), rss_alone, x});
+    }
+    if (out.alone.empty()) out.pair = std::move(d);
+    return out;
+  }
+
+  // The single effects' fits, in the catalog's order, shared out among threads.
+  std::vector<EffectDiagnosis> fit_singles(const std::vector<const Effect*>& effects, double rss_before,
+                                           std::size_t n) {
+    std::vector<EffectDiagnosis> fits(effects.size());
+    on_threads(effects.size(), [&](Diagnoser& own, std::size_t i) { fits[i] = own.fit_single(*effects[i], rss_before, n); });
     return fits;
   }
 
@@ -374,56 +424,44 @@ class Diagnoser {
       const auto single_of = [&](const std::string& id) {
         return std::find_if(out.effects.begin(), out.effects.end(), [&](const EffectDiagnosis& e) { return e.id == id; });
       };
-      // A pair fitted from the first member's values and the second's nominal
-      // ones (its single fit absorbed the first one's error), or nothing when
-      // a member does not earn its place.
-      const auto fit_pair = [&](const Effect& ea, const std::vector<double>& start_a,
-                                const Effect& eb) -> std::optional<EffectDiagnosis> {
-        const Candidate c = candidate_of({&ea, &eb}, applied_);
-        std::vector<double> start = start_a;
-        for (const EffectParameter& p : eb.parameters(applied_)) start.push_back(p.nominal);
-        EffectDiagnosis d = fit(c, start, rss_before, n);
-        // Each member must earn its place: a pair whose one member alone, at
-        // the pair's values, does as well (BIC within significance_bic) is
-        // that member's single fit at a better point, not a pair (QA: on a
-        // sparse record, 600 s, twice the solar heating stalled at 2.05, 351 m
-        // left, and "solar + a fractional-volume exponent of 0.0001" explained
-        // it; a member left at nominal repeated the other's single fit).
-        const double rss_pair = d.rmse_after_m * d.rmse_after_m * static_cast<double>(n);
-        const double bic_pair = bayesian_information_criterion(rss_pair, n, c.params.size());
-        bool earns = true;
-        for (std::size_t k = 0; k < 2; ++k) {
-          const Effect& member = k == 0 ? ea : eb;
-          const Candidate alone = candidate_of({&member}, applied_);
-          std::vector<double> x;
-          for (const EffectParameter& q : alone.params) x.push_back(d.applied[k].params.at(q.name));
-          double rss_alone = rss_pair;
-          std::vector<double> r;
-          if (changes_model(d.applied[1 - k], applied_))
-            rss_alone = residuals(alone, x, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
-          if (bayesian_information_criterion(rss_alone, n, alone.params.size()) > bic_pair + o_.significance_bic)
-            continue;
-          earns = false;
-          const auto single = single_of(member.id());
+      // The better points that pairs found for a member alone, noted in the
+      // order of the pairs tried, as one thread would.
+      const auto note_alone = [&](const std::vector<MemberAlone>& alone) {
+        for (const MemberAlone& member : alone) {
+          const auto single = single_of(member.id);
           const double rss_single = single->rmse_after_m * single->rmse_after_m * static_cast<double>(n);
-          const auto known = better_singles.find(member.id());
-          if (rss_alone < rss_single && (known == better_singles.end() || rss_alone < known->second.first))
-            better_singles[member.id()] = {rss_alone, x};
+          const auto known = better_singles.find(member.id);
+          if (member.rss < rss_single && (known == better_singles.end() || member.rss < known->second.first))
+            better_singles[member.id] = {member.rss, member.values};
         }
-        if (!earns) return std::nullopt;
-        return d;
+      };
+      // The pairs (keep, its start, other), tried on the threads.
+      struct PairTask {
+        const Effect* keep;
+        std::vector<double> start;
+        const Effect* other;
+      };
+      const auto try_pairs = [&](const std::vector<PairTask>& tasks) {
+        std::vector<PairTry> tries(tasks.size());
+        on_threads(tasks.size(), [&](Diagnoser& own, std::size_t i) {
+          tries[i] = own.try_pair(*tasks[i].keep, tasks[i].start, *tasks[i].other, rss_before, n);
+        });
+        for (const PairTry& t : tries) note_alone(t.alone);
+        return tries;
       };
       std::set<std::pair<std::string, std::string>> tried;
       const auto note_tried = [&](const std::string& a, const std::string& b) {
         return tried.insert({std::min(a, b), std::max(a, b)}).second;
       };
+      std::vector<PairTask> first;
       for (const auto& [a, b] : combos) {
         note_tried(out.effects[a].id, out.effects[b].id);
         std::vector<double> start;
         for (const auto& p : out.effects[a].params) start.push_back(p.value);
-        if (auto d = fit_pair(find_effect(out.effects[a].id, ""), start, find_effect(out.effects[b].id, "")))
-          pairs.push_back(std::move(*d));
+        first.push_back({&find_effect(out.effects[a].id, ""), start, &find_effect(out.effects[b].id, "")});
       }
+      for (PairTry& t : try_pairs(first))
+        if (t.pair) pairs.push_back(std::move(*t.pair));
       // The single fits again from the better points the pairs found.
       for (const auto& better : better_singles) {
         const Effect& e = find_effect(better.first, "");
@@ -460,7 +498,7 @@ class Diagnoser {
           if (e.members.size() == 2 && (!best_pair || e.bic_delta < best_pair->bic_delta)) best_pair = &e;
         if (!best_pair || best_pair->rmse_after_m <= explained_at) break;
         const EffectDiagnosis anchor = *best_pair;
-        std::vector<EffectDiagnosis> found;
+        std::vector<PairTask> swaps;
         for (std::size_t k = 0; k < 2; ++k) {
           const Effect& keep = find_effect(anchor.members[k], "");
           std::vector<double> start;
@@ -469,10 +507,12 @@ class Diagnoser {
           for (std::size_t j = 0; j < singles; ++j) {
             const std::string& other = out.effects[j].id;
             if (out.effects[j].members.size() == 2 || other == keep.id() || !note_tried(keep.id(), other)) continue;
-            if (auto d = fit_pair(keep, start, find_effect(other, "")); d && beats_singles(*d))
-              found.push_back(std::move(*d));
+            swaps.push_back({&keep, start, &find_effect(other, "")});
           }
         }
+        std::vector<EffectDiagnosis> found;
+        for (PairTry& t : try_pairs(swaps))
+          if (t.pair && beats_singles(*t.pair)) found.push_back(std::move(*t.pair));
         bool better = false;
         for (EffectDiagnosis& d : found) {
           better = better || d.bic_delta < anchor.bic_delta - o_.significance_bic;
