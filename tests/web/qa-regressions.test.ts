@@ -255,7 +255,7 @@ describe.skipIf(!existsSync(SHARED))('real soundings fly', () => {
     } else {
       // At night the gas runs 20 K colder than the air and the 12 % free lift
       // is not enough: the Camborne sounding (the launch moved to 50.2 N,
-      // 20 degrees after sunset) stalls at 17.0 km, above its tropopause.
+      // the sun 20 degrees below the horizon) stalls at 17.0 km, above its tropopause.
       expect(summary.max_altitude_m, file).toBeGreaterThan(15000);
     }
   });
