@@ -48,9 +48,10 @@ Atmosphere::Atmosphere(std::vector<SoundingLevel> levels, double reference_geopo
   // Not in the seed: VIRON carries the first layer's lapse rate down below
   // the first level (the air-mass altitude of a sunset ray, ZZ, lies under the
   // launch), and a steep first layer made the air there colder than 0 K: a
-  // sounding 0.8 m apart with 0.3 K of noise gave NaN at 1000 m, and its
-  // flight stopped at sunset. An inversion is not carried down, nor a lapse
-  // steeper than the dry adiabat.
+  // surface inversion of 11.7 K over 40 m, or a sounding 0.8 m apart with
+  // 0.3 K of noise, gave NaN near sea level, and the flight stopped at sunset
+  // (RandomSoundingsFlyEightHoursWithoutAModelError). An inversion is not
+  // carried down, nor a lapse steeper than the dry adiabat.
   below_first_K_per_m_ =
       std::clamp((levels_[1].temperature_K - levels_[0].temperature_K) /
                      (levels_[1].geopotential_altitude_m - levels_[0].geopotential_altitude_m),
