@@ -77,7 +77,9 @@ export class Chart {
     this.resize.observe(container);
   }
 
-  update(spec: ChartSpec): void {
+  // width_px: the container's width when the caller has read it (a board
+  // reads all its charts' widths at once, in one layout, before drawing any).
+  update(spec: ChartSpec, width_px?: number): void {
     this.spans = spec.spans ?? [];
     this.data = joinTables(spec.tables);
     const key = signature(spec);
@@ -88,7 +90,7 @@ export class Chart {
     this.plot?.destroy();
     this.container.replaceChildren();
     this.key = key;
-    this.plot = new uPlot(this.options(spec), this.data, this.container);
+    this.plot = new uPlot(this.options(spec, width_px ?? this.width()), this.data, this.container);
   }
 
   clear(): void {
@@ -122,11 +124,12 @@ export class Chart {
     if (url) download(url, `${this.exportName}.png`);
   }
 
-  private width(): number {
+  // The width a new plot takes (reading it lays the page out).
+  width(): number {
     return Math.max(240, this.container.clientWidth || 800);
   }
 
-  private options(spec: ChartSpec): uPlot.Options {
+  private options(spec: ChartSpec, width_px: number): uPlot.Options {
     const series: uPlot.Series[] = [{ label: spec.xLabel }];
     for (const table of spec.tables)
       for (const s of table.series)
@@ -153,7 +156,7 @@ export class Chart {
       scales.y2 = { range: yRange };
     }
     return {
-      width: this.width(),
+      width: width_px,
       height: height_px,
       scales,
       axes,

@@ -448,11 +448,13 @@ export class App {
     this.changedAt = performance.now();
     const scenario = this.scenario;
     const measured = this.measured;
+    // The flight is asked for first: the worker runs it while the form is drawn.
+    const started = performance.now();
+    const simulated = this.engine.call('simulate', scenario);
     const drawn = this.showScenario(scenario);
     byTestId<HTMLButtonElement>('undo').disabled = this.undo.length === 0;
     try {
-      const started = performance.now();
-      const result = await this.engine.call('simulate', scenario);
+      const result = await simulated;
       if (seq !== this.seq) return;
       if (!result.ok) {
         this.form.showErrors([result.error]);

@@ -55,14 +55,16 @@ export class PlotsBoard {
     const altitudeNote = byTestId('altitude-note');
     altitudeNote.textContent = note ?? '';
     altitudeNote.hidden = note === null;
-    for (const [testid, build] of builders) {
-      const chart = this.charts.get(testid);
-      if (!chart) continue;
-      const spec = build(run, units, overlay);
-      const figure = byTestId(testid).closest('figure');
+    // Shown or hidden first, then every width read (one layout), then drawn:
+    // a width read after a chart was drawn laid the page out again, once per chart.
+    const planned = builders.map(([testid, build]) => ({ chart: this.charts.get(testid), spec: build(run, units, overlay), figure: byTestId(testid).closest('figure') }));
+    for (const { chart, spec, figure } of planned) {
       if (figure instanceof HTMLElement) figure.hidden = spec === null;
-      if (spec) chart.update(spec);
-      else chart.clear();
+      if (!spec) chart?.clear();
     }
+    const widths = planned.map(({ chart, spec }) => (chart && spec ? chart.width() : 0));
+    planned.forEach(({ chart, spec }, k) => {
+      if (chart && spec) chart.update(spec, widths[k]);
+    });
   }
 }
