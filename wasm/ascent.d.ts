@@ -392,7 +392,9 @@ export type EventKind =
   | 'valve_close'
   | 'stop_time'
   | 'stop_altitude'
-  | 'landed';
+  | 'landed'
+  // The gas fell to 1 % of the gas at the start (a valve left open, a leak): the flight ends.
+  | 'gas_exhausted';
 
 export interface FlightEvent {
   kind: EventKind;

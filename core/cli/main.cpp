@@ -500,9 +500,11 @@ int synthesize_command(const Arguments& a) {
                          std::string(r.summary.termination == "landed" ? "is on the ground" : "has not risen") +
                          " at " + format_number(std::round(r.summary.final_time_s)) +
                          " s): no record is written; a smaller change leaves it some free lift");
-  if (r.summary.termination == "landed" && r.summary.final_time_s < until - interval)
-    std::fprintf(stderr, "ascent: note: the flight landed at %.0f s, so the record ends there, before --until %s s\n",
-                 r.summary.final_time_s, format_number(until).c_str());
+  if ((r.summary.termination == "landed" || r.summary.termination == "gas_exhausted") &&
+      r.summary.final_time_s < until - interval)
+    std::fprintf(stderr, "ascent: note: the flight %s at %.0f s, so the record ends there, before --until %s s\n",
+                 r.summary.termination == "landed" ? "landed" : "lost its gas", r.summary.final_time_s,
+                 format_number(until).c_str());
   std::mt19937 engine(seed);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::ostringstream csv;

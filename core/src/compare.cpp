@@ -131,7 +131,8 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   // against the model's own exact rates).
   if (!m.ascent_rate_mps.empty()) {
     c.model_rate_mps = padded(tr.column(Channel::velocity_mps), n);
-    if (c.simulation.summary.termination == event_name(FlightEvent::Kind::landed))
+    // Where the altitude is held (landed, stopped at the stop altitude, out of gas), so is the rate.
+    if (c.simulation.summary.termination != event_name(FlightEvent::Kind::stop_time))
       std::fill(c.model_rate_mps.begin() + static_cast<long>(std::min(tr.size(), n)), c.model_rate_mps.end(), 0.0);
     for (std::size_t i : idx) c.measured_rate_mps.push_back(m.ascent_rate_mps[i]);
   } else {

@@ -21,6 +21,7 @@ const char* event_name(FlightEvent::Kind kind) {
     case FlightEvent::Kind::stop_time: return "stop_time";
     case FlightEvent::Kind::stop_altitude: return "stop_altitude";
     case FlightEvent::Kind::landed: return "landed";
+    case FlightEvent::Kind::gas_exhausted: return "gas_exhausted";
   }
   return "event";
 }
@@ -68,6 +69,11 @@ constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for th
 constexpr long max_steps = 2000000;     // a flight that needs more has stalled
 constexpr double ascent_window_start_s = 120.0;
 constexpr double ceiling_speed_mps = 1.0;  // a ceiling is reached at rest, within this
+// The flight ends when the gas left falls to this fraction of the gas at the
+// start: a balloon with 1 % of its lift gas falls, its envelope nearly empty.
+// The valve flows on the bubble's height, which shrinks with the gas, so the
+// gas runs out in a finite time; flights that ran on failed below 0.1 %.
+constexpr double gas_exhausted_fraction = 0.01;
 // More events than this within event_storm_window_s of flight time: the
 // state hovers at a switch (a drag so steep that the speed is pinned at the
 // free band's edge, or held there by the switch itself), and the flight would
@@ -326,6 +332,7 @@ class FlightRun::Impl {
     const std::string ended = std::string("the flight ") +
                               (termination_ == "landed"          ? "landed"
                                : termination_ == "stop_altitude" ? "reached its stop altitude"
+                               : termination_ == "gas_exhausted" ? "lost its gas"
                                                                  : "reached its stop time") +
                               " at " + format_number(std::round(summary_.final_time_s)) + " s";
     for (std::size_t i = 0; i < controls_.size(); ++i) {
@@ -422,7 +429,7 @@ class FlightRun::Impl {
   const IntegratorStats& stats() const { return integrator_.stats(); }
 
  private:
-  enum class TriggerId { full, slack, convection, ballast_end, stop_altitude, landed, ceiling, control_base };
+  enum class TriggerId { full, slack, convection, ballast_end, stop_altitude, landed, ceiling, gas_exhausted, control_base };
 
   // Restarts the integrator at (t, y) after a mode change or a jump of the
   // state. The slack balloon is stiff only where its drag or film relax
@@ -615,6 +622,11 @@ class FlightRun::Impl {
     // Below the launch site is below the ground: a balloon too heavy to rise
     // (negative free lift) lands at release.
     armed_.push_back({static_cast<int>(TriggerId::landed), false, scenario_.launch.elevation_m});
+    // A valve left open (or a leak) lets out nearly all the gas: the balloon
+    // falls, its envelope emptying, and the model's shape fits run out before
+    // the gas does (QA: random controls, a 4,800 m3 balloon whose valve stayed
+    // open for 41 min ended in "the flight state became unphysical" at 2.4 km).
+    armed_.push_back({static_cast<int>(TriggerId::gas_exhausted), false, gas_exhausted_fraction * model_.initial_gas_mass_kg()});
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       const PendingControl& pc = controls_[i];
       if (pc.fired || !pc.control->at_altitude_m) continue;
@@ -635,7 +647,8 @@ class FlightRun::Impl {
       case TriggerId::landed:
       case TriggerId::control_base: return kAltitude;
       case TriggerId::slack:
-      case TriggerId::ballast_end: return -1;
+      case TriggerId::ballast_end:
+      case TriggerId::gas_exhausted: return -1;
     }
     return -1;
   }
@@ -668,6 +681,7 @@ class FlightRun::Impl {
       // the ground speed is no ceiling: QA, "float at 7776 m after 1272 s").
       case TriggerId::ceiling: return model_.relative_air_velocity_mps(t, y);
       case TriggerId::landed: return y[kAltitude] - tr.param;
+      case TriggerId::gas_exhausted: return y[kGasMass] - tr.param;
       case TriggerId::control_base: {
         const PendingControl& pc = controls_[static_cast<std::size_t>(tr.id - static_cast<int>(TriggerId::control_base))];
         return pc.control->when_descending && pc.above ? tr.param - y[kAltitude] : y[kAltitude] - tr.param;
@@ -709,6 +723,9 @@ class FlightRun::Impl {
         return true;
       case TriggerId::landed:
         finish_with("landed", FlightEvent::Kind::landed, t, y);
+        return true;
+      case TriggerId::gas_exhausted:
+        finish_with("gas_exhausted", FlightEvent::Kind::gas_exhausted, t, y);
         return true;
       case TriggerId::ceiling: {
         // The first ascent tops out without filling the envelope: it no longer

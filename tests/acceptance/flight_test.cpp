@@ -634,6 +634,101 @@ TEST(Controls, ALeakingBalloonComesDownAndTheFlightEndsOnLanding) {
   EXPECT_GT(r.summary.max_altitude_m, 10000.0);
 }
 
+// QA (random controls): a 4,800 m3 balloon whose valve opens at 6 km for
+// 41 min. It stops climbing, falls, and the valve empties the envelope
+// before it reaches the ground: the flight ended with "the flight state
+// became unphysical at t = 2960 s, altitude 2411 m" (the gas mass below
+// zero) instead of saying that the gas ran out.
+TEST(Controls, AValveLeftOpenUntilTheGasRunsOutEndsTheFlightThere) {
+  Scenario s = default_scenario();
+  s.balloon.max_volume_m3 = 4831.0;
+  s.balloon.film_thickness_m = s.balloon.cap_thickness_m = 9.08e-6;
+  s.balloon.duct_area_m2 = 3.9;
+  s.load.payload_mass_kg = 32.65;
+  s.load.ballast_mass_kg = 2.51;
+  s.load.free_lift_fraction = 0.0342;
+  s.launch.latitude_deg = -10.6;
+  s.launch.longitude_deg = 65.2;
+  Control valve;
+  valve.kind = Control::Kind::valve;
+  valve.at_altitude_m = 6055.0;
+  valve.duration_s = 2458.0;
+  s.controls.push_back(valve);
+  SimulationOptions o;
+  o.stop_time_s = 28800.0;
+  o.sample_interval_s = 10.0;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  EXPECT_EQ(r.summary.termination, "gas_exhausted");
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events.back().kind, FlightEvent::Kind::gas_exhausted);
+  EXPECT_EQ(r.events.back().time_s, r.summary.final_time_s);
+  // It ends with 1 % of its gas, falling, above the ground and before the valve shuts.
+  const double initial_kg = r.summary.initial_gas_mass_kg;
+  EXPECT_NEAR(r.summary.gas_vented_kg, 0.99 * initial_kg, 1e-6 * initial_kg);
+  EXPECT_GT(r.summary.final_altitude_m, s.launch.elevation_m + 500.0);
+  EXPECT_LT(r.summary.final_time_s, 2515.0 + 2458.0);
+  const auto& velocity = r.trajectory.column(Channel::velocity_mps);
+  ASSERT_FALSE(velocity.empty());
+  EXPECT_LT(velocity.back(), -10.0);
+}
+
+// Random commands on random balloons: ballast drops and valve openings at
+// times or at altitudes passed going up or down, of any size, with flights
+// of 8 h or 2 days anywhere on Earth. Before the flight ended where its gas
+// ran out, 12 of 3,000 such flights failed (the gas mass below zero, or the
+// step below 1e-7 s as the envelope emptied); all were valves left open on
+// balloons of 3,000 to 18,000 m3.
+TEST(Controls, RandomCommandsOnRandomBalloonsFlyWithoutAModelError) {
+  std::mt19937_64 bits(20261214);
+  const auto uniform = [&] { return static_cast<double>(bits() >> 11) * 0x1.0p-53; };
+  const auto log_uniform = [&](double lo, double hi) { return std::exp(std::log(lo) + uniform() * std::log(hi / lo)); };
+  int flown = 0, out_of_gas = 0;
+  for (int k = 0; k < 600; ++k) {
+    Scenario s = default_scenario();
+    // Half of them small, where a valve opening empties the envelope soonest.
+    s.balloon.max_volume_m3 = uniform() < 0.5 ? log_uniform(3000.0, 20000.0) : log_uniform(20000.0, 1.2e6);
+    s.balloon.film_thickness_m = s.balloon.cap_thickness_m = (8.0 + uniform() * 30.0) * 1e-6;
+    s.balloon.duct_area_m2 = uniform() * 5.0;
+    s.load.payload_mass_kg = log_uniform(20.0, 4000.0);
+    s.load.free_lift_fraction = 0.01 + uniform() * 0.6;
+    s.load.ballast_mass_kg = uniform() * 0.4 * s.load.payload_mass_kg;
+    if (uniform() < 0.5) s.load.ballast_rate_kgps = 0.01 + uniform() * 2.0;
+    s.launch.longitude_deg = -180.0 + 360.0 * uniform();
+    s.launch.latitude_deg = -70.0 + 140.0 * uniform();
+    const int commands = static_cast<int>(uniform() * 8.0);
+    for (int c = 0; c < commands; ++c) {
+      Control command;
+      command.kind = uniform() < 0.5 ? Control::Kind::ballast : Control::Kind::valve;
+      if (uniform() < 0.5) {
+        command.at_time_s = uniform() * 86400.0;
+      } else {
+        command.at_altitude_m = 1500.0 + uniform() * 39000.0;
+        command.when_descending = uniform() < 0.5;
+      }
+      if (command.kind == Control::Kind::ballast) {
+        command.mass_kg = uniform() * s.load.ballast_mass_kg;
+        if (uniform() < 0.3) command.rate_kgps = 0.01 + uniform() * 5.0;
+      } else {
+        command.duration_s = 1.0 + uniform() * 3600.0;
+      }
+      s.controls.push_back(command);
+    }
+    SCOPED_TRACE("flight " + std::to_string(k) + ": " + format_number(s.balloon.max_volume_m3) + " m3, payload " +
+                 format_number(s.load.payload_mass_kg) + " kg, " + std::to_string(commands) + " commands");
+    try {
+      const SimulationResult r = fly(s, uniform() < 0.5 ? 28800.0 : 172800.0);
+      out_of_gas += r.summary.termination == "gas_exhausted";
+      ++flown;
+    } catch (const InputError&) {
+      // A free lift that fills the balloon on the ground, a sigma beyond UPSON's fits.
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GT(flown, 400);
+  EXPECT_GT(out_of_gas, 0);  // 13 of 580
+}
+
 // QA: a drop at 40 km on a balloon that floats at 32 km, or one after the
 // landing, ran as if it had happened, without a word.
 TEST(Controls, ControlsTheFlightNeverReachesAreReported) {

@@ -820,6 +820,32 @@ TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
   for (double err : e) EXPECT_LT(std::abs(err), 1e-6);
 }
 
+// The comparison holds a model flight that stopped at its stop altitude (or
+// ran out of gas) where it stopped; its rate there is that of a held
+// altitude, zero, not the climb rate of its last row.
+TEST(Measured, AModelHeldAtItsStopAltitudeHasNoRatePastIt) {
+  Scenario s = default_scenario();
+  s.integration.stop_altitude_m = 20000.0;
+  std::vector<double> times;
+  for (int i = 0; i <= 180; ++i) times.push_back(60.0 * i);
+  SimulationOptions o;
+  o.sample_times_s = times;
+  o.diagnostics = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  ASSERT_EQ(r.summary.termination, "stop_altitude");
+  MeasuredFlight m;
+  m.time_s = times;
+  m.altitude_m = r.trajectory.column(Channel::altitude_m);
+  ASSERT_LT(m.altitude_m.size(), times.size());
+  m.altitude_m.resize(times.size(), 20000.0);
+  m.ascent_rate_mps = r.trajectory.column(Channel::velocity_mps);
+  m.ascent_rate_mps.resize(times.size(), 0.0);
+  const Comparison c = compare_flight(FlightModel(s), m);
+  EXPECT_GT(r.trajectory.column(Channel::velocity_mps).back(), 3.0);
+  EXPECT_EQ(c.model_rate_mps.back(), 0.0);
+  EXPECT_LT(c.metrics.rmse_altitude_m, 1e-6);
+}
+
 TEST(DragInversion, ReproducesFindcdOnTheVariableDragCase) {
   // FINDCD (../shared/oracle) on FROUDE case (c') sampled every 90 s, whose
   // CD = 0.30 + 0.60 Fr^.25 VB^-.10 + 0.05 Re^.05 varies from 0.94 to 0.6;

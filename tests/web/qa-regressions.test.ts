@@ -80,6 +80,24 @@ describe('axis ranges for flat data', () => {
     expect(vented.summary.termination).toBe('landed');
     expect(describeSummary(vented.summary, 'si', 0.12)).toMatch(/, landed after \d+\.\d\d h$/);
   });
+  it('a flight whose valve lets out its gas says that the gas ran out', () => {
+    // QA (random controls): a 4,800 m3 balloon whose valve opens at 6 km for
+    // 41 min failed with "the flight state became unphysical" as it fell.
+    const small = clone(scenario) as Record<string, unknown>;
+    for (const [path, value] of [
+      ['balloon.max_volume_m3', 4831], ['balloon.film_thickness_m', 9.08e-6], ['balloon.cap_thickness_m', 9.08e-6],
+      ['balloon.duct_area_m2', 3.9], ['load.payload_mass_kg', 32.65], ['load.ballast_mass_kg', 2.51],
+      ['load.free_lift_fraction', 0.0342], ['launch.latitude_deg', -10.6], ['launch.longitude_deg', 65.2],
+    ] as const)
+      setPath(small, path, value);
+    small.controls = [{ kind: 'valve', at_altitude_m: 6055, when: 'ascending', duration_s: 2458 }];
+    const run = ascent.simulate(small);
+    expect(run.ok).toBe(true);
+    const flown = run as SimulationSuccess;
+    expect(flown.summary.termination).toBe('gas_exhausted');
+    expect(flown.summary.events[flown.summary.events.length - 1].kind).toBe('gas_exhausted');
+    expect(describeSummary(flown.summary, 'si', 0.0342)).toMatch(/^float 6\d\d\d m after \d\.\d\d h; the gas ran out after \d\.\d\d h, falling through \d+ m$/);
+  });
 });
 
 describe("the page's refusals of typed values", () => {

@@ -16,7 +16,7 @@ namespace ascent {
 
 struct FlightEvent {
   enum class Kind { release, full, slack, ballast_start, ballast_end, valve_open, valve_close, stop_time,
-                    stop_altitude, landed };
+                    stop_altitude, landed, gas_exhausted };
   Kind kind;
   double time_s;
   double altitude_m;

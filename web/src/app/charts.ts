@@ -94,6 +94,8 @@ export function modelEndNote(run: SimulationSuccess, comparison: Comparison | nu
     return `The model flight stops at ${h(end)} (the stop time); the comparison flies it on ${to} (dashed), and the residual is against that. Raise the stop time to see the whole flight.`;
   if (run.summary.termination === 'stop_altitude')
     return `The model flight stops at the stop altitude at ${h(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
+  if (run.summary.termination === 'gas_exhausted')
+    return `The model flight's gas runs out at ${h(end)}; the comparison holds it where it was ${to} (dashed), and the residual is against that.`;
   return `The model flight lands at ${h(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
 }
 

@@ -36,6 +36,9 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
   const head = floated ? `float ${z(summary.float_altitude_m as number)} after ${hours(summary.time_to_float_s as number)}` : null;
   // A flight that comes down before the stop time says so (a short hop, a valve left open).
   if (summary.termination === 'landed') return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}, landed after ${hours(summary.final_time_s)}`;
+  // The valve (or a leak) let out all but 1 % of the gas: the flight ends there, falling.
+  if (summary.termination === 'gas_exhausted')
+    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the gas ran out after ${hours(summary.final_time_s)}, falling through ${z(summary.final_altitude_m)}`;
   if (summary.termination === 'stop_altitude') {
     const stopped = `stopped at the stop altitude, ${z(summary.final_altitude_m)}, after ${hours(summary.final_time_s)}`;
     return head ? `${head}; ${stopped}` : stopped;
