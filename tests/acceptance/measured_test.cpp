@@ -798,15 +798,21 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
 // sample before landing, not on the ground: the default flight every 60 s
 // for 8 h, against itself, was 21.3 m rms off (53 m over the last 77 min),
 // and "film mass" explained that.
+// The scenario's flight sampled every minute for `minutes`, without diagnostics.
+SimulationResult every_minute(const Scenario& s, int minutes, std::vector<double>& times) {
+  times.clear();
+  for (int i = 0; i <= minutes; ++i) times.push_back(60.0 * i);
+  SimulationOptions o;
+  o.sample_times_s = times;
+  o.diagnostics = false;
+  return simulate(FlightModel(s), o);
+}
+
 TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
   Scenario s = default_scenario();
   s.integration.stop_time_s = 28800.0;
   std::vector<double> times;
-  for (int i = 0; i <= 480; ++i) times.push_back(60.0 * i);
-  SimulationOptions o;
-  o.sample_times_s = times;
-  o.diagnostics = false;
-  const SimulationResult r = simulate(FlightModel(s), o);
+  const SimulationResult r = every_minute(s, 480, times);
   ASSERT_EQ(r.summary.termination, "landed");
   std::vector<double> z = r.trajectory.column(Channel::altitude_m);
   ASSERT_LT(z.size(), times.size());
@@ -827,11 +833,7 @@ TEST(Measured, AModelHeldAtItsStopAltitudeHasNoRatePastIt) {
   Scenario s = default_scenario();
   s.integration.stop_altitude_m = 20000.0;
   std::vector<double> times;
-  for (int i = 0; i <= 180; ++i) times.push_back(60.0 * i);
-  SimulationOptions o;
-  o.sample_times_s = times;
-  o.diagnostics = false;
-  const SimulationResult r = simulate(FlightModel(s), o);
+  const SimulationResult r = every_minute(s, 180, times);
   ASSERT_EQ(r.summary.termination, "stop_altitude");
   MeasuredFlight m;
   m.time_s = times;
