@@ -45,9 +45,14 @@ std::vector<double> padded(const std::vector<double>& column, std::size_t n) {
 // ended, on the ground once landed, not at its last sample before (QA: a
 // default flight every 60 s for 8 h stayed 53 m above its landing, and
 // "film mass" explained the 21 m that this left against its own record).
-std::vector<double> padded_altitude(const SimulationResult& r, std::size_t n) {
+// A flight whose gas ran out is falling, its envelope nearly empty: from its
+// end it is on the ground (a leak of up to 50 % an hour runs out of gas
+// in the air, and held there it once made a record on the ground fit
+// worse than one that landed).
+std::vector<double> padded_altitude(const SimulationResult& r, double ground_m, std::size_t n) {
   std::vector<double> out = r.trajectory.column(Channel::altitude_m);
-  out.resize(n, r.summary.final_altitude_m);
+  const bool fallen = r.summary.termination == event_name(FlightEvent::Kind::gas_exhausted);
+  out.resize(n, fallen ? ground_m : r.summary.final_altitude_m);
   return out;
 }
 
@@ -98,7 +103,7 @@ std::vector<double> altitude_errors(const FlightModel& model, const MeasuredFlig
   std::vector<double> times;
   for (std::size_t i : idx) times.push_back(m.time_s[i]);
   const SimulationResult r = simulate_at(model, times, false);
-  const std::vector<double> z = padded_altitude(r, times.size());
+  const std::vector<double> z = padded_altitude(r, model.scenario().launch.elevation_m, times.size());
   std::vector<double> e(times.size());
   for (std::size_t k = 0; k < times.size(); ++k) e[k] = z[k] - m.altitude_m[idx[k]];
   return e;
@@ -116,7 +121,7 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   const std::size_t n = c.time_s.size();
   c.simulation = simulate_at(model, c.time_s, true);
   const Trajectory& tr = c.simulation.trajectory;
-  c.model_altitude_m = padded_altitude(c.simulation, n);
+  c.model_altitude_m = padded_altitude(c.simulation, model.scenario().launch.elevation_m, n);
   c.froude_number = padded(tr.column(Channel::froude_number), n);
   c.reynolds_number = padded(tr.column(Channel::reynolds_number), n);
   c.fractional_volume = padded(tr.column(Channel::fractional_volume), n);
@@ -131,7 +136,7 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   // against the model's own exact rates).
   if (!m.ascent_rate_mps.empty()) {
     c.model_rate_mps = padded(tr.column(Channel::velocity_mps), n);
-    // Where the altitude is held (landed, stopped at the stop altitude, out of gas), so is the rate.
+    // Where the altitude is held (landed or fallen, stopped at the stop altitude), so is the rate.
     if (c.simulation.summary.termination != event_name(FlightEvent::Kind::stop_time))
       std::fill(c.model_rate_mps.begin() + static_cast<long>(std::min(tr.size(), n)), c.model_rate_mps.end(), 0.0);
     for (std::size_t i : idx) c.measured_rate_mps.push_back(m.ascent_rate_mps[i]);

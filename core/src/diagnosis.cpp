@@ -196,17 +196,21 @@ class Diagnoser {
       // A value the prior's range stopped has no error bar of its own, and
       // says so (QA: a latex record's free-lift change "0.5 +- 0.0029", at its bound).
       const EffectParameter& q = c.params[j];
+      // An error bar wider than the prior's whole range (or none) says that
+      // the record does not pin the value down at all (QA: a 30 %/h leak
+      // fitted to a record after the model had landed, "+- 8e8"). Such a
+      // value is not one the bound stopped either: where every leak from
+      // 10 %/h up lands the balloon before the record starts, the fit may
+      // drift to the range's end, and "the record asks for more than this
+      // effect plausibly gives" would be wrong.
+      const bool pinned = j < f.standard_errors.size() && f.standard_errors[j] <= q.upper - q.lower;
       std::string at_bound;
-      if (improved && x[j] != q.nominal) {
+      if (improved && pinned && x[j] != q.nominal) {
         const double slack = 1e-9 * (q.upper - q.lower);
         if (x[j] <= q.lower + slack) at_bound = "lower";
         if (x[j] >= q.upper - slack) at_bound = "upper";
       }
-      // An error bar wider than the prior's whole range says that the record
-      // does not pin the value down at all (QA: a 30 %/h leak fitted to a
-      // record after the model had landed, "+- 8e8").
-      const bool determined = improved && at_bound.empty() && j < f.standard_errors.size() &&
-                              !(f.standard_errors[j] > q.upper - q.lower);
+      const bool determined = improved && at_bound.empty() && pinned;
       d.params.push_back({q.name, q.unit, x[j], determined ? f.standard_errors[j] : std::nan(""), q.nominal, at_bound});
     }
     d.applied = applied_of(c, x);

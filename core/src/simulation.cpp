@@ -81,6 +81,9 @@ constexpr double gas_exhausted_fraction = 0.01;
 // passes the band twice in a fraction of a second, then not for minutes; no
 // test flight reaches 10.
 constexpr int event_storm_count = 100;
+// A trigger's next switch after one it made is sought from this long after
+// it (see advance_to): a thousand ulps of the flight time, at least 1 ns.
+double switch_guard_s(double t) { return std::max(1e-9, 1e3 * std::numeric_limits<double>::epsilon() * std::abs(t)); }
 constexpr double event_storm_window_s = 10.0;
 
 // A condition on the state that starts something when it becomes true:
@@ -253,16 +256,40 @@ class FlightRun::Impl {
         const double* cached = reuse ? previous_.find(tr) : nullptr;
         const double g_start = cached ? *cached : evaluate(tr, t_start, integrator_.dense(t_start));
         auto g = [&](double tt) { return evaluate(tr, tt, integrator_.dense(tt)); };
+        // Just after the switch this trigger made, its condition is zero to
+        // within rounding, and a step's interpolant can put it on again a few
+        // ulps later: the reverse switch, then this one, and so on, with time
+        // creeping forward by ulps (QA: a balloon riding an updraft entered the
+        // free-convection band at v - w = -VL and left it at the same edge
+        // 4e-16 s later, a hundred times, and the flight ended in "the
+        // film-air convection switched ... more than 100 times"). Its next
+        // switch is sought from switch_guard_s after it, where the condition
+        // is its own again; the step's other root, at the band's far edge,
+        // is then found.
+        // Where the condition is on there already, the switch back is real
+        // (a drag that holds the speed at VL): it fires at once, as before,
+        // and the event storm ends such a flight with a message naming the drag.
+        double t_from = t_start, g_from = g_start;
+        if (tr.id == last_event_id_ && t_start < last_event_time_ + switch_guard_s(last_event_time_) &&
+            last_event_time_ >= t_start) {
+          t_from = std::min(last_event_time_ + switch_guard_s(last_event_time_), t_end);
+          g_from = t_from == t_end ? g_end : g(t_from);
+          if (tr.on(g_from)) {
+            t_from = t_start;
+            g_from = g_start;
+          }
+        }
         // Where the condition is off at both ends, it may still have come on
         // and gone off again inside the step: at a turning point of the
         // component it watches (the velocity touching the free-convection
         // band at the top of a float oscillation).
         double t_on = t_end, g_on = g_end;
-        if (!tr.on(g_start) && !tr.on(g_end)) {
+        if (!tr.on(g_from) && !tr.on(g_end)) {
           const int component = watched_component(tr);
           std::array<double, 2> turns{};
           const int n = component < 0 ? 0 : integrator_.turning_points(component, turns);
           for (int i = 0; i < n; ++i) {
+            if (turns[i] <= t_from) continue;
             const double gt = g(turns[i]);
             if (tr.on(gt)) {
               t_on = turns[i];
@@ -272,11 +299,11 @@ class FlightRun::Impl {
           }
         }
         double te;
-        if (tr.on(g_start)) te = t_start;
+        if (tr.on(g_from)) te = t_from;
         else if (tr.on(g_on)) {
           // Located to a few ulps: a looser stop would let the last bits of the
           // arithmetic (which differ between native and WASM) move the event.
-          te = locate_root(g, t_start, t_on, g_start, g_on, 1e-13 * std::max(1.0, std::abs(t_end)));
+          te = locate_root(g, t_from, t_on, g_from, g_on, 1e-13 * std::max(1.0, std::abs(t_end)));
         } else continue;
         // A switch handled at this very time does not fire again at it: where
         // g is exactly zero at the restart (a root found to the last bit), the
@@ -679,7 +706,7 @@ class FlightRun::Impl {
       case TriggerId::stop_altitude: return y[kAltitude] - tr.param;
       // The balloon stops rising through its air (a vertical wind's pause in
       // the ground speed is no ceiling: QA, "float at 7776 m after 1272 s").
-      case TriggerId::ceiling: return model_.relative_air_velocity_mps(t, y);
+      case TriggerId::ceiling: return ceiling_condition(t, y);
       case TriggerId::landed: return y[kAltitude] - tr.param;
       case TriggerId::gas_exhausted: return y[kGasMass] - tr.param;
       case TriggerId::control_base: {
@@ -688,6 +715,22 @@ class FlightRun::Impl {
       }
     }
     return 0.0;
+  }
+
+  // The ceiling's condition, below zero where the balloon tops out (see
+  // fire): it no longer rises through its air, it is at rest and it does not
+  // accelerate upwards. Its acceleration is only needed where the first two
+  // hold. The condition was once the speed through the air alone, checked
+  // for the rest when it fell below zero: where the air outran a balloon
+  // under way (an updraft at release, or at 17 km), it stayed below zero,
+  // fired at every step, and ended the flight in "the flight's events fired
+  // more than 100 times within 10 s".
+  double ceiling_condition(double t, const StateVector& y) const {
+    const double moving = std::max(model_.relative_air_velocity_mps(t, y), std::abs(y[kVelocity]) - ceiling_speed_mps);
+    if (moving > 0.0) return moving;
+    StateVector dy;
+    model_.derivatives(t, y, mode_, dy);
+    return dy[kVelocity] > 0.0 ? dy[kVelocity] : moving;
   }
 
   // Applies the trigger that fired at (t, y); true if the flight stops.
@@ -728,16 +771,14 @@ class FlightRun::Impl {
         finish_with("gas_exhausted", FlightEvent::Kind::gas_exhausted, t, y);
         return true;
       case TriggerId::ceiling: {
-        // The first ascent tops out without filling the envelope: it no longer
-        // rises through its air, it is at rest (within ceiling_speed_mps) and,
-        // with no drag, heavier than the air it displaces (dv/dt <= 0). A
+        // The first ascent tops out without filling the envelope (its
+        // condition, ceiling_condition): it no longer rises through its air,
+        // it is at rest (within ceiling_speed_mps) and, with no drag, heavier
+        // than the air it displaces (dv/dt <= 0). A
         // balloon only carried along by a strong updraft, its gas supercooled
         // by the climb, is no ceiling (QA: 4.5 m/s over 30 min stalled it at
         // 19 km, climbing at 4 m/s, and the summary called that float).
-        if (std::abs(y[kVelocity]) > ceiling_speed_mps) return false;
-        StateVector dy;
-        model_.derivatives(t, y, mode_, dy);
-        if (dy[kVelocity] <= 0.0) set_float(t, y);
+        set_float(t, y);
         return false;
       }
       case TriggerId::control_base: break;

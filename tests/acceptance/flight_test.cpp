@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/result_json.hpp"
+#include "ascent/scenario_json.hpp"
 #include "ascent/sun.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/units.hpp"
@@ -315,6 +317,29 @@ TEST(Integration, RandomSoundingsFlyEightHoursWithoutAModelError) {
     }
   }
   EXPECT_GT(flown, 380);
+}
+
+// Found by a random stress run (presets, drags, readings, winds, controls
+// and effects at once): a drag 31 times the nominal at release (the
+// fractional-volume exponent at -0.78) under a vertical wave of 3 m/s. The
+// balloon rides the updraft from release, slower than the air. Two storms of
+// events ended it, each on its own (checked by undoing either fix):
+// - the ceiling's condition was the speed through the air alone, already
+//   below zero when the balloon got under way, and it fired at every step
+//   while the air outran the balloon, 2 s in and again at 17 km ("the
+//   flight's events fired more than 100 times within 10 s");
+// - entering the free-convection band at v - w = -VL 2 s in, the next
+//   step's interpolant put the speed back outside the band by 2e-16 m/s
+//   4e-16 s later, and the switch and its reverse traded places a hundred
+//   times, time creeping by ulps ("the film-air convection switched ...
+//   more than 100 times").
+TEST(Integration, ABalloonThatTheAirOutrunsFliesOnThroughTheBandAndPastItsCeiling) {
+  const Scenario s = read_scenario_file(test::fixture_path("flights/updraft_drag_storm.json"));
+  const SimulationResult r = fly(s, 28800.0);
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  ASSERT_TRUE(r.summary.time_to_float_s.has_value());
+  EXPECT_FALSE(r.summary.envelope_full);
+  EXPECT_GT(*r.summary.float_altitude_m, 17000.0);
 }
 
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
@@ -670,6 +695,14 @@ TEST(Controls, AValveLeftOpenUntilTheGasRunsOutEndsTheFlightThere) {
   const auto& velocity = r.trajectory.column(Channel::velocity_mps);
   ASSERT_FALSE(velocity.empty());
   EXPECT_LT(velocity.back(), -10.0);
+  // A record that goes on meets it on the ground, fallen, not where its gas ran out.
+  MeasuredFlight m;
+  for (int i = 0; i <= 80; ++i) {
+    m.time_s.push_back(60.0 * i);
+    m.altitude_m.push_back(s.launch.elevation_m);
+  }
+  const Comparison c = compare_flight(FlightModel(s), m);
+  EXPECT_EQ(c.model_altitude_m.back(), s.launch.elevation_m);
 }
 
 // Random commands on random balloons: ballast drops and valve openings at

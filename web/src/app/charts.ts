@@ -95,7 +95,7 @@ export function modelEndNote(run: SimulationSuccess, comparison: Comparison | nu
   if (run.summary.termination === 'stop_altitude')
     return `The model flight stops at the stop altitude at ${h(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
   if (run.summary.termination === 'gas_exhausted')
-    return `The model flight's gas runs out at ${h(end)}; the comparison holds it where it was ${to} (dashed), and the residual is against that.`;
+    return `The model flight's gas runs out at ${h(end)}, and it falls; the comparison puts it on the ground ${to} (dashed), and the residual is against that.`;
   return `The model flight lands at ${h(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
 }
 
