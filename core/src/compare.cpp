@@ -45,10 +45,10 @@ std::vector<double> padded(const std::vector<double>& column, std::size_t n) {
 // ended, on the ground once landed, not at its last sample before (QA: a
 // default flight every 60 s for 8 h stayed 53 m above its landing, and
 // "film mass" explained the 21 m that this left against its own record).
-// A flight whose gas ran out is falling, its envelope nearly empty: from its
-// end it is on the ground (a leak of up to 50 % an hour runs out of gas
-// in the air, and held there it once made a record on the ground fit
-// worse than one that landed).
+// A flight whose gas ran out is falling, its envelope nearly empty (at
+// 40 m/s in QA's 4,800 m3 balloon with its valve left open): from its end it
+// is on the ground, not held in the air where the gas ran out as if it
+// floated there.
 std::vector<double> padded_altitude(const SimulationResult& r, double ground_m, std::size_t n) {
   std::vector<double> out = r.trajectory.column(Channel::altitude_m);
   const bool fallen = r.summary.termination == event_name(FlightEvent::Kind::gas_exhausted);

@@ -81,10 +81,10 @@ constexpr double gas_exhausted_fraction = 0.01;
 // passes the band twice in a fraction of a second, then not for minutes; no
 // test flight reaches 10.
 constexpr int event_storm_count = 100;
+constexpr double event_storm_window_s = 10.0;
 // A trigger's next switch after one it made is sought from this long after
 // it (see advance_to): a thousand ulps of the flight time, at least 1 ns.
 double switch_guard_s(double t) { return std::max(1e-9, 1e3 * std::numeric_limits<double>::epsilon() * std::abs(t)); }
-constexpr double event_storm_window_s = 10.0;
 
 // A condition on the state that starts something when it becomes true:
 // g(t, y) of kind `id` (TriggerId below), with a parameter.
@@ -774,10 +774,10 @@ class FlightRun::Impl {
         // The first ascent tops out without filling the envelope (its
         // condition, ceiling_condition): it no longer rises through its air,
         // it is at rest (within ceiling_speed_mps) and, with no drag, heavier
-        // than the air it displaces (dv/dt <= 0). A
-        // balloon only carried along by a strong updraft, its gas supercooled
-        // by the climb, is no ceiling (QA: 4.5 m/s over 30 min stalled it at
-        // 19 km, climbing at 4 m/s, and the summary called that float).
+        // than the air it displaces (dv/dt <= 0). A balloon only carried
+        // along by a strong updraft, its gas supercooled by the climb, is no
+        // ceiling (QA: 4.5 m/s over 30 min stalled it at 19 km, climbing at
+        // 4 m/s, and the summary called that float).
         set_float(t, y);
         return false;
       }
