@@ -339,7 +339,7 @@ TEST(Integration, ABalloonThatTheAirOutrunsFliesOnThroughTheBandAndPastItsCeilin
   EXPECT_EQ(r.summary.termination, "stop_time");
   ASSERT_TRUE(r.summary.time_to_float_s.has_value());
   EXPECT_FALSE(r.summary.envelope_full);
-  EXPECT_GT(*r.summary.float_altitude_m, 17000.0);
+  EXPECT_GT(*r.summary.float_altitude_m, 17000.0);  // it tops out at 17,871 m after 2.85 h, never full
 }
 
 TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {

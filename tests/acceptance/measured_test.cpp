@@ -794,10 +794,6 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   EXPECT_EQ(descent->points, 80u);
 }
 
-// QA: a record that goes on after the model lands met the model at its last
-// sample before landing, not on the ground: the default flight every 60 s
-// for 8 h, against itself, was 21.3 m rms off (53 m over the last 77 min),
-// and "film mass" explained that.
 // The scenario's flight sampled every minute for `minutes`, without diagnostics.
 SimulationResult every_minute(const Scenario& s, int minutes, std::vector<double>& times) {
   times.clear();
@@ -808,6 +804,10 @@ SimulationResult every_minute(const Scenario& s, int minutes, std::vector<double
   return simulate(FlightModel(s), o);
 }
 
+// QA: a record that goes on after the model lands met the model at its last
+// sample before landing, not on the ground: the default flight every 60 s
+// for 8 h, against itself, was 21.3 m rms off (53 m over the last 77 min),
+// and "film mass" explained that.
 TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
   Scenario s = default_scenario();
   s.integration.stop_time_s = 28800.0;
@@ -826,9 +826,9 @@ TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
   for (double err : e) EXPECT_LT(std::abs(err), 1e-6);
 }
 
-// The comparison holds a model flight that stopped at its stop altitude (or
-// ran out of gas) where it stopped; its rate there is that of a held
-// altitude, zero, not the climb rate of its last row.
+// The comparison holds a model flight that stopped at its stop altitude
+// where it stopped; its rate there is that of a held altitude, zero, not the
+// climb rate of its last row (3.7 m/s before).
 TEST(Measured, AModelHeldAtItsStopAltitudeHasNoRatePastIt) {
   Scenario s = default_scenario();
   s.integration.stop_altitude_m = 20000.0;
