@@ -423,7 +423,9 @@ export interface FlightSummary {
   initial_gas_mass_kg: number;
   final_time_s: number;
   final_altitude_m: number;
-  termination: EventKind;
+  // How the flight ended: the event that ended it, or "model_error" for the
+  // partial flight of a SimulationFailure.
+  termination: EventKind | 'model_error';
   // Controls the flight never reached: the index into scenario.controls, and why.
   // effect: the effect in model.effects that added the control (ballast_drop), null for the scenario's own
   controls_not_done: { index: number; reason: string; effect: string | null }[];
@@ -441,7 +443,14 @@ export interface SimulationSuccess {
   columns: Columns;
 }
 
-export type SimulateResult = SimulationSuccess | Failure;
+// A flight the model failed on partway (code "model") carries the flight up
+// to its last sound state: its rows, a row at that state, and a summary
+// whose termination is "model_error".
+export interface SimulationFailure extends Failure {
+  partial?: SimulationSuccess;
+}
+
+export type SimulateResult = SimulationSuccess | SimulationFailure;
 
 export interface ImportSuccess {
   ok: true;

@@ -140,12 +140,21 @@ void put_columns(const Trajectory& trajectory, val& out) {
 val simulate(const val& scenario, const val& options) {
   return guarded([&] {
     const FlightModel model(scenario_from_json_text(document_text(scenario, "document")));
-    const SimulationResult result = ascent::simulate(model, simulation_options(options, model.scenario()));
-    val out = val::object();
-    out.set("ok", true);
-    out.set("summary", to_js(summary_to_json(result)));
-    put_columns(result.trajectory, out);
-    return out;
+    const auto success = [](const SimulationResult& result) {
+      val out = val::object();
+      out.set("ok", true);
+      out.set("summary", to_js(summary_to_json(result)));
+      put_columns(result.trajectory, out);
+      return out;
+    };
+    try {
+      return success(ascent::simulate(model, simulation_options(options, model.scenario())));
+    } catch (const FlightFailure& e) {
+      // The model's failure, with the flight up to it as "partial".
+      val out = failure("model", "", e.what());
+      out.set("partial", success(e.partial()));
+      return out;
+    }
   });
 }
 

@@ -248,13 +248,33 @@ int simulate_command(const Arguments& a) {
   o.sample_interval_s = s.integration.output_interval_s;
   if (a.options.count("--until")) o.stop_time_s = until_option(a);
   in_scenario_file(scenario_name(a), [&] { check_run(s, o); });  // the output grid over this stop time
-  const SimulationResult r = simulate(model, o);
-  if (auto it = a.options.find("--out"); it != a.options.end()) {
-    write_text(it->second, r.trajectory.csv());
+  const auto out = a.options.find("--out");
+  try {
+    const SimulationResult r = simulate(model, o);
+    if (out != a.options.end()) write_text(out->second, r.trajectory.csv());
+    if (a.json) std::cout << json_text(summary_to_json(r)) << '\n';
+    else if (!(out != a.options.end() && out->second == "-")) print_summary(s, r);
+    return 0;
+  } catch (const FlightFailure& failure) {
+    // The flight up to the failure is written as a whole one would be, and
+    // the JSON summary says where it ended ("termination": "model_error",
+    // with the message as "error"); the exit status is still 3.
+    const SimulationResult& r = failure.partial();
+    std::cerr << "ascent: the model failed: " << failure.what() << '\n';
+    if (out != a.options.end()) {
+      write_text(out->second, r.trajectory.csv());
+      std::cerr << "ascent: " << (out->second == "-" ? std::string("standard output") : out->second) << " holds the "
+                << r.trajectory.size() << " rows up to t = " << format_number(r.summary.final_time_s)
+                << " s, the last sound state (altitude " << format_number(std::round(r.summary.final_altitude_m))
+                << " m)\n";
+    }
+    if (a.json) {
+      auto summary = summary_to_json(r);
+      summary["error"] = failure.what();
+      std::cout << json_text(summary) << '\n';
+    }
+    return 3;
   }
-  if (a.json) std::cout << json_text(summary_to_json(r)) << '\n';
-  else if (!(a.options.count("--out") && a.options.at("--out") == "-")) print_summary(s, r);
-  return 0;
 }
 
 // The measured flight, and in record_notes what the reader said of its

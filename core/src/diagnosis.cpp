@@ -173,8 +173,21 @@ class Diagnoser {
       }
     }
     EffectDiagnosis d;
-    for (const Effect* e : c.effects) {
-      d.members.push_back(e->id());
+    for (const Effect* e : c.effects) d.members.push_back(e->id());
+    // Named in the catalog's order, whichever member the search started
+    // from: the same pair is always the same id (QA: film_ir_absorption +
+    // drag.froude on one record, drag.froude + film_ir_absorption expected).
+    // The members (and the parameters) keep the fit's order.
+    const auto catalog_index = [](const Effect* e) {
+      const auto& catalog = effect_catalog();
+      std::size_t i = 0;
+      while (i < catalog.size() && catalog[i]->id() != e->id()) ++i;
+      return i;
+    };
+    std::vector<const Effect*> named = c.effects;
+    std::stable_sort(named.begin(), named.end(),
+                     [&](const Effect* a, const Effect* b) { return catalog_index(a) < catalog_index(b); });
+    for (const Effect* e : named) {
       d.id += (d.id.empty() ? "" : "+") + e->id();
       d.title += (d.title.empty() ? "" : " + ") + e->title();
       d.physics += (d.physics.empty() ? "" : " ") + e->physics();

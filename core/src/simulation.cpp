@@ -207,6 +207,8 @@ class FlightRun::Impl {
     summary_.sun_at_release = {model_.solar_clock().greenwich_hour_angle_deg, model_.solar_clock().declination_deg};
     summary_.max_altitude_m = y[kAltitude];
     build_samples(t);
+    sound_t_ = t;
+    sound_y_ = y;
     restart(t, y);
     emit_samples_through(t, /*from_dense=*/false);
     if (mode_.launched) on_release(t);
@@ -230,6 +232,8 @@ class FlightRun::Impl {
                          hint + ")");
       }
       const double t_start = integrator_.t();
+      sound_t_ = t_start;
+      sound_y_ = integrator_.y();
       if (t_start >= stop_time_) {
         finish_with("stop_time", FlightEvent::Kind::stop_time, t_start, integrator_.y());
         break;
@@ -337,13 +341,31 @@ class FlightRun::Impl {
   }
 
   SimulationResult finish() {
-    advance_to(stop_time_);
-    summary_.termination = termination_;
-    summary_.final_time_s = integrator_.t();
-    summary_.final_altitude_m = integrator_.y()[kAltitude];
-    summary_.gas_vented_kg = integrator_.y()[kVentedGas];
+    try {
+      advance_to(stop_time_);
+    } catch (const ModelError& e) {
+      // The flight up to the last sound state, with a row there when it lies
+      // past the last one. Its diagnostics were computed once already; if
+      // they fail now, the rows before it still stand.
+      if (options_.record && (trajectory_.size() == 0 || trajectory_.column(Channel::time_s).back() < sound_t_)) {
+        try {
+          record_row(sound_t_, sound_y_);
+        } catch (const std::exception&) {
+        }
+      }
+      throw FlightFailure(e.what(), std::make_shared<const SimulationResult>(result("model_error", sound_t_, sound_y_)));
+    }
+    return result(termination_, integrator_.t(), integrator_.y());
+  }
+
+  // The result of a flight that ended (termination) at time t in state y.
+  SimulationResult result(const std::string& termination, double t, const StateVector& y) {
+    summary_.termination = termination;
+    summary_.final_time_s = t;
+    summary_.final_altitude_m = y[kAltitude];
+    summary_.gas_vented_kg = y[kVentedGas];
     // The suspended mass only falls; a difference at rounding level is no ballast.
-    const double dropped_kg = initial_suspended_ - integrator_.y()[kSuspendedMass];
+    const double dropped_kg = initial_suspended_ - y[kSuspendedMass];
     summary_.ballast_used_kg = dropped_kg > 1e-9 * initial_suspended_ ? dropped_kg : 0.0;
     // A balloon that never fills and climbs on after its first ceiling by more
     // than 2 % of its climb only stalled there (its gas supercooled while a
@@ -357,10 +379,11 @@ class FlightRun::Impl {
     }
     summary_.reached_float = summary_.time_to_float_s.has_value();
     const std::string ended = std::string("the flight ") +
-                              (termination_ == "landed"          ? "landed"
-                               : termination_ == "stop_altitude" ? "reached its stop altitude"
-                               : termination_ == "gas_exhausted" ? "lost its gas"
-                                                                 : "reached its stop time") +
+                              (termination == "landed"          ? "landed"
+                               : termination == "stop_altitude" ? "reached its stop altitude"
+                               : termination == "gas_exhausted" ? "lost its gas"
+                               : termination == "model_error"   ? "was cut short by the model's failure"
+                                                                : "reached its stop time") +
                               " at " + format_number(std::round(summary_.final_time_s)) + " s";
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       const PendingControl& pc = controls_[i];
@@ -864,6 +887,10 @@ class FlightRun::Impl {
   TriggerValues previous_, current_;  // trigger values at the end of the last step, and of this one
   std::vector<double> samples_;
   std::size_t next_sample_ = 0;
+  // The state at the start of the step being taken: the last one known sound
+  // (a step that fails, or ends in a state check_finite refuses, is not).
+  double sound_t_ = 0.0;
+  StateVector sound_y_ = StateVector::Zero();
   std::vector<PendingControl> controls_;
   std::vector<FlightEvent> events_;
   FlightSummary summary_;

@@ -435,6 +435,41 @@ TEST_F(Cli, TheMeasuredFlightMayComeFromStandardInput) {
   EXPECT_NE(array.err.find("document: must be a JSON object"), std::string::npos) << array.err;
 }
 
+// The CLI once wrote no trajectory when the model failed: the flight up to
+// the failure was lost with the message. A drag that pins the balloon at VL
+// ends in the event storm 75 s after release (Integration.AFlightTheModel-
+// FailsOnKeepsItsRowsUpToTheFailure); the exit status is 3, the CSV holds
+// the rows up to the last sound state, and the JSON summary ends there.
+TEST_F(Cli, AModelFailureWritesTheFlightUpToIt) {
+  json scenario = json::parse(ascent("example default").out);
+  scenario["model"]["drag"] = {
+      {"kind", "power_sum"},
+      {"terms", {{{"coefficient", 1}, {"reynolds_exponent", 2.5}, {"froude_exponent", -1}, {"fractional_volume_exponent", 0.05}}}}};
+  std::ofstream(path("steep.json")) << scenario.dump();
+  const Outcome r = ascent("simulate '" + path("steep.json") + "' --until 900 --out '" + path("p.csv") + "' --json");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("ascent: the model failed: the film-air convection switched"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(path("p.csv") + " holds the "), std::string::npos) << r.err;
+  const json summary = json::parse(r.out);
+  EXPECT_EQ(summary["termination"], "model_error");
+  EXPECT_NE(summary["error"].get<std::string>().find("model.drag"), std::string::npos) << summary.dump();
+  const double end_s = summary["final_time_s"].get<double>();
+  EXPECT_GT(end_s, 60.0);
+  EXPECT_LT(end_s, 80.0);
+  std::istringstream csv(read_text(path("p.csv")));
+  std::string line, last;
+  int rows = -1;
+  while (std::getline(csv, line)) last = line, ++rows;
+  EXPECT_NE(r.err.find(" holds the " + std::to_string(rows) + " rows up to t = "), std::string::npos) << r.err;
+  EXPECT_GE(rows, 35);  // 600 s on the pad and 75 s of flight at 20 s, and the last sound state
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), end_s, 1e-9 * end_s);
+  // Without --out or --json, the message alone, and the same status.
+  const Outcome plain = ascent("simulate '" + path("steep.json") + "' --until 900");
+  EXPECT_EQ(plain.exit_code, 3);
+  EXPECT_TRUE(plain.out.empty()) << plain.out;
+  EXPECT_EQ(plain.err.find(" holds the "), std::string::npos) << plain.err;
+}
+
 // An option the command does not read was once ignored without a word.
 TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
   expect_refused({

@@ -197,6 +197,55 @@ TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   }
 }
 
+TEST(Integration, AFlightTheModelFailsOnKeepsItsRowsUpToTheFailure) {
+  // The CLI once wrote no trajectory when the model failed, and the page
+  // showed none: the flight up to the failure was lost with the message. The
+  // third steep drag above ends in the event storm 75 s after release; the
+  // failure carries the rows until then, a row at the last sound state, and
+  // a summary that ends there. The rows are those of the same flight stopped
+  // at 60 s, to the tolerance: its last step is cut at 60 s. (Not the speed:
+  // from 50 s the drag holds it at VL, where the two flights' speeds differ
+  // by 2 mm/s and their drag coefficients by 1e5 times.)
+  Scenario s = default_scenario();
+  s.model.drag = DragModel::power_sum({{1.0, 2.5, -1.0, 0.05}}, "steep");
+  SimulationOptions o;
+  o.sample_interval_s = 10.0;
+  o.stop_time_s = 900.0;
+  const FlightModel model(s);
+  try {
+    simulate(model, o);
+    FAIL() << "the steep drag flew to its stop time";
+  } catch (const FlightFailure& failure) {
+    const SimulationResult& r = failure.partial();
+    EXPECT_NE(std::string(failure.what()).find("model.drag"), std::string::npos) << failure.what();
+    EXPECT_EQ(r.summary.termination, "model_error");
+    const std::vector<double>& t = r.trajectory.column(Channel::time_s);
+    ASSERT_GE(t.size(), 2u);
+    EXPECT_EQ(t.front(), -s.launch.stabilization_s);
+    EXPECT_EQ(t.back(), r.summary.final_time_s);
+    EXPECT_GT(r.summary.final_time_s, 60.0);
+    EXPECT_LT(r.summary.final_time_s, 80.0);
+    EXPECT_EQ(r.trajectory.column(Channel::altitude_m).back(), r.summary.final_altitude_m);
+    EXPECT_TRUE(std::is_sorted(t.begin(), t.end()));
+    ASSERT_FALSE(r.events.empty());
+    EXPECT_EQ(r.events.front().kind, FlightEvent::Kind::release);
+
+    SimulationOptions shorter = o;
+    shorter.stop_time_s = 60.0;
+    const SimulationResult upto = simulate(model, shorter);
+    ASSERT_LT(upto.trajectory.size(), r.trajectory.size());
+    for (std::size_t i = 0; i < upto.trajectory.size(); ++i) {
+      ASSERT_EQ(t[i], upto.trajectory.column(Channel::time_s)[i]) << "row " << i;
+      for (const Channel c : {Channel::altitude_m, Channel::gas_temperature_K, Channel::film_temperature_K,
+                              Channel::gas_mass_kg}) {
+        const double expected = upto.trajectory.column(c)[i];
+        EXPECT_NEAR(r.trajectory.column(c)[i], expected, 1e-5 * std::max(1.0, std::abs(expected)))
+            << "row " << i << ", " << trajectory_channels()[static_cast<int>(c)].id;
+      }
+    }
+  }
+}
+
 TEST(Integration, ADragThatRunsAwayWithinAStepIsHandedToRodas4) {
   // Found by fuzzing the .RFV import: a term in RN^-1*FR^5 (drag growing as
   // v^11) pins the balloon at about a millimetre per second. Dormand-Prince

@@ -458,8 +458,7 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
     if (e.members.size() == 1) EXPECT_FALSE(e.explains_residual) << e.id << " alone";
   // The pair is tried and explains it.
   ASSERT_TRUE(d.explained_by.has_value());
-  EXPECT_TRUE(*d.explained_by == "drag.froude+gas_leak" || *d.explained_by == "gas_leak+drag.froude")
-      << *d.explained_by;
+  EXPECT_EQ(*d.explained_by, "drag.froude+gas_leak");  // in the catalog's order
   // An effect that earns its BIC but takes less than 5 % of a 2.9 km misfit
   // says so (QA: "There was no error worth explaining" of a model 4.3 km off).
   int small = 0;
@@ -488,15 +487,17 @@ TEST(HiddenEffect, TwoEffectsNeitherAmongTheBestSinglesAreFoundByTheirPair) {
     std::map<std::string, double> pa;
     const char* b;
     std::map<std::string, double> pb;
+    const char* named;  // the pair's id: its members in the catalog's order
   };
-  for (const Two& c : {Two{"free_lift", {{"free_lift_change", 0.03}}, "film_ir_emission", {{"film_ir_emission_factor", 1.5}}},
-                       Two{"drag.scale", {{"factor", 1.3}}, "solar_absorption", {{"solar_factor", 1.5}}}}) {
+  for (const Two& c : {Two{"free_lift", {{"free_lift_change", 0.03}}, "film_ir_emission", {{"film_ir_emission_factor", 1.5}},
+                           "film_ir_emission+free_lift"},
+                       Two{"drag.scale", {{"factor", 1.3}}, "solar_absorption", {{"solar_factor", 1.5}},
+                           "drag.scale+solar_absorption"}}) {
     const Scenario truth = test::with_effect(test::with_effect(nominal, c.a, c.pa), c.b, c.pb);
     const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 7));
     print_ranking(std::string(c.a) + " with " + c.b, d);
     ASSERT_TRUE(d.explained_by.has_value()) << c.a << " with " << c.b;
-    EXPECT_TRUE(*d.explained_by == std::string(c.a) + "+" + c.b || *d.explained_by == std::string(c.b) + "+" + c.a)
-        << *d.explained_by;
+    EXPECT_EQ(*d.explained_by, c.named);
     EXPECT_LT(d.effects.front().rmse_after_m, 2.0 * sigma_m) << *d.explained_by;
   }
 }

@@ -18,7 +18,7 @@ import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/
 import { getPath, setPath } from '../../web/src/app/paths';
 import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
 import type { ScenarioDocument } from '../../web/src/engine/types';
-import type { AscentModule, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
+import type { AscentModule, SimulationFailure, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
 
 let ascent: AscentModule;
 let scenario: ScenarioDocument;
@@ -97,6 +97,17 @@ describe('axis ranges for flat data', () => {
     expect(flown.summary.termination).toBe('gas_exhausted');
     expect(flown.summary.events[flown.summary.events.length - 1].kind).toBe('gas_exhausted');
     expect(describeSummary(flown.summary, 'si', 0.0342)).toMatch(/^float 6\d\d\d m after \d\.\d\d h; the gas ran out after \d\.\d\d h, falling through \d+ m$/);
+  });
+  it('a flight the model fails on says where, for the flight drawn up to there', () => {
+    // The page once showed the last good run, faded, and lost the failed
+    // flight: now it draws the flight up to the model's failure.
+    const steep = clone(scenario) as Record<string, unknown>;
+    setPath(steep, 'model.drag', { kind: 'power_sum', terms: [{ coefficient: 1, reynolds_exponent: 2.5, froude_exponent: -1, fractional_volume_exponent: 0.05 }] });
+    const run = ascent.simulate(steep);
+    expect(run.ok).toBe(false);
+    const partial = (run as SimulationFailure).partial as SimulationSuccess;
+    expect(partial.summary.termination).toBe('model_error');
+    expect(describeSummary(partial.summary, 'si', 0.12)).toMatch(/^no float, highest 1\d\d\d m; the model failed after 0\.02 h, at 1\d\d\d m: the flight is drawn up to there$/);
   });
 });
 

@@ -142,6 +142,36 @@ describe('bad input comes back as a failure result, never as an exception', () =
     expect(result.error.message).toMatch(/balloon\.max_volume_m3/);
   });
 
+  it('returns the flight up to a model failure with the failure', () => {
+    // A drag that pins the balloon at VL: the event storm 75 s after release
+    // (flight_test's AFlightTheModelFailsOnKeepsItsRowsUpToTheFailure).
+    const scenario = ascent.defaultScenario();
+    scenario.model.drag = { kind: 'power_sum', terms: [{ coefficient: 1, reynolds_exponent: 2.5, froude_exponent: -1, fractional_volume_exponent: 0.05 }] };
+    scenario.integration.stop_time_s = 900;
+    const result = simulateSafely(scenario);
+    expect(result.ok).toBe(false);
+    expect(result.error.code).toBe('model');
+    expect(result.error.message).toMatch(/model\.drag/);
+    const partial = result.partial;
+    expect(partial.ok).toBe(true);
+    expect(partial.summary.termination).toBe('model_error');
+    const t = partial.columns.time_s;
+    expect(t[0]).toBe(-scenario.launch.stabilization_s);
+    expect(t[t.length - 1]).toBe(partial.summary.final_time_s);
+    expect(partial.summary.final_time_s).toBeGreaterThan(60);
+    expect(partial.summary.final_time_s).toBeLessThan(80);
+    expect(partial.columns.altitude_m[t.length - 1]).toBe(partial.summary.final_altitude_m);
+    for (const channel of partial.channels) expect(partial.columns[channel.id].length).toBe(t.length);
+    // The rows up to 60 s are the flight's: those of the same flight stopped there.
+    scenario.integration.stop_time_s = 60;
+    const upto = simulateSafely(scenario);
+    expect(upto.ok).toBe(true);
+    upto.columns.time_s.forEach((time, i) => {
+      expect(t[i]).toBe(time);
+      expect(Math.abs(partial.columns.altitude_m[i] - upto.columns.altitude_m[i])).toBeLessThan(1e-3);
+    });
+  });
+
   it('rejects text that is not JSON', () => {
     const result = simulateSafely('{"format": "ascent-scenario", "balloon": ');
     expect(result).toMatchObject({ ok: false, error: { code: 'input', where: 'document' } });

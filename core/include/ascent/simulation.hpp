@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ascent/dynamics.hpp"
+#include "ascent/error.hpp"
 #include "ascent/integrator.hpp"
 #include "ascent/trajectory.hpp"
 
@@ -67,6 +68,23 @@ struct SimulationResult {
   IntegratorStats stats;
 };
 
+// A model failure partway through a flight, with the flight up to its last
+// sound state: the rows and events until then, a row at that state, and a
+// summary whose termination is "model_error" and whose final time and
+// altitude are that state's. simulate() and FlightRun::finish() throw it, so
+// that the flight up to the failure can be shown and written (QA: the CLI
+// wrote no trajectory when the model failed); it is a ModelError to all
+// who need only the message.
+class FlightFailure : public ModelError {
+ public:
+  FlightFailure(const std::string& message, std::shared_ptr<const SimulationResult> partial)
+      : ModelError(message), partial_(std::move(partial)) {}
+  const SimulationResult& partial() const { return *partial_; }
+
+ private:
+  std::shared_ptr<const SimulationResult> partial_;
+};
+
 // Rows an output grid may give (some 200 MB with every diagnostic column): an
 // interval that would give more is an input error, not a run that exhausts
 // the memory (8 hours at 0.1 s are 288,000). Explicit sample times (a
@@ -102,7 +120,8 @@ class FlightRun {
   std::shared_ptr<const Snapshot> snapshot() const;
   void restore(const Snapshot& snapshot);
 
-  // Flies to the stop time and hands over the result.
+  // Flies to the stop time and hands over the result; FlightFailure if the
+  // model fails on the way.
   SimulationResult finish();
 
  private:

@@ -4,7 +4,7 @@
 // a record longer than the flight has the comparison's model drawn on past
 // the flight's end, and a note says so; the core's refusals sit under the fields.
 import { loadAscent } from '../../web/load-ascent.js';
-import { assertNoProblems, commitValue, openPage, runCount, statusText, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, commitValue, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'run-end';
 
@@ -105,6 +105,32 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('unit-toggle').click();
     assert.match((await notDone.textContent()) ?? '', /never rose through 131234 ft \(highest 10\d{4} ft\)$/, 'whole feet, as the summary has them');
     await page.getByTestId('unit-toggle').click();
+
+    // A flight the model fails on is drawn up to the failure, not faded
+    // behind the last good run (which lost the failed flight): a drag that
+    // pins the balloon at VL ends in the event storm 75 s after release.
+    count = await runCount(page);
+    const steep = { ...scenario, model: { ...scenario.model, drag: { kind: 'power_sum', terms: [{ coefficient: 1, reynolds_exponent: 2.5, froude_exponent: -1, fractional_volume_exponent: 0.05 }] } } };
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'steep.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(steep)) });
+    assert.match(
+      await waitRunAfter(page, count),
+      /^error: the film-air convection switched .*model\.drag.*; no float, highest 1\d{3} m; the model failed after 0\.02 h, at 1\d{3} m: the flight is drawn up to there$/,
+    );
+    assert.match((await summary.textContent()) ?? '', /the model failed after 0\.02 h, at 1\d{3} m: the flight is drawn up to there$/);
+    assert.ok(!(await page.evaluate(() => document.body.classList.contains('stale'))), 'the failed flight is not faded');
+    await page.getByTestId('upload-refused').waitFor({ timeout: 15000 });
+    assert.match((await page.getByTestId('upload-refused').last().textContent()) ?? '', /The flight is drawn up to the failure; fix the field or Undo\.$/);
+    // The trajectory downloaded is the flight up to the failure.
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download-csv').click()]);
+    const { readFile } = await import('node:fs/promises');
+    const rows = (await readFile(await csv.path(), 'utf8')).trim().split('\n');
+    const lastTime_s = Number(rows[rows.length - 1].split(',')[0]);
+    assert.ok(rows.length > 30 && lastTime_s > 60 && lastTime_s < 80, `${rows.length} rows up to ${lastTime_s} s`);
+    console.log(`  model failure: ${rows.length - 1} rows up to ${lastTime_s.toFixed(1)} s; ${await summary.textContent()}`);
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    assert.match(await waitCountedRun(page, count), /^ready/, await statusText(page));
+
     console.log(`  ${await summary.textContent()}`);
     assertNoProblems(assert, problems);
   } finally {

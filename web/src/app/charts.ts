@@ -44,10 +44,17 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       series: [{ label: 'Before the effect', color: '#9aa3b5', dash: [6, 4], values: convert(overlay.before.altitude_m, 'altitude', units) }],
     });
   const series = overlay.comparison?.series;
-  if (series)
+  // Without a comparison (a flight the model failed on, which cannot be
+  // compared), the record as read.
+  const measured = series
+    ? { time_s: series.time_s, altitude_m: series.measured_altitude_m }
+    : overlay.measured
+      ? { time_s: overlay.measured.time_s, altitude_m: overlay.measured.altitude_m }
+      : null;
+  if (measured)
     tables.push({
-      x: hours(series.time_s),
-      series: [{ label: 'Measured', color: 'rgba(17, 17, 17, 0.6)', points: true, values: convert(series.measured_altitude_m, 'altitude', units) }],
+      x: hours(measured.time_s),
+      series: [{ label: 'Measured', color: 'rgba(17, 17, 17, 0.6)', points: true, values: convert(measured.altitude_m, 'altitude', units) }],
     });
   // Past the flight's end, the model the residual is against (dashed).
   const past = overlay.comparison ? modelPastEnd(run, overlay.comparison) : null;

@@ -46,6 +46,8 @@ export class App {
   private readonly offers = new WeakMap<MeasuredFlight, { time: string; name: string }>();
   // The core's refusal of the last run, if it refused it.
   private failure: FieldError | null = null;
+  // The run drawn is the flight up to the model's failure (this.failure).
+  private partialShown = false;
   private before: { time_s: Float64Array; altitude_m: Float64Array; rmse: number | null } | null = null;
   private seq = 0;
   // The scenario and measurement's revision; analyses carry the one they ran for.
@@ -280,7 +282,8 @@ export class App {
   private async sayIfRefused(): Promise<void> {
     await this.running;
     if (!this.failure) return;
-    this.uploadLog.append(h('li', { 'data-testid': 'upload-refused' }, `The core refuses the scenario now: ${this.form.inDisplayUnits(this.failure)}. The results shown (faded) are for the one before; fix the field or Undo.`));
+    const shown = this.partialShown ? 'The flight is drawn up to the failure' : 'The results shown (faded) are for the one before';
+    this.uploadLog.append(h('li', { 'data-testid': 'upload-refused' }, `The core refuses the scenario now: ${this.form.inDisplayUnits(this.failure)}. ${shown}; fix the field or Undo.`));
     this.uploadLog.classList.add('error');
   }
 
@@ -461,8 +464,19 @@ export class App {
         // Listed under the reader's warnings; a refusal of another field leaves the last word on the atmosphere.
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.coreError(result.error.message);
         this.failure = result.error;
+        // A flight the model failed on partway is drawn up to the failure,
+        // with the record as read beside it (it cannot be compared), so that
+        // the user sees where it failed; any other refusal fades the last run.
+        this.partialShown = result.partial !== undefined && drawn === null;
+        if (result.partial && drawn === null) {
+          this.run = result.partial;
+          this.runFreeLift = freeLiftOf(scenario);
+          this.comparison = null;
+          this.compared = measured;
+          this.redraw();
+        }
+        document.body.classList.toggle('stale', !this.partialShown || this.form.pageErrors().length > 0);
         this.status.error(this.failureText(result.error));
-        document.body.classList.add('stale');
         // Saved as entered, error and all: a reload must not drop a
         // measurement uploaded meanwhile, nor revert the user's values.
         this.persist();
@@ -489,6 +503,7 @@ export class App {
       }
       this.run = result;
       this.failure = null;
+      this.partialShown = false;
       this.runFreeLift = freeLiftOf(scenario);
       this.form.rememberSun(scenario, result.summary.sun_at_release);
       this.comparison = comparison;
@@ -504,6 +519,7 @@ export class App {
     } catch (error) {
       if (seq !== this.seq) return;
       this.failure = null;
+      this.partialShown = false;
       if (error instanceof CancelledError) this.status.error('cancelled; change a value to run again');
       else this.status.error(message(error));
     }
@@ -537,7 +553,7 @@ export class App {
   // The core's refusal of the last run, with the page's own refusals first.
   private failureText(error: FieldError): string {
     const refused = this.form.pageErrors();
-    const said = this.form.inDisplayUnits(error);
+    const said = this.form.inDisplayUnits(error) + (this.partialShown && this.run ? `; ${this.describe(this.run)}` : '');
     return refused.length ? `${refusedText(refused)}; ${said}` : said;
   }
 
@@ -562,6 +578,7 @@ export class App {
       document.body.classList.add('stale');
       // The status names the refusal alone now, and so does its rewording.
       this.failure = null;
+      this.partialShown = false;
       this.status.invalid(refusedText(refused));
     } else void this.rerun();
   }

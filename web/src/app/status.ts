@@ -39,6 +39,9 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
   // The valve (or a leak) let out all but 1 % of the gas: the flight ends there, falling.
   if (summary.termination === 'gas_exhausted')
     return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the gas ran out after ${hours(summary.final_time_s)}, falling through ${z(summary.final_altitude_m)}`;
+  // The flight up to the model's failure (the status says what failed).
+  if (summary.termination === 'model_error')
+    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the model failed after ${hours(summary.final_time_s)}, at ${z(summary.final_altitude_m)}: the flight is drawn up to there`;
   if (summary.termination === 'stop_altitude') {
     const stopped = `stopped at the stop altitude, ${z(summary.final_altitude_m)}, after ${hours(summary.final_time_s)}`;
     return head ? `${head}; ${stopped}` : stopped;

@@ -16,9 +16,11 @@ const engine = fetch(wasmUrl)
   })
   .then((wasmBinary) => createAscent({ wasmBinary }));
 
+// A simulation's columns, and those of the flight up to a model failure.
 function transferables(result: unknown): Transferable[] {
-  const columns = (result as { columns?: Record<string, Float64Array> } | null)?.columns;
-  return columns ? Object.values(columns).map((column) => column.buffer) : [];
+  type Run = { columns?: Record<string, Float64Array>; partial?: Run } | null;
+  const columns = (run: Run): Transferable[] => (run?.columns ? Object.values(run.columns).map((column) => column.buffer) : []);
+  return [...columns(result as Run), ...columns((result as Run)?.partial ?? null)];
 }
 
 // Trailing undefined arguments are dropped: embind picks an overload by the
