@@ -16,7 +16,7 @@ import { encodeShare } from '../../web/src/lib/share';
 import { climbRows } from '../../web/src/app/charts';
 import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
-import { launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
+import { greatCircle_km, launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
 import type { ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, SimulationFailure, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
 
@@ -217,22 +217,46 @@ describe('the launch and a sounding', () => {
     expect(high.launch.elevation_m).toBe(1260);
   });
   it('keeps the elevation a station sounding covers, moves it when it does not, and names each change', () => {
-    const station: Sounding = { ...table, format: 'wyoming_list', station: '72365 ABQ', latitude_deg: 35.04, longitude_deg: -106.62, elevation_m: 1619, levels: [level(1619, 295), level(5000, 270), level(20000, 216)] };
+    // A station 670 km away (Testville, 40.5 N) starting above the launch: the launch moves to it.
+    const station: Sounding = { ...table, format: 'wyoming_list', station: '99999 TST', latitude_deg: 40.5, longitude_deg: -105.25, elevation_m: 1619, levels: [level(1619, 295), level(5000, 270), level(20000, 216)] };
     const above = launchFromSounding(station, launch);
     expect(above.launch.elevation_m).toBe(1619);
     expect(above.changes.map((c) => [c.field, c.from, c.to])).toEqual([
       ['launch.elevation_m', 1260, 1619],
-      ['launch.latitude_deg', 34.47, 35.04],
-      ['launch.longitude_deg', -104.24, -106.62],
-      ['launch.site', 'Fort Sumner, NM (CSBF)', "72365 ABQ (the sounding's station)"],
+      ['launch.latitude_deg', 34.47, 40.5],
+      ['launch.longitude_deg', -104.24, -105.25],
+      ['launch.site', 'Fort Sumner, NM (CSBF)', "99999 TST (the sounding's station)"],
     ]);
+    expect(above.notes).toEqual([]);
     // A station without a name (a Wyoming CSV) is named by its position: the old site's name would be wrong.
     const { station: _name, ...unnamed } = station;
     const moved = launchFromSounding(unnamed, launch);
-    expect(moved.launch.site).toBe("station at 35.04, -106.62 (the sounding's station)");
-    const covered = launchFromSounding({ ...station, elevation_m: 1000, levels: [level(1000, 295), level(5000, 270)] }, launch);
-    expect(covered.launch.elevation_m).toBe(1260);
-    expect(covered.changes.map((c) => c.field)).not.toContain('launch.elevation_m');
+    expect(moved.launch.site).toBe("station at 40.5, -105.25 (the sounding's station)");
+    // Albuquerque, 226 km away, is the launch site's own sounding: the launch
+    // stays (it once moved to ABQ), whether the sounding reaches down to it or
+    // starts 359 m above it, as ABQ's does.
+    const abq = { ...station, station: '72365 ABQ', latitude_deg: 35.04, longitude_deg: -106.62 };
+    const covered = launchFromSounding({ ...abq, elevation_m: 1000, levels: [level(1000, 295), level(5000, 270)] }, launch);
+    expect(covered.launch).toEqual(launch);
+    expect(covered.changes).toEqual([]);
+    expect(covered.notes).toEqual([
+      "the sounding's station 72365 ABQ is 226 km from the launch site: the launch stays there (a station more than 500 km away, or starting more than 1000 m above the launch, moves it)",
+    ]);
+    const own = launchFromSounding(abq, launch);
+    expect(own.launch).toEqual(launch);
+    expect(own.notes[0]).toMatch(/^the sounding's station 72365 ABQ is 226 km from the launch site: the launch stays there, 359 m below the sounding's first level \(its first layer's lapse rate/);
+    // A mountain station nearby, more than 1000 m above the launch, moves it.
+    const mountain = launchFromSounding({ ...abq, elevation_m: 2400, levels: [level(2400, 290), level(5000, 270)] }, launch);
+    expect(mountain.changes.map((c) => c.field)).toEqual(['launch.elevation_m', 'launch.latitude_deg', 'launch.longitude_deg', 'launch.site']);
+    // One farther away sounds somewhere else: the launch moves to it, its elevation kept where covered.
+    const far = launchFromSounding({ ...station, station: '03808 Camborne', latitude_deg: 50.22, longitude_deg: -5.32, elevation_m: 88, levels: [level(88, 288), level(5000, 260)] }, launch);
+    expect(far.changes.map((c) => [c.field, c.to])).toEqual([
+      ['launch.latitude_deg', 50.22],
+      ['launch.longitude_deg', -5.32],
+      ['launch.site', "03808 Camborne (the sounding's station)"],
+    ]);
+    expect(far.notes).toEqual([]);
+    expect(greatCircle_km(34.47, -104.24, 35.04, -106.62)).toBeCloseTo(226, 0);
     const pressure = launchFromSounding({ ...table }, { ...launch, pressure_Pa: 87000 }, { first_level_pressure_Pa: 101325 });
     expect(pressure.changes.map((c) => [c.field, c.from, c.to])).toEqual([['launch.pressure_Pa', 87000, undefined]]);
   });

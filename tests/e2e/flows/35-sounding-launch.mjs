@@ -3,7 +3,7 @@
 // every launch field a sounding does change is named in the upload log,
 // from what to what. Synthetic tables always; the standard-atmosphere tables
 // and the Camborne sounding from ../shared/data when it is there.
-import { existsSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { assertNoProblems, openPage, runCount, waitReady, waitRunAfter } from './_support.mjs';
 
@@ -87,6 +87,39 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(moved.log, /launch\.site/, moved.log);
     assert.match(await page.locator('input[name="launch.site"]').inputValue(), /sounding's station/);
     console.log(`  station sounding: ${moved.log.slice(0, 200)}`);
+
+    // The same station put at Albuquerque, 226 km from Fort Sumner, reaching
+    // down to the launch: the launch site's own sounding, so the launch stays
+    // where it is, and the log says how far the station is.
+    await page.getByTestId('reset').click();
+    await page.waitForTimeout(500);
+    await waitReady(page);
+    const nearby = `${screenshotDir}wyoming_nearby.html`;
+    writeFileSync(
+      nearby,
+      readFileSync(wyoming, 'utf8')
+        .replace(/Station latitude: 40\.50/, 'Station latitude: 35.04')
+        .replace(/Station longitude: -105\.25/, 'Station longitude: -106.62'),
+    );
+    const near = await upload(page, nearby);
+    assert.match(near.status, /^ready/, near.status);
+    assert.equal(await value(page, 'launch.latitude_deg'), '34.47', near.log);
+    assert.equal(await value(page, 'launch.longitude_deg'), '-104.24', near.log);
+    assert.equal(await value(page, 'launch.elevation_m'), '1260', near.log);
+    assert.equal(await page.locator('input[name="launch.site"]').inputValue(), 'Fort Sumner, NM (CSBF)');
+    assert.match(near.log, /station .*TST.* is 226 km from the launch site: the launch stays there/, near.log);
+    console.log(`  nearby station: ${near.log.slice(0, 200)}`);
+    // Starting above the launch, as Albuquerque's 1619 m over Fort Sumner's
+    // 1260 m: the launch stays too, and the core carries the first layer down to it.
+    count = await runCount(page);
+    await elevation.fill('100');
+    await elevation.press('Enter');
+    await waitRunAfter(page, count);
+    const under = await upload(page, nearby);
+    assert.match(under.status, /^ready: float/, under.status);
+    assert.equal(await value(page, 'launch.elevation_m'), '100', under.log);
+    assert.equal(await value(page, 'launch.latitude_deg'), '34.47', under.log);
+    assert.match(under.log, /is 226 km from the launch site: the launch stays there, 80 m below the sounding's first level/, under.log);
 
     const camborne = shared('astra-wyoming-camborne/Camborne_03808_2012-06-22_12Z_TEXT-LIST.txt');
     if (existsSync(camborne)) {

@@ -189,23 +189,51 @@ export function describeLaunchChange(c: LaunchChange): string {
   return `${c.field}: ${shown(c.from, unit)} → ${shown(c.to, unit)} (${c.why})`;
 }
 
+/** A station within this great-circle distance of the launch (km) is the
+ *  launch site's own sounding: the nearest radiosonde station is often 200
+ *  to 300 km from a launch site (Fort Sumner's is Albuquerque, 226 km), and
+ *  the engineer who loads its sounding flies from the site. A station
+ *  farther away sounds somewhere else, and the launch moves to it. */
+export const NEARBY_STATION_KM = 500;
+
+/** How far below a nearby station's first level a launch may stay (m): the
+ *  core carries the first layer's lapse rate down to 2 km below it; more
+ *  than a kilometre of air that the sounding did not see is a mountain
+ *  station's, and the launch moves to it. */
+export const BELOW_FIRST_LEVEL_M = 1000;
+
+/** The great-circle distance between two positions, km (haversine, on a
+ *  sphere of the Earth's mean radius). */
+export function greatCircle_km(lat1_deg: number, lon1_deg: number, lat2_deg: number, lon2_deg: number): number {
+  const rad = Math.PI / 180;
+  const a =
+    Math.sin(((lat2_deg - lat1_deg) * rad) / 2) ** 2 +
+    Math.cos(lat1_deg * rad) * Math.cos(lat2_deg * rad) * Math.sin(((lon2_deg - lon1_deg) * rad) / 2) ** 2;
+  return 2 * 6371.0 * Math.asin(Math.min(1, Math.sqrt(a)));
+}
+
 /** The scenario's launch block after a sounding, and what changed in it.
  *  - The elevation the user gave is kept when the sounding reaches down to it
  *    (its lowest level at or below it); otherwise a sounding with station
- *    information moves the launch up to its lowest level (the station).
+ *    information moves the launch up to its lowest level (the station),
+ *    unless it is the launch site's own (below).
  *  - A table without station information (a plain CSV, a standard-atmosphere
  *    table) never moves the launch.
  *  - A sounding with the station's position moves the latitude and longitude
  *    to it, and names the site after the station.
+ *  - Neither moves for the launch site's own sounding: a station within
+ *    NEARBY_STATION_KM that starts at most BELOW_FIRST_LEVEL_M above the
+ *    launch. The launch then stays, and `notes` says how far the station is.
  *  - A given ground pressure goes when the sounding has pressures: the core
  *    then takes the ground pressure from the sounding. */
 export function launchFromSounding(
   s: Sounding,
   current: Readonly<Record<string, unknown>>,
   atmosphere: Pick<ScenarioAtmosphere, 'first_level_pressure_Pa'> = {},
-): { launch: Record<string, unknown>; changes: LaunchChange[] } {
+): { launch: Record<string, unknown>; changes: LaunchChange[]; notes: string[] } {
   const launch: Record<string, unknown> = { ...current };
   const changes: LaunchChange[] = [];
+  const notes: string[] = [];
   const set = (field: string, to: unknown, why: string) => {
     const from = launch[field];
     if (from === to || (typeof from === 'number' && typeof to === 'number' && Math.abs(from - to) < 1e-9)) return;
@@ -218,22 +246,42 @@ export function launchFromSounding(
   const elevation = typeof current.elevation_m === 'number' ? current.elevation_m : undefined;
   if (station && lowest !== undefined) {
     const covered = elevation !== undefined && lowest <= elevation + 0.5;
-    if (!covered) {
-      const to = s.elevation_m !== undefined && s.elevation_m >= lowest - 0.5 ? s.elevation_m : lowest;
-      set('elevation_m', to, `the sounding starts at ${Number(lowest.toPrecision(6))} m, above the launch elevation: the launch moves to its station`);
-    }
-    if (s.latitude_deg !== undefined && s.longitude_deg !== undefined) {
-      const before = changes.length;
-      set('latitude_deg', s.latitude_deg, "the sounding's station");
-      set('longitude_deg', s.longitude_deg, "the sounding's station");
-      // The old site's name would now be wrong: name the station, or its position.
-      const station = s.station ?? `station at ${Number(s.latitude_deg.toFixed(4))}, ${Number(s.longitude_deg.toFixed(4))}`;
-      if (changes.length > before) set('site', `${station} (the sounding's station)`, 'the position is now the station\'s');
+    const lat = current.latitude_deg;
+    const lon = current.longitude_deg;
+    const distance_km =
+      s.latitude_deg !== undefined && s.longitude_deg !== undefined && typeof lat === 'number' && typeof lon === 'number'
+        ? greatCircle_km(lat, lon, s.latitude_deg, s.longitude_deg)
+        : undefined;
+    // The launch site's own sounding: a station nearby that reaches down to
+    // the launch, or to within BELOW_FIRST_LEVEL_M of it (Albuquerque's
+    // starts at 1619 m, 359 m above Fort Sumner).
+    const under_m = elevation !== undefined ? lowest - elevation : Infinity;
+    if (distance_km !== undefined && distance_km <= NEARBY_STATION_KM && under_m <= BELOW_FIRST_LEVEL_M) {
+      const where = `the sounding's station${s.station ? ` ${s.station}` : ''} is ${distance_km.toFixed(0)} km from the launch site`;
+      const under =
+        under_m > 0.5
+          ? `, ${under_m.toFixed(0)} m below the sounding's first level (its first layer's lapse rate, at most the dry adiabat's, is carried down to it)`
+          : '';
+      if (distance_km >= 1 || under)
+        notes.push(`${where}: the launch stays there${under} (a station more than ${NEARBY_STATION_KM} km away, or starting more than ${BELOW_FIRST_LEVEL_M} m above the launch, moves it)`);
+    } else {
+      if (!covered) {
+        const to = s.elevation_m !== undefined && s.elevation_m >= lowest - 0.5 ? s.elevation_m : lowest;
+        set('elevation_m', to, `the sounding starts at ${Number(lowest.toPrecision(6))} m, above the launch elevation: the launch moves to its station`);
+      }
+      if (s.latitude_deg !== undefined && s.longitude_deg !== undefined) {
+        const before = changes.length;
+        set('latitude_deg', s.latitude_deg, "the sounding's station");
+        set('longitude_deg', s.longitude_deg, "the sounding's station");
+        // The old site's name would now be wrong: name the station, or its position.
+        const station = s.station ?? `station at ${Number(s.latitude_deg.toFixed(4))}, ${Number(s.longitude_deg.toFixed(4))}`;
+        if (changes.length > before) set('site', `${station} (the sounding's station)`, 'the position is now the station\'s');
+      }
     }
   }
   if ((s.surface_pressure_Pa !== undefined || atmosphere.first_level_pressure_Pa !== undefined) && launch.pressure_Pa !== undefined)
     set('pressure_Pa', undefined, 'the ground pressure now comes from the sounding');
-  return { launch, changes };
+  return { launch, changes, notes };
 }
 
 /** The lowest launch elevation the core takes, m. */
@@ -274,5 +322,5 @@ export function soundingForLaunch(
   const { atmosphere, kept, added } = soundingToScenario(trimmed, options);
   const counted = levelsNote(levels.length, kept, added);
   if (counted) notes.push(counted);
-  return { atmosphere, launch: first.launch, changes: first.changes, notes };
+  return { atmosphere, launch: first.launch, changes: first.changes, notes: [...first.notes, ...notes] };
 }
