@@ -75,4 +75,16 @@ endif()
 if(ASCENT_BUILD_CLI AND NOT EMSCRIPTEN)
   add_executable(ascent cli/main.cpp)
   target_link_libraries(ascent PRIVATE ascent::core)
+  # Linked statically where the toolchain can (not under the sanitizers):
+  # the dynamic loader's relocations of libstdc++ were a third of the
+  # tool's 3 ms start, and the whole run of the oracle's case a took 22.5
+  # against 18.6 ms of wall clock (README, Benchmarks).
+  option(ASCENT_STATIC_CLI "Link the ascent command-line tool statically" ON)
+  if(ASCENT_STATIC_CLI AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX -static ASCENT_LINKER_HAS_STATIC)
+    if(ASCENT_LINKER_HAS_STATIC)
+      target_link_options(ascent PRIVATE -static)
+    endif()
+  endif()
 endif()

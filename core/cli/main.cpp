@@ -205,15 +205,26 @@ double until_option(const Arguments& a) {
   return v;
 }
 
-void write_text(const std::string& path, const std::string& text) {
+// Writes to path ("-": standard output) what write(stream) writes.
+template <class Write>
+void write_to(const std::string& path, Write&& write) {
   if (path == "-") {
-    std::cout << text;
+    write(std::cout);
     return;
   }
   std::ofstream out(path);
   if (!out) throw InputError(path, "cannot be written");
-  out << text;
+  write(out);
   if (!out) throw InputError(path, "could not be written completely");
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  write_to(path, [&](std::ostream& out) { out << text; });
+}
+
+// The trajectory CSV, written as it is formatted.
+void write_trajectory(const std::string& path, const Trajectory& trajectory) {
+  write_to(path, [&](std::ostream& out) { trajectory.write_csv(out); });
 }
 
 // Rounds values that print as -0.00 to zero.
@@ -251,7 +262,7 @@ int simulate_command(const Arguments& a) {
   const auto out = a.options.find("--out");
   try {
     const SimulationResult r = simulate(model, o);
-    if (out != a.options.end()) write_text(out->second, r.trajectory.csv());
+    if (out != a.options.end()) write_trajectory(out->second, r.trajectory);
     if (a.json) std::cout << json_text(summary_to_json(r)) << '\n';
     else if (!(out != a.options.end() && out->second == "-")) print_summary(s, r);
     return 0;
@@ -262,7 +273,7 @@ int simulate_command(const Arguments& a) {
     const SimulationResult& r = failure.partial();
     std::cerr << "ascent: the model failed: " << failure.what() << '\n';
     if (out != a.options.end()) {
-      write_text(out->second, r.trajectory.csv());
+      write_trajectory(out->second, r.trajectory);
       std::cerr << "ascent: " << (out->second == "-" ? std::string("standard output") : out->second) << " holds the "
                 << r.trajectory.size() << " rows up to t = " << format_number(r.summary.final_time_s)
                 << " s, the last sound state (altitude " << format_number(std::round(r.summary.final_altitude_m))

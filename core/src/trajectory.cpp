@@ -5,6 +5,10 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#if ASCENT_THREADS
+#include <exception>
+#include <thread>
+#endif
 
 #include "ascent/error.hpp"
 #include "ascent/units.hpp"
@@ -140,25 +144,18 @@ void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, 
   put(Channel::vertical_air_velocity_mps, d->vertical_air_velocity_mps);
 }
 
-std::string Trajectory::csv() const {
-  const std::vector<Channel> channels = available();
-  std::vector<const std::vector<double>*> data;
-  std::vector<bool> is_flag;
-  std::string text;
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    const ChannelInfo& info = trajectory_channels()[static_cast<int>(channels[i])];
-    text += (i ? "," : "");
-    text += info.id;
-    data.push_back(&column(channels[i]));
-    is_flag.push_back(info.unit == "flag");
-  }
-  text += '\n';
-  // 15 significant digits (as %.15g). std::to_chars where the library has it
-  // for doubles (libstdc++; not Emscripten's libc++): the CSV of a 3-hour
-  // flight is some 50 000 numbers, and snprintf takes longer than the flight.
-  text.reserve(text.size() + size() * data.size() * 18);
+namespace {
+
+// Rows [first, last) of the columns as CSV text, appended to text: 15
+// significant digits (as %.15g), flags as integers. std::to_chars where the
+// library has it for doubles (libstdc++; not Emscripten's libc++): the CSV
+// of a 3-hour flight is some 50 000 numbers, and snprintf takes longer than
+// the flight.
+void append_rows(const std::vector<const std::vector<double>*>& data, const std::vector<bool>& is_flag,
+                 std::size_t first, std::size_t last, std::string& text) {
+  text.reserve(text.size() + (last - first) * data.size() * 18);
   char buffer[32];
-  for (std::size_t row = 0; row < size(); ++row) {
+  for (std::size_t row = first; row < last; ++row) {
     for (std::size_t i = 0; i < data.size(); ++i) {
       const double v = (*data[i])[row];
       std::size_t length = 0;
@@ -177,9 +174,69 @@ std::string Trajectory::csv() const {
     }
     text += '\n';
   }
+}
+
+}  // namespace
+
+std::vector<std::string> Trajectory::csv_parts() const {
+  const std::vector<Channel> channels = available();
+  std::vector<const std::vector<double>*> data;
+  std::vector<bool> is_flag;
+  std::vector<std::string> parts(1);
+  parts.reserve(2);  // text stays where it is when the second part is added
+  std::string& text = parts[0];
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const ChannelInfo& info = trajectory_channels()[static_cast<int>(channels[i])];
+    text += (i ? "," : "");
+    text += info.id;
+    data.push_back(&column(channels[i]));
+    is_flag.push_back(info.unit == "flag");
+  }
+  text += '\n';
+#if ASCENT_THREADS
+  // The second half of a long trajectory is formatted on another core: the
+  // numbers took 3 to 5 ms of the CLI's 20 ms for the oracle's case a
+  // (1,141 rows of 48 columns). Not worth a thread below some 20,000 numbers.
+  if (size() * data.size() >= 20000) {
+    const std::size_t half = size() / 2;
+    parts.emplace_back();
+    std::string& second = parts[1];
+    std::exception_ptr failed;  // (the memory for half a 500,000-row file), rethrown here
+    std::thread other([&] {
+      try {
+        append_rows(data, is_flag, half, size(), second);
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    });
+    try {
+      append_rows(data, is_flag, 0, half, text);
+    } catch (...) {
+      other.join();
+      throw;
+    }
+    other.join();
+    if (failed) std::rethrow_exception(failed);
+    return parts;
+  }
+#endif
+  append_rows(data, is_flag, 0, size(), text);
+  return parts;
+}
+
+std::string Trajectory::csv() const {
+  std::vector<std::string> parts = csv_parts();
+  if (parts.size() == 1) return std::move(parts[0]);
+  std::string text;
+  std::size_t length = 0;
+  for (const std::string& part : parts) length += part.size();
+  text.reserve(length);
+  for (const std::string& part : parts) text += part;
   return text;
 }
 
-void Trajectory::write_csv(std::ostream& out) const { out << csv(); }
+void Trajectory::write_csv(std::ostream& out) const {
+  for (const std::string& part : csv_parts()) out.write(part.data(), static_cast<std::streamsize>(part.size()));
+}
 
 }  // namespace ascent

@@ -2,8 +2,10 @@
 // heat bookkeeping of Eqs. (4) and (6), the controls and the stop events.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -408,6 +410,42 @@ TEST(Integration, AnOutputGridTooFineForTheMemoryIsAnInputError) {
 
 // A flight stopped before the rate window opens (120 s after release) keeps
 // the rates since release: it once reported 0 to 0 m/s, 380 m up after 100 s.
+TEST(Output, ALongTrajectorysCsvIsEveryRowAtFifteenDigitsInOrder) {
+  // Natively the second half of a long trajectory is formatted on another
+  // thread and written as it is (the CLI's case a came down from 22.7 to
+  // 15.2 ms with the static link). Both texts must be the rows in order, each
+  // number as %.15g prints it: 3 h at 1 s are 10,801 rows, past the threshold.
+  Scenario s = default_scenario();
+  SimulationOptions o;
+  o.sample_interval_s = 1.0;
+  o.stop_time_s = 10800.0;
+  o.include_prelaunch = false;
+  const Trajectory t = simulate(FlightModel(s), o).trajectory;
+  ASSERT_GT(t.size() * t.available().size(), 20000u);
+  std::string expected;
+  char buffer[32];
+  const std::vector<Channel> channels = t.available();
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    expected += std::string(i ? "," : "") + std::string(trajectory_channels()[static_cast<int>(channels[i])].id);
+  expected += '\n';
+  for (std::size_t row = 0; row < t.size(); ++row) {
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      const double v = t.column(channels[i])[row];
+      const bool flag = trajectory_channels()[static_cast<int>(channels[i])].unit == "flag";
+      if (flag) std::snprintf(buffer, sizeof buffer, "%d", static_cast<int>(v));
+      else std::snprintf(buffer, sizeof buffer, "%.15g", v);
+      expected += std::string(i ? "," : "") + buffer;
+    }
+    expected += '\n';
+  }
+  const std::string text = t.csv();
+  EXPECT_EQ(text.size(), expected.size());
+  EXPECT_TRUE(text == expected) << "the CSV differs from %.15g rows";
+  std::ostringstream written;
+  t.write_csv(written);
+  EXPECT_TRUE(written.str() == expected) << "write_csv differs from %.15g rows";
+}
+
 TEST(Launch, AFlightStoppedWithinTwoMinutesReportsItsRatesSinceRelease) {
   const SimulationResult r = fly(default_scenario(), 100.0);
   EXPECT_GT(r.summary.final_altitude_m, default_scenario().launch.elevation_m + 300.0);

@@ -53,9 +53,15 @@ class Trajectory {
 
   // The trajectory as CSV text: one header row of channel ids, SI, 15 digits.
   std::string csv() const;
+  // The same, written as it is formatted (without the copy that joins its parts).
   void write_csv(std::ostream& out) const;
 
  private:
+  // The CSV text in consecutive parts: the header and the rows, or, natively
+  // for a long trajectory, the header and the first half of the rows, then
+  // the second half (formatted on another thread).
+  std::vector<std::string> csv_parts() const;
+
   std::array<std::vector<double>, channel_count> columns_;
   bool diagnostics_;
 };
