@@ -25,7 +25,9 @@ export interface AscentModule {
   // reported by line); the scenario gives the atmosphere for pressure altitudes.
   parseMeasured(csvText: string, scenario?: ScenarioDocument | string | null, options?: MeasuredOptions): Outcome<MeasuredParse>;
   // Model against measurement; measured defaults to the scenario's own block.
-  compare(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null, options?: CompareOptions): Outcome<Comparison>;
+  // A model that fails before the record's end gives {ok: false} with the
+  // comparison up to the failure as partial (its model_failure says where).
+  compare(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null, options?: CompareOptions): CompareResult;
   // FINDCD's per-interval drag coefficients and the Section 3.3 regression.
   invertDrag(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null): Outcome<DragInversion>;
   // Every catalog effect fitted to the measurement, ranked best first.
@@ -39,6 +41,7 @@ export interface AscentModule {
 }
 
 export type Outcome<T> = { ok: true; result: T } | Failure;
+export type CompareResult = { ok: true; result: Comparison } | (Failure & { partial?: Comparison });
 export type ScenarioResult = { ok: true; scenario: ScenarioDocument } | Failure;
 
 // A measured flight: time from release and altitude, optional temperatures.
@@ -130,6 +133,10 @@ export interface Comparison {
   model_float: { time_s: number; altitude_m: number } | null;
   // What the comparison cannot do with the record (a burst or cut-down: no float, the fall a phase "descent").
   notes: string[];
+  // Where the model failed before the record's end (the comparison covers the
+  // points up to its last sound state; points_after were not compared); null
+  // when it flew the whole record.
+  model_failure: { message: string; time_s: number; altitude_m: number; points_after: number } | null;
   // At the measurement times; errors are model - measured.
   series: {
     time_s: number[];
@@ -423,9 +430,9 @@ export interface FlightSummary {
   initial_gas_mass_kg: number;
   final_time_s: number;
   final_altitude_m: number;
-  // How the flight ended: the event that ended it, or "model_error" for the
-  // partial flight of a SimulationFailure.
-  termination: EventKind | 'model_error';
+  // How the flight ended: the event that ended it, or "model_error" or
+  // "input_error" for the partial flight of a SimulationFailure.
+  termination: EventKind | 'model_error' | 'input_error';
   // Controls the flight never reached: the index into scenario.controls, and why.
   // effect: the effect in model.effects that added the control (ballast_drop), null for the scenario's own
   controls_not_done: { index: number; reason: string; effect: string | null }[];
@@ -443,9 +450,11 @@ export interface SimulationSuccess {
   columns: Columns;
 }
 
-// A flight the model failed on partway (code "model") carries the flight up
-// to its last sound state: its rows, a row at that state, and a summary
-// whose termination is "model_error".
+// A flight the model failed on partway (code "model"), or that found an
+// input error partway (code "input": drag terms that sum below zero where it
+// goes), carries the flight up to its last sound state: its rows, a row at
+// that state, and a summary whose termination is "model_error" or
+// "input_error".
 export interface SimulationFailure extends Failure {
   partial?: SimulationSuccess;
 }

@@ -154,6 +154,11 @@ val simulate(const val& scenario, const val& options) {
       val out = failure("model", "", e.what());
       out.set("partial", success(e.partial()));
       return out;
+    } catch (const FlightInputError& e) {
+      // An input error the flight found partway, likewise.
+      val out = failure("input", e.where(), e.what());
+      out.set("partial", success(e.partial()));
+      return out;
     }
   });
 }
@@ -247,7 +252,14 @@ val compare(const val& scenario_value, const val& measured_value, const val& opt
     o.noise_m = noise_option(options);
     if (options.contains("rate_half_window_s"))
       o.rate_half_window_s = positive_seconds("options.rate_half_window_s", options["rate_half_window_s"]);
-    return success("result", comparison_to_json(compare_flight(FlightModel(scenario), measured, o), true));
+    try {
+      return success("result", comparison_to_json(compare_flight(FlightModel(scenario), measured, o), true));
+    } catch (const ComparisonFailure& e) {
+      // The model's failure, with the comparison up to it as "partial".
+      val out = failure("model", "", e.what());
+      out.set("partial", to_js(comparison_to_json(e.partial(), true)));
+      return out;
+    }
   });
 }
 

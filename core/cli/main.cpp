@@ -252,6 +252,26 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
   }
 }
 
+// The flight up to a model failure, or up to an input error the flight
+// found partway, written as a whole one would be: the JSON summary says where
+// it ended ("termination": "model_error" or "input_error", with the message
+// as "error"), and standard error says what the CSV holds.
+void write_partial(const Arguments& a, const SimulationResult& r, const std::string& error) {
+  const auto out = a.options.find("--out");
+  if (out != a.options.end()) {
+    write_trajectory(out->second, r.trajectory);
+    std::cerr << "ascent: " << (out->second == "-" ? std::string("standard output") : out->second) << " holds the "
+              << r.trajectory.size() << " rows up to t = " << format_number(r.summary.final_time_s)
+              << " s, the last sound state (altitude " << format_number(std::round(r.summary.final_altitude_m))
+              << " m)\n";
+  }
+  if (a.json) {
+    auto summary = summary_to_json(r);
+    summary["error"] = error;
+    std::cout << json_text(summary) << '\n';
+  }
+}
+
 int simulate_command(const Arguments& a) {
   Scenario s = load(a);
   FlightModel model(s);
@@ -267,24 +287,13 @@ int simulate_command(const Arguments& a) {
     else if (!(out != a.options.end() && out->second == "-")) print_summary(s, r);
     return 0;
   } catch (const FlightFailure& failure) {
-    // The flight up to the failure is written as a whole one would be, and
-    // the JSON summary says where it ended ("termination": "model_error",
-    // with the message as "error"); the exit status is still 3.
-    const SimulationResult& r = failure.partial();
     std::cerr << "ascent: the model failed: " << failure.what() << '\n';
-    if (out != a.options.end()) {
-      write_trajectory(out->second, r.trajectory);
-      std::cerr << "ascent: " << (out->second == "-" ? std::string("standard output") : out->second) << " holds the "
-                << r.trajectory.size() << " rows up to t = " << format_number(r.summary.final_time_s)
-                << " s, the last sound state (altitude " << format_number(std::round(r.summary.final_altitude_m))
-                << " m)\n";
-    }
-    if (a.json) {
-      auto summary = summary_to_json(r);
-      summary["error"] = failure.what();
-      std::cout << json_text(summary) << '\n';
-    }
+    write_partial(a, failure.partial(), failure.what());
     return 3;
+  } catch (const FlightInputError& refused) {
+    std::cerr << "ascent: " << refused.what() << '\n';
+    write_partial(a, refused.partial(), refused.what());
+    return 2;
   }
 }
 
@@ -352,18 +361,13 @@ std::optional<double> model_accuracy_option(const Arguments& a, std::optional<do
   return v;
 }
 
-int compare_command(const Arguments& a) {
-  const Scenario s = load(a);
-  std::vector<std::string> record_notes;
-  const MeasuredFlight m = measured_flight(a, s, &record_notes);
-  ComparisonOptions o;
-  o.noise_m = noise_option(a);
-  const Comparison c = compare_flight(FlightModel(s), m, o);
+// A comparison as text, or as JSON with the reader's notes on the record.
+void print_comparison(const Arguments& a, const Comparison& c, const std::vector<std::string>& record_notes) {
   if (a.json) {
     nlohmann::ordered_json j = comparison_to_json(c);
     j["record_notes"] = record_notes;
     std::cout << json_text(j) << '\n';
-    return 0;
+    return;
   }
   const ComparisonMetrics& mt = c.metrics;
   std::printf("%zu points, noise %.1f m\n  altitude: rmse %.1f m, max %.1f m, mean %+.1f m (model minus measured)\n",
@@ -378,7 +382,24 @@ int compare_command(const Arguments& a) {
     std::printf("  error above %.0f m from %.0f s to %.0f s (max %.1f m)\n", 3.0 * c.noise_m, e.start_s, e.end_s,
                 e.max_abs_error_m);
   for (const std::string& note : c.notes) std::printf("  note: %s\n", note.c_str());
-  return 0;
+}
+
+int compare_command(const Arguments& a) {
+  const Scenario s = load(a);
+  std::vector<std::string> record_notes;
+  const MeasuredFlight m = measured_flight(a, s, &record_notes);
+  ComparisonOptions o;
+  o.noise_m = noise_option(a);
+  try {
+    print_comparison(a, compare_flight(FlightModel(s), m, o), record_notes);
+    return 0;
+  } catch (const ComparisonFailure& failure) {
+    // The comparison up to the failure, printed as a whole one would be (its
+    // notes and "model_failure" say where it stops); the exit status is 3.
+    std::cerr << "ascent: the model failed: " << failure.what() << '\n';
+    print_comparison(a, failure.partial(), record_notes);
+    return 3;
+  }
 }
 
 int invert_drag_command(const Arguments& a) {

@@ -90,7 +90,13 @@ ordered_json comparison_to_json(const Comparison& c, bool with_series) {
                     {"exceedances", spans},
                     {"measured_float", float_to_json(c.measured_float)},
                     {"model_float", float_to_json(c.model_float)},
-                    {"notes", c.notes}};
+                    {"notes", c.notes},
+                    {"model_failure", nullptr}};
+  if (c.model_failure)
+    j["model_failure"] = {{"message", c.model_failure->message},
+                          {"time_s", c.model_failure->time_s},
+                          {"altitude_m", c.model_failure->altitude_m},
+                          {"points_after", c.model_failure->points_after}};
   if (with_series)
     j["series"] = {{"time_s", c.time_s},
                    {"measured_altitude_m", c.measured_altitude_m},

@@ -344,18 +344,29 @@ class FlightRun::Impl {
     try {
       advance_to(stop_time_);
     } catch (const ModelError& e) {
-      // The flight up to the last sound state, with a row there when it lies
-      // past the last one. Its diagnostics were computed once already; if
-      // they fail now, the rows before it still stand.
-      if (options_.record && (trajectory_.size() == 0 || trajectory_.column(Channel::time_s).back() < sound_t_)) {
-        try {
-          record_row(sound_t_, sound_y_);
-        } catch (const std::exception&) {
-        }
-      }
-      throw FlightFailure(e.what(), std::make_shared<const SimulationResult>(result("model_error", sound_t_, sound_y_)));
+      throw FlightFailure(e, partial_result("model_error"));
+    } catch (const InputError& e) {
+      // Found partway: a drag sum below zero where the flight goes. One found
+      // at the start has no flight to carry.
+      auto partial = partial_result("input_error");
+      const std::vector<double>& rows_s = partial->trajectory.column(Channel::time_s);
+      if (rows_s.empty() || partial->summary.final_time_s <= rows_s.front()) throw;
+      throw FlightInputError(e, std::move(partial));
     }
     return result(termination_, integrator_.t(), integrator_.y());
+  }
+
+  // The flight up to the last sound state, with a row there when it lies
+  // past the last one. Its diagnostics were computed once already; if they
+  // fail now, the rows before it still stand.
+  std::shared_ptr<const SimulationResult> partial_result(const std::string& termination) {
+    if (options_.record && (trajectory_.size() == 0 || trajectory_.column(Channel::time_s).back() < sound_t_)) {
+      try {
+        record_row(sound_t_, sound_y_);
+      } catch (const std::exception&) {
+      }
+    }
+    return std::make_shared<const SimulationResult>(result(termination, sound_t_, sound_y_));
   }
 
   // The result of a flight that ended (termination) at time t in state y.
@@ -383,6 +394,7 @@ class FlightRun::Impl {
                                : termination == "stop_altitude" ? "reached its stop altitude"
                                : termination == "gas_exhausted" ? "lost its gas"
                                : termination == "model_error"   ? "was cut short by the model's failure"
+                               : termination == "input_error"   ? "was cut short by an input error"
                                                                 : "reached its stop time") +
                               " at " + format_number(std::round(summary_.final_time_s)) + " s";
     for (std::size_t i = 0; i < controls_.size(); ++i) {

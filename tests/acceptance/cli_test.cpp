@@ -373,6 +373,16 @@ TEST_F(Cli, EveryScenarioFieldAndRfvErrorNamesItsFile) {
       {"simulate '" + day_deck + "' --rfv '" + path("negsum.rfv") + "'",
        "ascent: " + path("negsum.rfv") + ": the drag terms sum to a negative drag coefficient"},
   });
+  // The sum goes below zero 12 s after release: the flight up to there is written, and the status is still 2.
+  const Outcome partial = ascent("simulate '" + path("negsum.json") + "' --out '" + path("neg.csv") + "' --json");
+  EXPECT_EQ(partial.exit_code, 2) << partial.err;
+  EXPECT_NE(partial.err.find(path("negsum.json") + ": model.drag.terms: the drag terms sum to a negative"), std::string::npos)
+      << partial.err;
+  EXPECT_NE(partial.err.find(path("neg.csv") + " holds the "), std::string::npos) << partial.err;
+  const json summary = json::parse(partial.out);
+  EXPECT_EQ(summary["termination"], "input_error");
+  EXPECT_NE(summary["error"].get<std::string>().find("model.drag.terms"), std::string::npos);
+  EXPECT_GT(summary["final_time_s"].get<double>(), 5.0);
   // --until shortens the grid's flight: the same interval is then fine.
   EXPECT_EQ(ascent("simulate '" + path("grid.json") + "' --until 60 --json").exit_code, 0);
 }
@@ -435,17 +445,24 @@ TEST_F(Cli, TheMeasuredFlightMayComeFromStandardInput) {
   EXPECT_NE(array.err.find("document: must be a JSON object"), std::string::npos) << array.err;
 }
 
+// The default scenario with a drag that pins the balloon at VL: the model
+// fails in the event storm 75 s after release
+// (Integration.AFlightTheModelFailsOnKeepsItsRowsUpToTheFailure).
+void write_steep_scenario(const std::string& file) {
+  json scenario = json::parse(ascent("example default").out);
+  scenario["model"]["drag"] = {
+      {"kind", "power_sum"},
+      {"terms", {{{"coefficient", 1}, {"reynolds_exponent", 2.5}, {"froude_exponent", -1}, {"fractional_volume_exponent", 0.05}}}}};
+  std::ofstream(file) << scenario.dump();
+}
+
 // The CLI once wrote no trajectory when the model failed: the flight up to
 // the failure was lost with the message. A drag that pins the balloon at VL
 // ends in the event storm 75 s after release (Integration.AFlightTheModel-
 // FailsOnKeepsItsRowsUpToTheFailure); the exit status is 3, the CSV holds
 // the rows up to the last sound state, and the JSON summary ends there.
 TEST_F(Cli, AModelFailureWritesTheFlightUpToIt) {
-  json scenario = json::parse(ascent("example default").out);
-  scenario["model"]["drag"] = {
-      {"kind", "power_sum"},
-      {"terms", {{{"coefficient", 1}, {"reynolds_exponent", 2.5}, {"froude_exponent", -1}, {"fractional_volume_exponent", 0.05}}}}};
-  std::ofstream(path("steep.json")) << scenario.dump();
+  write_steep_scenario(path("steep.json"));
   const Outcome r = ascent("simulate '" + path("steep.json") + "' --until 900 --out '" + path("p.csv") + "' --json");
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("ascent: the model failed: the film-air convection switched"), std::string::npos) << r.err;
@@ -468,6 +485,35 @@ TEST_F(Cli, AModelFailureWritesTheFlightUpToIt) {
   EXPECT_EQ(plain.exit_code, 3);
   EXPECT_TRUE(plain.out.empty()) << plain.out;
   EXPECT_EQ(plain.err.find(" holds the "), std::string::npos) << plain.err;
+}
+
+// compare of a model that fails before the record's end prints the
+// comparison up to the failure, text or JSON, and exits 3 as simulate does.
+TEST_F(Cli, CompareOfAModelThatFailsComparesUpToTheFailure) {
+  write_steep_scenario(path("steep.json"));
+  std::ofstream record(path("m.csv"));
+  record << "time_s,altitude_m\n";
+  for (int i = 0; i < 180; ++i) record << 10 * i << ',' << 1260 + 50 * i << '\n';
+  record.close();
+  const Outcome j = ascent("compare '" + path("steep.json") + "' --measured '" + path("m.csv") + "' --json");
+  EXPECT_EQ(j.exit_code, 3) << j.err;
+  EXPECT_NE(j.err.find("ascent: the model failed: the film-air convection switched"), std::string::npos) << j.err;
+  const json c = json::parse(j.out);
+  EXPECT_EQ(c["metrics"]["points"], 8);
+  EXPECT_EQ(c["model_failure"]["points_after"], 172);
+  EXPECT_GT(c["model_failure"]["time_s"].get<double>(), 70.0);
+  EXPECT_NE(c["model_failure"]["message"].get<std::string>().find("model.drag"), std::string::npos) << c.dump();
+  const Outcome text = ascent("compare '" + path("steep.json") + "' --measured '" + path("m.csv") + "'");
+  EXPECT_EQ(text.exit_code, 3);
+  EXPECT_EQ(text.out.rfind("8 points, noise ", 0), 0u) << text.out;
+  EXPECT_NE(text.out.find(" m: compared over the 8 points up to there; the record's 172 points after it are not"),
+            std::string::npos)
+      << text.out;
+  // A model that flies the whole record has no failure.
+  std::ofstream(path("default.json")) << ascent("example default").out;
+  const Outcome nominal = ascent("compare '" + path("default.json") + "' --measured '" + path("m.csv") + "' --json");
+  EXPECT_EQ(nominal.exit_code, 0) << nominal.err;
+  EXPECT_TRUE(json::parse(nominal.out)["model_failure"].is_null());
 }
 
 // An option the command does not read was once ignored without a word.

@@ -283,6 +283,44 @@ TEST(Integration, DragTermsThatSumBelowZeroAreAnInputError) {
   }
 }
 
+TEST(Integration, DragTermsThatFallBelowZeroPartwayKeepTheFlightUpToThere) {
+  // 0.5 - Fr^0.5 is positive on the pad (Fr = 0) and goes below zero once
+  // the climb passes Fr = 0.25, 12 s after release: the input error comes
+  // with the flight up to the last sound state before it, as a model
+  // failure does, its termination "input_error". A sum below zero from the
+  // start (the cases above) has no flight to carry.
+  Scenario s = default_scenario();
+  s.model.drag = DragModel::power_sum({{0.5, 0, 0, 0}, {-1.0, 0, 0.5, 0}});
+  SimulationOptions o;
+  o.sample_interval_s = 20.0;
+  o.stop_time_s = 900.0;
+  try {
+    simulate(FlightModel(s), o);
+    FAIL() << "the drag's sum below zero flew";
+  } catch (const FlightInputError& e) {
+    EXPECT_EQ(e.where(), "model.drag.terms");
+    EXPECT_NE(std::string(e.what()).find("negative drag coefficient"), std::string::npos) << e.what();
+    const SimulationResult& r = e.partial();
+    EXPECT_EQ(r.summary.termination, "input_error");
+    EXPECT_GT(r.summary.final_time_s, 5.0);
+    EXPECT_LT(r.summary.final_time_s, 20.0);
+    EXPECT_GT(r.summary.final_altitude_m, s.launch.elevation_m + 10.0);
+    const std::vector<double>& t = r.trajectory.column(Channel::time_s);
+    ASSERT_GE(t.size(), 3u);
+    EXPECT_EQ(t.front(), -s.launch.stabilization_s);
+    EXPECT_EQ(t.back(), r.summary.final_time_s);
+    EXPECT_EQ(r.trajectory.column(Channel::altitude_m).back(), r.summary.final_altitude_m);
+  }
+  s.model.drag = DragModel::power_sum({{0.6, 0, 0, 0}, {-0.7, 0, 0, 0}});
+  try {
+    simulate(FlightModel(s), o);
+    FAIL() << "the drag's sum below zero flew";
+  } catch (const InputError& e) {
+    EXPECT_EQ(dynamic_cast<const FlightInputError*>(&e), nullptr) << "a partial flight from the start";
+    EXPECT_EQ(e.where(), "model.drag.terms");
+  }
+}
+
 TEST(Integration, ASoundingFromFarBelowSeaLevelFliesALaunchBelowIt) {
   // Found on the page: the ICAO table starts at -2,500 m (135 kPa after the
   // page drops its -5 km level); a launch at -100 m was refused for a

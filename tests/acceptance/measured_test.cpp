@@ -13,6 +13,7 @@
 
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
+#include "ascent/diagnosis.hpp"
 #include "ascent/drag_inversion.hpp"
 #include "ascent/drag_regression.hpp"
 #include "ascent/error.hpp"
@@ -792,6 +793,58 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   });
   ASSERT_NE(descent, fell.segments.end());
   EXPECT_EQ(descent->points, 80u);
+}
+
+// A model that fails before the record's end is compared as far as it flew:
+// the comparison once ended with the message alone. The steep drag of
+// Integration.AFlightTheModelFailsOnKeepsItsRowsUpToTheFailure fails 75 s
+// after release; a record every 10 s for 30 minutes is compared at its 8
+// points from 0 to 70 s, as the same record cut at 70 s is, and the failure
+// says where and how many points it leaves.
+TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
+  Scenario s = default_scenario();
+  s.model.drag = DragModel::power_sum({{1.0, 2.5, -1.0, 0.05}}, "steep");
+  MeasuredFlight m;
+  m.source = "test";
+  for (int i = 0; i < 180; ++i) m.time_s.push_back(10.0 * i), m.altitude_m.push_back(1260.0 + 50.0 * i);
+  try {
+    compare_flight(FlightModel(s), m);
+    FAIL() << "the steep drag flew the whole record";
+  } catch (const ComparisonFailure& failure) {
+    const Comparison& c = failure.partial();
+    ASSERT_TRUE(c.model_failure.has_value());
+    EXPECT_EQ(c.model_failure->message, failure.what());
+    EXPECT_NE(c.model_failure->message.find("model.drag"), std::string::npos) << c.model_failure->message;
+    EXPECT_GT(c.model_failure->time_s, 70.0);
+    EXPECT_LT(c.model_failure->time_s, 80.0);
+    EXPECT_EQ(c.metrics.points, 8u);
+    EXPECT_EQ(c.model_failure->points_after, 172u);
+    ASSERT_EQ(c.time_s.size(), 8u);
+    EXPECT_EQ(c.time_s.back(), 70.0);
+    EXPECT_EQ(c.simulation.trajectory.size(), 8u);  // without the row at the last sound state
+    EXPECT_EQ(c.simulation.summary.termination, "model_error");
+    ASSERT_FALSE(c.notes.empty());
+    EXPECT_NE(c.notes.back().find("compared over the 8 points up to there; the record's 172 points after it are not"),
+              std::string::npos)
+        << c.notes.back();
+
+    MeasuredFlight cut = m;
+    cut.time_s.resize(8);
+    cut.altitude_m.resize(8);
+    const Comparison upto = compare_flight(FlightModel(s), cut);
+    EXPECT_FALSE(upto.model_failure.has_value());
+    ASSERT_EQ(upto.altitude_error_m.size(), 8u);
+    for (std::size_t k = 0; k < 8; ++k) EXPECT_NEAR(c.altitude_error_m[k], upto.altitude_error_m[k], 0.05) << k;
+    EXPECT_NEAR(c.metrics.rmse_altitude_m, upto.metrics.rmse_altitude_m, 0.05);
+  }
+  // The diagnosis needs the whole nominal flight: the model's failure, as before.
+  EXPECT_THROW(diagnose(s, m), ModelError);
+  // A failure before the record's fifth point leaves nothing to compare: the flight's own failure.
+  MeasuredFlight late = m;
+  late.time_s.erase(late.time_s.begin(), late.time_s.begin() + 4);
+  late.altitude_m.erase(late.altitude_m.begin(), late.altitude_m.begin() + 4);
+  for (double& t : late.time_s) t += 30.0;  // from 70 s: 1 point before the failure
+  EXPECT_THROW(compare_flight(FlightModel(s), late), FlightFailure);
 }
 
 // The scenario's flight sampled every minute for `minutes`, without diagnostics.

@@ -125,6 +125,16 @@ describe('ascent.d.ts: model against measurement', () => {
     for (const segment of c.segments) expectShape(segment, 'Segment');
     for (const span of c.exceedances) expectShape(span, 'Exceedance');
     expect(c.series.time_s.length).toBe(measured.time_s.length);
+    expect(c.model_failure).toBe(null);
+    // A model that fails before the record's end: the comparison up to there.
+    const steep = structuredClone(scenario);
+    steep.model.drag = { kind: 'power_sum', terms: [{ coefficient: 1, reynolds_exponent: 2.5, froude_exponent: -1, fractional_volume_exponent: 0.05 }] };
+    const time_s = Array.from({ length: 60 }, (_, i) => 10 * i);
+    const failed = ascent.compare(steep, { time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) });
+    expect(failed.ok).toBe(false);
+    expectShape(failed.error, 'AscentError');
+    expectShape(failed.partial, 'Comparison');
+    expect(Object.keys(failed.partial.model_failure)).toEqual(['message', 'time_s', 'altitude_m', 'points_after']);
   });
 
   it('describes a drag inversion', () => {

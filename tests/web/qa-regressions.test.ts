@@ -13,11 +13,11 @@ import { numberProblem } from '../../web/src/app/validity';
 import { allFields, type NumberField } from '../../web/src/app/fields';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { encodeShare } from '../../web/src/lib/share';
-import { climbRows } from '../../web/src/app/charts';
+import { altitudeChart, climbRows, modelEndNote, modelPastEnd, residualChart } from '../../web/src/app/charts';
 import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { greatCircle_km, launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
-import type { ScenarioDocument } from '../../web/src/engine/types';
+import type { Comparison, ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, SimulationFailure, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
 
 let ascent: AscentModule;
@@ -107,7 +107,36 @@ describe('axis ranges for flat data', () => {
     expect(run.ok).toBe(false);
     const partial = (run as SimulationFailure).partial as SimulationSuccess;
     expect(partial.summary.termination).toBe('model_error');
-    expect(describeSummary(partial.summary, 'si', 0.12)).toMatch(/^no float, highest 1\d\d\d m; the model failed after 0\.02 h, at 1\d\d\d m: the flight is drawn up to there$/);
+    expect(describeSummary(partial.summary, 'si', 0.12)).toMatch(/^no float, highest 1\d\d\d m; the model failed after 7\d s, at 1\d\d\d m: the flight is drawn up to there$/);
+    // An input error found partway: the same, in its own words.
+    const negative = clone(scenario) as Record<string, unknown>;
+    setPath(negative, 'model.drag', { kind: 'power_sum', terms: [{ coefficient: 0.5 }, { coefficient: -1, froude_exponent: 0.5 }] });
+    const refused = ascent.simulate(negative) as SimulationFailure;
+    expect(refused.error.code).toBe('input');
+    expect(describeSummary((refused.partial as SimulationSuccess).summary, 'si', 0.12)).toMatch(
+      /^no float, highest 1\d\d\d m; the flight stopped on the input error after 1\d s, at 1\d\d\d m: the flight is drawn up to there$/,
+    );
+    // With a record: compared up to the failure, and the whole record drawn
+    // beside the flight (the comparison holds its first 8 points only).
+    const time_s = Array.from({ length: 180 }, (_, i) => 10 * i);
+    const measured = { source: 'steep.csv', time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) };
+    const compared = ascent.compare(steep as ScenarioDocument, measured);
+    expect(compared.ok).toBe(false);
+    const comparison = (compared as { partial?: Comparison }).partial as Comparison;
+    expect(comparison.metrics.points).toBe(8);
+    const chart = altitudeChart(partial, 'si', { comparison, measured });
+    expect(chart.tables).toHaveLength(2);
+    expect(chart.tables[1]!.series[0]!.label).toBe('Measured');
+    expect(chart.tables[1]!.x).toHaveLength(180);
+    expect(modelPastEnd(partial, comparison)).toBeNull();
+    expect(residualChart(comparison, 'si')!.tables[0]!.x).toHaveLength(8);
+    // A flight stopped at 60 s flies, and its comparison flies on to the failure.
+    const stopped = clone(steep) as Record<string, unknown>;
+    setPath(stopped, 'integration.stop_time_s', 60);
+    const short = ascent.simulate(stopped) as SimulationSuccess;
+    expect(short.ok).toBe(true);
+    expect(modelPastEnd(short, comparison)!.time_s).toEqual([60, 70]);
+    expect(modelEndNote(short, comparison)).toMatch(/^The model flight stops at 60 s \(the stop time\); the comparison flies it on to its failure at 7\d s, before the record's end \(dashed\)/);
   });
 });
 

@@ -172,6 +172,55 @@ describe('bad input comes back as a failure result, never as an exception', () =
     });
   });
 
+  it('returns the flight up to an input error it finds partway', () => {
+    // 0.5 - Fr^0.5 goes below zero 12 s after release (flight_test's
+    // DragTermsThatFallBelowZeroPartwayKeepTheFlightUpToThere).
+    const scenario = ascent.defaultScenario();
+    scenario.model.drag = { kind: 'power_sum', terms: [{ coefficient: 0.5 }, { coefficient: -1, froude_exponent: 0.5 }] };
+    scenario.integration.stop_time_s = 900;
+    const result = simulateSafely(scenario);
+    expect(result.ok).toBe(false);
+    expect(result.error).toMatchObject({ code: 'input', where: 'model.drag.terms' });
+    expect(result.error.message).toMatch(/sum to a negative drag coefficient/);
+    const partial = result.partial;
+    expect(partial.summary.termination).toBe('input_error');
+    const t = partial.columns.time_s;
+    expect(t[t.length - 1]).toBe(partial.summary.final_time_s);
+    expect(partial.summary.final_time_s).toBeGreaterThan(5);
+    expect(partial.summary.final_time_s).toBeLessThan(20);
+    // Below zero from the start: no flight to carry.
+    scenario.model.drag.terms = [{ coefficient: 0.6 }, { coefficient: -0.7 }];
+    const start = simulateSafely(scenario);
+    expect(start.error.where).toBe('model.drag.terms');
+    expect(start.partial).toBeUndefined();
+  });
+
+  it('compares a record with the flight up to a model failure', () => {
+    // The same steep drag against a 30-minute record every 10 s: the
+    // comparison over the 8 points up to the failure, beside the error.
+    const scenario = ascent.defaultScenario();
+    scenario.model.drag = { kind: 'power_sum', terms: [{ coefficient: 1, reynolds_exponent: 2.5, froude_exponent: -1, fractional_volume_exponent: 0.05 }] };
+    const time_s = Array.from({ length: 180 }, (_, i) => 10 * i);
+    const measured = { time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) };
+    const compared = ascent.compare(scenario, measured);
+    expect(compared.ok).toBe(false);
+    expect(compared.error.code).toBe('model');
+    expect(compared.error.message).toMatch(/model\.drag/);
+    const c = compared.partial;
+    expect(c.metrics.points).toBe(8);
+    expect(c.series.time_s).toEqual(time_s.slice(0, 8));
+    expect(c.model_failure.message).toBe(compared.error.message);
+    expect(c.model_failure.points_after).toBe(172);
+    expect(c.model_failure.time_s).toBeGreaterThan(70);
+    expect(c.model_failure.time_s).toBeLessThan(80);
+    expect(c.notes.at(-1)).toMatch(/^the model failed after 7\d s, at 1260 m: compared over the 8 points up to there; the record's 172 points after it are not$/);
+    // The same record cut at 70 s: flown whole, the same residuals.
+    const cut = ascent.compare(scenario, { time_s: time_s.slice(0, 8), altitude_m: measured.altitude_m.slice(0, 8) });
+    expect(cut.ok).toBe(true);
+    expect(cut.result.model_failure).toBe(null);
+    cut.result.series.altitude_error_m.forEach((e, i) => expect(Math.abs(c.series.altitude_error_m[i] - e)).toBeLessThan(0.05));
+  });
+
   it('rejects text that is not JSON', () => {
     const result = simulateSafely('{"format": "ascent-scenario", "balloon": ');
     expect(result).toMatchObject({ ok: false, error: { code: 'input', where: 'document' } });

@@ -69,6 +69,15 @@ struct Comparison {
   // cut-down): the top's time; the phase segment "descent" follows it.
   std::optional<double> measured_descent_from_s;
   std::vector<std::string> notes;  // what the comparison cannot do with the record, in words
+  // Where the model failed, when it failed before the record's end: the
+  // comparison is then over the points up to its last sound state only.
+  struct ModelFailure {
+    std::string message;
+    double time_s;      // the last sound state's
+    double altitude_m;
+    std::size_t points_after;  // the record's points after it, not compared
+  };
+  std::optional<ModelFailure> model_failure;
   // At each measurement time inside the simulated flight.
   std::vector<double> time_s, measured_altitude_m, model_altitude_m, altitude_error_m;
   std::vector<double> measured_rate_mps, model_rate_mps, rate_error_mps;
@@ -76,7 +85,16 @@ struct Comparison {
   SimulationResult simulation;  // sampled at the measurement times, with diagnostics
 };
 
-// Throws InputError when the record has fewer than 5 points after release.
+// A model failure before the record's end, with the comparison over the
+// points up to it (at least 5; model_failure says where it failed), so that
+// the flight can be compared as far as the model flies it. A ModelError to
+// all who need only the message (the diagnosis, which needs the whole
+// nominal flight).
+using ComparisonFailure = WithPartial<ModelError, Comparison>;
+
+// Throws InputError when the record has fewer than 5 points after release;
+// ComparisonFailure when the model fails before its end, or FlightFailure
+// when it fails before its fifth point.
 Comparison compare_flight(const FlightModel& model, const MeasuredFlight& measured,
                           const ComparisonOptions& options = {});
 

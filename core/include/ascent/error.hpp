@@ -2,6 +2,7 @@
 // such as "balloon.max_volume_m3") or the file and line, and what is allowed.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,19 @@ class InputError : public std::runtime_error {
 class ModelError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// An error partway through a computation, with what was computed up to it
+// (the flight, the comparison), so that it can still be shown and written:
+// an Error (ModelError, InputError) to all who need only the message.
+template <typename Error, typename Partial>
+class WithPartial : public Error {
+ public:
+  WithPartial(const Error& error, std::shared_ptr<const Partial> partial) : Error(error), partial_(std::move(partial)) {}
+  const Partial& partial() const { return *partial_; }
+
+ private:
+  std::shared_ptr<const Partial> partial_;
 };
 
 // Formats a number for messages without trailing noise ("0.3", "1e+06").

@@ -75,15 +75,11 @@ struct SimulationResult {
 // that the flight up to the failure can be shown and written (QA: the CLI
 // wrote no trajectory when the model failed); it is a ModelError to all
 // who need only the message.
-class FlightFailure : public ModelError {
- public:
-  FlightFailure(const std::string& message, std::shared_ptr<const SimulationResult> partial)
-      : ModelError(message), partial_(std::move(partial)) {}
-  const SimulationResult& partial() const { return *partial_; }
-
- private:
-  std::shared_ptr<const SimulationResult> partial_;
-};
+using FlightFailure = WithPartial<ModelError, SimulationResult>;
+// An input error that the flight finds partway (drag terms that sum below
+// zero where it goes), with the flight up to its last sound state as above,
+// its termination "input_error".
+using FlightInputError = WithPartial<InputError, SimulationResult>;
 
 // Rows an output grid may give (some 200 MB with every diagnostic column): an
 // interval that would give more is an input error, not a run that exhausts

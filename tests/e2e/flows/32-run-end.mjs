@@ -114,9 +114,9 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.getByTestId('measured-upload').setInputFiles({ name: 'steep.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(steep)) });
     assert.match(
       await waitRunAfter(page, count),
-      /^error: the film-air convection switched .*model\.drag.*; no float, highest 1\d{3} m; the model failed after 0\.02 h, at 1\d{3} m: the flight is drawn up to there$/,
+      /^error: the film-air convection switched .*model\.drag.*; no float, highest 1\d{3} m; the model failed after 7\d s, at 1\d{3} m: the flight is drawn up to there$/,
     );
-    assert.match((await summary.textContent()) ?? '', /the model failed after 0\.02 h, at 1\d{3} m: the flight is drawn up to there$/);
+    assert.match((await summary.textContent()) ?? '', /the model failed after 7\d s, at 1\d{3} m: the flight is drawn up to there$/);
     assert.ok(!(await page.evaluate(() => document.body.classList.contains('stale'))), 'the failed flight is not faded');
     await page.getByTestId('upload-refused').waitFor({ timeout: 15000 });
     assert.match((await page.getByTestId('upload-refused').last().textContent()) ?? '', /The flight is drawn up to the failure; fix the field or Undo\.$/);
@@ -127,6 +127,24 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const lastTime_s = Number(rows[rows.length - 1].split(',')[0]);
     assert.ok(rows.length > 30 && lastTime_s > 60 && lastTime_s < 80, `${rows.length} rows up to ${lastTime_s} s`);
     console.log(`  model failure: ${rows.length - 1} rows up to ${lastTime_s.toFixed(1)} s; ${await summary.textContent()}`);
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    assert.match(await waitCountedRun(page, count), /^ready/, await statusText(page));
+
+    // With a record, the failed flight is compared with it up to the
+    // failure: a 30-minute record every 10 s has 8 points before it.
+    const time_s = Array.from({ length: 180 }, (_, i) => 10 * i);
+    const recorded = { ...steep, measured: { source: 'steep-record', time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) } };
+    count = await runCount(page);
+    await page.getByTestId('measured-upload').setInputFiles({ name: 'recorded.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(recorded)) });
+    assert.match(await waitRunAfter(page, count), /^error: the film-air convection switched .*: the flight is drawn up to there$/);
+    await page.getByTestId('metric-points').filter({ hasText: /^8$/ }).waitFor({ timeout: 15000 });
+    const notes = await page.getByTestId('comparison-note').allTextContents();
+    assert.ok(
+      notes.some((n) => /the model failed after 7\d s, at 1\d{3} m: compared over the 8 points up to there; the record's 172 points after it are not/.test(n)),
+      notes.join(' | '),
+    );
+    console.log(`  compared up to the failure: ${notes.at(-1)}`);
     count = await runCount(page);
     await page.getByTestId('undo').click();
     assert.match(await waitCountedRun(page, count), /^ready/, await statusText(page));

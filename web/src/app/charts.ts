@@ -4,6 +4,7 @@ import type { Columns, SimulationSuccess } from '../generated/ascent.mjs';
 import type { Comparison, MeasuredFlight } from '../engine/types';
 import { usStandard1962Temperature_K } from '../lib/sounding';
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
+import { flightTime } from './numbers';
 import type { ChartSpec, Series, Span, Table } from '../plots';
 
 export interface Overlay {
@@ -43,9 +44,10 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       x: hours(overlay.before.time_s),
       series: [{ label: 'Before the effect', color: '#9aa3b5', dash: [6, 4], values: convert(overlay.before.altitude_m, 'altitude', units) }],
     });
-  const series = overlay.comparison?.series;
-  // Without a comparison (a flight the model failed on, which cannot be
-  // compared), the record as read.
+  // The record at the compared points; the record as read without a
+  // comparison, or with one cut short by a model failure (it holds the
+  // points up to the failure only).
+  const series = overlay.comparison?.model_failure ? undefined : overlay.comparison?.series;
   const measured = series
     ? { time_s: series.time_s, altitude_m: series.measured_altitude_m }
     : overlay.measured
@@ -93,17 +95,18 @@ export function modelPastEnd(run: SimulationSuccess, comparison: Comparison): { 
 // from there to the record's end.
 export function modelEndNote(run: SimulationSuccess, comparison: Comparison | null | undefined): string | null {
   if (!comparison || !modelPastEnd(run, comparison)) return null;
-  const h = (s: number) => `${(s / 3600).toFixed(2)} h`;
   const end = run.summary.final_time_s;
   const last = comparison.series.time_s[comparison.series.time_s.length - 1];
-  const to = `to the record's end at ${h(last)}`;
+  // A comparison cut short: the model flown on until it failed, before the record's end.
+  const failure = comparison.model_failure;
+  const to = failure ? `to its failure at ${flightTime(failure.time_s)}, before the record's end` : `to the record's end at ${flightTime(last)}`;
   if (run.summary.termination === 'stop_time')
-    return `The model flight stops at ${h(end)} (the stop time); the comparison flies it on ${to} (dashed), and the residual is against that. Raise the stop time to see the whole flight.`;
+    return `The model flight stops at ${flightTime(end)} (the stop time); the comparison flies it on ${to} (dashed), and the residual is against that. Raise the stop time to see the whole flight.`;
   if (run.summary.termination === 'stop_altitude')
-    return `The model flight stops at the stop altitude at ${h(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
+    return `The model flight stops at the stop altitude at ${flightTime(end)}; the comparison holds it there ${to} (dashed), and the residual is against that.`;
   if (run.summary.termination === 'gas_exhausted')
-    return `The model flight's gas runs out at ${h(end)}, and it falls; the comparison puts it on the ground ${to} (dashed), and the residual is against that.`;
-  return `The model flight lands at ${h(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
+    return `The model flight's gas runs out at ${flightTime(end)}, and it falls; the comparison puts it on the ground ${to} (dashed), and the residual is against that.`;
+  return `The model flight lands at ${flightTime(end)}; the comparison holds it on the ground ${to} (dashed), and the residual is against that.`;
 }
 
 export function residualChart(comparison: Comparison, units: UnitSystem): ChartSpec | null {

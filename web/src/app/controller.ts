@@ -465,14 +465,20 @@ export class App {
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.coreError(result.error.message);
         this.failure = result.error;
         // A flight the model failed on partway is drawn up to the failure,
-        // with the record as read beside it (it cannot be compared), so that
-        // the user sees where it failed; any other refusal fades the last run.
+        // with the whole record beside it and compared with it up to there,
+        // so that the user sees where it failed; any other refusal fades the
+        // last run.
         this.partialShown = result.partial !== undefined && drawn === null;
         if (result.partial && drawn === null) {
           this.run = result.partial;
           this.runFreeLift = freeLiftOf(scenario);
           this.comparison = null;
           this.compared = measured;
+          if (measured) {
+            const compared = await this.engine.call('compare', scenario, measured);
+            if (seq !== this.seq) return;
+            if (!compared.ok && compared.partial) this.comparison = compared.partial;
+          }
           this.redraw();
         }
         document.body.classList.toggle('stale', !this.partialShown || this.form.pageErrors().length > 0);
@@ -488,7 +494,11 @@ export class App {
         const compared = await this.engine.call('compare', scenario, measured);
         if (seq !== this.seq) return;
         if (compared.ok) comparison = compared.result;
-        else this.report([`comparison: ${compared.error.message}`], true);
+        else {
+          // The model failed past the flight's stop time, before the record's end: compared up to there.
+          comparison = compared.partial ?? null;
+          this.report([`comparison: ${compared.error.message}${comparison ? '; compared up to the failure' : ''}`], true);
+        }
       }
       const compute_ms = performance.now() - started;
       this.compute_ms = compute_ms;
@@ -540,7 +550,9 @@ export class App {
     );
     this.notDone.hidden = notDone.length === 0;
     this.analysis.showComparison(this.comparison, this.units, this.compared ? { name: recordName(this.compared), points: this.compared.time_s.length } : null);
-    this.analysis.showChange(this.before?.rmse ?? null, this.before ? (this.comparison?.metrics.rmse_altitude_m ?? null) : null, this.units);
+    // No change over a comparison cut short by a model failure: its points are not the ones before.
+    const after = this.comparison && !this.comparison.model_failure ? this.comparison.metrics.rmse_altitude_m : null;
+    this.analysis.showChange(this.before?.rmse ?? null, this.before ? after : null, this.units);
   }
 
   private showUnits(): void {

@@ -63,3 +63,9 @@ export function formatWithError(value: number, sigma: number): { value: string; 
   if (/^-[0.]+$/.test(shown)) shown = shown.slice(1);
   return { value: shown, error };
 }
+
+// A flight time in words: hours to two decimals, or seconds under 0.1 h (a
+// flight that stopped 12 s after release once read "after 0.00 h").
+export function flightTime(time_s: number): string {
+  return Math.abs(time_s) < 360 ? `${Math.round(time_s)} s` : `${(time_s / 3600).toFixed(2)} h`;
+}

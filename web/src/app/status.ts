@@ -4,6 +4,7 @@
 // the end of the redraw (the Chromium benchmark reads both).
 import type { FlightSummary } from '../generated/ascent.mjs';
 import { unit, type UnitSystem } from '../lib/units';
+import { flightTime } from './numbers';
 
 // A flight that ends on the ground within this time of release never rose.
 const landedAtRelease_s = 1;
@@ -31,22 +32,22 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
           : 'it is too heavy to rise (its lift does not exceed its weight)';
     return `landed at release, ${z(summary.final_altitude_m)}: ${why}`;
   }
-  const hours = (s: number) => `${(s / 3600).toFixed(2)} h`;
   const floated = summary.float_altitude_m !== null && summary.time_to_float_s !== null;
-  const head = floated ? `float ${z(summary.float_altitude_m as number)} after ${hours(summary.time_to_float_s as number)}` : null;
+  const head = floated ? `float ${z(summary.float_altitude_m as number)} after ${flightTime(summary.time_to_float_s as number)}` : null;
   // A flight that comes down before the stop time says so (a short hop, a valve left open).
-  if (summary.termination === 'landed') return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}, landed after ${hours(summary.final_time_s)}`;
+  if (summary.termination === 'landed') return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}, landed after ${flightTime(summary.final_time_s)}`;
   // The valve (or a leak) let out all but 1 % of the gas: the flight ends there, falling.
   if (summary.termination === 'gas_exhausted')
-    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the gas ran out after ${hours(summary.final_time_s)}, falling through ${z(summary.final_altitude_m)}`;
-  // The flight up to the model's failure (the status says what failed).
-  if (summary.termination === 'model_error')
-    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the model failed after ${hours(summary.final_time_s)}, at ${z(summary.final_altitude_m)}: the flight is drawn up to there`;
+    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; the gas ran out after ${flightTime(summary.final_time_s)}, falling through ${z(summary.final_altitude_m)}`;
+  // The flight up to the model's failure, or up to an input error it found
+  // (the status says what failed).
+  if (summary.termination === 'model_error' || summary.termination === 'input_error')
+    return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; ${summary.termination === 'model_error' ? 'the model failed' : 'the flight stopped on the input error'} after ${flightTime(summary.final_time_s)}, at ${z(summary.final_altitude_m)}: the flight is drawn up to there`;
   if (summary.termination === 'stop_altitude') {
-    const stopped = `stopped at the stop altitude, ${z(summary.final_altitude_m)}, after ${hours(summary.final_time_s)}`;
+    const stopped = `stopped at the stop altitude, ${z(summary.final_altitude_m)}, after ${flightTime(summary.final_time_s)}`;
     return head ? `${head}; ${stopped}` : stopped;
   }
-  const at = `${hours(summary.final_time_s)} (the stop time)`;
+  const at = `${flightTime(summary.final_time_s)} (the stop time)`;
   if (head && stillAtFloat(summary)) return `${head}, still at float at ${at}`;
   const moving =
     finalVelocity_mps === undefined || !Number.isFinite(finalVelocity_mps)

@@ -2,7 +2,6 @@
 // under the names the page uses, and the results of each call.
 import type {
   CatalogEffect,
-  Comparison,
   Diagnosis,
   DragInversion,
   Failure,
@@ -17,6 +16,7 @@ export type {
   CatalogEffect,
   CatalogParameter,
   CompareOptions,
+  CompareResult,
   Comparison,
   DiagnoseOptions,
   DiagnosedEffect,
@@ -37,7 +37,6 @@ export type {
 
 export type ModelFileKind = 'rfv' | 'cmv' | 'gaf';
 export type ParsedMeasured = MeasuredParse;
-export type CompareResult = Outcome<Comparison>;
 export type InvertResult = Outcome<DragInversion>;
 export type DiagnoseResult = Outcome<Diagnosis>;
 export type ParseMeasuredResult = Outcome<MeasuredParse>;
