@@ -373,7 +373,14 @@ class Diagnoser {
   Diagnosis run() {
     Diagnosis out;
     const FlightModel base(nominal_);
-    out.baseline = compare_flight(base, measured_, o_.comparison);
+    try {
+      out.baseline = compare_flight(base, measured_, o_.comparison);
+    } catch (const ComparisonFailure& failure) {
+      // The effects are fitted to the whole record: a nominal flight cut short has nothing to fit them against.
+      throw ModelError("the nominal model fails " + format_number(std::round(failure.partial().model_failure->time_s)) +
+                       " s after release, before the record's end, so no effect can be fitted to the whole record "
+                       "(compare shows the flight and its residuals up to there): " + failure.what());
+    }
     baseline_ = &out.baseline;
     ++simulations_;
     out.noise_m = out.baseline.noise_m;

@@ -837,8 +837,15 @@ TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
     for (std::size_t k = 0; k < 8; ++k) EXPECT_NEAR(c.altitude_error_m[k], upto.altitude_error_m[k], 0.05) << k;
     EXPECT_NEAR(c.metrics.rmse_altitude_m, upto.metrics.rmse_altitude_m, 0.05);
   }
-  // The diagnosis needs the whole nominal flight: the model's failure, as before.
-  EXPECT_THROW(diagnose(s, m), ModelError);
+  // The diagnosis needs the whole nominal flight, and says so.
+  try {
+    diagnose(s, m);
+    FAIL() << "diagnosed a nominal model that fails";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the nominal model fails 75 s after release, before the record's end", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("model.drag"), std::string::npos) << e.what();
+  }
   // A failure before the record's fifth point leaves nothing to compare: the flight's own failure.
   MeasuredFlight late = m;
   late.time_s.erase(late.time_s.begin(), late.time_s.begin() + 4);

@@ -219,6 +219,10 @@ describe('bad input comes back as a failure result, never as an exception', () =
     expect(cut.ok).toBe(true);
     expect(cut.result.model_failure).toBe(null);
     cut.result.series.altitude_error_m.forEach((e, i) => expect(Math.abs(c.series.altitude_error_m[i] - e)).toBeLessThan(0.05));
+    // The diagnosis fits the whole record, and says why it cannot.
+    const diagnosed = ascent.diagnose(scenario, measured);
+    expect(diagnosed.ok).toBe(false);
+    expect(diagnosed.error.message).toMatch(/^the nominal model fails 7\d s after release, before the record's end, so no effect can be fitted/);
   });
 
   it('rejects text that is not JSON', () => {

@@ -145,6 +145,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       notes.join(' | '),
     );
     console.log(`  compared up to the failure: ${notes.at(-1)}`);
+    await page.getByTestId('diagnose').click();
+    await page.getByTestId('diagnosis-why').filter({ hasText: /the nominal model fails 7\d s after release, before the record's end/ }).waitFor({ timeout: 30000 });
     count = await runCount(page);
     await page.getByTestId('undo').click();
     assert.match(await waitCountedRun(page, count), /^ready/, await statusText(page));

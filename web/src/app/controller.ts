@@ -479,6 +479,8 @@ export class App {
             if (seq !== this.seq) return;
             if (!compared.ok && compared.partial) this.comparison = compared.partial;
           }
+          // The diagnosis says why it cannot fit the record (the flight is cut short), rather than being greyed out.
+          this.analysis.enable(measured !== null);
           this.redraw();
         }
         document.body.classList.toggle('stale', !this.partialShown || this.form.pageErrors().length > 0);
