@@ -4,7 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { getPath, parsePath, setPath } from '../../web/src/app/paths';
-import { formatInput, formatWithError, parseNumber } from '../../web/src/app/numbers';
+import { flightTime, formatInput, formatWithError, parseNumber } from '../../web/src/app/numbers';
 import { allFields } from '../../web/src/app/fields';
 import { newControl, rekind, retrigger } from '../../web/src/app/controls-editor';
 import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
@@ -53,6 +53,17 @@ describe('numbers', () => {
     expect(formatInput(2.032e-5)).toBe('0.00002032');
     expect(formatInput(1e-9)).toBe('1e-9');
     expect(formatInput(0)).toBe('0');
+  });
+});
+
+describe('flight times in words', () => {
+  it('are in hours to two decimals, or in whole seconds under 0.1 h', () => {
+    // A flight cut short 12 s after release once read "after 0.00 h".
+    expect(flightTime(12.0046)).toBe('12 s');
+    expect(flightTime(359.4)).toBe('359 s');
+    expect(flightTime(360)).toBe('0.10 h');
+    expect(flightTime(7790)).toBe('2.16 h');
+    expect(flightTime(-600)).toBe('-0.17 h');
   });
 });
 
