@@ -25,8 +25,9 @@ export interface AscentModule {
   // reported by line); the scenario gives the atmosphere for pressure altitudes.
   parseMeasured(csvText: string, scenario?: ScenarioDocument | string | null, options?: MeasuredOptions): Outcome<MeasuredParse>;
   // Model against measurement; measured defaults to the scenario's own block.
-  // A model that fails before the record's end gives {ok: false} with the
-  // comparison up to the failure as partial (its model_failure says where).
+  // A model that fails (or finds an input error) before the record's end
+  // gives {ok: false} with the comparison up to there as partial (its
+  // model_failure says where).
   compare(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null, options?: CompareOptions): CompareResult;
   // FINDCD's per-interval drag coefficients and the Section 3.3 regression.
   invertDrag(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null): Outcome<DragInversion>;
@@ -136,7 +137,9 @@ export interface Comparison {
   // Where the model failed before the record's end (the comparison covers the
   // points up to its last sound state; points_after were not compared); null
   // when it flew the whole record.
-  model_failure: { message: string; time_s: number; altitude_m: number; points_after: number } | null;
+  // code: the error's ('model', or 'input' for an input error the flight
+  // found partway, drag terms below zero where it goes).
+  model_failure: { code: 'model' | 'input'; message: string; time_s: number; altitude_m: number; points_after: number } | null;
   // At the measurement times; errors are model - measured.
   series: {
     time_s: number[];

@@ -259,6 +259,11 @@ val compare(const val& scenario_value, const val& measured_value, const val& opt
       val out = failure("model", "", e.what());
       out.set("partial", to_js(comparison_to_json(e.partial(), true)));
       return out;
+    } catch (const ComparisonInputError& e) {
+      // An input error the flight found partway, likewise.
+      val out = failure("input", e.where(), e.what());
+      out.set("partial", to_js(comparison_to_json(e.partial(), true)));
+      return out;
     }
   });
 }

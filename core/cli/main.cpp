@@ -395,10 +395,15 @@ int compare_command(const Arguments& a) {
     return 0;
   } catch (const ComparisonFailure& failure) {
     // The comparison up to the failure, printed as a whole one would be (its
-    // notes and "model_failure" say where it stops); the exit status is 3.
+    // notes and "model_failure" say where it stops); the exit status is 3,
+    // or 2 for an input error the flight found partway.
     std::cerr << "ascent: the model failed: " << failure.what() << '\n';
     print_comparison(a, failure.partial(), record_notes);
     return 3;
+  } catch (const ComparisonInputError& refused) {
+    std::cerr << "ascent: " << refused.what() << '\n';
+    print_comparison(a, refused.partial(), record_notes);
+    return 2;
   }
 }
 

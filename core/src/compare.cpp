@@ -119,28 +119,37 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
     c.measured_altitude_m.push_back(m.altitude_m[i]);
   }
   std::size_t n = c.time_s.size();
-  try {
-    c.simulation = simulate_at(model, c.time_s, true);
-  } catch (const FlightFailure& failure) {
-    // Compared as far as the model flew: its rows at the measurement times
-    // before it failed, without the extra row at its last sound state (a
-    // model failure once left no comparison at all, only the record beside
-    // the partial flight).
-    c.simulation = failure.partial();
-    const std::vector<double>& row_time_s = c.simulation.trajectory.column(Channel::time_s);
+  // Compared as far as the model flew: its rows at the measurement times
+  // before the flight was cut short, without the extra row at its last sound
+  // state (a model failure once left no comparison at all, only the record
+  // beside the partial flight). False if fewer than 5 points remain.
+  const auto cut_short = [&](const SimulationResult& partial, const std::string& code, const std::string& message) {
+    const std::vector<double>& row_time_s = partial.trajectory.column(Channel::time_s);
     std::size_t flown = 0;
     while (flown < std::min(row_time_s.size(), n) && row_time_s[flown] == c.time_s[flown]) ++flown;
-    if (flown < 5) throw;
+    if (flown < 5) return false;
+    c.simulation = partial;
     c.simulation.trajectory.truncate(flown);
     const FlightSummary& end = c.simulation.summary;
-    c.model_failure = Comparison::ModelFailure{failure.what(), end.final_time_s, end.final_altitude_m, n - flown};
-    c.notes.push_back("the model failed after " + format_number(std::round(end.final_time_s)) + " s, at " +
+    c.model_failure = Comparison::ModelFailure{code, message, end.final_time_s, end.final_altitude_m, n - flown};
+    c.notes.push_back((code == "model" ? "the model failed after " : "the flight stopped on the input error after ") +
+                      format_number(std::round(end.final_time_s)) + " s, at " +
                       format_number(std::round(end.final_altitude_m)) + " m: compared over the " +
                       std::to_string(flown) + " points up to there; the record's " + std::to_string(n - flown) +
                       " points after it are not");
     c.time_s.resize(flown);
     c.measured_altitude_m.resize(flown);
     n = flown;
+    return true;
+  };
+  std::optional<InputError> input_error;
+  try {
+    c.simulation = simulate_at(model, c.time_s, true);
+  } catch (const FlightFailure& failure) {
+    if (!cut_short(failure.partial(), "model", failure.what())) throw;
+  } catch (const FlightInputError& refused) {
+    if (!cut_short(refused.partial(), "input", refused.what())) throw;
+    input_error = refused;
   }
   const Trajectory& tr = c.simulation.trajectory;
   c.model_altitude_m = padded_altitude(c.simulation, model.scenario().launch.elevation_m, n);
@@ -307,7 +316,9 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   }
   if (c.model_failure) {
     const std::string message = c.model_failure->message;
-    throw ComparisonFailure(ModelError(message), std::make_shared<const Comparison>(std::move(c)));
+    auto partial = std::make_shared<const Comparison>(std::move(c));
+    if (input_error) throw ComparisonInputError(*input_error, std::move(partial));
+    throw ComparisonFailure(ModelError(message), std::move(partial));
   }
   return c;
 }

@@ -93,7 +93,8 @@ ordered_json comparison_to_json(const Comparison& c, bool with_series) {
                     {"notes", c.notes},
                     {"model_failure", nullptr}};
   if (c.model_failure)
-    j["model_failure"] = {{"message", c.model_failure->message},
+    j["model_failure"] = {{"code", c.model_failure->code},
+                          {"message", c.model_failure->message},
                           {"time_s", c.model_failure->time_s},
                           {"altitude_m", c.model_failure->altitude_m},
                           {"points_after", c.model_failure->points_after}};

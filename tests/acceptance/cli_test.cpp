@@ -500,6 +500,7 @@ TEST_F(Cli, CompareOfAModelThatFailsComparesUpToTheFailure) {
   EXPECT_NE(j.err.find("ascent: the model failed: the film-air convection switched"), std::string::npos) << j.err;
   const json c = json::parse(j.out);
   EXPECT_EQ(c["metrics"]["points"], 8);
+  EXPECT_EQ(c["model_failure"]["code"], "model");
   EXPECT_EQ(c["model_failure"]["points_after"], 172);
   EXPECT_GT(c["model_failure"]["time_s"].get<double>(), 70.0);
   EXPECT_NE(c["model_failure"]["message"].get<std::string>().find("model.drag"), std::string::npos) << c.dump();
@@ -509,6 +510,19 @@ TEST_F(Cli, CompareOfAModelThatFailsComparesUpToTheFailure) {
   EXPECT_NE(text.out.find(" m: compared over the 8 points up to there; the record's 172 points after it are not"),
             std::string::npos)
       << text.out;
+  // An input error the flight finds partway: compared up to it, exit 2.
+  std::ofstream dense(path("dense.csv"));
+  dense << "time_s,altitude_m\n";
+  for (int i = 0; i < 300; ++i) dense << 2 * i << ',' << 1260 + 10 * i << '\n';
+  dense.close();
+  json negative = json::parse(ascent("example default").out);
+  negative["model"]["drag"] = {{"kind", "power_sum"},
+                               {"terms", {{{"coefficient", 0.5}}, {{"coefficient", -1}, {"froude_exponent", 0.5}}}}};
+  std::ofstream(path("negsum.json")) << negative.dump();
+  const Outcome input = ascent("compare '" + path("negsum.json") + "' --measured '" + path("dense.csv") + "' --json");
+  EXPECT_EQ(input.exit_code, 2) << input.err;
+  EXPECT_NE(input.err.find("model.drag.terms: the drag terms sum to a negative"), std::string::npos) << input.err;
+  EXPECT_EQ(json::parse(input.out)["model_failure"]["code"], "input");
   // A model that flies the whole record has no failure.
   std::ofstream(path("default.json")) << ascent("example default").out;
   const Outcome nominal = ascent("compare '" + path("default.json") + "' --measured '" + path("m.csv") + "' --json");

@@ -813,6 +813,7 @@ TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
   } catch (const ComparisonFailure& failure) {
     const Comparison& c = failure.partial();
     ASSERT_TRUE(c.model_failure.has_value());
+    EXPECT_EQ(c.model_failure->code, "model");
     EXPECT_EQ(c.model_failure->message, failure.what());
     EXPECT_NE(c.model_failure->message.find("model.drag"), std::string::npos) << c.model_failure->message;
     EXPECT_GT(c.model_failure->time_s, 70.0);
@@ -845,6 +846,26 @@ TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
     EXPECT_EQ(std::string(e.what()).rfind("the nominal model fails 75 s after release, before the record's end", 0), 0u)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("model.drag"), std::string::npos) << e.what();
+  }
+  // An input error the flight finds partway likewise: 0.5 - Fr^0.5 below
+  // zero 12 s after release, against a record every 2 s.
+  Scenario negative = default_scenario();
+  negative.model.drag = DragModel::power_sum({{0.5, 0, 0, 0}, {-1.0, 0, 0.5, 0}});
+  MeasuredFlight dense;
+  dense.source = "test";
+  for (int i = 0; i < 300; ++i) dense.time_s.push_back(2.0 * i), dense.altitude_m.push_back(1260.0 + 10.0 * i);
+  try {
+    compare_flight(FlightModel(negative), dense);
+    FAIL() << "the drag's sum below zero flew";
+  } catch (const ComparisonInputError& refused) {
+    EXPECT_EQ(refused.where(), "model.drag.terms");
+    const Comparison& c = refused.partial();
+    ASSERT_TRUE(c.model_failure.has_value());
+    EXPECT_EQ(c.model_failure->code, "input");
+    EXPECT_EQ(c.metrics.points + c.model_failure->points_after, 300u);
+    EXPECT_GE(c.metrics.points, 5u);
+    EXPECT_LE(c.time_s.back(), c.model_failure->time_s);
+    EXPECT_EQ(c.notes.back().rfind("the flight stopped on the input error after 1", 0), 0u) << c.notes.back();
   }
   // A failure before the record's fifth point leaves nothing to compare: the flight's own failure.
   MeasuredFlight late = m;

@@ -134,7 +134,7 @@ describe('ascent.d.ts: model against measurement', () => {
     expect(failed.ok).toBe(false);
     expectShape(failed.error, 'AscentError');
     expectShape(failed.partial, 'Comparison');
-    expect(Object.keys(failed.partial.model_failure)).toEqual(['message', 'time_s', 'altitude_m', 'points_after']);
+    expect(Object.keys(failed.partial.model_failure)).toEqual(['code', 'message', 'time_s', 'altitude_m', 'points_after']);
   });
 
   it('describes a drag inversion', () => {

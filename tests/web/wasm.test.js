@@ -188,6 +188,14 @@ describe('bad input comes back as a failure result, never as an exception', () =
     expect(t[t.length - 1]).toBe(partial.summary.final_time_s);
     expect(partial.summary.final_time_s).toBeGreaterThan(5);
     expect(partial.summary.final_time_s).toBeLessThan(20);
+    // Against a record every 2 s: compared up to there.
+    const time_s = Array.from({ length: 300 }, (_, i) => 2 * i);
+    const compared = ascent.compare(scenario, { time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) });
+    expect(compared.ok).toBe(false);
+    expect(compared.error).toMatchObject({ code: 'input', where: 'model.drag.terms' });
+    expect(compared.partial.model_failure.code).toBe('input');
+    expect(compared.partial.metrics.points + compared.partial.model_failure.points_after).toBe(300);
+    expect(compared.partial.notes.at(-1)).toMatch(/^the flight stopped on the input error after 1\d s/);
     // Below zero from the start: no flight to carry.
     scenario.model.drag.terms = [{ coefficient: 0.6 }, { coefficient: -0.7 }];
     const start = simulateSafely(scenario);
@@ -209,6 +217,7 @@ describe('bad input comes back as a failure result, never as an exception', () =
     const c = compared.partial;
     expect(c.metrics.points).toBe(8);
     expect(c.series.time_s).toEqual(time_s.slice(0, 8));
+    expect(c.model_failure.code).toBe('model');
     expect(c.model_failure.message).toBe(compared.error.message);
     expect(c.model_failure.points_after).toBe(172);
     expect(c.model_failure.time_s).toBeGreaterThan(70);

@@ -69,9 +69,12 @@ struct Comparison {
   // cut-down): the top's time; the phase segment "descent" follows it.
   std::optional<double> measured_descent_from_s;
   std::vector<std::string> notes;  // what the comparison cannot do with the record, in words
-  // Where the model failed, when it failed before the record's end: the
-  // comparison is then over the points up to its last sound state only.
+  // Where the model's flight was cut short before the record's end, by a
+  // model failure or by an input error it found partway (drag terms below
+  // zero where it goes): the comparison is then over the points up to its
+  // last sound state only.
   struct ModelFailure {
+    std::string code;  // "model" or "input", as the error's
     std::string message;
     double time_s;      // the last sound state's
     double altitude_m;
@@ -91,10 +94,13 @@ struct Comparison {
 // all who need only the message (the diagnosis, which needs the whole
 // nominal flight).
 using ComparisonFailure = WithPartial<ModelError, Comparison>;
+// An input error the flight finds partway, likewise.
+using ComparisonInputError = WithPartial<InputError, Comparison>;
 
 // Throws InputError when the record has fewer than 5 points after release;
-// ComparisonFailure when the model fails before its end, or FlightFailure
-// when it fails before its fifth point.
+// ComparisonFailure (ComparisonInputError) when the model fails (finds an
+// input error) before its end, or the flight's own error when that comes
+// before its fifth point.
 Comparison compare_flight(const FlightModel& model, const MeasuredFlight& measured,
                           const ComparisonOptions& options = {});
 
