@@ -801,12 +801,19 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
 // after release; a record every 10 s for 30 minutes is compared at its 8
 // points from 0 to 70 s, as the same record cut at 70 s is, and the failure
 // says where and how many points it leaves.
+// A steady 5 m/s climb from the default launch: `points` every `interval_s`.
+MeasuredFlight steady_climb(int points, double interval_s) {
+  MeasuredFlight m;
+  m.source = "test";
+  for (int i = 0; i < points; ++i)
+    m.time_s.push_back(interval_s * i), m.altitude_m.push_back(1260.0 + 5.0 * interval_s * i);
+  return m;
+}
+
 TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
   Scenario s = default_scenario();
   s.model.drag = DragModel::power_sum({{1.0, 2.5, -1.0, 0.05}}, "steep");
-  MeasuredFlight m;
-  m.source = "test";
-  for (int i = 0; i < 180; ++i) m.time_s.push_back(10.0 * i), m.altitude_m.push_back(1260.0 + 50.0 * i);
+  const MeasuredFlight m = steady_climb(180, 10.0);
   try {
     compare_flight(FlightModel(s), m);
     FAIL() << "the steep drag flew the whole record";
@@ -851,11 +858,8 @@ TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
   // zero 12 s after release, against a record every 2 s.
   Scenario negative = default_scenario();
   negative.model.drag = DragModel::power_sum({{0.5, 0, 0, 0}, {-1.0, 0, 0.5, 0}});
-  MeasuredFlight dense;
-  dense.source = "test";
-  for (int i = 0; i < 300; ++i) dense.time_s.push_back(2.0 * i), dense.altitude_m.push_back(1260.0 + 10.0 * i);
   try {
-    compare_flight(FlightModel(negative), dense);
+    compare_flight(FlightModel(negative), steady_climb(300, 2.0));
     FAIL() << "the drag's sum below zero flew";
   } catch (const ComparisonInputError& refused) {
     EXPECT_EQ(refused.where(), "model.drag.terms");
