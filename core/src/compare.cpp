@@ -111,8 +111,9 @@ std::vector<double> altitude_errors(const FlightModel& model, const MeasuredFlig
 
 Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, const ComparisonOptions& o) {
   const std::vector<std::size_t> idx = flight_points(m);
-  if (idx.size() < 5)
-    throw InputError("measured", "needs at least 5 points after release to compare (got " + std::to_string(idx.size()) + ")");
+  if (idx.size() < min_compared_points)
+    throw InputError("measured", "needs at least " + std::to_string(min_compared_points) +
+                                     " points after release to compare (got " + std::to_string(idx.size()) + ")");
   Comparison c;
   for (std::size_t i : idx) {
     c.time_s.push_back(m.time_s[i]);
@@ -122,12 +123,13 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   // Compared as far as the model flew: its rows at the measurement times
   // before the flight was cut short, without the extra row at its last sound
   // state (a model failure once left no comparison at all, only the record
-  // beside the partial flight). False if fewer than 5 points remain.
+  // beside the partial flight). False if fewer than min_compared_points
+  // remain.
   const auto cut_short = [&](const SimulationResult& partial, const std::string& code, const std::string& message) {
     const std::vector<double>& row_time_s = partial.trajectory.column(Channel::time_s);
     std::size_t flown = 0;
     while (flown < std::min(row_time_s.size(), n) && row_time_s[flown] == c.time_s[flown]) ++flown;
-    if (flown < 5) return false;
+    if (flown < min_compared_points) return false;
     c.simulation = partial;
     c.simulation.trajectory.truncate(flown);
     const FlightSummary& end = c.simulation.summary;

@@ -97,6 +97,10 @@ using ComparisonFailure = WithPartial<ModelError, Comparison>;
 // An input error the flight finds partway, likewise.
 using ComparisonInputError = WithPartial<InputError, Comparison>;
 
+// The fewest measured points a comparison is made over, the whole record's
+// or those before the model's flight was cut short.
+inline constexpr std::size_t min_compared_points = 5;
+
 // Throws InputError when the record has fewer than 5 points after release;
 // ComparisonFailure (ComparisonInputError) when the model fails (finds an
 // input error) before its end, or the flight's own error when that comes
