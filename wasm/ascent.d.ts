@@ -439,8 +439,13 @@ export interface FlightSummary {
   // Controls the flight never reached: the index into scenario.controls, and why.
   // effect: the effect in model.effects that added the control (ballast_drop), null for the scenario's own
   controls_not_done: { index: number; reason: string; effect: string | null }[];
-  // The sun's angles at release (time 0): from launch.time_utc, or as given.
-  sun_at_release: { greenwich_hour_angle_deg: number; declination_deg: number };
+  // The sun's angles at release (time 0): from launch.time_utc, or as given;
+  // its elevation above the level at the launch site, and the apparent local
+  // solar time there (12 h + the local hour angle, 0 to 24 h).
+  sun_at_release: { greenwich_hour_angle_deg: number; declination_deg: number; elevation_deg: number; local_solar_time_h: number };
+  // The balloon's sunsets and sunrises: where the sun crosses the horizon seen
+  // from its altitude (later than the ground's sunset at float), in time order.
+  sunsets_and_sunrises: { kind: 'sunset' | 'sunrise'; time_s: number; altitude_m: number }[];
   events: FlightEvent[];
   integration: IntegrationStats;
 }

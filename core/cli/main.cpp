@@ -242,6 +242,14 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
   std::printf("  maximum altitude: %.0f m; at %.0f s: %.0f m\n", f.max_altitude_m, f.final_time_s, f.final_altitude_m);
   std::printf("  gas vented: %.2f kg of %.2f kg; ballast used: %.2f kg\n", tidy(f.gas_vented_kg), f.initial_gas_mass_kg,
               tidy(f.ballast_used_kg));
+  const int solar_minutes = static_cast<int>(std::lround(f.local_solar_time_at_release_h * 60.0)) % 1440;
+  std::printf("  sun at release: %.1f deg %s the horizon, %02d:%02d local solar time",
+              std::abs(f.sun_elevation_at_release_deg), f.sun_elevation_at_release_deg >= 0.0 ? "above" : "below",
+              solar_minutes / 60, solar_minutes % 60);
+  for (const FlightSummary::SunCrossing& c : f.sunsets_and_sunrises)
+    std::printf("; %s at %.0f s (%.2f h), %.0f m", c.sunrise ? "sunrise" : "sunset", c.time_s, c.time_s / 3600.0,
+                c.altitude_m);
+  std::printf("\n");
   for (const FlightEvent& e : r.events)
     std::printf("  %-13s t=%9.1f s  z=%8.1f m  %s\n", event_name(e.kind), e.time_s, e.altitude_m, e.description.c_str());
   for (const FlightSummary::ControlNotDone& c : f.controls_not_done) {

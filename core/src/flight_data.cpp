@@ -800,6 +800,18 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                              " m above launch.elevation_m, with no time on the ground: it is taken to start "
                              "after release, at " + format_number(clean.front().t - offset) + " s");
   }
+  // Altitudes in feet read as metres: the top lies beyond any balloon's reach
+  // (a latex record read so reached 92 km). The highest balloon flight,
+  // ISAS's BU60-1 in 2002, reached 53.0 km.
+  if (report.altitude_source == "altitude_m" && !clean.empty()) {
+    const double top_m =
+        std::max_element(clean.begin(), clean.end(), [](const Row& a, const Row& b) { return a.z < b.z; })->z;
+    if (top_m > beyond_balloon_reach_m)
+      report.notes.push_back("the record rises to " + format_number(std::round(top_m)) +
+                             " m, above any balloon's reach (the highest flight reached 53.0 km): are its altitudes "
+                             "in feet? Read as feet, it tops out at " +
+                             format_number(std::round(top_m * units::m_per_ft)) + " m");
+  }
   report.launch_offset_s = offset;
 
   MeasuredFlight& m = report.flight;

@@ -26,6 +26,9 @@ ordered_json summary_to_json(const SimulationResult& r) {
     controls_not_done.push_back({{"index", c.index},
                                  {"reason", c.reason},
                                  {"effect", c.effect.empty() ? ordered_json() : ordered_json(c.effect)}});
+  ordered_json sun_crossings = ordered_json::array();
+  for (const FlightSummary::SunCrossing& c : s.sunsets_and_sunrises)
+    sun_crossings.push_back({{"kind", c.sunrise ? "sunrise" : "sunset"}, {"time_s", c.time_s}, {"altitude_m", c.altitude_m}});
   return {{"time_to_float_s", optional(s.time_to_float_s)},
           {"float_altitude_m", optional(s.float_altitude_m)},
           {"reached_float", s.reached_float},
@@ -42,7 +45,10 @@ ordered_json summary_to_json(const SimulationResult& r) {
           {"controls_not_done", controls_not_done},
           {"sun_at_release",
            {{"greenwich_hour_angle_deg", s.sun_at_release.greenwich_hour_angle_deg},
-            {"declination_deg", s.sun_at_release.declination_deg}}},
+            {"declination_deg", s.sun_at_release.declination_deg},
+            {"elevation_deg", s.sun_elevation_at_release_deg},
+            {"local_solar_time_h", s.local_solar_time_at_release_h}}},
+          {"sunsets_and_sunrises", sun_crossings},
           {"events", events},
           {"integration",
            {{"steps", r.stats.accepted}, {"rejected_steps", r.stats.rejected}, {"evaluations", r.stats.evaluations}}}};

@@ -204,7 +204,10 @@ class FlightRun::Impl {
     payload_ = model_.payload_mass_kg();
     initial_suspended_ = y[kSuspendedMass];
     summary_.initial_gas_mass_kg = y[kGasMass];
-    summary_.sun_at_release = {model_.solar_clock().greenwich_hour_angle_deg, model_.solar_clock().declination_deg};
+    const SolarClock& sun = model_.solar_clock();
+    summary_.sun_at_release = {sun.greenwich_hour_angle_deg, sun.declination_deg};
+    const double solar_time_h = std::fmod(12.0 + (sun.greenwich_hour_angle_deg + sun.longitude_east_deg) / 15.0, 24.0);
+    summary_.local_solar_time_at_release_h = solar_time_h < 0.0 ? solar_time_h + 24.0 : solar_time_h;
     summary_.max_altitude_m = y[kAltitude];
     build_samples(t);
     sound_t_ = t;
@@ -324,6 +327,7 @@ class FlightRun::Impl {
         // Rows exactly at a time event (release, a command) show the state after it.
         emit_samples_before(t_end);
         track(t_end, integrator_.y());
+        track_sun(t_end, integrator_.y());
         if (handle_time_events(t_end)) finished_ = true;
         emit_samples_through(t_end, false);
         continue;
@@ -331,6 +335,7 @@ class FlightRun::Impl {
       emit_samples_through(t_event, true);
       StateVector ye = integrator_.dense(t_event);
       track(t_event, ye);
+      track_sun(t_event, ye);
       last_event_id_ = triggers[static_cast<std::size_t>(which)].id;
       last_event_time_ = t_event;
       count_towards_storm(last_event_id_, t_event, ye);
@@ -636,6 +641,10 @@ class FlightRun::Impl {
     set_forced_direction(t, integrator_.y());
     released_ = true;
     record_event(FlightEvent::Kind::release, t, integrator_.y());
+    const double qa = model_.solar_clock().cos_zenith(t);
+    summary_.sun_elevation_at_release_deg = solar_elevation_deg(qa);
+    sun_t_ = t;
+    sun_g_ = qa - horizon_cos_zenith(integrator_.y()[kAltitude]);
     restart(t, integrator_.y());
     integrator_.set_step_size(0.5);
   }
@@ -878,6 +887,22 @@ class FlightRun::Impl {
     summary_.min_ascent_rate_mps = std::min(summary_.min_ascent_rate_mps, v);
   }
 
+  // A sunset or sunrise at the balloon since the last step's end: where QA
+  // crosses QB at its altitude, located in this step's dense output.
+  void track_sun(double t, const StateVector& y) {
+    if (!mode_.launched || t <= sun_t_) return;
+    const double g = model_.solar_clock().cos_zenith(t) - horizon_cos_zenith(y[kAltitude]);
+    if ((g > 0.0) != (sun_g_ > 0.0)) {
+      auto height = [&](double tt) {
+        return model_.solar_clock().cos_zenith(tt) - horizon_cos_zenith(integrator_.dense(tt)[kAltitude]);
+      };
+      const double tc = locate_root(height, sun_t_, t, sun_g_, g, 1e-3);
+      summary_.sunsets_and_sunrises.push_back({g > 0.0, tc, integrator_.dense(tc)[kAltitude]});
+    }
+    sun_t_ = t;
+    sun_g_ = g;
+  }
+
   void check_finite(double t, const StateVector& y) const {
     if (!y.allFinite() || y[kGasMass] <= 0.0 || y[kVolume] <= 0.0 || y[kGasTemperature] <= 0.0 ||
         y[kFilmTemperature] <= 0.0)
@@ -913,6 +938,9 @@ class FlightRun::Impl {
   double valve_close_at_ = -1.0;
   double armed_after_ = -std::numeric_limits<double>::infinity();
   double forced_direction_ = 1.0;
+  // The last step's end and QA - QB there, for the sunsets and sunrises.
+  double sun_t_ = std::numeric_limits<double>::infinity();
+  double sun_g_ = 0.0;
   int last_event_id_ = -1;  // the trigger that fired last, and when
   double last_event_time_ = -std::numeric_limits<double>::infinity();
   double storm_start_s_ = -std::numeric_limits<double>::infinity();  // events counted since, towards a storm

@@ -1,5 +1,6 @@
 #include "ascent/sun.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -111,6 +112,14 @@ SunAngles sun_angles_at(double unix_seconds) {
   return {gha, declination};
 }
 
+// FROUDE QB = -SQRT(1-(RE/(RE+AL))**2), the dip of the horizon at altitude AL.
+double horizon_cos_zenith(double z) {
+  const double r = earth_radius_m / (earth_radius_m + std::max(z, 0.0));
+  return -std::sqrt(1.0 - r * r);
+}
+
+double solar_elevation_deg(double qa) { return 90.0 - std::acos(std::clamp(qa, -1.0, 1.0)) / rad_per_deg; }
+
 SolarEnvironment solar_environment(double qa, double z, double air_pressure_Pa, double reference_pressure_Pa,
                                    double albedo, const Atmosphere& atmosphere, const SolarOptions& o) {
   SolarEnvironment s{};
@@ -125,8 +134,7 @@ SolarEnvironment solar_environment(double qa, double z, double air_pressure_Pa, 
   s.direct_flux_Wpm2 = gs * transmittance;
   if (qa < 0.0) {
     s.direct_flux_Wpm2 = 0.0;
-    const double r = earth_radius_m / (earth_radius_m + std::max(z, 0.0));
-    const double horizon = -std::sqrt(1.0 - r * r);  // QB, cosine of the dip of the horizon
+    const double horizon = horizon_cos_zenith(z);  // QB
     if (horizon < qa) {
       // FROUDE "OPTICAL AIR MASS ALTITUDE [SEE REF. 12, EQ. 51]": ZZ, the tangent height of the ray.
       const double tangent_altitude = std::sqrt(1.0 - qa * qa) * (earth_radius_m + z) - earth_radius_m;

@@ -11,6 +11,7 @@
 #endif
 
 #include "ascent/error.hpp"
+#include "ascent/sun.hpp"
 #include "ascent/units.hpp"
 
 namespace ascent {
@@ -135,7 +136,7 @@ void Trajectory::append(double t, const StateVector& y, const FlightMode& mode, 
   put(Channel::ir_area_m2, d->ir_area_m2);
   put(Channel::film_mass_kg, d->envelope.film_mass_kg);
   put(Channel::ir_temperature_K, d->air.ir_temperature_K);
-  put(Channel::solar_elevation_deg, 90.0 - std::acos(std::clamp(d->sun.cos_zenith, -1.0, 1.0)) / units::rad_per_deg);
+  put(Channel::solar_elevation_deg, solar_elevation_deg(d->sun.cos_zenith));
   put(Channel::direct_solar_Wpm2, d->sun.direct_flux_Wpm2);
   put(Channel::duct_flow_m3ps, d->duct_flow_m3ps);
   put(Channel::valve_flow_m3ps, d->valve_flow_m3ps);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,25 @@ TEST_F(Cli, SimulateJsonSummaryHasTheContractFields) {
   EXPECT_GT(s["max_ascent_rate_mps"].get<double>(), s["min_ascent_rate_mps"].get<double>());
   EXPECT_EQ(s["ballast_used_kg"].get<double>(), 0.0);  // the deck drops none
   EXPECT_EQ(s["controls_not_done"], json::array());
+  // The sun: at release, and the balloon's sunsets and sunrises, in the JSON
+  // and on the text summary's "sun at release" line, which agree.
+  const double elevation = s["sun_at_release"]["elevation_deg"].get<double>();
+  const double solar_time_h = s["sun_at_release"]["local_solar_time_h"].get<double>();
+  EXPECT_GE(solar_time_h, 0.0);
+  EXPECT_LT(solar_time_h, 24.0);
+  const Outcome text = ascent("simulate '" + day_deck + "' --until 10800");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  char line[160];
+  const int minutes = static_cast<int>(std::lround(solar_time_h * 60.0)) % 1440;
+  std::snprintf(line, sizeof line, "  sun at release: %.1f deg %s the horizon, %02d:%02d local solar time",
+                std::abs(elevation), elevation >= 0.0 ? "above" : "below", minutes / 60, minutes % 60);
+  std::string expected = line;
+  for (const json& c : s["sunsets_and_sunrises"]) {
+    std::snprintf(line, sizeof line, "; %s at %.0f s (%.2f h), %.0f m", c["kind"].get<std::string>().c_str(),
+                  c["time_s"].get<double>(), c["time_s"].get<double>() / 3600.0, c["altitude_m"].get<double>());
+    expected += line;
+  }
+  EXPECT_NE(text.out.find(expected + "\n"), std::string::npos) << expected << "\n" << text.out;
 }
 
 // What the reader said of a record's times (QA: only on stderr, and the

@@ -513,6 +513,60 @@ TEST(Launch, TheSummaryGivesTheSunAtReleaseFromTheTimeOrAsGiven) {
   EXPECT_EQ(json.at("sun_at_release").at("declination_deg").get<double>(), -7.5);
 }
 
+// The balloon's sunset and sunrise are where its direct sunlight (Q2's
+// flux) ends and returns: QA crosses QB, the horizon's dip at its altitude,
+// which is why it sees the sun set later than the launch site does.
+TEST(Launch, TheSummaryGivesTheBalloonsSunsetAndSunriseWhereItsDirectSunlightEndsAndReturns) {
+  struct Case {
+    const char* time_utc;
+    double stop_time_s;
+    std::vector<bool> sunrises;
+    double local_solar_time_h;  // the UTC time, + longitude / 15 h, + the equation of time (4.6 min)
+  };
+  // The afternoon default, and a release at 02:58 local solar time, 3 h before sunrise.
+  for (const Case& c : {Case{"2026-09-15T20:40:00Z", 43200.0, {false}, 20.0 + 40.0 / 60.0 - 104.24 / 15.0 + 4.6 / 60.0},
+                        Case{"2026-09-15T09:50:00Z", 21600.0, {true}, 9.0 + 50.0 / 60.0 - 104.24 / 15.0 + 4.6 / 60.0}}) {
+    Scenario s = default_scenario();
+    s.launch.time_utc = c.time_utc;
+    SimulationOptions o;
+    o.stop_time_s = c.stop_time_s;
+    o.sample_interval_s = 10.0;
+    o.include_prelaunch = false;
+    const SimulationResult r = simulate(FlightModel(s), o);
+    const FlightModel model(s);
+    const auto& t = r.trajectory.column(Channel::time_s);
+    const auto& z = r.trajectory.column(Channel::altitude_m);
+    const auto& direct = r.trajectory.column(Channel::direct_solar_Wpm2);
+    EXPECT_NEAR(r.summary.sun_elevation_at_release_deg, r.trajectory.column(Channel::solar_elevation_deg).front(), 1e-12)
+        << c.time_utc;
+    EXPECT_EQ(r.summary.sun_elevation_at_release_deg > 0.0, !c.sunrises.front()) << c.time_utc;
+    EXPECT_NEAR(r.summary.local_solar_time_at_release_h, c.local_solar_time_h, 0.01) << c.time_utc;
+    ASSERT_EQ(r.summary.sunsets_and_sunrises.size(), c.sunrises.size()) << c.time_utc;
+    for (std::size_t k = 0; k < c.sunrises.size(); ++k) {
+      const FlightSummary::SunCrossing& x = r.summary.sunsets_and_sunrises[k];
+      EXPECT_EQ(x.sunrise, c.sunrises[k]) << c.time_utc;
+      // On the horizon seen from its altitude at that time, to 1 ms of the sun's motion.
+      EXPECT_NEAR(model.solar_clock().cos_zenith(x.time_s), horizon_cos_zenith(x.altitude_m), 1e-7) << c.time_utc;
+      // The rows' direct sunlight: none on the dark side, some on the lit side.
+      const std::size_t after = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x.time_s) - t.begin());
+      ASSERT_TRUE(after > 0 && after < t.size()) << c.time_utc;
+      EXPECT_NEAR(z[after], x.altitude_m, 50.0) << c.time_utc;
+      EXPECT_EQ(direct[after] > 0.0, x.sunrise) << c.time_utc;
+      EXPECT_EQ(direct[after - 1] > 0.0, !x.sunrise) << c.time_utc;
+      // The launch site's own sunset or sunrise (QA = 0) comes before or after it.
+      const double ground = locate_root([&](double tt) { return model.solar_clock().cos_zenith(tt); }, x.time_s - 3600.0,
+                                        x.time_s + 3600.0, model.solar_clock().cos_zenith(x.time_s - 3600.0),
+                                        model.solar_clock().cos_zenith(x.time_s + 3600.0), 1e-3);
+      if (x.altitude_m > 10000.0) EXPECT_GT(x.sunrise ? ground - x.time_s : x.time_s - ground, 600.0) << c.time_utc;
+    }
+    const auto json = summary_to_json(r);
+    EXPECT_EQ(json.at("sun_at_release").at("elevation_deg").get<double>(), r.summary.sun_elevation_at_release_deg);
+    EXPECT_EQ(json.at("sun_at_release").at("local_solar_time_h").get<double>(), r.summary.local_solar_time_at_release_h);
+    ASSERT_EQ(json.at("sunsets_and_sunrises").size(), c.sunrises.size());
+    EXPECT_EQ(json.at("sunsets_and_sunrises")[0].at("kind"), c.sunrises.front() ? "sunrise" : "sunset");
+  }
+}
+
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
   // Negative free lift is allowed (a fit may pass through it); the balloon
   // does not leave the ground, rather than sinking through the sounding

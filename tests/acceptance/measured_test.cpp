@@ -628,6 +628,29 @@ TEST(MeasuredCsv, ReadsALogWhoseAltitudeNamesNoUnitOnlyInTheUnitGiven) {
   EXPECT_THROW(read_measured_csv(csv, "eoss.csv", o), InputError);
 }
 
+TEST(MeasuredCsv, ARecordInMetresThatRisesBeyondAnyBalloonsReachAsksWhetherItIsInFeet) {
+  // A latex flight logged in feet (top 92,113 ft) read as metres.
+  std::string csv = "time_s,altitude_m\n";
+  for (int i = 0; i <= 60; ++i) csv += std::to_string(i * 60) + "," + std::to_string(5200 + i * 1448) + "\n";
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const auto notes_of = [&](const std::string& text) {
+    std::string all;
+    for (const std::string& n : read_measured_csv(text, "eoss.csv", o).notes) all += n + "\n";
+    return all;
+  };
+  const std::string read_as_m = notes_of(csv);
+  EXPECT_NE(read_as_m.find("the record rises to 92080 m, above any balloon's reach (the highest flight reached 53.0 "
+                           "km): are its altitudes in feet? Read as feet, it tops out at 28066 m"),
+            std::string::npos) << read_as_m;
+  // The same numbers in feet, and a record that stays within 55 km, get no such note.
+  std::string in_ft = csv;
+  in_ft.replace(in_ft.find("altitude_m"), 10, "altitude_ft");
+  EXPECT_EQ(notes_of(in_ft).find("balloon's reach"), std::string::npos);
+  std::string high = "time_s,altitude_m\n0,1200\n600,20000\n1200,40000\n1800,54990\n";
+  EXPECT_EQ(notes_of(high).find("balloon's reach"), std::string::npos);
+}
+
 // Real flight logs published by others (../shared/data), read where present.
 TEST(MeasuredCsv, ReadsPublishedFlightLogs) {
   const std::string dir = std::string(ASCENT_SHARED_DIR) + "/data/";

@@ -7,7 +7,7 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { flatRange, isFlatRange, safeRange } from '../../web/src/lib/ranges';
-import { describeSummary } from '../../web/src/app/status';
+import { describeSummary, describeSun } from '../../web/src/app/status';
 import { readNumber } from '../../web/src/app/numbers';
 import { numberProblem } from '../../web/src/app/validity';
 import { allFields, type NumberField } from '../../web/src/app/fields';
@@ -65,6 +65,28 @@ describe('axis ranges for flat data', () => {
     const run = ascent.simulate(scenario) as SimulationSuccess;
     // It floats, and comes down in the night before the 8 h stop.
     expect(describeSummary(run.summary, 'si', 0.12)).toMatch(/^float \d+ m after \d\.\d\d h, landed after \d\.\d\d h$/);
+  });
+  it('says when the sun sets or rises at the balloon, and that a night release time is UTC', () => {
+    // The afternoon default: released at 13:48 local solar time, the sun
+    // setting for the balloon on its way down, 4.73 h after release.
+    const day = ascent.simulate(scenario) as SimulationSuccess;
+    expect(describeSun(day.summary, 'si', true)).toMatch(
+      /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\.$/,
+    );
+    expect(describeSun(day.summary, 'imperial', true)).toMatch(/sunset at the balloon after 4\.7\d h, at 7\d{4} ft\.$/);
+    // 09:50 UTC typed for a morning launch at 09:50 local: 02:58 local solar time.
+    const typedLocal = clone(scenario);
+    setPath(typedLocal as Record<string, unknown>, 'launch.time_utc', '2026-09-15T09:50:00Z');
+    setPath(typedLocal as Record<string, unknown>, 'integration.stop_time_s', 7200);
+    const night = ascent.simulate(typedLocal) as SimulationSuccess;
+    expect(describeSun(night.summary, 'si', true)).toBe(
+      "Released at night, 02:58 local solar time, the sun 34.0° below the horizon (the release time is UTC); the sun stays down to the flight's end at 2.00 h.",
+    );
+    expect(describeSun(night.summary, 'si', false)).not.toMatch(/UTC/);
+    setPath(typedLocal as Record<string, unknown>, 'integration.stop_time_s', 21600);
+    const dawn = ascent.simulate(typedLocal) as SimulationSuccess;
+    expect(dawn.summary.sunsets_and_sunrises.map((c) => c.kind)).toEqual(['sunrise']);
+    expect(describeSun(dawn.summary, 'si', true)).toMatch(/; sunrise at the balloon after 2\.58 h, at 15\d{3} m\.$/);
   });
   it('a flight that lands before the stop time says when', () => {
     // Found by QA: a short hop (free lift 0) read "no float by 4.42 h", and a

@@ -16,6 +16,9 @@ namespace ascent {
 // flight points, the scenario's measured block): 1 km below sea level to 100 km.
 constexpr double min_measured_altitude_m = -1000.0;
 constexpr double max_measured_altitude_m = 100000.0;
+// A CSV record in metres that rises above this gets a note asking whether its
+// altitudes are in feet: the highest balloon flight reached 53.0 km.
+constexpr double beyond_balloon_reach_m = 55000.0;
 
 // The other readings it may hold, from a CSV (a cell outside is skipped with
 // a warning, the row's altitude kept) or the scenario's measured block (an

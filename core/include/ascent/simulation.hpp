@@ -49,6 +49,18 @@ struct FlightSummary {
   };
   std::vector<ControlNotDone> controls_not_done;
   SunAngles sun_at_release{};            // from launch.time_utc, or the angles as given
+  double sun_elevation_at_release_deg = 0.0;  // at the launch site, above the level
+  double local_solar_time_at_release_h = 0.0;  // apparent: 12 h + the local hour angle, 0 to 24 h
+  // The balloon's sunsets and sunrises: where the sun crosses the horizon
+  // seen from its altitude (FROUDE's QB), which at float lies a few degrees
+  // below the level, so that the balloon sees the sun set later than the
+  // ground does. Located in the integrator's dense output to 1 ms.
+  struct SunCrossing {
+    bool sunrise;        // false: sunset
+    double time_s;
+    double altitude_m;
+  };
+  std::vector<SunCrossing> sunsets_and_sunrises;
 };
 
 struct SimulationOptions {

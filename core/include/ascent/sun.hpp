@@ -62,6 +62,14 @@ struct SolarEnvironment {
   double zenith_deg;                 // ZS
 };
 
+// FROUDE QB: the cosine of the zenith angle of the horizon seen from this
+// altitude (negative: the horizon dips below the level). The sun is up for
+// the balloon while QA exceeds it; below it Q2's direct sunlight is zero.
+double horizon_cos_zenith(double geometric_altitude_m);
+
+// The sun's elevation above the level, in degrees, for a cosine of its zenith angle QA.
+double solar_elevation_deg(double cos_zenith);
+
 // FROUDE "ROUTINE TO DETERMINE EFFECTIVE SOLAR ENERGY" and the Q6 factors.
 SolarEnvironment solar_environment(double cos_zenith, double geometric_altitude_m, double air_pressure_Pa,
                                    double reference_pressure_Pa, double albedo, const Atmosphere& atmosphere,

@@ -132,6 +132,10 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       assert.match(log, /launch\.latitude_deg: 34\.47 ° → 50\.22 °/, log);
       assert.match(log, /launch\.longitude_deg: .* → -5\.32 °/, log);
       assert.match(log, /launch\.site: "Fort Sumner, NM \(CSBF\)" → /, log);
+      // The release time stays 20:40 UTC, which at Camborne's longitude is
+      // after dark: the balloon stalls near 17 km, and the sun line says why.
+      const sun = (await page.getByTestId('sun-note').textContent()) ?? '';
+      assert.match(sun, /^Released at night, 20:2\d local solar time, the sun \d+\.\d° below the horizon \(the release time is UTC\)/, sun);
       console.log(`  Camborne: ${log.slice(0, 240)}`);
     } else console.log('  Camborne: skipped (../shared/data is absent)');
     assertNoProblems(assert, problems);

@@ -20,7 +20,7 @@ import { clone, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
-import { describeSummary, RunStatus } from './status';
+import { describeSummary, describeSun, RunStatus } from './status';
 import { applyUploads, releaseDiffers, splitMeasured } from './uploads';
 
 interface Snapshot {
@@ -57,6 +57,8 @@ export class App {
   private changedAt = performance.now();
   private compute_ms = 0;
   private runFreeLift: number | undefined;
+  // Whether the run's sun came from launch.time_utc (not the hour angle).
+  private runTimeGiven = false;
   private lossReported = false;
   // The run now under way (an upload waits for it to say whether the core took the scenario).
   private running: Promise<void> = Promise.resolve();
@@ -74,6 +76,7 @@ export class App {
   private readonly soundingPanel: SoundingPanel;
   private readonly persistence = new Persistence();
   private readonly summary = byTestId('summary');
+  private readonly sunNote = byTestId('sun-note');
   private readonly notDone = byTestId('controls-not-done');
   private readonly uploadLog = byTestId('upload-log');
   private readonly title = byTestId('scenario-title');
@@ -472,6 +475,7 @@ export class App {
         if (result.partial && drawn === null) {
           this.run = result.partial;
           this.runFreeLift = freeLiftOf(scenario);
+          this.runTimeGiven = timeGiven(scenario);
           this.comparison = null;
           this.compared = measured;
           if (measured) {
@@ -517,6 +521,7 @@ export class App {
       this.failure = null;
       this.partialShown = false;
       this.runFreeLift = freeLiftOf(scenario);
+      this.runTimeGiven = timeGiven(scenario);
       this.form.rememberSun(scenario, result.summary.sun_at_release);
       this.comparison = comparison;
       this.compared = comparison ? measured : null;
@@ -541,6 +546,8 @@ export class App {
     if (!this.run) return;
     this.plots.draw(this.run, this.units, { before: this.before, comparison: this.comparison, measured: this.compared });
     this.summary.textContent = this.describe(this.run);
+    this.sunNote.textContent = describeSun(this.run.summary, this.units, this.runTimeGiven);
+    this.sunNote.hidden = false;
     // Controls the flight never reached (QA: a drop at 40 km on a balloon
     // that floats at 32 km, or after the landing, ran without a word).
     const notDone = this.run.summary.controls_not_done ?? [];
@@ -768,6 +775,10 @@ function launchTimeText(launch: Record<string, unknown> | undefined): string {
 function freeLiftOf(scenario: ScenarioDocument): number | undefined {
   const value = (scenario.load as Record<string, unknown> | undefined)?.free_lift_fraction;
   return typeof value === 'number' ? value : undefined;
+}
+
+function timeGiven(scenario: ScenarioDocument): boolean {
+  return typeof (scenario.launch as Record<string, unknown> | undefined)?.time_utc === 'string';
 }
 
 // "load.payload_mass_kg (Payload): not a number: …; the results are for the last valid values"

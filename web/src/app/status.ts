@@ -60,6 +60,30 @@ export function describeSummary(summary: FlightSummary, units: UnitSystem, freeL
   return `${head ?? `no float, highest ${z(summary.max_altitude_m)}`}; stopped at ${at} at ${z(summary.final_altitude_m)}${moving}`;
 }
 
+// The sun line under the summary: the sun at release (its elevation and the
+// local solar time there) and the balloon's sunsets and sunrises, which
+// explain a flight that sinks in the evening or stalls at night. A release
+// at night also says that the release time is UTC: a local time typed as
+// UTC turns an afternoon launch into a night one without another sign.
+export function describeSun(summary: FlightSummary, units: UnitSystem, timeGiven: boolean): string {
+  const sun = summary.sun_at_release;
+  const alt = unit('altitude', units);
+  const minutes = Math.round(sun.local_solar_time_h * 60) % 1440;
+  const clock = `${String(Math.floor(minutes / 60)).padStart(2, '0')}:${String(minutes % 60).padStart(2, '0')}`;
+  const elevation = Math.abs(sun.elevation_deg).toFixed(1);
+  const night = sun.elevation_deg < 0;
+  const release = night
+    ? `Released at night, ${clock} local solar time, the sun ${elevation}° below the horizon${timeGiven ? ' (the release time is UTC)' : ''}`
+    : `Released by day, ${clock} local solar time, the sun ${elevation}° up`;
+  const crossings = summary.sunsets_and_sunrises.map(
+    (c) => `${c.kind === 'sunset' ? 'sunset' : 'sunrise'} at the balloon after ${flightTime(c.time_s)}, at ${alt.toDisplay(c.altitude_m).toFixed(0)} ${alt.symbol}`,
+  );
+  const rest = crossings.length
+    ? crossings.join('; ')
+    : `the sun stays ${night ? 'down' : 'up'} to the flight's end at ${flightTime(summary.final_time_s)}`;
+  return `${release}; ${rest}.`;
+}
+
 // Whether the run ends within the float band: below the float altitude by at
 // most 2 % of the climb to it from release.
 function stillAtFloat(summary: FlightSummary): boolean {
