@@ -1,6 +1,7 @@
 #include "ascent/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -69,6 +70,9 @@ constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for th
 constexpr long max_steps = 2000000;     // a flight that needs more has stalled
 constexpr double ascent_window_start_s = 120.0;
 constexpr double ceiling_speed_mps = 1.0;  // a ceiling is reached at rest, within this
+// A ceiling that the balloon later climbs above by more than this fraction of
+// its climb was only a stall, not its float.
+constexpr double stall_fraction = 0.02;
 // The flight ends when the gas left falls to this fraction of the gas at the
 // start: a balloon with 1 % of its lift gas falls, its envelope nearly empty.
 // The valve flows on the bubble's height, which shrinks with the gas, so the
@@ -389,7 +393,7 @@ class FlightRun::Impl {
     // it floats at its top.
     if (!summary_.envelope_full && summary_.time_to_float_s &&
         summary_.max_altitude_m - *summary_.float_altitude_m >
-            0.02 * (summary_.max_altitude_m - scenario_.launch.elevation_m)) {
+            stall_fraction * (summary_.max_altitude_m - scenario_.launch.elevation_m)) {
       summary_.time_to_float_s = summary_.max_altitude_time_s;
       summary_.float_altitude_m = summary_.max_altitude_m;
     }
@@ -788,7 +792,20 @@ class FlightRun::Impl {
         y[kOverpressure] = 0.0;
         armed_after_ = t + hysteresis_s;
         record_event(FlightEvent::Kind::full, t, y);
-        if (!summary_.time_to_float_s) set_float(t, y);
+        // The first fill is the float, unless a ceiling well below it came
+        // first: a balloon that stalls at night near the tropopause, sinks,
+        // and climbs at sunrise to fill 15 km higher floats there, not at
+        // the stall (its summary once read "float: 17369 m after 1.41 h,
+        // envelope full").
+        if (!summary_.time_to_float_s ||
+            (!summary_.envelope_full && float_at_ceiling_ &&
+             y[kAltitude] - *summary_.float_altitude_m > stall_fraction * (y[kAltitude] - scenario_.launch.elevation_m))) {
+          if (summary_.time_to_float_s) {
+            summary_.min_ascent_rate_mps = std::min(summary_.min_ascent_rate_mps, rates_past_ceiling_[0]);
+            summary_.max_ascent_rate_mps = std::max(summary_.max_ascent_rate_mps, rates_past_ceiling_[1]);
+          }
+          set_float(t, y);
+        }
         summary_.envelope_full = true;
         return false;
       case TriggerId::slack:
@@ -823,6 +840,7 @@ class FlightRun::Impl {
         // ceiling (QA: 4.5 m/s over 30 min stalled it at 19 km, climbing at
         // 4 m/s, and the summary called that float).
         set_float(t, y);
+        float_at_ceiling_ = true;
         return false;
       }
       case TriggerId::control_base: break;
@@ -875,7 +893,15 @@ class FlightRun::Impl {
     if (!mode_.launched) return;
     const double v = y[kVelocity];
     if (v > 1.0) fast_ = true;
-    if (summary_.time_to_float_s) return;
+    if (summary_.time_to_float_s) {
+      // Past a ceiling, the rates until the fill, which count if the fill
+      // turns out to be the float (the ceiling only a stall).
+      if (float_at_ceiling_ && !summary_.envelope_full) {
+        rates_past_ceiling_[0] = std::min(rates_past_ceiling_[0], v);
+        rates_past_ceiling_[1] = std::max(rates_past_ceiling_[1], v);
+      }
+      return;
+    }
     // The rates from 120 s after release, past the launch transient; until
     // then those since release, which a flight stopped sooner keeps (it once
     // reported 0 to 0 m/s for a balloon 380 m up after 100 s).
@@ -948,6 +974,10 @@ class FlightRun::Impl {
   bool released_ = false;
   bool fast_ = false;
   bool window_started_ = false;
+  bool float_at_ceiling_ = false;  // the float so far is a ceiling's, not a fill's
+  // The lowest and highest rate since that ceiling.
+  std::array<double, 2> rates_past_ceiling_{std::numeric_limits<double>::infinity(),
+                                            -std::numeric_limits<double>::infinity()};
   bool finished_ = false;
   long steps_taken_ = 0;
   bool restarted_full_ = false;  // the last restart was of a full balloon

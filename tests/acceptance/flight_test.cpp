@@ -168,6 +168,31 @@ TEST(Integration, AStrongVerticalWindIsNoCeilingButASlackBalloonsTopIs) {
   EXPECT_EQ(*stall.summary.time_to_float_s, stall.summary.max_altitude_time_s);
 }
 
+// A release at 02:58 local solar time: the balloon stalls near the
+// tropopause at night (17.4 km after 1.41 h), sinks, and climbs at sunrise to
+// fill at 32 km after 4.39 h. Its float is the fill, and its rates run to it
+// (the summary once read "float: 17369 m after 5061 s, envelope full").
+TEST(Integration, ABalloonThatStallsAtNightAndFillsAfterSunriseFloatsWhereItFills) {
+  Scenario s = default_scenario();
+  s.launch.time_utc = "2026-09-15T09:50:00Z";
+  const SimulationResult r = fly(s, 21600.0);
+  const auto full = std::find_if(r.events.begin(), r.events.end(),
+                                 [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::full; });
+  ASSERT_NE(full, r.events.end());
+  ASSERT_TRUE(r.summary.time_to_float_s.has_value());
+  EXPECT_EQ(*r.summary.time_to_float_s, full->time_s);
+  EXPECT_GT(full->time_s, r.summary.sunsets_and_sunrises.at(0).time_s);  // after its sunrise
+  EXPECT_GT(*r.summary.float_altitude_m, 30000.0);
+  EXPECT_LT(r.summary.min_ascent_rate_mps, -0.5);  // it sank after the stall
+  // Stopped before it fills, the stall is still its float (a slack ceiling).
+  const SimulationResult stalled = fly(s, 7200.0);
+  ASSERT_TRUE(stalled.summary.time_to_float_s.has_value());
+  EXPECT_FALSE(stalled.summary.envelope_full);
+  EXPECT_NEAR(*stalled.summary.float_altitude_m, 17369.0, 100.0);
+  EXPECT_NEAR(*stalled.summary.time_to_float_s, 5061.0, 60.0);
+  EXPECT_NEAR(stalled.summary.min_ascent_rate_mps, 0.0, 0.5);
+}
+
 TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   // Found by fuzzing the .RFV import (exponents up to 5 are allowed): drags
   // that pin the balloon at a fraction of a millimetre per second, relaxing

@@ -28,7 +28,10 @@ const char* event_name(FlightEvent::Kind kind);
 struct FlightSummary {
   bool reached_float = false;            // the envelope filled (or the first ascent topped out)
   bool envelope_full = false;            // the ducts vented at some time
-  std::optional<double> time_to_float_s; // first fill, else the top of the first ascent
+  // The first fill, or a ceiling before it within 2 % of the climb of the
+  // fill's altitude; else the first ascent's top, or the flight's top if it
+  // climbed on from there by more than 2 % of its climb (a stall).
+  std::optional<double> time_to_float_s;
   std::optional<double> float_altitude_m;
   double max_altitude_m = 0.0;
   double max_altitude_time_s = 0.0;      // when it was reached (at a step's end)
