@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "ascent/error.hpp"
+#include "ascent/sun.hpp"
 #include "ascent/flight_data.hpp"
 
 namespace ascent {
@@ -257,7 +258,14 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
        }},
       {"tropopause",
        [&](std::size_t k) { return std::string(c.measured_altitude_m[k] < tropopause ? "below_tropopause" : "above_tropopause"); }},
-      {"daylight", [&](std::size_t k) { return std::string(c.solar_elevation_deg[k] > 0.0 ? "day" : "night"); }},
+      // Day while the model's balloon sees the sun: above the horizon of its
+      // altitude (FROUDE's QB), which at float lies some 5 degrees below the
+      // level, so that its day ends 20 to 30 minutes after the ground's.
+      {"daylight",
+       [&](std::size_t k) {
+         const double horizon_deg = solar_elevation_deg(horizon_cos_zenith(c.model_altitude_m[k]));
+         return std::string(c.solar_elevation_deg[k] > horizon_deg ? "day" : "night");
+       }},
       {"envelope", [&](std::size_t k) { return std::string(c.venting[k] > 0.5 ? "full" : "slack"); }},
       {"fractional_volume", [&](std::size_t k) { return fraction_bin(c.fractional_volume[k], c.venting[k] > 0.5); }},
   };

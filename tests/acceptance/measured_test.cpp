@@ -751,6 +751,29 @@ TEST(Measured, ComparisonBreaksTheErrorDownAndFindsWhereItExceedsTheNoise) {
   EXPECT_LT(std::abs(*self.metrics.time_to_float_error_s), 120.0);
 }
 
+// Day and night as the balloon sees them: its day ends at its own sunset,
+// 20 to 30 minutes after the ground's at float, not when the sun leaves the level.
+TEST(Measured, TheDaylightSegmentsEndAtTheBalloonsSunset) {
+  Scenario s = default_scenario();
+  s.integration.stop_time_s = 21600.0;
+  const FlightModel model(s);
+  const Comparison c = compare_flight(model, test::synthesize(s, 5.0, 7, 1081, 21600.0));  // every 20 s
+  ASSERT_EQ(c.simulation.summary.sunsets_and_sunrises.size(), 1u);
+  const double sunset_s = c.simulation.summary.sunsets_and_sunrises[0].time_s;  // 17017 s, at 23.5 km
+  const auto day = std::find_if(c.segments.begin(), c.segments.end(),
+                                [](const SegmentStats& g) { return g.kind == "daylight" && g.name == "day"; });
+  const auto night = std::find_if(c.segments.begin(), c.segments.end(),
+                                  [](const SegmentStats& g) { return g.kind == "daylight" && g.name == "night"; });
+  ASSERT_NE(day, c.segments.end());
+  ASSERT_NE(night, c.segments.end());
+  EXPECT_LE(day->last_time_s, sunset_s);
+  EXPECT_GT(day->last_time_s, sunset_s - 20.0);
+  EXPECT_GE(night->first_time_s, sunset_s);
+  EXPECT_LT(night->first_time_s, sunset_s + 20.0);
+  // The launch site's sunset, where the sun leaves the level, came well before.
+  EXPECT_LT(model.solar_clock().cos_zenith(sunset_s - 600.0), 0.0);
+}
+
 // A measured ascent rate is an instant's, and meets the model's vertical
 // velocity: the model's own rates every 300 s once gave 0.84 m/s rms, the
 // regression having smoothed the model's side alone.
