@@ -76,7 +76,7 @@ export function describeSun(summary: FlightSummary, units: UnitSystem, timeGiven
     ? `Released at night, ${clock} local solar time, the sun ${elevation}° below the horizon${timeGiven ? ' (the release time is UTC)' : ''}`
     : `Released by day, ${clock} local solar time, the sun ${elevation}° up`;
   const crossings = summary.sunsets_and_sunrises.map(
-    (c) => `${c.kind === 'sunset' ? 'sunset' : 'sunrise'} at the balloon after ${flightTime(c.time_s)}, at ${alt.toDisplay(c.altitude_m).toFixed(0)} ${alt.symbol}`,
+    (c) => `${c.kind} at the balloon after ${flightTime(c.time_s)}, at ${alt.toDisplay(c.altitude_m).toFixed(0)} ${alt.symbol}`,
   );
   const rest = crossings.length
     ? crossings.join('; ')
