@@ -1,7 +1,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  detectSoundingFormat, geometricFromGeopotential_m, geopotentialFromGeometric_m, parseSounding, soundingToScenario,
+  detectSoundingFormat, geometricFromGeopotential_m, geopotentialFromGeometric_m, parseSounding, soundingAgeNote, soundingToScenario,
   thinLevels, usStandard1962Temperature_K, type Sounding, type SoundingFormat, type SoundingLevel, type SoundingResult,
 } from '../../web/src/lib/sounding';
 
@@ -411,5 +411,23 @@ describe.skipIf(!existsSync(SHARED))('real soundings from ../shared/data', () =>
       expect(Math.abs(r.geopotential_altitude_m - w.geopotential_altitude_m), `${hPa} hPa height`).toBeLessThan(30);
       expect(Math.abs(r.temperature_K - w.temperature_K), `${hPa} hPa temperature`).toBeLessThan(1.0);
     }
+  });
+});
+
+describe('a sounding days from the release', () => {
+  it('is named in the upload log with how far apart they are; the morning\'s sounding is not', () => {
+    expect(soundingAgeNote('2012-06-22T12:00:00Z', '2026-09-15T20:40:00Z')).toBe(
+      "the sounding was made at 2012-06-22T12:00:00Z, 5198.4 days before the release time (launch.time_utc 2026-09-15T20:40:00Z): the atmosphere is another day's, and the sun follows the release time",
+    );
+    expect(soundingAgeNote('2026-09-18T00:00:00Z', '2026-09-15T20:40:00Z')).toMatch(/, 2\.1 days after the release time/);
+    // The morning's 12Z sounding, and the evening's before a night launch.
+    expect(soundingAgeNote('2026-09-15T12:00:00Z', '2026-09-15T20:40:00Z')).toBeNull();
+    expect(soundingAgeNote('2026-09-14T00:00:00Z', '2026-09-15T20:40:00Z')).toBeNull();
+    // An IGRA2 sounding whose hour is missing gives its date alone.
+    expect(soundingAgeNote('2023-11-01', '2026-09-15T20:40:00Z')).toMatch(/^the sounding was made at 2023-11-01, 1049\.9 days before/);
+    // Without both times (the hour angle given, a table without a time) nothing is said.
+    expect(soundingAgeNote(undefined, '2026-09-15T20:40:00Z')).toBeNull();
+    expect(soundingAgeNote('2012-06-22T12:00:00Z', undefined)).toBeNull();
+    expect(soundingAgeNote('not a time', '2026-09-15T20:40:00Z')).toBeNull();
   });
 });

@@ -132,6 +132,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       assert.match(log, /launch\.latitude_deg: 34\.47 ° → 50\.22 °/, log);
       assert.match(log, /launch\.longitude_deg: .* → -5\.32 °/, log);
       assert.match(log, /launch\.site: "Fort Sumner, NM \(CSBF\)" → /, log);
+      // Its sounding is of 2012, the release of 2026: the log says so.
+      assert.match(log, /the sounding was made at 2012-06-22T12:00(:00)?Z?, 5198\.4 days before the release time/, log);
       // The release time stays 20:40 UTC, which at Camborne's longitude is
       // after dark: the balloon stalls near 17 km, and the sun line says why.
       const sun = (await page.getByTestId('sun-note').textContent()) ?? '';

@@ -11,7 +11,7 @@ import { CancelledError, EngineClient } from '../engine/client';
 import type { CatalogEffect, Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
-import { describeLaunchChange, hasStationInfo, soundingForLaunch, type Sounding } from '../lib/sounding';
+import { describeLaunchChange, hasStationInfo, soundingAgeNote, soundingForLaunch, type Sounding } from '../lib/sounding';
 import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { button, byTestId, h, message } from './dom';
@@ -360,9 +360,11 @@ export class App {
       d.launch = launch as ScenarioDocument['launch'];
     });
     const name = sounding.file_name ? `${sounding.file_name}: ` : '';
+    const age = soundingAgeNote(sounding.time_utc, launch.time_utc);
     const lines = [
       `${name}sounding: ${sounding.levels.length} levels (${sounding.format})${warnings.length ? `, ${warnings.length} warning${warnings.length === 1 ? '' : 's'}` : ''}`,
       ...notes,
+      ...(age ? [age] : []),
       ...(changes.length
         ? changes.map((c) => `the sounding changed ${describeLaunchChange(c)}`)
         : [

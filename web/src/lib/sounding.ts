@@ -163,6 +163,25 @@ export function levelsNote(read: number, kept: number, added: number): string | 
   return `${parts.join('; ')}: ${kept + added} levels in the atmosphere`;
 }
 
+/** A sounding made more than this long before or after the release (s) is
+ *  not the flight's own: the morning's sounding is hours from it. */
+export const SOUNDING_AGE_NOTE_S = 2 * 86400;
+
+/** "the sounding was made at 2012-06-22T12:00Z, 5198.4 days before the
+ *  release time (…)": an upload log line when the sounding and the release
+ *  are days apart (the atmosphere is then another day's), null when they are
+ *  not or either time is unknown. */
+export function soundingAgeNote(soundingTimeUtc: string | undefined, releaseTimeUtc: unknown): string | null {
+  if (soundingTimeUtc === undefined || typeof releaseTimeUtc !== 'string') return null;
+  const made = Date.parse(soundingTimeUtc);
+  const release = Date.parse(releaseTimeUtc);
+  if (!Number.isFinite(made) || !Number.isFinite(release)) return null;
+  const apart_s = (release - made) / 1000;
+  if (Math.abs(apart_s) <= SOUNDING_AGE_NOTE_S) return null;
+  const days = (Math.abs(apart_s) / 86400).toFixed(1);
+  return `the sounding was made at ${soundingTimeUtc}, ${days} days ${apart_s > 0 ? 'before' : 'after'} the release time (launch.time_utc ${releaseTimeUtc}): the atmosphere is another day's, and the sun follows the release time`;
+}
+
 /** Whether a sounding names its station (a station id, position or elevation);
  *  plain tables and the standard-atmosphere tables do not. */
 export function hasStationInfo(s: Sounding): boolean {
