@@ -917,6 +917,19 @@ TEST(Comparison, AModelThatFailsBeforeTheRecordsEndIsComparedUpToTheFailure) {
     EXPECT_LE(c.time_s.back(), c.model_failure->time_s);
     EXPECT_EQ(c.notes.back().rfind("the flight stopped on the input error after 1", 0), 0u) << c.notes.back();
   }
+  // Its diagnosis says so, as for a model failure, and still names the field.
+  try {
+    diagnose(negative, steady_climb(300, 2.0));
+    FAIL() << "diagnosed a nominal flight that stops on an input error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "model.drag.terms");
+    EXPECT_EQ(std::string(e.what()).rfind("model.drag.terms: the nominal flight stops on this input error 1", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(" s after release, before the record's end, so no effect can be fitted to the "
+                                         "whole record (compare shows the flight and its residuals up to there): "),
+              std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("model.drag.terms", 1), std::string::npos) << "the field named once: " << e.what();
+  }
   // A failure before the record's fifth point leaves nothing to compare: the flight's own failure.
   MeasuredFlight late = m;
   late.time_s.erase(late.time_s.begin(), late.time_s.begin() + 4);

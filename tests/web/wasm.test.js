@@ -196,6 +196,10 @@ describe('bad input comes back as a failure result, never as an exception', () =
     expect(compared.partial.model_failure.code).toBe('input');
     expect(compared.partial.metrics.points + compared.partial.model_failure.points_after).toBe(300);
     expect(compared.partial.notes.at(-1)).toMatch(/^the flight stopped on the input error after 1\d s/);
+    // The diagnosis says why it cannot fit the whole record, and names the field.
+    const diagnosed = ascent.diagnose(scenario, { time_s, altitude_m: time_s.map((t) => 1260 + 5 * t) });
+    expect(diagnosed.error).toMatchObject({ code: 'input', where: 'model.drag.terms' });
+    expect(diagnosed.error.message).toMatch(/^model\.drag\.terms: the nominal flight stops on this input error 1\d s after release, before the record's end/);
     // Below zero from the start: no flight to carry.
     scenario.model.drag.terms = [{ coefficient: 0.6 }, { coefficient: -0.7 }];
     const start = simulateSafely(scenario);
