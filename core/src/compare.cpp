@@ -5,8 +5,8 @@
 #include <functional>
 
 #include "ascent/error.hpp"
-#include "ascent/sun.hpp"
 #include "ascent/flight_data.hpp"
+#include "ascent/sun.hpp"
 
 namespace ascent {
 
