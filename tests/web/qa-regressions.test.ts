@@ -13,7 +13,7 @@ import { numberProblem } from '../../web/src/app/validity';
 import { allFields, type NumberField } from '../../web/src/app/fields';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { encodeShare } from '../../web/src/lib/share';
-import { altitudeChart, climbRows, modelEndNote, modelPastEnd, residualChart } from '../../web/src/app/charts';
+import { altitudeChart, climbRows, modelEndNote, modelPastEnd, nightSpans, residualChart } from '../../web/src/app/charts';
 import { decimalCommaHint, deckErrorLine, fileLine, namedDeck } from '../../web/src/app/uploads';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { greatCircle_km, launchFromSounding, parseSounding, soundingForLaunch, type Sounding } from '../../web/src/lib/sounding';
@@ -71,22 +71,35 @@ describe('axis ranges for flat data', () => {
     // setting for the balloon on its way down, 4.73 h after release.
     const day = ascent.simulate(scenario) as SimulationSuccess;
     expect(describeSun(day.summary, 'si', true)).toMatch(
-      /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\.$/,
+      /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\. The balloon's night is shaded on the plots against time\.$/,
     );
-    expect(describeSun(day.summary, 'imperial', true)).toMatch(/sunset at the balloon after 4\.7\d h, at 7\d{4} ft\.$/);
+    expect(describeSun(day.summary, 'imperial', true)).toMatch(/sunset at the balloon after 4\.7\d h, at 7\d{4} ft\. /);
+    // Its night, from the balloon's sunset to the flight's end, on the plots against time.
+    expect(nightSpans(day)).toEqual([{ from: day.summary.sunsets_and_sunrises[0]!.time_s / 3600, to: day.summary.final_time_s / 3600, kind: 'night' }]);
+    expect(altitudeChart(day, 'si', {}).spans).toEqual(nightSpans(day));
     // 09:50 UTC typed for a morning launch at 09:50 local: 02:58 local solar time.
     const typedLocal = clone(scenario);
     setPath(typedLocal as Record<string, unknown>, 'launch.time_utc', '2026-09-15T09:50:00Z');
     setPath(typedLocal as Record<string, unknown>, 'integration.stop_time_s', 7200);
     const night = ascent.simulate(typedLocal) as SimulationSuccess;
     expect(describeSun(night.summary, 'si', true)).toBe(
-      "Released at night, 02:58 local solar time, the sun 34.0° below the horizon (the release time is UTC); the sun stays down to the flight's end at 2.00 h.",
+      "Released at night, 02:58 local solar time, the sun 34.0° below the horizon (the release time is UTC); the sun stays down to the flight's end at 2.00 h. The balloon's night is shaded on the plots against time.",
+    );
+    expect(nightSpans(night)).toEqual([{ from: 0, to: 2, kind: 'night' }]);
+    const hour = clone(scenario);
+    setPath(hour as Record<string, unknown>, 'integration.stop_time_s', 3600);
+    const short = ascent.simulate(hour) as SimulationSuccess;
+    expect(nightSpans(short)).toEqual([]);
+    expect(describeSun(short.summary, 'si', true)).toBe(
+      "Released by day, 13:48 local solar time, the sun 49.6° up; the sun stays up to the flight's end at 1.00 h.",
     );
     expect(describeSun(night.summary, 'si', false)).not.toMatch(/UTC/);
     setPath(typedLocal as Record<string, unknown>, 'integration.stop_time_s', 21600);
     const dawn = ascent.simulate(typedLocal) as SimulationSuccess;
     expect(dawn.summary.sunsets_and_sunrises.map((c) => c.kind)).toEqual(['sunrise']);
-    expect(describeSun(dawn.summary, 'si', true)).toMatch(/; sunrise at the balloon after 2\.58 h, at 15\d{3} m\.$/);
+    expect(describeSun(dawn.summary, 'si', true)).toMatch(/; sunrise at the balloon after 2\.58 h, at 15\d{3} m\. /);
+    const sunrise_h = dawn.summary.sunsets_and_sunrises[0]!.time_s / 3600;
+    expect(nightSpans(dawn)).toEqual([{ from: 0, to: sunrise_h, kind: 'night' }]);
   });
   it('a flight that lands before the stop time says when', () => {
     // Found by QA: a short hop (free lift 0) read "no float by 4.42 h", and a

@@ -27,6 +27,9 @@ export interface Table {
 export interface Span {
   from: number;
   to: number;
+  // 'exceedance' (default): where the model fails, in red; 'night': the
+  // balloon's night, in a faint blue under everything else.
+  kind?: 'exceedance' | 'night';
 }
 
 export interface ChartSpec {
@@ -42,6 +45,7 @@ export interface ChartSpec {
 
 const height_px = 300;
 const spanFill = 'rgba(200, 40, 40, 0.13)';
+const nightFill = 'rgba(40, 60, 140, 0.08)';
 
 function signature(spec: ChartSpec): string {
   const series = spec.tables.flatMap((t) => t.series.map((s) => `${s.label}|${s.scale ?? 'y'}|${s.points ? 1 : 0}`));
@@ -170,8 +174,9 @@ export class Chart {
     if (!this.spans.length) return;
     const { ctx, bbox } = u;
     ctx.save();
-    ctx.fillStyle = spanFill;
-    for (const span of this.spans) {
+    const nightFirst = [...this.spans].sort((a, b) => Number(b.kind === 'night') - Number(a.kind === 'night'));
+    for (const span of nightFirst) {
+      ctx.fillStyle = span.kind === 'night' ? nightFill : spanFill;
       const left = u.valToPos(span.from, 'x', true);
       const right = u.valToPos(span.to, 'x', true);
       const x0 = Math.max(bbox.left, Math.min(left, right));

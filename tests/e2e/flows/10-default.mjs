@@ -11,7 +11,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(await page.title(), 'Ascent');
     // Under the summary, the sun at release and the balloon's sunset on its way down.
     const sun = (await page.getByTestId('sun-note').textContent()) ?? '';
-    assert.match(sun, /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\.$/, sun);
+    assert.match(sun, /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\. The balloon's night is shaded on the plots against time\.$/, sun);
     for (const plot of ['altitude-plot', 'temperature-plot', 'rate-plot', 'volume-plot', 'heat-plot', 'sounding-plot'])
       assert.ok((await page.getByTestId(plot).locator('canvas').count()) > 0, `${plot} has no canvas`);
     assert.equal(await page.getByTestId('run-status').getAttribute('data-run-count'), '1');
@@ -43,7 +43,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(imperialCsv.suggestedFilename(), 'trajectory-imperial.csv');
     const imperialHeader = (await readFile(await imperialCsv.path(), 'utf8')).split('\n')[0];
     assert.match(imperialHeader, /^time_s,phase,altitude_ft,velocity_ftpmin,gas_temperature_F,/, imperialHeader);
-    assert.match((await page.getByTestId('sun-note').textContent()) ?? '', /, at 7\d{4} ft\.$/);
+    assert.match((await page.getByTestId('sun-note').textContent()) ?? '', /, at 7\d{4} ft\. /);
     await page.getByTestId('unit-toggle').click();
     // Zoom by dragging over the altitude plot, then double-click to reset.
     const over = page.getByTestId('altitude-plot').locator('.u-over');

@@ -34,6 +34,25 @@ function spansOf(comparison: Comparison | null | undefined): Span[] {
   return (comparison?.exceedances ?? []).map((e) => ({ from: e.start_s / 3600, to: e.end_s / 3600 }));
 }
 
+// The balloon's nights in flight hours, from its sunsets and sunrises: from
+// release when its first crossing is a sunrise (or, with none, the sun is
+// down at release), to the next sunrise or the flight's end.
+export function nightSpans(run: SimulationSuccess): Span[] {
+  const s = run.summary;
+  const crossings = s.sunsets_and_sunrises;
+  const spans: Span[] = [];
+  let from: number | null = (crossings.length ? crossings[0]!.kind === 'sunrise' : s.sun_at_release.elevation_deg < 0) ? 0 : null;
+  for (const c of crossings) {
+    if (c.kind === 'sunset') from = c.time_s;
+    else if (from !== null) {
+      spans.push({ from: from / 3600, to: c.time_s / 3600, kind: 'night' });
+      from = null;
+    }
+  }
+  if (from !== null && s.final_time_s > from) spans.push({ from: from / 3600, to: s.final_time_s / 3600, kind: 'night' });
+  return spans;
+}
+
 export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay: Overlay): ChartSpec {
   const c = run.columns;
   const tables: Table[] = [
@@ -65,7 +84,7 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       x: hours(past.time_s),
       series: [{ label: label('Model in the comparison', 'altitude', units), color: palette[0], dash: [3, 4], values: convert(past.altitude_m, 'altitude', units) }],
     });
-  return { xLabel: timeLabel, yLabel: label('Altitude', 'altitude', units), tables, spans: spansOf(overlay.comparison) };
+  return { xLabel: timeLabel, yLabel: label('Altitude', 'altitude', units), tables, spans: [...nightSpans(run), ...spansOf(overlay.comparison)] };
 }
 
 // A record that runs on past the model flight's end (a 12 h record, an 8 h
@@ -146,7 +165,7 @@ export function rateChart(run: SimulationSuccess, units: UnitSystem, comparison:
   const s = comparison?.series;
   if (s?.measured_rate_mps)
     tables.push({ x: hours(s.time_s), series: [{ label: 'Measured', color: 'rgba(17, 17, 17, 0.6)', points: true, values: convert(s.measured_rate_mps, 'ascent_rate', units) }] });
-  return { xLabel: timeLabel, yLabel: label('Ascent rate', 'ascent_rate', units), tables };
+  return { xLabel: timeLabel, yLabel: label('Ascent rate', 'ascent_rate', units), tables, spans: nightSpans(run) };
 }
 
 // Indices of the climb: each row higher than every one before it (x must rise).
@@ -229,7 +248,7 @@ export function temperatureChart(run: SimulationSuccess, units: UnitSystem, meas
     if (read)
       tables.push({ x: hours(read.time_s), series: [{ label: label(name, 'temperature', units), color, points: true, values: read.values.map((v) => (v === null ? null : t.toDisplay(v))) }] });
   }
-  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables };
+  return { xLabel: timeLabel, yLabel: label('Temperature', 'temperature', units), tables, spans: nightSpans(run) };
 }
 
 // Superheat is gas − air (the core's superheat_K). The record's is its gas
@@ -250,7 +269,7 @@ export function superheatChart(run: SimulationSuccess, units: UnitSystem, measur
     if (values.some((v) => v !== null))
       tables.push({ x: hours(read.time_s), series: [{ label: label('Measured gas − model air', 'temperature_difference', units), color: measuredColor, points: true, values }] });
   }
-  return { xLabel: timeLabel, yLabel: label('Superheat', 'temperature_difference', units), tables };
+  return { xLabel: timeLabel, yLabel: label('Superheat', 'temperature_difference', units), tables, spans: nightSpans(run) };
 }
 
 export function volumeChart(run: SimulationSuccess, units: UnitSystem): ChartSpec {

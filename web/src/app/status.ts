@@ -81,7 +81,8 @@ export function describeSun(summary: FlightSummary, units: UnitSystem, timeGiven
   const rest = crossings.length
     ? crossings.join('; ')
     : `the sun stays ${night ? 'down' : 'up'} to the flight's end at ${flightTime(summary.final_time_s)}`;
-  return `${release}; ${rest}.`;
+  const shaded = night || summary.sunsets_and_sunrises.some((c) => c.kind === 'sunset') ? " The balloon's night is shaded on the plots against time." : '';
+  return `${release}; ${rest}.${shaded}`;
 }
 
 // Whether the run ends within the float band: below the float altitude by at
