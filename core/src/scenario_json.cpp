@@ -363,12 +363,22 @@ Control read_control(Node n) {
   c.kind = n.choice("kind", "ballast", {"ballast", "valve"}) == "valve" ? Control::Kind::valve : Control::Kind::ballast;
   c.at_time_s = n.optional_number("at_time_s");
   c.at_altitude_m = n.optional_number("at_altitude_m");
-  if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
-    throw InputError(n.at("at_time_s"), "give exactly one of at_time_s and at_altitude_m");
+  const std::string sun = n.has("at_sun") ? n.choice("at_sun", "", {"sunset", "sunrise"}) : "";
+  c.at_sun = sun == "sunset" ? Control::Sun::sunset : sun == "sunrise" ? Control::Sun::sunrise : Control::Sun::none;
+  const int triggers = int{c.at_time_s.has_value()} + int{c.at_altitude_m.has_value()} + int{c.at_sun != Control::Sun::none};
+  if (triggers != 1)
+    throw InputError(n.at(c.at_time_s || triggers == 0 ? "at_time_s" : "at_altitude_m"),
+                     "give exactly one of at_time_s, at_altitude_m and at_sun (got " +
+                         (triggers == 0 ? std::string("none") : std::to_string(triggers)) + ")");
   c.when_descending = n.choice("when", "ascending", {"ascending", "descending"}) == "descending";
-  // "when" picks the crossing of an altitude; at a time it would do nothing, silently.
-  if (c.at_time_s && n.has("when"))
-    throw InputError(n.at("when"), "applies to at_altitude_m only (this control is at_time_s)");
+  // "when" picks the crossing of an altitude; elsewhere it would do nothing, silently.
+  if (!c.at_altitude_m && n.has("when"))
+    throw InputError(n.at("when"), std::string("applies to at_altitude_m only (this control is ") +
+                                       (c.at_time_s ? "at_time_s" : "at_sun") + ")");
+  c.delay_s = n.number("delay_s", 0.0);
+  if (c.at_sun == Control::Sun::none && n.has("delay_s"))
+    throw InputError(n.at("delay_s"), std::string("applies to at_sun only (this control is ") +
+                                          (c.at_time_s ? "at_time_s" : "at_altitude_m") + ")");
   if (c.kind == Control::Kind::ballast) {
     c.mass_kg = n.number("mass_kg");
     c.rate_kgps = n.number("rate_kgps", 0.0);
@@ -648,6 +658,10 @@ ordered_json scenario_to_json(const Scenario& s) {
     if (c.at_altitude_m) {
       cj["at_altitude_m"] = *c.at_altitude_m;
       cj["when"] = c.when_descending ? "descending" : "ascending";
+    }
+    if (c.at_sun != Control::Sun::none) {
+      cj["at_sun"] = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
+      cj["delay_s"] = c.delay_s;
     }
     if (c.kind == Control::Kind::ballast) {
       cj["mass_kg"] = c.mass_kg;

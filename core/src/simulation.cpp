@@ -152,10 +152,11 @@ void check_run(const Scenario& scenario, const SimulationOptions& options) {
   for (std::size_t i = 0; i < scenario.controls.size(); ++i) {
     const Control& c = scenario.controls[i];
     const std::string where = "controls[" + std::to_string(i) + "]";
-    if (c.at_time_s.has_value() == c.at_altitude_m.has_value())
-      throw InputError(where, "needs exactly one of at_time_s and at_altitude_m");
+    if (int{c.at_time_s.has_value()} + int{c.at_altitude_m.has_value()} + int{c.at_sun != Control::Sun::none} != 1)
+      throw InputError(where, "needs exactly one of at_time_s, at_altitude_m and at_sun");
     if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
     if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
+    if (c.at_sun != Control::Sun::none) require_range(where + ".delay_s", c.delay_s, 0.0, max_sun_delay_s, "s");
     if (c.kind == Control::Kind::ballast) {
       require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
       // More than the whole ballast was dropped as the ballast there was,
@@ -183,6 +184,10 @@ class FlightRun::Impl {
     // A command on the way down waits until the balloon has been above its
     // altitude: below it at release, it would otherwise fire on the pad.
     bool above = false;
+    // When it is due, for a command in time: its time, or for one at the
+    // sun, the crossing's plus its delay once the crossing has come.
+    std::optional<double> due_s;
+    std::optional<double> sun_crossing_s;
   };
 
  public:
@@ -194,7 +199,7 @@ class FlightRun::Impl {
         integrator_(FlightSystem{&model, &mode_}, integrator_options(model)) {
     stop_time_ = options.stop_time_s.value_or(scenario_.integration.stop_time_s);
     check_run(scenario_, options);
-    for (const Control& c : scenario_.controls) controls_.push_back({&c, false});
+    for (const Control& c : scenario_.controls) controls_.push_back({&c, false, false, c.at_time_s, std::nullopt});
     start();
   }
 
@@ -411,8 +416,14 @@ class FlightRun::Impl {
       if (pc.fired) continue;
       const Control& c = *pc.control;
       std::string reason;
+      const char* crossing = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
       if (c.at_time_s)
         reason = ended + ", before " + format_number(*c.at_time_s) + " s";
+      else if (c.at_sun != Control::Sun::none && pc.sun_crossing_s)
+        reason = ended + ", before " + format_number(std::round(*pc.due_s)) + " s (" + format_number(c.delay_s) +
+                 " s after the balloon's " + crossing + " at " + format_number(std::round(*pc.sun_crossing_s)) + " s)";
+      else if (c.at_sun != Control::Sun::none)
+        reason = std::string("the balloon saw no ") + crossing + " before " + ended;
       else if (!c.when_descending)
         reason = "the balloon never rose through " + format_number(*c.at_altitude_m) + " m (highest " +
                  format_number(std::round(summary_.max_altitude_m)) + " m)";
@@ -445,6 +456,10 @@ class FlightRun::Impl {
     double storm_start;
     int storm_events;
     std::vector<bool> above;
+    std::vector<std::optional<double>> due, sun_crossing;
+    double sun_t, sun_g;
+    bool float_at_ceiling;
+    std::array<double, 2> rates_past_ceiling;
   };
 
   Progress progress() const {
@@ -453,10 +468,14 @@ class FlightRun::Impl {
                summary_,           ballast_target_,  valve_close_at_,         armed_after_,
                forced_direction_,  last_event_time_, last_event_id_,          released_,
                fast_,              window_started_,  finished_,               termination_,
-               integrator_.method(), storm_start_s_,  storm_events_, {}};
+               integrator_.method(), storm_start_s_,  storm_events_, {},
+               {},                 {},               sun_t_,                  sun_g_,
+               float_at_ceiling_,  rates_past_ceiling_};
     for (const auto& c : controls_) {
       p.fired.push_back(c.fired);
       p.above.push_back(c.above);
+      p.due.push_back(c.due_s);
+      p.sun_crossing.push_back(c.sun_crossing_s);
     }
     return p;
   }
@@ -467,7 +486,13 @@ class FlightRun::Impl {
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       controls_[i].fired = p.fired[i];
       controls_[i].above = p.above[i];
+      controls_[i].due_s = p.due[i];
+      controls_[i].sun_crossing_s = p.sun_crossing[i];
     }
+    sun_t_ = p.sun_t;
+    sun_g_ = p.sun_g;
+    float_at_ceiling_ = p.float_at_ceiling;
+    rates_past_ceiling_ = p.rates_past_ceiling;
     events_.resize(p.events);
     trajectory_.truncate(p.rows);
     summary_ = p.summary;
@@ -500,7 +525,17 @@ class FlightRun::Impl {
   const IntegratorStats& stats() const { return integrator_.stats(); }
 
  private:
-  enum class TriggerId { full, slack, convection, ballast_end, stop_altitude, landed, ceiling, gas_exhausted, control_base };
+  enum class TriggerId {
+    full,
+    slack,
+    convection,
+    ballast_end,
+    stop_altitude,
+    landed,
+    ceiling,
+    gas_exhausted,
+    control_base  // + the control's index: at an altitude or at the sun
+  };
 
   // Restarts the integrator at (t, y) after a mode change or a jump of the
   // state. The slack balloon is stiff only where its drag or film relax
@@ -588,7 +623,7 @@ class FlightRun::Impl {
     double limit = stop_time_;
     if (!mode_.launched) limit = std::min(limit, 0.0);
     for (const auto& pc : controls_)
-      if (!pc.fired && pc.control->at_time_s && *pc.control->at_time_s > t) limit = std::min(limit, *pc.control->at_time_s);
+      if (!pc.fired && pc.due_s && *pc.due_s > t) limit = std::min(limit, *pc.due_s);
     if (valve_close_at_ > t) limit = std::min(limit, valve_close_at_);
     if (armed_after_ > t) limit = std::min(limit, armed_after_);
     return limit;
@@ -619,7 +654,7 @@ class FlightRun::Impl {
   bool handle_time_events(double t) {
     if (!mode_.launched && t >= 0.0) on_release(t);
     for (auto& pc : controls_)
-      if (!pc.fired && pc.control->at_time_s && *pc.control->at_time_s <= t) start_control(pc, t);
+      if (!pc.fired && pc.due_s && *pc.due_s <= t) start_control(pc, t);
     if (valve_close_at_ >= 0.0 && t >= valve_close_at_) {
       mode_.valve_open = false;
       valve_close_at_ = -1.0;
@@ -657,6 +692,10 @@ class FlightRun::Impl {
     pc.fired = true;
     const Control& c = *pc.control;
     const StateVector& y = integrator_.y();
+    std::string at_sun;
+    if (c.at_sun != Control::Sun::none)
+      at_sun = std::string(" (") + (c.delay_s > 0.0 ? format_number(c.delay_s) + " s after" : "at") + " the balloon's " +
+               (c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise") + ")";
     if (c.kind == Control::Kind::ballast) {
       const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
       const double from = mode_.ballast_rate_kgps > 0.0 ? ballast_target_ : y[kSuspendedMass];
@@ -668,11 +707,12 @@ class FlightRun::Impl {
                    "drop " + format_number(c.mass_kg) + " kg at " + format_number(rate) + " kg/s" +
                        (left_kg < 1e-6   ? " (no ballast left)"
                         : c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)"
-                                              : ""));
+                                              : "") +
+                       at_sun);
     } else {
       mode_.valve_open = true;
       valve_close_at_ = std::max(valve_close_at_, t + c.duration_s);
-      record_event(FlightEvent::Kind::valve_open, t, y, "for " + format_number(c.duration_s) + " s");
+      record_event(FlightEvent::Kind::valve_open, t, y, "for " + format_number(c.duration_s) + " s" + at_sun);
     }
     restart(t, y);
   }
@@ -704,8 +744,16 @@ class FlightRun::Impl {
     armed_.push_back({static_cast<int>(TriggerId::gas_exhausted), false, gas_exhausted_fraction * model_.initial_gas_mass_kg()});
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       const PendingControl& pc = controls_[i];
-      if (pc.fired || !pc.control->at_altitude_m) continue;
-      armed_.push_back({static_cast<int>(TriggerId::control_base) + static_cast<int>(i), true, *pc.control->at_altitude_m});
+      const int id = static_cast<int>(TriggerId::control_base) + static_cast<int>(i);
+      if (pc.fired) continue;
+      if (pc.control->at_altitude_m) armed_.push_back({id, true, *pc.control->at_altitude_m});
+      // A command at the sunset is armed while the balloon sees the sun (QA -
+      // QB > 0 at the step's start, as track_sun left it), at the sunrise
+      // while it does not: a night release waits for the next sunset, not
+      // the one before it.
+      const Control::Sun sun = pc.control->at_sun;
+      if (sun != Control::Sun::none && !pc.sun_crossing_s && (sun_g_ > 0.0) == (sun == Control::Sun::sunset))
+        armed_.push_back({id, sun == Control::Sun::sunrise, 0.0});
     }
     return armed_;
   }
@@ -759,6 +807,7 @@ class FlightRun::Impl {
       case TriggerId::gas_exhausted: return y[kGasMass] - tr.param;
       case TriggerId::control_base: {
         const PendingControl& pc = controls_[static_cast<std::size_t>(tr.id - static_cast<int>(TriggerId::control_base))];
+        if (pc.control->at_sun != Control::Sun::none) return sun_height(t, y);
         return pc.control->when_descending && pc.above ? tr.param - y[kAltitude] : y[kAltitude] - tr.param;
       }
     }
@@ -846,7 +895,12 @@ class FlightRun::Impl {
       case TriggerId::control_base: break;
     }
     PendingControl& pc = controls_[static_cast<std::size_t>(id - static_cast<int>(TriggerId::control_base))];
-    if (pc.control->when_descending && !pc.above) {
+    if (pc.control->at_sun != Control::Sun::none) {
+      // The balloon's sunset or sunrise: the command is due now, or after its delay.
+      pc.sun_crossing_s = t;
+      pc.due_s = t + pc.control->delay_s;
+      if (pc.control->delay_s > 0.0) return false;
+    } else if (pc.control->when_descending && !pc.above) {
       // Up through the altitude: from here the command waits for the way down.
       pc.above = true;
       return false;
@@ -917,16 +971,20 @@ class FlightRun::Impl {
   // crosses QB at its altitude, located in this step's dense output.
   void track_sun(double t, const StateVector& y) {
     if (!mode_.launched || t <= sun_t_) return;
-    const double g = model_.solar_clock().cos_zenith(t) - horizon_cos_zenith(y[kAltitude]);
+    const double g = sun_height(t, y);
     if ((g > 0.0) != (sun_g_ > 0.0)) {
-      auto height = [&](double tt) {
-        return model_.solar_clock().cos_zenith(tt) - horizon_cos_zenith(integrator_.dense(tt)[kAltitude]);
-      };
+      auto height = [&](double tt) { return sun_height(tt, integrator_.dense(tt)); };
       const double tc = locate_root(height, sun_t_, t, sun_g_, g, 1e-3);
       summary_.sunsets_and_sunrises.push_back({g > 0.0, tc, integrator_.dense(tc)[kAltitude]});
     }
     sun_t_ = t;
     sun_g_ = g;
+  }
+
+  // QA - QB: the sun's height above the horizon seen from the balloon's
+  // altitude, in cosines of the zenith angle (positive by day).
+  double sun_height(double t, const StateVector& y) const {
+    return model_.solar_clock().cos_zenith(t) - horizon_cos_zenith(y[kAltitude]);
   }
 
   void check_finite(double t, const StateVector& y) const {

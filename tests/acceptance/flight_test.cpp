@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -14,6 +15,7 @@
 
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
+#include "ascent/error.hpp"
 #include "ascent/result_json.hpp"
 #include "ascent/scenario_json.hpp"
 #include "ascent/sun.hpp"
@@ -29,6 +31,17 @@ Scenario oracle_case_a() {
   Scenario s = read_fly_file(test::fixture_path("oracle/night.fly"));
   apply_rfv_file(s, test::fixture_path("oracle/cd_const.rfv"));
   return s;
+}
+
+// A ballast drop (or, with mass_kg 0, a 60 s valve opening) at the balloon's sunset or sunrise.
+Control at_the_sun(Control::Sun sun, double delay_s, double mass_kg) {
+  Control c;
+  c.kind = mass_kg > 0.0 ? Control::Kind::ballast : Control::Kind::valve;
+  c.at_sun = sun;
+  c.delay_s = delay_s;
+  c.mass_kg = mass_kg;
+  c.duration_s = mass_kg > 0.0 ? 0.0 : 60.0;
+  return c;
 }
 
 // A flight to stop_time_s without rows: its summary and integration statistics.
@@ -592,6 +605,74 @@ TEST(Launch, TheSummaryGivesTheBalloonsSunsetAndSunriseWhereItsDirectSunlightEnd
   }
 }
 
+TEST(Controls, ACommandAtTheBalloonsSunsetStartsWhereTheSummarysSunsetIs) {
+  // The drop that holds a float through the night: at the balloon's own
+  // sunset (QA = QB at its altitude, 24 minutes after the ground's for the
+  // default), or a set time after it.
+  const auto first = [](const SimulationResult& r, FlightEvent::Kind kind) {
+    const auto e = std::find_if(r.events.begin(), r.events.end(), [&](const FlightEvent& x) { return x.kind == kind; });
+    return e == r.events.end() ? nullptr : &*e;
+  };
+  Scenario none = default_scenario();
+  const SimulationResult plain = fly(none, 8.0 * 3600.0);
+  ASSERT_EQ(plain.summary.sunsets_and_sunrises.size(), 1u);
+  const double sunset_s = plain.summary.sunsets_and_sunrises[0].time_s;
+  for (const double delay_s : {0.0, 1800.0}) {
+    Scenario s = default_scenario();
+    s.controls.push_back(at_the_sun(Control::Sun::sunset, delay_s, 60.0));
+    const SimulationResult r = fly(s, 8.0 * 3600.0);
+    const FlightEvent* start = first(r, FlightEvent::Kind::ballast_start);
+    ASSERT_NE(start, nullptr) << delay_s;
+    // The flight is the same up to the sunset: the command is located in its
+    // dense output (to a few ulps), the summary's crossing to 1 ms.
+    ASSERT_EQ(r.summary.sunsets_and_sunrises.size(), 1u);
+    EXPECT_NEAR(r.summary.sunsets_and_sunrises[0].time_s, sunset_s, 2e-3);
+    EXPECT_NEAR(start->time_s, sunset_s + delay_s, 2e-3) << delay_s;
+    EXPECT_NE(start->description.find(delay_s > 0.0 ? "(1800 s after the balloon's sunset)" : "(at the balloon's sunset)"),
+              std::string::npos)
+        << start->description;
+    EXPECT_TRUE(r.summary.controls_not_done.empty());
+    EXPECT_NEAR(r.summary.ballast_used_kg, 60.0, 1e-6);
+    // Lighter by 60 kg for the night, it stays higher than without the drop.
+    EXPECT_GT(r.summary.final_altitude_m, plain.summary.final_altitude_m + 300.0) << delay_s;
+  }
+  // A delay that runs past the flight's end: not done, and why.
+  Scenario late = default_scenario();
+  late.controls.push_back(at_the_sun(Control::Sun::sunset, 86400.0, 0.0));
+  const SimulationResult r = fly(late, 8.0 * 3600.0);
+  EXPECT_EQ(first(r, FlightEvent::Kind::valve_open), nullptr);
+  ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
+  EXPECT_EQ(r.summary.controls_not_done[0].reason,
+            "the flight landed at " + format_number(std::round(plain.summary.final_time_s)) + " s, before " +
+                format_number(std::round(sunset_s + 86400.0)) +
+                " s (86400 s after the balloon's sunset at " + format_number(std::round(sunset_s)) + " s)");
+}
+
+TEST(Controls, ANightReleaseWaitsForTheNextSunsetAndDropsAtItsSunrise) {
+  // Released at 02:58 local solar time: the sun is down at release, so a
+  // command at the sunset waits for the next one (none within 6 h), and one
+  // at the sunrise fires at the balloon's sunrise, near 15.6 km.
+  Scenario s = default_scenario();
+  s.launch.time_utc = "2026-09-15T09:50:00Z";
+  for (const Control::Sun sun : {Control::Sun::sunset, Control::Sun::sunrise}) s.controls.push_back(at_the_sun(sun, 0.0, 30.0));
+  const SimulationResult r = fly(s, 6.0 * 3600.0);
+  ASSERT_EQ(r.summary.sunsets_and_sunrises.size(), 1u);
+  const FlightSummary::SunCrossing& sunrise = r.summary.sunsets_and_sunrises[0];
+  EXPECT_TRUE(sunrise.sunrise);
+  const auto start = std::find_if(r.events.begin(), r.events.end(),
+                                  [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::ballast_start; });
+  ASSERT_NE(start, r.events.end());
+  EXPECT_NEAR(start->time_s, sunrise.time_s, 2e-3);
+  EXPECT_NEAR(start->altitude_m, sunrise.altitude_m, 1.0);
+  EXPECT_EQ(std::count_if(r.events.begin(), r.events.end(),
+                          [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::ballast_start; }),
+            1);
+  ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
+  EXPECT_EQ(r.summary.controls_not_done[0].index, 0u);
+  EXPECT_EQ(r.summary.controls_not_done[0].reason,
+            "the balloon saw no sunset before the flight reached its stop time at 21600 s");
+}
+
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
   // Negative free lift is allowed (a fit may pass through it); the balloon
   // does not leave the ground, rather than sinking through the sounding
@@ -627,6 +708,45 @@ TEST(Integration, ARestoredFlightDependsOnTheSnapshotAlone) {
     run.restore(*snapshot);
     run.advance_to(until_s);
     EXPECT_EQ(run.state(), after_detour) << "restored at " << snap_s << " s";
+  }
+}
+
+TEST(Integration, ARestoredFlightKeepsTheSunAndTheStallOfItsSnapshot) {
+  // What the summary gathers as it flies comes back with the snapshot: the
+  // sun's last height, for the balloon's sunsets and sunrises and the
+  // commands at them, and a ceiling that may yet be a stall. A restore after
+  // a detour past the crossing once lost the sunset (the sun's height was
+  // the detour's).
+  Scenario day = default_scenario();
+  day.controls.push_back(at_the_sun(Control::Sun::sunset, 600.0, 40.0));
+  Scenario night = default_scenario();
+  night.launch.time_utc = "2026-09-15T09:50:00Z";
+  struct Case {
+    const Scenario* scenario;
+    double snap_s, detour_s, stop_s;
+  };
+  // The day's sunset at 17017 s; the night's stall near 5061 s, its sunrise at
+  // 9273 s and its fill at 15797 s.
+  for (const Case& c : {Case{&day, 15000.0, 18500.0, 20000.0}, Case{&night, 7000.0, 16500.0, 18000.0}}) {
+    const FlightModel model(*c.scenario);
+    SimulationOptions o;
+    o.stop_time_s = c.stop_s;
+    o.record = false;
+    const SimulationResult straight = simulate(model, o);
+    FlightRun run(model, o);
+    run.advance_to(c.snap_s);
+    const auto snapshot = run.snapshot();
+    run.advance_to(c.detour_s);
+    run.restore(*snapshot);
+    const SimulationResult restored = run.finish();
+    ASSERT_EQ(restored.summary.sunsets_and_sunrises.size(), straight.summary.sunsets_and_sunrises.size()) << c.snap_s;
+    for (std::size_t k = 0; k < straight.summary.sunsets_and_sunrises.size(); ++k)
+      EXPECT_NEAR(restored.summary.sunsets_and_sunrises[k].time_s, straight.summary.sunsets_and_sunrises[k].time_s, 2e-3);
+    ASSERT_TRUE(restored.summary.float_altitude_m && straight.summary.float_altitude_m);
+    EXPECT_NEAR(*restored.summary.float_altitude_m, *straight.summary.float_altitude_m, 1.0) << c.snap_s;
+    EXPECT_NEAR(restored.summary.min_ascent_rate_mps, straight.summary.min_ascent_rate_mps, 1e-3) << c.snap_s;
+    EXPECT_NEAR(restored.summary.ballast_used_kg, straight.summary.ballast_used_kg, 1e-9) << c.snap_s;
+    EXPECT_EQ(restored.events.size(), straight.events.size()) << c.snap_s;
   }
 }
 

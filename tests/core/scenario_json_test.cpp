@@ -12,6 +12,7 @@
 #include "ascent/deck_io.hpp"
 #include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
+#include "ascent/simulation.hpp"
 #include "ascent/text_file.hpp"
 #include "core/oracle_units.hpp"
 
@@ -299,6 +300,60 @@ TEST(ScenarioJson, WhenAppliesToAnAltitudeCommandOnly) {
   d["controls"][0].erase("at_time_s");
   d["controls"][0]["at_altitude_m"] = 30000;
   EXPECT_TRUE(scenario_from_json(d).controls.at(0).when_descending);
+}
+
+// A command at the balloon's sunset or sunrise, with a delay after it.
+TEST(ScenarioJson, ACommandAtTheSunReadsBackAndNamesWhatDoesNotBelong) {
+  json d = document_of(default_scenario());
+  d["controls"] = json::array({{{"kind", "ballast"}, {"at_sun", "sunset"}, {"delay_s", 900}, {"mass_kg", 50}},
+                               {{"kind", "valve"}, {"at_sun", "sunrise"}, {"duration_s", 60}}});
+  const Scenario s = scenario_from_json(d);
+  ASSERT_EQ(s.controls.size(), 2u);
+  EXPECT_EQ(s.controls[0].at_sun, Control::Sun::sunset);
+  EXPECT_EQ(s.controls[0].delay_s, 900.0);
+  EXPECT_FALSE(s.controls[0].at_time_s || s.controls[0].at_altitude_m);
+  EXPECT_EQ(s.controls[1].at_sun, Control::Sun::sunrise);
+  EXPECT_EQ(s.controls[1].delay_s, 0.0);
+  const json back = scenario_to_json(s);
+  EXPECT_EQ(back["controls"][0]["at_sun"], "sunset");
+  EXPECT_EQ(back["controls"][0]["delay_s"], 900.0);
+  EXPECT_EQ(back["controls"][1]["at_sun"], "sunrise");
+  EXPECT_EQ(scenario_from_json(back).controls[1].at_sun, Control::Sun::sunrise);
+
+  const auto message = [](const InputError& e) { return std::string(e.what()); };
+  json bad = d;
+  bad["controls"][0]["at_sun"] = "noon";
+  InputError e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[0].at_sun");
+  EXPECT_NE(message(e).find("must be one of sunset, sunrise"), std::string::npos) << message(e);
+  bad = d;
+  bad["controls"][0]["at_time_s"] = 3600;
+  e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[0].at_time_s");
+  EXPECT_NE(message(e).find("give exactly one of at_time_s, at_altitude_m and at_sun (got 2)"), std::string::npos)
+      << message(e);
+  bad = d;
+  bad["controls"][0].erase("at_sun");
+  e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[0].at_time_s");
+  EXPECT_NE(message(e).find("give exactly one of at_time_s, at_altitude_m and at_sun (got none)"), std::string::npos)
+      << message(e);
+  bad["controls"][0]["at_time_s"] = 3600;
+  e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[0].delay_s");
+  EXPECT_NE(message(e).find("applies to at_sun only (this control is at_time_s)"), std::string::npos) << message(e);
+  bad = d;
+  bad["controls"][1]["when"] = "descending";
+  e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[1].when");
+  EXPECT_NE(message(e).find("applies to at_altitude_m only (this control is at_sun)"), std::string::npos) << message(e);
+  // The delay's range is checked with the run's other inputs.
+  bad = d;
+  bad["controls"][0]["delay_s"] = -5;
+  Scenario neg = scenario_from_json(bad);
+  e = input_error([&] { check_run(neg, SimulationOptions{}); });
+  EXPECT_EQ(e.where(), "controls[0].delay_s");
+  EXPECT_NE(message(e).find("86400"), std::string::npos) << message(e);
 }
 
 // nlohmann-json keeps the last of two equal keys: 800 kg, then 500 kg, flew with 500.

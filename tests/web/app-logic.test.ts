@@ -6,7 +6,7 @@ import { loadAscent } from './load-ascent.js';
 import { getPath, parsePath, setPath } from '../../web/src/app/paths';
 import { flightTime, formatInput, formatWithError, parseNumber } from '../../web/src/app/numbers';
 import { allFields } from '../../web/src/app/fields';
-import { newControl, rekind, retrigger } from '../../web/src/app/controls-editor';
+import { newControl, rekind, retrigger, triggerOf, type Control } from '../../web/src/app/controls-editor';
 import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
 import { climbRows, soundingChart, trajectoryCsv } from '../../web/src/app/charts';
 import { splitMeasured } from '../../web/src/app/uploads';
@@ -131,8 +131,34 @@ describe('controls and drag edits', () => {
     expect(valve).toEqual({ kind: 'valve', at_time_s: 3600, duration_s: 300 });
     expect(byAltitude).toEqual({ kind: 'valve', at_altitude_m: 20000, when: 'ascending', duration_s: 300 });
     expect(retrigger(byAltitude, 'time')).toEqual({ kind: 'valve', at_time_s: 3600, duration_s: 300 });
-    for (const control of [ballast, valve, byAltitude, rekind(byAltitude, 'ballast')])
+    const atSunset = retrigger(byAltitude, 'sun');
+    expect(atSunset).toEqual({ kind: 'valve', at_sun: 'sunset', delay_s: 0, duration_s: 300 });
+    expect(triggerOf(atSunset)).toBe('sun');
+    expect(rekind({ ...atSunset, delay_s: 900 }, 'ballast')).toEqual({ kind: 'ballast', at_sun: 'sunset', delay_s: 900, mass_kg: 20, rate_kgps: 0.5 });
+    expect(retrigger(atSunset, 'altitude')).toEqual({ kind: 'valve', at_altitude_m: 20000, when: 'ascending', duration_s: 300 });
+    for (const control of [ballast, valve, byAltitude, rekind(byAltitude, 'ballast'), atSunset, rekind(atSunset, 'ballast')])
       expect(runs({ ...scenario, controls: [control] })).toBe('ok');
+  });
+  it('drops ballast at the balloon\'s sunset, or a delay after it, through the WASM core', () => {
+    const drop = (delay_s: number) => ({ kind: 'ballast' as const, at_sun: 'sunset' as const, delay_s, mass_kg: 60, rate_kgps: 0.5 });
+    const fly = (controls: Control[]) => {
+      const result = ascent.simulate({ ...scenario, controls, integration: { ...(scenario.integration as object), stop_time_s: 28800 } }, { diagnostics: false });
+      if (!result.ok) throw new Error(result.error.message);
+      return result;
+    };
+    const plain = fly([]);
+    const sunset = plain.summary.sunsets_and_sunrises[0];
+    expect(sunset.kind).toBe('sunset');
+    for (const delay_s of [0, 1800]) {
+      const r = fly([drop(delay_s)]);
+      const start = r.summary.events.find((e) => e.kind === 'ballast_start');
+      expect(start?.time_s).toBeCloseTo(sunset.time_s + delay_s, 2);
+      expect(start?.description).toContain(delay_s ? "1800 s after the balloon's sunset" : "at the balloon's sunset");
+      expect(r.summary.ballast_used_kg).toBeCloseTo(60, 6);
+    }
+    const refused = ascent.simulate({ ...scenario, controls: [{ ...drop(0), delay_s: 90000 }] }, { until_s: 60 });
+    expect(refused.ok).toBe(false);
+    if (!refused.ok) expect(refused.error.where).toBe('controls[0].delay_s');
   });
   it('converts drag models', () => {
     const constant: DragModel = { kind: 'constant', drag_coefficient: 0.6 };

@@ -101,13 +101,18 @@ struct ModelSpec {
 };
 
 // A command the flight crew gives: drop ballast or open the apex valve, at a
-// time or when an altitude is crossed.
+// time, when an altitude is crossed, or at the balloon's sunset or sunrise.
 struct Control {
   enum class Kind { ballast, valve };
+  // The sun crossing the horizon seen from the balloon's altitude (FROUDE's
+  // QB), as in FlightSummary::sunsets_and_sunrises.
+  enum class Sun { none, sunset, sunrise };
   Kind kind = Kind::ballast;
   std::optional<double> at_time_s;        // flight time
   std::optional<double> at_altitude_m;    // when this altitude is crossed...
   bool when_descending = false;           // ...going down (else going up)
+  Sun at_sun = Sun::none;                 // the first such crossing after release...
+  double delay_s = 0.0;                   // ...and this long after it
   double mass_kg = 0.0;                   // ballast: mass to drop
   double rate_kgps = 0.0;                 // ballast: pour rate (0: the load's ballast rate)
   double duration_s = 0.0;                // valve: how long it stays open

@@ -103,6 +103,8 @@ using FlightInputError = WithPartial<InputError, SimulationResult>;
 inline constexpr double max_trajectory_rows = 500000;
 // The longest flight a run follows: 30 days.
 inline constexpr double max_stop_time_s = 30.0 * 86400.0;
+// The longest delay of a command after the balloon's sunset or sunrise (Control::delay_s).
+inline constexpr double max_sun_delay_s = 86400.0;
 
 SimulationResult simulate(const FlightModel& model, const SimulationOptions& options = {});
 

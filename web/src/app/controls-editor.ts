@@ -1,5 +1,6 @@
-// The controls table: ballast drops and valve openings, each at a time or
-// at an altitude (ascending or descending). Every edit sends the whole list.
+// The controls table: ballast drops and valve openings, each at a time, at
+// an altitude (ascending or descending), or at the balloon's sunset or
+// sunrise (with a delay after it). Every edit sends the whole list.
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ScenarioDocument } from '../engine/types';
 import { button, h } from './dom';
@@ -13,6 +14,8 @@ export interface Control {
   at_time_s?: number;
   at_altitude_m?: number;
   when?: 'ascending' | 'descending';
+  at_sun?: 'sunset' | 'sunrise';
+  delay_s?: number;
   mass_kg?: number;
   rate_kgps?: number;
   duration_s?: number;
@@ -26,23 +29,44 @@ export function newControl(kind: Control['kind']): Control {
   return kind === 'ballast' ? { kind, at_time_s: 3600, mass_kg: 20, rate_kgps: 0.5 } : { kind, at_time_s: 10800, duration_s: 300 };
 }
 
-// The control with another trigger (time or altitude) or kind, keeping what still applies.
-export function retrigger(control: Control, trigger: 'time' | 'altitude'): Control {
+export type Trigger = 'time' | 'altitude' | 'sun';
+
+// The core's longest delay after the balloon's sunset or sunrise (max_sun_delay_s).
+export const maxSunDelay_s = 86400;
+
+export function triggerOf(control: Control): Trigger {
+  return control.at_altitude_m !== undefined ? 'altitude' : control.at_sun !== undefined ? 'sun' : 'time';
+}
+
+// The control with another trigger (time, altitude or the sun) or kind, keeping what still applies.
+export function retrigger(control: Control, trigger: Trigger): Control {
   const next: Control = { ...control };
   delete next.at_time_s;
   delete next.at_altitude_m;
   delete next.when;
+  delete next.at_sun;
+  delete next.delay_s;
   if (trigger === 'time') next.at_time_s = control.at_time_s ?? 3600;
-  else {
+  else if (trigger === 'altitude') {
     next.at_altitude_m = control.at_altitude_m ?? 20000;
     next.when = control.when ?? 'ascending';
+  } else {
+    next.at_sun = control.at_sun ?? 'sunset';
+    next.delay_s = control.delay_s ?? 0;
   }
   return next;
 }
 
 export function rekind(control: Control, kind: Control['kind']): Control {
   const fresh = newControl(kind);
-  const next: Control = { ...fresh, at_time_s: control.at_time_s, at_altitude_m: control.at_altitude_m, when: control.when };
+  const next: Control = {
+    ...fresh,
+    at_time_s: control.at_time_s,
+    at_altitude_m: control.at_altitude_m,
+    when: control.when,
+    at_sun: control.at_sun,
+    delay_s: control.delay_s,
+  };
   for (const key of Object.keys(next) as (keyof Control)[]) if (next[key] === undefined) delete next[key];
   return next;
 }
@@ -86,7 +110,7 @@ export class ControlsEditor {
     this.rendered = key;
     this.units = units;
     const u = (q: Quantity) => unit(q, units).symbol;
-    this.head.replaceChildren(headerRow('Action', 'Trigger', `At (${u('time')} | ${u('altitude')})`, 'When', `Mass (${u('mass')}) | time (${u('time')})`, `Rate (${u('mass_rate')})`, ''));
+    this.head.replaceChildren(headerRow('Action', 'Trigger', `At (${u('time')} | ${u('altitude')} | sun)`, `When | delay (${u('time')})`, `Mass (${u('mass')}) | time (${u('time')})`, `Rate (${u('mass_rate')})`, ''));
     const removed = this.removed;
     this.removed = null;
     keepFocus(this.body, () => {
@@ -121,16 +145,23 @@ export class ControlsEditor {
     const p = `controls[${i}]`;
     const r = this.register;
     if (!isRecord(control)) return h('tr', {}, malformedCell(p, 'a control', control, 6, r), this.removeButton(i));
-    const byAltitude = control.at_altitude_m !== undefined;
+    const trigger = triggerOf(control);
+    const at: Record<Trigger, () => HTMLElement> = {
+      altitude: () => numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r),
+      time: () => numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r, [0, maxStopTime_s]),
+      // The balloon's own sunset or sunrise: where the sun crosses the horizon seen from its altitude.
+      sun: () => choiceCell(`${p}.at_sun`, `Control ${i + 1} sun`, [['sunset', 'sunset'], ['sunrise', 'sunrise']], control.at_sun ?? 'sunset', (v) => this.change(i, { ...control, at_sun: v as Control['at_sun'] }), r),
+    };
+    const when: Record<Trigger, () => HTMLElement> = {
+      altitude: () => choiceCell(`${p}.when`, `Control ${i + 1} when`, [['ascending', 'rising'], ['descending', 'falling']], control.when ?? 'ascending', (v) => this.change(i, { ...control, when: v as Control['when'] }), r),
+      time: () => h('td', {}, '—'),
+      sun: () => numberCell(`${p}.delay_s`, `Control ${i + 1} delay after the sun`, 'time', control.delay_s ?? 0, this.units, (v) => this.change(i, { ...control, delay_s: v }), r, [0, maxSunDelay_s]),
+    };
     const cells: HTMLElement[] = [
       choiceCell(`${p}.kind`, `Control ${i + 1} action`, [['ballast', 'ballast'], ['valve', 'valve']], control.kind, (v) => this.change(i, rekind(control, v as Control['kind'])), r),
-      choiceCell(`${p}.trigger`, `Control ${i + 1} trigger`, [['time', 'time'], ['altitude', 'altitude']], byAltitude ? 'altitude' : 'time', (v) => this.change(i, retrigger(control, v as 'time' | 'altitude')), r),
-      byAltitude
-        ? numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r)
-        : numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r, [0, maxStopTime_s]),
-      byAltitude
-        ? choiceCell(`${p}.when`, `Control ${i + 1} when`, [['ascending', 'rising'], ['descending', 'falling']], control.when ?? 'ascending', (v) => this.change(i, { ...control, when: v as Control['when'] }), r)
-        : h('td', {}, '—'),
+      choiceCell(`${p}.trigger`, `Control ${i + 1} trigger`, [['time', 'time'], ['altitude', 'altitude'], ['sun', 'sun']], trigger, (v) => this.change(i, retrigger(control, v as Trigger)), r),
+      at[trigger](),
+      when[trigger](),
     ];
     if (control.kind === 'ballast') {
       cells.push(
