@@ -382,14 +382,12 @@ class Diagnoser {
                        "(compare shows the flight and its residuals up to there): " + failure.what());
     } catch (const ComparisonInputError& refused) {
       // Likewise, and still an input error that names its field.
-      const std::string what = refused.what();
-      const std::string prefix = refused.where().empty() ? std::string() : refused.where() + ": ";
       throw InputError(refused.where(),
                        "the nominal flight stops on this input error " +
                            format_number(std::round(refused.partial().model_failure->time_s)) +
                            " s after release, before the record's end, so no effect can be fitted to the whole record "
                            "(compare shows the flight and its residuals up to there): " +
-                           (what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what));
+                           refused.message());
     }
     baseline_ = &out.baseline;
     ++simulations_;

@@ -1,4 +1,4 @@
-// Message formatting (error.hpp): fitted values with their standard errors.
+// Message formatting (error.hpp): input errors, fitted values with their standard errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,21 @@ namespace {
 std::string shown(double value, double sigma) {
   const ValueWithError v = format_with_error(value, sigma);
   return v.value + " +- " + v.error;
+}
+
+// A message that quotes another's keeps its own field in front once: the
+// diagnosis quotes the nominal flight's input error without "where: ".
+TEST(InputError, ItsMessageIsWhatWithoutTheField) {
+  const InputError e("model.drag.terms", "the drag terms sum to a negative drag coefficient");
+  EXPECT_EQ(e.where(), "model.drag.terms");
+  EXPECT_EQ(e.message(), "the drag terms sum to a negative drag coefficient");
+  EXPECT_STREQ(e.what(), "model.drag.terms: the drag terms sum to a negative drag coefficient");
+  const InputError global("", "no scenario");
+  EXPECT_EQ(global.message(), "no scenario");
+  EXPECT_STREQ(global.what(), "no scenario");
+  // Its copies too (WithPartial holds one).
+  const InputError copy = e;
+  EXPECT_EQ(copy.message(), e.message());
 }
 
 TEST(FormatWithError, TheErrorHasTwoSignificantDigitsAndTheValueItsDecimalPlace) {

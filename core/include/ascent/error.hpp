@@ -11,12 +11,15 @@ namespace ascent {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string where, const std::string& what)
-      : std::runtime_error(where.empty() ? what : where + ": " + what), where_(std::move(where)) {}
+      : std::runtime_error(where.empty() ? what : where + ": " + what), where_(std::move(where)), message_(what) {}
   // The field path or "file:line" the error refers to ("" when global).
   const std::string& where() const { return where_; }
+  // What is wrong and what is allowed, without the field: what() is "where: message".
+  const std::string& message() const { return message_; }
 
  private:
   std::string where_;
+  std::string message_;
 };
 
 // A numeric failure of the model itself (NaN state, step size underflow).
