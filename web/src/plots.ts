@@ -32,6 +32,13 @@ export interface Span {
   kind?: 'exceedance' | 'night';
 }
 
+// A moment marked on the plot: a thin vertical line with a label at its top
+// (a ballast drop, a valve opening).
+export interface Mark {
+  at: number;
+  label: string;
+}
+
 export interface ChartSpec {
   xLabel: string;
   yLabel: string;
@@ -41,11 +48,13 @@ export interface ChartSpec {
   compactX?: boolean;
   tables: Table[];
   spans?: Span[];
+  marks?: Mark[];
 }
 
 const height_px = 300;
 const spanFill = 'rgba(200, 40, 40, 0.13)';
 const nightFill = 'rgba(40, 60, 140, 0.08)';
+const markColor = '#6b4e16';
 
 function signature(spec: ChartSpec): string {
   const series = spec.tables.flatMap((t) => t.series.map((s) => `${s.label}|${s.scale ?? 'y'}|${s.points ? 1 : 0}`));
@@ -68,6 +77,7 @@ export class Chart {
   private plot: uPlot | null = null;
   private key = '';
   private spans: Span[] = [];
+  private marks: Mark[] = [];
   private readonly resize: ResizeObserver;
   private data: uPlot.AlignedData = [[]];
 
@@ -85,6 +95,7 @@ export class Chart {
   // reads all its charts' widths at once, in one layout, before drawing any).
   update(spec: ChartSpec, width_px?: number): void {
     this.spans = spec.spans ?? [];
+    this.marks = spec.marks ?? [];
     this.data = joinTables(spec.tables);
     const key = signature(spec);
     if (this.plot && key === this.key) {
@@ -166,8 +177,40 @@ export class Chart {
       axes,
       series,
       cursor: { drag: { x: true, y: false } },
-      hooks: { drawClear: [(u) => this.drawSpans(u)] },
+      hooks: { drawClear: [(u) => this.drawSpans(u)], draw: [(u) => this.drawMarks(u)] },
     };
+  }
+
+  // Over the series, so that a mark in a dense stretch stays visible; its
+  // label beside it at the top, stepped down when it would run into the last.
+  private drawMarks(u: uPlot): void {
+    if (!this.marks.length) return;
+    const { ctx, bbox } = u;
+    const px = devicePixelRatio || 1;
+    ctx.save();
+    ctx.strokeStyle = markColor;
+    ctx.fillStyle = markColor;
+    ctx.lineWidth = px;
+    ctx.setLineDash([4 * px, 3 * px]);
+    ctx.font = `${11 * px}px system-ui, sans-serif`;
+    ctx.textBaseline = 'top';
+    ctx.textAlign = 'left';  // uPlot's axes leave theirs set
+    let lastEnd = -Infinity;
+    let row = 0;
+    for (const mark of [...this.marks].sort((a, b) => a.at - b.at)) {
+      const x = u.valToPos(mark.at, 'x', true);
+      if (!(x >= bbox.left && x <= bbox.left + bbox.width)) continue;
+      ctx.beginPath();
+      ctx.moveTo(x, bbox.top);
+      ctx.lineTo(x, bbox.top + bbox.height);
+      ctx.stroke();
+      const width = ctx.measureText(mark.label).width;
+      const left = x + 3 * px + width > bbox.left + bbox.width ? x - 3 * px - width : x + 3 * px;
+      row = left < lastEnd ? (row + 1) % 4 : 0;
+      ctx.fillText(mark.label, left, bbox.top + (2 + 13 * row) * px);
+      lastEnd = left + width + 4 * px;
+    }
+    ctx.restore();
   }
 
   private drawSpans(u: uPlot): void {

@@ -35,6 +35,20 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.ok(endOf(later) < endOf(atSunset), `${later} against ${atSunset}`);
     await page.getByTestId('controls-table').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}sunset-ballast.png`, fullPage: false });
+    // The timeline under the summary: the balloon's sunset, then the drop half an hour on.
+    const events = page.getByTestId('flight-events');
+    await events.locator('summary').click();
+    const rowOf = (kind) => events.locator(`tr[data-kind="${kind}"]`);
+    const cells = async (kind) => (await rowOf(kind).first().locator('td').allTextContents()).join(' | ');
+    assert.match(await cells('sunset'), /^4\.73 h \| 23526 m \| Sunset at the balloon: its direct sunlight ends$/, await cells('sunset'));
+    assert.match(await cells('ballast_start'), /^5\.23 h \| \d+ m \| Ballast drop starts: drop 60 kg at 0\.5 kg\/s \(1800 s after the balloon's sunset\)$/, await cells('ballast_start'));
+    // The float's fills and slacks in one row between the first fill and the last slack.
+    assert.match(await cells('oscillation'), /^2\.\d\d h to 2\.\d\d h \| \d+ to \d+ m \| Envelope slack and full in turn, \d+ times/, await cells('oscillation'));
+    await page.getByTestId('unit-toggle').click();
+    assert.match(await cells('ballast_start'), /\| \d+ ft \| Ballast drop starts: drop 132\.277 lb at 1\.10231 lb\/s /, await cells('ballast_start'));
+    await page.getByTestId('unit-toggle').click();
+    await page.getByTestId('altitude-plot').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${screenshotDir}sunset-ballast-events.png`, fullPage: false });
     // The afternoon flight sees no sunrise: not done, and why.
     n = await runCount(page);
     await sun.selectOption('sunrise');

@@ -2,6 +2,7 @@
 // the unit system (pure, apart from the Chart objects it updates).
 import type { Columns, SimulationSuccess } from '../generated/ascent.mjs';
 import type { Comparison, MeasuredFlight } from '../engine/types';
+import { commandMarks } from './events';
 import { usStandard1962Temperature_K } from '../lib/sounding';
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import { flightTime } from './numbers';
@@ -84,7 +85,13 @@ export function altitudeChart(run: SimulationSuccess, units: UnitSystem, overlay
       x: hours(past.time_s),
       series: [{ label: label('Model in the comparison', 'altitude', units), color: palette[0], dash: [3, 4], values: convert(past.altitude_m, 'altitude', units) }],
     });
-  return { xLabel: timeLabel, yLabel: label('Altitude', 'altitude', units), tables, spans: [...nightSpans(run), ...spansOf(overlay.comparison)] };
+  return {
+    xLabel: timeLabel,
+    yLabel: label('Altitude', 'altitude', units),
+    tables,
+    spans: [...nightSpans(run), ...spansOf(overlay.comparison)],
+    marks: commandMarks(run.summary, units),
+  };
 }
 
 // A record that runs on past the model flight's end (a 12 h record, an 8 h

@@ -15,6 +15,7 @@ import { describeLaunchChange, hasStationInfo, soundingAgeNote, soundingForLaunc
 import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel } from './analysis';
 import { button, byTestId, h, message } from './dom';
+import { eventRows, whenAndWhere } from './events';
 import { ScenarioForm, type FieldError, type PageError } from './form';
 import { clone, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
@@ -78,6 +79,7 @@ export class App {
   private readonly summary = byTestId('summary');
   private readonly sunNote = byTestId('sun-note');
   private readonly notDone = byTestId('controls-not-done');
+  private readonly events = byTestId('flight-events');
   private readonly uploadLog = byTestId('upload-log');
   private readonly title = byTestId('scenario-title');
 
@@ -560,6 +562,13 @@ export class App {
       ),
     );
     this.notDone.hidden = notDone.length === 0;
+    const rows = eventRows(this.run.summary, this.units);
+    this.events.querySelector('tbody')?.replaceChildren(
+      ...rows.map((row) => h('tr', { 'data-kind': row.kind }, ...whenAndWhere(row, this.units).map((text) => h('td', {}, text)), h('td', {}, row.text))),
+    );
+    const summaryLine = this.events.querySelector('summary');
+    if (summaryLine) summaryLine.textContent = `Flight events (${rows.length})`;
+    this.events.hidden = rows.length === 0;
     this.analysis.showComparison(this.comparison, this.units, this.compared ? { name: recordName(this.compared), points: this.compared.time_s.length } : null);
     // No change over a comparison cut short by a model failure: its points are not the ones before.
     const after = this.comparison && !this.comparison.model_failure ? this.comparison.metrics.rmse_altitude_m : null;

@@ -1,0 +1,80 @@
+// The flight's timeline under the summary and the commands marked on the
+// altitude plot (web/src/app/events.ts), from flights of the WASM core.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadAscent } from './load-ascent.js';
+import { commandMarks, eventRows, whenAndWhere } from '../../web/src/app/events';
+import { altitudeChart } from '../../web/src/app/charts';
+import type { ScenarioDocument } from '../../web/src/engine/types';
+import type { AscentModule, FlightSummary, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
+
+let ascent: AscentModule;
+let scenario: ScenarioDocument;
+
+beforeAll(async () => {
+  ascent = (await loadAscent()) as AscentModule;
+  scenario = ascent.defaultScenario();
+});
+
+function fly(controls: unknown[], stop_time_s = 28800): SimulationSuccess {
+  const doc = { ...scenario, controls, integration: { ...(scenario.integration as object), stop_time_s } };
+  const result = ascent.simulate(doc, { diagnostics: false });
+  if (!result.ok) throw new Error(result.error.message);
+  return result;
+}
+
+describe('the flight events', () => {
+  it('list release, fill, the float in one row, the sunset, the drop and the end, in time order', () => {
+    const run = fly([{ kind: 'ballast', at_sun: 'sunset', delay_s: 1800, mass_kg: 60, rate_kgps: 0.5 }]);
+    const rows = eventRows(run.summary, 'si');
+    expect(rows.map((r) => r.kind)).toEqual(['release', 'full', 'oscillation', 'slack', 'sunset', 'ballast_start', 'ballast_end', 'stop_time']);
+    for (let k = 1; k < rows.length; ++k) expect(rows[k]!.time_s).toBeGreaterThanOrEqual(rows[k - 1]!.time_s);
+    // Every fill and slack of the float is in the three rows: the first, the run, the last.
+    const toggles = run.summary.events.filter((e) => e.kind === 'full' || e.kind === 'slack');
+    const run_ = rows[2]!;
+    expect(run_.text).toBe(`Envelope slack and full in turn, ${toggles.length - 2} times (the float's oscillation)`);
+    expect(run_.time_s).toBe(toggles[1]!.time_s);
+    expect(run_.to_time_s).toBe(toggles[toggles.length - 2]!.time_s);
+    const [when, where] = whenAndWhere(run_, 'si');
+    expect(when).toMatch(/^2\.\d\d h to 2\.\d\d h$/);
+    expect(where).toMatch(/^32\d{3} to 32\d{3} m$/);
+    const sunset = run.summary.sunsets_and_sunrises[0]!;
+    expect(rows[4]).toMatchObject({ time_s: sunset.time_s, altitude_m: sunset.altitude_m, text: 'Sunset at the balloon: its direct sunlight ends' });
+    expect(rows[5]!.text).toBe("Ballast drop starts: drop 60 kg at 0.5 kg/s (1800 s after the balloon's sunset)");
+    expect(whenAndWhere(rows[5]!, 'si')[0]).toBe('5.23 h');
+    // In imperial units, the drop's amounts and the altitudes.
+    const imperial = eventRows(run.summary, 'imperial');
+    expect(imperial[5]!.text).toBe("Ballast drop starts: drop 132.277 lb at 1.10231 lb/s (1800 s after the balloon's sunset)");
+    expect(whenAndWhere(imperial[4]!, 'imperial')[1]).toBe(`${(sunset.altitude_m / 0.3048).toFixed(0)} ft`);
+    expect(whenAndWhere(rows[0]!, 'si')).toEqual(['0 s', '1260 m']);
+  });
+
+  it('keep a short run of fills and slacks row by row', () => {
+    const summary = {
+      events: [
+        { kind: 'release', time_s: 0, altitude_m: 1260 },
+        { kind: 'full', time_s: 7790, altitude_m: 32113 },
+        { kind: 'slack', time_s: 9136, altitude_m: 32399 },
+        { kind: 'full', time_s: 9185, altitude_m: 32390 },
+        { kind: 'slack', time_s: 9329, altitude_m: 32404 },
+        { kind: 'stop_time', time_s: 10800, altitude_m: 32380 },
+      ],
+      sunsets_and_sunrises: [],
+    } as unknown as FlightSummary;
+    expect(eventRows(summary, 'si').map((r) => r.kind)).toEqual(['release', 'full', 'slack', 'full', 'slack', 'stop_time']);
+  });
+
+  it('mark each drop and valve opening on the altitude plot, in the units shown', () => {
+    const run = fly([
+      { kind: 'ballast', at_time_s: 3600, mass_kg: 20, rate_kgps: 0.5 },
+      { kind: 'valve', at_sun: 'sunset', duration_s: 60 },
+    ]);
+    const sunset = run.summary.sunsets_and_sunrises[0]!;
+    expect(commandMarks(run.summary, 'si')).toEqual([
+      { at: 1, label: 'ballast 20 kg' },
+      { at: sunset.time_s / 3600, label: 'valve' },
+    ]);
+    expect(commandMarks(run.summary, 'imperial')[0]!.label).toBe('ballast 44.1 lb');
+    expect(altitudeChart(run, 'si', {}).marks).toEqual(commandMarks(run.summary, 'si'));
+    expect(commandMarks(fly([], 10800).summary, 'si')).toEqual([]);
+  });
+});

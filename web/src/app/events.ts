@@ -1,0 +1,102 @@
+// The flight's events as a timeline under the summary (release, fills,
+// commands, the balloon's sunsets and sunrises, the end), and the commands
+// as marks on the altitude plot: where a ballast drop or a valve opening
+// came, and so where the flight's course turns.
+import type { FlightEvent, FlightSummary } from '../generated/ascent.mjs';
+import { messageInDisplayUnits, unit, type UnitSystem } from '../lib/units';
+import type { Mark } from '../plots';
+import { flightTime } from './numbers';
+
+export interface EventRow {
+  time_s: number;
+  // The last time of a run of float oscillations shown as one row.
+  to_time_s?: number;
+  altitude_m: number;
+  to_altitude_m?: number;
+  kind: FlightEvent['kind'] | 'sunset' | 'sunrise' | 'oscillation';
+  text: string;
+}
+
+const WORDS: Record<FlightEvent['kind'], string> = {
+  release: 'Released',
+  full: 'Envelope full, venting through the ducts',
+  slack: 'Envelope slack',
+  ballast_start: 'Ballast drop starts',
+  ballast_end: 'Ballast drop ends',
+  valve_open: 'Valve opens',
+  valve_close: 'Valve closes',
+  stop_time: 'Stop time',
+  stop_altitude: 'Stop altitude',
+  landed: 'Landed',
+  gas_exhausted: 'Gas exhausted (1 % left)',
+};
+
+// A run of more fills and slacks than this in a row (the float's oscillation,
+// ten or more in an hour) is shown as its first, one row for the rest but
+// the last, and its last.
+const oscillationRun = 4;
+
+// The description in the units shown: "drop 60 kg at 0.5 kg/s" as "drop 132.277 lb at 1.10231 lb/s".
+function described(e: FlightEvent, units: UnitSystem): string {
+  if (!e.description) return WORDS[e.kind];
+  let d = messageInDisplayUnits(e.description, 'mass', units);
+  d = messageInDisplayUnits(d, 'mass_rate', units);
+  return `${WORDS[e.kind]}: ${d}`;
+}
+
+export function eventRows(summary: FlightSummary, units: UnitSystem): EventRow[] {
+  const events = summary.events;
+  const rows: EventRow[] = [];
+  for (let i = 0; i < events.length; ) {
+    const e = events[i]!;
+    if (e.kind !== 'full' && e.kind !== 'slack') {
+      rows.push({ time_s: e.time_s, altitude_m: e.altitude_m, kind: e.kind, text: described(e, units) });
+      i += 1;
+      continue;
+    }
+    let j = i;
+    while (j < events.length && (events[j]!.kind === 'full' || events[j]!.kind === 'slack')) j += 1;
+    const run = events.slice(i, j);
+    const one = (x: FlightEvent): EventRow => ({ time_s: x.time_s, altitude_m: x.altitude_m, kind: x.kind, text: described(x, units) });
+    if (run.length <= oscillationRun) rows.push(...run.map(one));
+    else {
+      const middle = run.slice(1, -1);
+      const zs = middle.map((x) => x.altitude_m);
+      rows.push(one(run[0]!), {
+        time_s: middle[0]!.time_s,
+        to_time_s: middle[middle.length - 1]!.time_s,
+        altitude_m: Math.min(...zs),
+        to_altitude_m: Math.max(...zs),
+        kind: 'oscillation',
+        text: `Envelope slack and full in turn, ${middle.length} times (the float's oscillation)`,
+      }, one(run[run.length - 1]!));
+    }
+    i = j;
+  }
+  for (const c of summary.sunsets_and_sunrises)
+    rows.push({ time_s: c.time_s, altitude_m: c.altitude_m, kind: c.kind, text: c.kind === 'sunset' ? "Sunset at the balloon: its direct sunlight ends" : 'Sunrise at the balloon: its direct sunlight returns' });
+  // In time order; at one time, the events as the core gave them.
+  return rows.map((r, k) => ({ r, k })).sort((a, b) => a.r.time_s - b.r.time_s || a.k - b.k).map(({ r }) => r);
+}
+
+// The row's time and altitude columns as shown.
+export function whenAndWhere(row: EventRow, units: UnitSystem): [string, string] {
+  const alt = unit('altitude', units);
+  const z = (m: number) => alt.toDisplay(m).toFixed(0);
+  const when = row.to_time_s === undefined ? flightTime(row.time_s) : `${flightTime(row.time_s)} to ${flightTime(row.to_time_s)}`;
+  const where = row.to_altitude_m === undefined ? `${z(row.altitude_m)} ${alt.symbol}` : `${z(row.altitude_m)} to ${z(row.to_altitude_m)} ${alt.symbol}`;
+  return [when, where];
+}
+
+// The commands on the altitude plot (flight hours): each drop and valve opening where it starts.
+export function commandMarks(summary: FlightSummary, units: UnitSystem): Mark[] {
+  const mass = unit('mass', units);
+  return summary.events.flatMap((e): Mark[] => {
+    if (e.kind === 'ballast_start') {
+      const kg = /^drop (\S+) kg/.exec(e.description ?? '');
+      return [{ at: e.time_s / 3600, label: kg ? `ballast ${Number(mass.toDisplay(Number(kg[1])).toPrecision(3))} ${mass.symbol}` : 'ballast' }];
+    }
+    if (e.kind === 'valve_open') return [{ at: e.time_s / 3600, label: 'valve' }];
+    return [];
+  });
+}
