@@ -115,6 +115,36 @@ TEST_F(Cli, SimulateJsonSummaryHasTheContractFields) {
   EXPECT_NE(text.out.find(expected + "\n"), std::string::npos) << expected << "\n" << text.out;
 }
 
+// The float's fills and slacks, ten or more an hour, on one line of the text
+// summary between the first and the last (a 2-day flight once listed 96);
+// --json keeps every one.
+TEST_F(Cli, TheTextSummaryListsTheFloatsOscillationOnOneLine) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  const Outcome text = ascent("simulate '" + path("s.json") + "' --until 10800");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  const json s = json::parse(ascent("simulate '" + path("s.json") + "' --until 10800 --json").out);
+  std::vector<json> toggles;
+  for (const json& e : s["events"])
+    if (e["kind"] == "full" || e["kind"] == "slack") toggles.push_back(e);
+  ASSERT_GT(toggles.size(), 6u);
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-13s t=%9.1f s to %.1f s  z=", "full/slack", toggles[1]["time_s"].get<double>(),
+                toggles[toggles.size() - 2]["time_s"].get<double>());
+  EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+  EXPECT_NE(text.out.find("in turn, " + std::to_string(toggles.size() - 2) + " times (the float's oscillation)\n"),
+            std::string::npos)
+      << text.out;
+  // The first fill and the last slack keep their own lines.
+  std::snprintf(line, sizeof line, "  %-13s t=%9.1f s", "full", toggles.front()["time_s"].get<double>());
+  EXPECT_NE(text.out.find(line), std::string::npos) << text.out;
+  std::snprintf(line, sizeof line, "  %-13s t=%9.1f s", toggles.back()["kind"].get<std::string>().c_str(),
+                toggles.back()["time_s"].get<double>());
+  EXPECT_NE(text.out.find(line), std::string::npos) << text.out;
+  std::size_t lines = 0;
+  for (std::size_t at = text.out.find("\n  slack "); at != std::string::npos; at = text.out.find("\n  slack ", at + 1)) ++lines;
+  EXPECT_EQ(lines, 1u) << text.out;
+}
+
 // What the reader said of a record's times (QA: only on stderr, and the
 // diagnosis's JSON had no notes at all).
 TEST_F(Cli, CompareAndDiagnoseJsonCarryTheRecordsNotes) {
