@@ -692,10 +692,12 @@ class FlightRun::Impl {
     pc.fired = true;
     const Control& c = *pc.control;
     const StateVector& y = integrator_.y();
+    // Why now, where the command itself does not say: at the sun, or an effect's.
     std::string at_sun;
     if (c.at_sun != Control::Sun::none)
       at_sun = std::string(" (") + (c.delay_s > 0.0 ? format_number(c.delay_s) + " s after" : "at") + " the balloon's " +
                (c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise") + ")";
+    if (!c.effect.empty()) at_sun += " (the " + c.effect + " effect)";
     if (c.kind == Control::Kind::ballast) {
       const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
       const double from = mode_.ballast_rate_kgps > 0.0 ? ballast_target_ : y[kSuspendedMass];

@@ -1114,12 +1114,18 @@ TEST(Controls, ControlsTheFlightNeverReachesAreReported) {
 
 // A drop the effect ballast_drop adds is not one of the scenario's controls:
 // not done, it says which effect it came from (the page named it "Control 1"
-// of a scenario with none).
+// of a scenario with none); done, its event does.
 TEST(Controls, AnEffectsControlNotDoneNamesTheEffect) {
   Scenario s = default_scenario();
   s.integration.stop_time_s = 3600.0;
   s.model.effects.push_back({"ballast_drop", {{"drop_mass_kg", 20.0}, {"drop_time_s", 3500.0}}});
-  EXPECT_TRUE(simulate(FlightModel(s), {}).summary.controls_not_done.empty());
+  const SimulationResult done = simulate(FlightModel(s), {});
+  EXPECT_TRUE(done.summary.controls_not_done.empty());
+  // Its event says so too, for the flight's timeline.
+  const auto drop = std::find_if(done.events.begin(), done.events.end(),
+                                 [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::ballast_start; });
+  ASSERT_NE(drop, done.events.end());
+  EXPECT_NE(drop->description.find("drop 20 kg at 0.5 kg/s (the ballast_drop effect)"), std::string::npos) << drop->description;
   s.integration.stop_time_s = 3000.0;
   const SimulationResult r = simulate(FlightModel(s), {});
   ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
