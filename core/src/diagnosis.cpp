@@ -706,6 +706,26 @@ class Diagnoser {
     d.why = why;
   }
 
+  // A drop the fit starts near the balloon's sunset or sunrise in the nominal
+  // flight is likely the crew's drop there, which a command at the sun
+  // (controls[].at_sun) describes as it was made.
+  static std::string at_the_sun(const EffectDiagnosis& e, const Diagnosis& d) {
+    constexpr double window_s = 600.0;
+    for (const FittedParameter& p : e.params) {
+      if (p.name != "drop_time_s") continue;
+      for (const FlightSummary::SunCrossing& c : d.baseline.simulation.summary.sunsets_and_sunrises) {
+        const double after_s = p.value - c.time_s;
+        if (!(std::abs(after_s) <= window_s)) continue;
+        const std::string kind = c.sunrise ? "sunrise" : "sunset";
+        return " Its drop starts " + format_number(std::round(std::abs(after_s))) + " s " +
+               (after_s >= 0.0 ? "after" : "before") + " the balloon's " + kind + " in the nominal flight (" +
+               format_number(std::round(c.time_s)) + " s): a drop at " + kind +
+               ", which a control at the sun describes (\"at_sun\": \"" + kind + "\", with its delay_s).";
+      }
+    }
+    return "";
+  }
+
   // What a residual is measured against: the noise, with the model's own accuracy.
   std::string tolerance_words() const {
     return accuracy_m_ > 0.0 ? "the noise and the model's accuracy" : "the noise";
@@ -748,6 +768,7 @@ class Diagnoser {
     if (!pinned.empty())
       verdict += " The fit stopped at the edge of the range allowed for " + listed(pinned) +
                  ": the record asks for more than this effect plausibly gives, so it may not be the cause.";
+    verdict += at_the_sun(e, d);
     return e.title + ": rmse " + fixed(e.rmse_before_m, 1) + " m -> " + fixed(e.rmse_after_m, 1) + " m (" +
            fixed(100.0 * e.reduction, 0) + " % less) with " + params + ". " + verdict;
   }

@@ -17,8 +17,10 @@
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
 #include "ascent/diagnosis.hpp"
+#include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
 #include "ascent/result_json.hpp"
+#include "ascent/simulation.hpp"
 #include "ascent/sun.hpp"
 #include "hidden_flight.hpp"
 #include "test_support.hpp"
@@ -526,6 +528,32 @@ TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
   ASSERT_FALSE(e.effects.empty());
   EXPECT_LE(e.effects.front().rmse_after_m, 2.0 * sigma_m);
   EXPECT_NEAR(e.effects.front().params[1].value, 2400.0, 10.0);
+}
+
+// The drop crews make at sunset, missing from the scenario's controls: found
+// at its time, and the diagnosis says it came at the balloon's sunset and
+// which command describes it. A drop an hour before says nothing of the sun.
+TEST(HiddenEffect, ADropAtTheBalloonsSunsetIsNamedAsOne) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 21600.0;
+  const double sunset_s = simulate(FlightModel(nominal), {}).summary.sunsets_and_sunrises.at(0).time_s;
+  DiagnosisOptions drops;
+  drops.only = {"ballast_drop"};
+  for (const double before_s : {0.0, 3600.0}) {
+    const Scenario truth =
+        test::with_effect(nominal, "ballast_drop", {{"drop_mass_kg", 60.0}, {"drop_time_s", sunset_s + 120.0 - before_s}});
+    const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 11, 361, 21600.0), drops);
+    print_ranking(before_s > 0.0 ? "ballast drop an hour before sunset" : "ballast drop at sunset", d);
+    ASSERT_FALSE(d.effects.empty());
+    const EffectDiagnosis& drop = d.effects.front();
+    EXPECT_TRUE(drop.significant);
+    EXPECT_NEAR(drop.params[1].value, sunset_s + 120.0 - before_s, 60.0);
+    const std::string named = "s after the balloon's sunset in the nominal flight (" +
+                              format_number(std::round(sunset_s)) + " s): a drop at sunset, which a control at the "
+                              "sun describes (\"at_sun\": \"sunset\", with its delay_s).";
+    if (before_s > 0.0) EXPECT_EQ(drop.reason.find("the balloon's sunset"), std::string::npos) << drop.reason;
+    else EXPECT_NE(drop.reason.find(named), std::string::npos) << drop.reason;
+  }
 }
 
 // Found by QA: over the whole flight (6.7 h) the solar factor's valley is so
