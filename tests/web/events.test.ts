@@ -77,4 +77,14 @@ describe('the flight events', () => {
     expect(altitudeChart(run, 'si', {}).marks).toEqual(commandMarks(run.summary, 'si'));
     expect(commandMarks(fly([], 10800).summary, 'si')).toEqual([]);
   });
+
+  it('put the balloon\'s sunrise before the drop made at it', () => {
+    const night = { ...scenario, launch: { ...(scenario.launch as object), time_utc: '2026-09-15T09:50:00Z' } };
+    const doc = { ...night, controls: [{ kind: 'ballast', at_sun: 'sunrise', mass_kg: 20 }], integration: { ...(scenario.integration as object), stop_time_s: 14400 } };
+    const result = ascent.simulate(doc, { diagnostics: false });
+    if (!result.ok) throw new Error(result.error.message);
+    const kinds = eventRows(result.summary, 'si').map((r) => r.kind);
+    expect(kinds.slice(0, 4)).toEqual(['release', 'sunrise', 'ballast_start', 'ballast_end']);
+    expect(eventRows(result.summary, 'si')[2]!.text).toBe("Ballast drop starts: drop 20 kg at 0.5 kg/s (at the balloon's sunrise)");
+  });
 });

@@ -36,6 +36,9 @@ const WORDS: Record<FlightEvent['kind'], string> = {
 // the last, and its last.
 const oscillationRun = 4;
 
+// Twice the core's location tolerance of a sunset or sunrise (1 ms).
+const crossingTolerance_s = 2e-3;
+
 // The description in the units shown: "drop 60 kg at 0.5 kg/s" as "drop 132.277 lb at 1.10231 lb/s".
 function described(e: FlightEvent, units: UnitSystem): string {
   if (!e.description) return WORDS[e.kind];
@@ -73,10 +76,17 @@ export function eventRows(summary: FlightSummary, units: UnitSystem): EventRow[]
     }
     i = j;
   }
-  for (const c of summary.sunsets_and_sunrises)
-    rows.push({ time_s: c.time_s, altitude_m: c.altitude_m, kind: c.kind, text: c.kind === 'sunset' ? "Sunset at the balloon: its direct sunlight ends" : 'Sunrise at the balloon: its direct sunlight returns' });
-  // In time order; at one time, the events as the core gave them.
-  return rows.map((r, k) => ({ r, k })).sort((a, b) => a.r.time_s - b.r.time_s || a.k - b.k).map(({ r }) => r);
+  const crossings = new Set<EventRow>();
+  for (const c of summary.sunsets_and_sunrises) {
+    const row: EventRow = { time_s: c.time_s, altitude_m: c.altitude_m, kind: c.kind, text: c.kind === 'sunset' ? 'Sunset at the balloon: its direct sunlight ends' : 'Sunrise at the balloon: its direct sunlight returns' };
+    crossings.add(row);
+    rows.push(row);
+  }
+  // In time order; at one time, the events as the core gave them. A
+  // crossing is located to 1 ms, a command at it to a few ulps at or after
+  // the root: within that, the crossing comes first.
+  const key = (r: EventRow) => (crossings.has(r) ? r.time_s - crossingTolerance_s : r.time_s);
+  return rows.map((r, k) => ({ r, k })).sort((a, b) => key(a.r) - key(b.r) || a.k - b.k).map(({ r }) => r);
 }
 
 // The row's time and altitude columns as shown.
