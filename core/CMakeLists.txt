@@ -12,6 +12,7 @@ add_library(ascent_core
   src/scenario.cpp
   src/dynamics.cpp
   src/trajectory.cpp
+  src/flight_events.cpp
   src/simulation.cpp
   src/deck_io.cpp
   src/scenario_json.cpp

@@ -27,5 +27,6 @@ ascent_add_test(integrator_test core/integrator_test.cpp)
 ascent_add_test(deck_io_test core/deck_io_test.cpp)
 ascent_add_test(scenario_json_test core/scenario_json_test.cpp)
 ascent_add_test(error_test core/error_test.cpp)
+ascent_add_test(flight_events_test core/flight_events_test.cpp)
 
 add_subdirectory(acceptance)

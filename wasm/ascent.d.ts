@@ -411,6 +411,25 @@ export interface FlightEvent {
   time_s: number;
   altitude_m: number;
   description?: string;
+  // ballast_start: the mass the drop lets go (what the command asked, or
+  // what was left when that was less) and its rate.
+  drop_kg?: number;
+  drop_rate_kgps?: number;
+  // valve_open: how long the command holds the valve open.
+  open_s?: number;
+}
+
+// The float's oscillation: a run of more than four fills and slacks in a
+// row, without its first and last event (events[first_event] to
+// events[last_event], count of them), and the altitudes it spans.
+export interface FloatOscillation {
+  first_event: number;
+  last_event: number;
+  count: number;
+  time_s: number;
+  to_time_s: number;
+  lowest_m: number;
+  highest_m: number;
 }
 
 export interface IntegrationStats {
@@ -447,6 +466,7 @@ export interface FlightSummary {
   // from its altitude (later than the ground's sunset at float), in time order.
   sunsets_and_sunrises: { kind: 'sunset' | 'sunrise'; time_s: number; altitude_m: number }[];
   events: FlightEvent[];
+  float_oscillations: FloatOscillation[];
   integration: IntegrationStats;
 }
 

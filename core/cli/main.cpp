@@ -250,33 +250,22 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
     std::printf("; %s at %.0f s (%.2f h), %.0f m", c.sunrise ? "sunrise" : "sunset", c.time_s, c.time_s / 3600.0,
                 c.altitude_m);
   std::printf("\n");
-  // A run of fills and slacks longer than this (the float's oscillation,
-  // ten or more an hour) is its first, one line for the rest but the last,
-  // and its last; --json lists them all.
-  constexpr std::size_t oscillation_run = 4;
-  const auto toggles = [](const FlightEvent& e) {
-    return e.kind == FlightEvent::Kind::full || e.kind == FlightEvent::Kind::slack;
-  };
+  // The float's oscillation (ten or more fills and slacks an hour) is one
+  // line between its first and its last event; --json lists them all.
   const auto print_event = [](const FlightEvent& e) {
     std::printf("  %-13s t=%9.1f s  z=%8.1f m  %s\n", event_name(e.kind), e.time_s, e.altitude_m, e.description.c_str());
   };
+  const std::vector<Oscillation> oscillations = float_oscillations(r.events);
+  auto next = oscillations.begin();
   for (std::size_t i = 0; i < r.events.size();) {
-    std::size_t j = i;
-    while (j < r.events.size() && toggles(r.events[j])) ++j;
-    if (j - i <= oscillation_run) {
-      print_event(r.events[i++]);
+    if (next != oscillations.end() && i == next->begin) {
+      std::printf("  %-13s t=%9.1f s to %.1f s  z=%8.1f to %.1f m  in turn, %zu times (the float's oscillation)\n",
+                  "full/slack", next->time_s, next->to_time_s, next->lowest_m, next->highest_m, next->count());
+      i = next->end;
+      ++next;
       continue;
     }
-    print_event(r.events[i]);
-    double low = r.events[i + 1].altitude_m, high = low;
-    for (std::size_t k = i + 1; k + 1 < j; ++k) {
-      low = std::min(low, r.events[k].altitude_m);
-      high = std::max(high, r.events[k].altitude_m);
-    }
-    std::printf("  %-13s t=%9.1f s to %.1f s  z=%8.1f to %.1f m  in turn, %zu times (the float's oscillation)\n",
-                "full/slack", r.events[i + 1].time_s, r.events[j - 2].time_s, low, high, j - i - 2);
-    print_event(r.events[j - 1]);
-    i = j;
+    print_event(r.events[i++]);
   }
   for (const FlightSummary::ControlNotDone& c : f.controls_not_done) {
     if (c.effect.empty())

@@ -19,8 +19,20 @@ ordered_json summary_to_json(const SimulationResult& r) {
   for (const FlightEvent& e : r.events) {
     ordered_json ej = {{"kind", event_name(e.kind)}, {"time_s", e.time_s}, {"altitude_m", e.altitude_m}};
     if (!e.description.empty()) ej["description"] = e.description;
+    if (e.drop_kg) ej["drop_kg"] = *e.drop_kg;
+    if (e.drop_rate_kgps) ej["drop_rate_kgps"] = *e.drop_rate_kgps;
+    if (e.open_s) ej["open_s"] = *e.open_s;
     events.push_back(ej);
   }
+  ordered_json oscillations = ordered_json::array();
+  for (const Oscillation& o : float_oscillations(r.events))
+    oscillations.push_back({{"first_event", o.begin},
+                            {"last_event", o.end - 1},
+                            {"count", o.count()},
+                            {"time_s", o.time_s},
+                            {"to_time_s", o.to_time_s},
+                            {"lowest_m", o.lowest_m},
+                            {"highest_m", o.highest_m}});
   ordered_json controls_not_done = ordered_json::array();
   for (const FlightSummary::ControlNotDone& c : s.controls_not_done)
     controls_not_done.push_back({{"index", c.index},
@@ -50,6 +62,7 @@ ordered_json summary_to_json(const SimulationResult& r) {
             {"local_solar_time_h", s.local_solar_time_at_release_h}}},
           {"sunsets_and_sunrises", sun_crossings},
           {"events", events},
+          {"float_oscillations", oscillations},
           {"integration",
            {{"steps", r.stats.accepted}, {"rejected_steps", r.stats.rejected}, {"evaluations", r.stats.evaluations}}}};
 }

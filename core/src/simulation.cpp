@@ -10,23 +10,6 @@
 
 namespace ascent {
 
-const char* event_name(FlightEvent::Kind kind) {
-  switch (kind) {
-    case FlightEvent::Kind::release: return "release";
-    case FlightEvent::Kind::full: return "full";
-    case FlightEvent::Kind::slack: return "slack";
-    case FlightEvent::Kind::ballast_start: return "ballast_start";
-    case FlightEvent::Kind::ballast_end: return "ballast_end";
-    case FlightEvent::Kind::valve_open: return "valve_open";
-    case FlightEvent::Kind::valve_close: return "valve_close";
-    case FlightEvent::Kind::stop_time: return "stop_time";
-    case FlightEvent::Kind::stop_altitude: return "stop_altitude";
-    case FlightEvent::Kind::landed: return "landed";
-    case FlightEvent::Kind::gas_exhausted: return "gas_exhausted";
-  }
-  return "event";
-}
-
 FlightIntegratorOptions integrator_options(const FlightModel& model) {
   const Scenario& s = model.scenario();
   const StateVector y0 = model.initial_state();
@@ -711,10 +694,13 @@ class FlightRun::Impl {
                         : c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)"
                                               : "") +
                        at_sun);
+      events_.back().drop_kg = left_kg < 1e-6 ? 0.0 : std::min(c.mass_kg, left_kg);
+      events_.back().drop_rate_kgps = rate;
     } else {
       mode_.valve_open = true;
       valve_close_at_ = std::max(valve_close_at_, t + c.duration_s);
       record_event(FlightEvent::Kind::valve_open, t, y, "for " + format_number(c.duration_s) + " s" + at_sun);
+      events_.back().open_s = c.duration_s;
     }
     restart(t, y);
   }
@@ -997,7 +983,7 @@ class FlightRun::Impl {
   }
 
   void record_event(FlightEvent::Kind kind, double t, const StateVector& y, std::string description = {}) {
-    events_.push_back({kind, t, y[kAltitude], std::move(description)});
+    events_.push_back({kind, t, y[kAltitude], std::move(description), {}, {}, {}});
   }
 
   const FlightModel& model_;

@@ -143,6 +143,15 @@ TEST_F(Cli, TheTextSummaryListsTheFloatsOscillationOnOneLine) {
   std::size_t lines = 0;
   for (std::size_t at = text.out.find("\n  slack "); at != std::string::npos; at = text.out.find("\n  slack ", at + 1)) ++lines;
   EXPECT_EQ(lines, 1u) << text.out;
+  // --json names the run the line shows, by its events.
+  ASSERT_EQ(s["float_oscillations"].size(), 1u) << s["float_oscillations"];
+  const json& o = s["float_oscillations"][0];
+  EXPECT_EQ(o["count"], toggles.size() - 2);
+  EXPECT_EQ(o["time_s"], toggles[1]["time_s"]);
+  EXPECT_EQ(o["to_time_s"], toggles[toggles.size() - 2]["time_s"]);
+  EXPECT_EQ(s["events"][o["first_event"].get<std::size_t>() - 1]["time_s"], toggles.front()["time_s"]);
+  EXPECT_EQ(s["events"][o["last_event"].get<std::size_t>() + 1]["time_s"], toggles.back()["time_s"]);
+  EXPECT_LT(o["lowest_m"].get<double>(), o["highest_m"].get<double>());
 }
 
 // What the reader said of a record's times (QA: only on stderr, and the

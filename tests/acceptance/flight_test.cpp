@@ -875,6 +875,9 @@ TEST(Controls, ACommandOnTheWayDownWaitsUntilTheBalloonComesDownThroughItsAltitu
   EXPECT_NEAR(valve_open->altitude_m, 31000.0, 0.01);
   EXPECT_NEAR(ballast->altitude_m, 25000.0, 0.01);
   EXPECT_NEAR(r.summary.ballast_used_kg, 100.0, 1e-6);
+  EXPECT_EQ(valve_open->open_s, 60.0);
+  EXPECT_FALSE(valve_open->drop_kg);
+  EXPECT_EQ(ballast->drop_kg, 100.0);
 }
 
 TEST(Controls, ABallastRateOutsideZeroTo1000KgPerSecondIsAnInputError) {
@@ -914,15 +917,26 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   o.stop_time_s = 10800.0;
   o.record = false;
   SimulationResult r;
+  // The events' amounts are what each drop lets go, for a reader that does not parse the words.
+  std::vector<double> dropped_kg;
   const auto drops_of = [&](const Scenario& flown) {
     r = simulate(FlightModel(flown), o);
     std::vector<std::string> drops;
+    dropped_kg.clear();
     for (const FlightEvent& ev : r.events)
-      if (ev.kind == FlightEvent::Kind::ballast_start) drops.push_back(ev.description);
+      if (ev.kind == FlightEvent::Kind::ballast_start) {
+        drops.push_back(ev.description);
+        dropped_kg.push_back(ev.drop_kg.value_or(-1.0));
+        EXPECT_EQ(ev.drop_rate_kgps, s.load.ballast_rate_kgps);
+        EXPECT_FALSE(ev.open_s);
+      }
     return drops;
   };
   const std::vector<std::string> drops = drops_of(s);
   ASSERT_EQ(drops.size(), 2u);
+  ASSERT_EQ(dropped_kg.size(), 2u);
+  EXPECT_EQ(dropped_kg[0], 0.75 * s.load.ballast_mass_kg);
+  EXPECT_NEAR(dropped_kg[1], 0.25 * s.load.ballast_mass_kg, 1e-6);
   EXPECT_EQ(drops[0].find("left"), std::string::npos) << drops[0];
   EXPECT_NE(drops[1].find("(only " + format_number(0.25 * s.load.ballast_mass_kg) + " kg left: all of it)"),
             std::string::npos) << drops[1];
@@ -934,6 +948,7 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   const std::vector<std::string> after = drops_of(s);
   ASSERT_EQ(after.size(), 3u);
   EXPECT_NE(after[2].find("(no ballast left)"), std::string::npos) << after[2];
+  EXPECT_EQ(dropped_kg[2], 0.0);
 }
 
 // An altitude command at -1e9 m and a valve open for 1e300 s were accepted.

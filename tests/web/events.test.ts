@@ -58,6 +58,7 @@ describe('the flight events', () => {
         { kind: 'slack', time_s: 9329, altitude_m: 32404 },
         { kind: 'stop_time', time_s: 10800, altitude_m: 32380 },
       ],
+      float_oscillations: [],
       sunsets_and_sunrises: [],
     } as unknown as FlightSummary;
     expect(eventRows(summary, 'si').map((r) => r.kind)).toEqual(['release', 'full', 'slack', 'full', 'slack', 'stop_time']);
@@ -76,6 +77,30 @@ describe('the flight events', () => {
     expect(commandMarks(run.summary, 'imperial')[0]!.label).toBe('ballast 44.1 lb');
     expect(altitudeChart(run, 'si', {}).marks).toEqual(commandMarks(run.summary, 'si'));
     expect(commandMarks(fly([], 10800).summary, 'si')).toEqual([]);
+  });
+
+  it('mark a drop with what it lets go when less is left than it asks', () => {
+    const ballast = (scenario.load as { ballast_mass_kg: number }).ballast_mass_kg;
+    const run = fly([
+      { kind: 'ballast', at_time_s: 3600, mass_kg: ballast - 10, rate_kgps: 0.5 },
+      { kind: 'ballast', at_time_s: 7200, mass_kg: 30, rate_kgps: 0.5 },
+    ], 10800);
+    const starts = run.summary.events.filter((e) => e.kind === 'ballast_start');
+    expect(starts[1]!.description).toContain('(only 10 kg left: all of it)');
+    expect(starts[1]!.drop_kg).toBeCloseTo(10, 6);
+    expect(commandMarks(run.summary, 'si').map((m) => m.label)).toEqual([`ballast ${Number((ballast - 10).toPrecision(3))} kg`, 'ballast 10 kg']);
+  });
+
+  it('show the core\'s oscillation runs, and the events between them row by row', () => {
+    const run = fly([{ kind: 'valve', at_time_s: 9600, duration_s: 30 }], 14400);
+    const runs = run.summary.float_oscillations;
+    const rows = eventRows(run.summary, 'si');
+    const shown = rows.filter((r) => r.kind === 'oscillation');
+    expect(shown.map((r) => [r.time_s, r.to_time_s, r.altitude_m, r.to_altitude_m])).toEqual(runs.map((o) => [o.time_s, o.to_time_s, o.lowest_m, o.highest_m]));
+    // Every event is in the rows but the runs' own, and nothing twice.
+    const inRuns = runs.reduce((n, o) => n + o.count, 0);
+    const crossings = run.summary.sunsets_and_sunrises.length;
+    expect(rows.length).toBe(run.summary.events.length - inRuns + runs.length + crossings);
   });
 
   it('put the balloon\'s sunrise before the drop made at it', () => {

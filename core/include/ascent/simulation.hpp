@@ -10,20 +10,11 @@
 
 #include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
+#include "ascent/flight_events.hpp"
 #include "ascent/integrator.hpp"
 #include "ascent/trajectory.hpp"
 
 namespace ascent {
-
-struct FlightEvent {
-  enum class Kind { release, full, slack, ballast_start, ballast_end, valve_open, valve_close, stop_time,
-                    stop_altitude, landed, gas_exhausted };
-  Kind kind;
-  double time_s;
-  double altitude_m;
-  std::string description;
-};
-const char* event_name(FlightEvent::Kind kind);
 
 struct FlightSummary {
   bool reached_float = false;            // the envelope filled (or the first ascent topped out)

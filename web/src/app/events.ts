@@ -31,11 +31,6 @@ const WORDS: Record<FlightEvent['kind'], string> = {
   gas_exhausted: 'Gas exhausted (1 % left)',
 };
 
-// A run of more fills and slacks than this in a row (the float's oscillation,
-// ten or more in an hour) is shown as its first, one row for the rest but
-// the last, and its last.
-const oscillationRun = 4;
-
 // Twice the core's location tolerance of a sunset or sunrise (1 ms).
 const crossingTolerance_s = 2e-3;
 
@@ -50,31 +45,25 @@ function described(e: FlightEvent, units: UnitSystem): string {
 export function eventRows(summary: FlightSummary, units: UnitSystem): EventRow[] {
   const events = summary.events;
   const rows: EventRow[] = [];
+  // The float's oscillation, as the core finds it, is one row between its first and its last event.
+  const runs = new Map(summary.float_oscillations.map((o) => [o.first_event, o]));
   for (let i = 0; i < events.length; ) {
-    const e = events[i]!;
-    if (e.kind !== 'full' && e.kind !== 'slack') {
-      rows.push({ time_s: e.time_s, altitude_m: e.altitude_m, kind: e.kind, text: described(e, units) });
-      i += 1;
+    const o = runs.get(i);
+    if (o) {
+      rows.push({
+        time_s: o.time_s,
+        to_time_s: o.to_time_s,
+        altitude_m: o.lowest_m,
+        to_altitude_m: o.highest_m,
+        kind: 'oscillation',
+        text: `Envelope slack and full in turn, ${o.count} times (the float's oscillation)`,
+      });
+      i = o.last_event + 1;
       continue;
     }
-    let j = i;
-    while (j < events.length && (events[j]!.kind === 'full' || events[j]!.kind === 'slack')) j += 1;
-    const run = events.slice(i, j);
-    const one = (x: FlightEvent): EventRow => ({ time_s: x.time_s, altitude_m: x.altitude_m, kind: x.kind, text: described(x, units) });
-    if (run.length <= oscillationRun) rows.push(...run.map(one));
-    else {
-      const middle = run.slice(1, -1);
-      const zs = middle.map((x) => x.altitude_m);
-      rows.push(one(run[0]!), {
-        time_s: middle[0]!.time_s,
-        to_time_s: middle[middle.length - 1]!.time_s,
-        altitude_m: Math.min(...zs),
-        to_altitude_m: Math.max(...zs),
-        kind: 'oscillation',
-        text: `Envelope slack and full in turn, ${middle.length} times (the float's oscillation)`,
-      }, one(run[run.length - 1]!));
-    }
-    i = j;
+    const e = events[i]!;
+    rows.push({ time_s: e.time_s, altitude_m: e.altitude_m, kind: e.kind, text: described(e, units) });
+    i += 1;
   }
   const crossings = new Set<EventRow>();
   for (const c of summary.sunsets_and_sunrises) {
@@ -103,8 +92,8 @@ export function commandMarks(summary: FlightSummary, units: UnitSystem): Mark[] 
   const mass = unit('mass', units);
   return summary.events.flatMap((e): Mark[] => {
     if (e.kind === 'ballast_start') {
-      const kg = /^drop (\S+) kg/.exec(e.description ?? '');
-      return [{ at: e.time_s / 3600, label: kg ? `ballast ${Number(mass.toDisplay(Number(kg[1])).toPrecision(3))} ${mass.symbol}` : 'ballast' }];
+      const kg = e.drop_kg;
+      return [{ at: e.time_s / 3600, label: kg === undefined ? 'ballast' : `ballast ${Number(mass.toDisplay(kg).toPrecision(3))} ${mass.symbol}` }];
     }
     if (e.kind === 'valve_open') return [{ at: e.time_s / 3600, label: 'valve' }];
     return [];
