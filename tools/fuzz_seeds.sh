@@ -19,7 +19,7 @@ if [ -x "$cli" ]; then
   sed 's/"model": {/"model": {"effects": [{"id": "tropopause", "params": {"tropopause_shift_m": -800}}, {"id": "air_temperature", "params": {"troposphere_offset_K": 2}}, {"id": "albedo", "params": {"albedo": 0.4}}],/' \
     "$out/default.json.tmp" > "$out/effects.json.tmp" && seed 1 json_effects "$out/effects.json.tmp"
   # And with commands at a time, an altitude on the way down and the balloon's sunset and sunrise.
-  sed 's/"controls": \[\]/"controls": [{"kind": "ballast", "at_time_s": 3600, "mass_kg": 20, "rate_kgps": 0.5}, {"kind": "valve", "at_altitude_m": 30000, "when": "descending", "duration_s": 120}, {"kind": "ballast", "at_sun": "sunset", "delay_s": 900, "mass_kg": 40}, {"kind": "valve", "at_sun": "sunrise", "duration_s": 60}]/' \
+  sed 's/"controls": \[\]/"controls": [{"kind": "ballast", "at_time_s": 3600, "mass_kg": 20, "rate_kgps": 0.5}, {"kind": "valve", "at_altitude_m": 30000, "when": "descending", "duration_s": 120}, {"kind": "ballast", "at_sun": "sunset", "delay_s": 900, "mass_kg": 40}, {"kind": "valve", "at_sun": "sunrise", "duration_s": 60}, {"kind": "ballast", "at_sun": "sunset", "every": true, "mass_kg": 30}]/' \
     "$out/default.json.tmp" > "$out/controls.json.tmp" && seed 1 json_controls "$out/controls.json.tmp"
   rm -f "$out/default.json.tmp" "$out/effects.json.tmp" "$out/controls.json.tmp"
 fi

@@ -376,9 +376,11 @@ Control read_control(Node n) {
     throw InputError(n.at("when"), std::string("applies to at_altitude_m only (this control is ") +
                                        (c.at_time_s ? "at_time_s" : "at_sun") + ")");
   c.delay_s = n.number("delay_s", 0.0);
-  if (c.at_sun == Control::Sun::none && n.has("delay_s"))
-    throw InputError(n.at("delay_s"), std::string("applies to at_sun only (this control is ") +
-                                          (c.at_time_s ? "at_time_s" : "at_altitude_m") + ")");
+  c.every = n.flag("every", false);
+  for (const char* key : {"delay_s", "every"})
+    if (c.at_sun == Control::Sun::none && n.has(key))
+      throw InputError(n.at(key), std::string("applies to at_sun only (this control is ") +
+                                      (c.at_time_s ? "at_time_s" : "at_altitude_m") + ")");
   if (c.kind == Control::Kind::ballast) {
     c.mass_kg = n.number("mass_kg");
     c.rate_kgps = n.number("rate_kgps", 0.0);
@@ -661,6 +663,7 @@ ordered_json scenario_to_json(const Scenario& s) {
     }
     if (c.at_sun != Control::Sun::none) {
       cj["at_sun"] = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
+      if (c.every) cj["every"] = true;
       cj["delay_s"] = c.delay_s;
     }
     if (c.kind == Control::Kind::ballast) {

@@ -48,6 +48,12 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
 }
 
 namespace {
+// "1st", "2nd", "3rd", "4th", ... "11th", "12th", "13th", "21st".
+std::string ordinal(int n) {
+  const int tens = n % 100, ones = n % 10;
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th" : ones == 1 ? "st" : ones == 2 ? "nd" : ones == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
 
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr long max_steps = 2000000;     // a flight that needs more has stalled
@@ -139,7 +145,10 @@ void check_run(const Scenario& scenario, const SimulationOptions& options) {
       throw InputError(where, "needs exactly one of at_time_s, at_altitude_m and at_sun");
     if (c.at_time_s) require_range(where + ".at_time_s", *c.at_time_s, 0.0, max_stop_time_s, "s");
     if (c.at_altitude_m) require_range(where + ".at_altitude_m", *c.at_altitude_m, -1000.0, 100000.0, "m");
-    if (c.at_sun != Control::Sun::none) require_range(where + ".delay_s", c.delay_s, 0.0, max_sun_delay_s, "s");
+    if (c.at_sun != Control::Sun::none)
+      require_range(where + ".delay_s", c.delay_s, 0.0, c.every ? max_every_sun_delay_s : max_sun_delay_s, "s");
+    if (c.every && c.at_sun == Control::Sun::none)
+      throw InputError(where + ".every", "applies to at_sun only (a command at a sunset or sunrise)");
     if (c.kind == Control::Kind::ballast) {
       require_above(where + ".mass_kg", c.mass_kg, 0.0, "kg");
       // More than the whole ballast was dropped as the ballast there was,
@@ -171,6 +180,9 @@ class FlightRun::Impl {
     // sun, the crossing's plus its delay once the crossing has come.
     std::optional<double> due_s;
     std::optional<double> sun_crossing_s;
+    // How many times it was carried out: once, or for one at every sunset
+    // or sunrise, once a crossing (it is armed again after each).
+    int times = 0;
   };
 
  public:
@@ -396,7 +408,7 @@ class FlightRun::Impl {
                               " at " + format_number(std::round(summary_.final_time_s)) + " s";
     for (std::size_t i = 0; i < controls_.size(); ++i) {
       const PendingControl& pc = controls_[i];
-      if (pc.fired) continue;
+      if (pc.fired || pc.times > 0) continue;
       const Control& c = *pc.control;
       std::string reason;
       const char* crossing = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
@@ -440,6 +452,7 @@ class FlightRun::Impl {
     int storm_events;
     std::vector<bool> above;
     std::vector<std::optional<double>> due, sun_crossing;
+    std::vector<int> times;
     double sun_t, sun_g;
     bool float_at_ceiling;
     std::array<double, 2> rates_past_ceiling;
@@ -452,13 +465,14 @@ class FlightRun::Impl {
                forced_direction_,  last_event_time_, last_event_id_,          released_,
                fast_,              window_started_,  finished_,               termination_,
                integrator_.method(), storm_start_s_,  storm_events_, {},
-               {},                 {},               sun_t_,                  sun_g_,
+               {},                 {},               {},                      sun_t_,  sun_g_,
                float_at_ceiling_,  rates_past_ceiling_};
     for (const auto& c : controls_) {
       p.fired.push_back(c.fired);
       p.above.push_back(c.above);
       p.due.push_back(c.due_s);
       p.sun_crossing.push_back(c.sun_crossing_s);
+      p.times.push_back(c.times);
     }
     return p;
   }
@@ -471,6 +485,7 @@ class FlightRun::Impl {
       controls_[i].above = p.above[i];
       controls_[i].due_s = p.due[i];
       controls_[i].sun_crossing_s = p.sun_crossing[i];
+      controls_[i].times = p.times[i];
     }
     sun_t_ = p.sun_t;
     sun_g_ = p.sun_g;
@@ -673,13 +688,21 @@ class FlightRun::Impl {
 
   void start_control(PendingControl& pc, double t) {
     pc.fired = true;
+    pc.times += 1;
     const Control& c = *pc.control;
     const StateVector& y = integrator_.y();
     // Why now, where the command itself does not say: at the sun, or an effect's.
     std::string at_sun;
     if (c.at_sun != Control::Sun::none)
       at_sun = std::string(" (") + (c.delay_s > 0.0 ? format_number(c.delay_s) + " s after" : "at") + " the balloon's " +
+               (c.every ? ordinal(pc.times) + " " : std::string()) +
                (c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise") + ")";
+    if (c.every) {
+      // Armed again for the next crossing, once the sun has gone to its other side.
+      pc.fired = false;
+      pc.due_s.reset();
+      pc.sun_crossing_s.reset();
+    }
     if (!c.effect.empty()) at_sun += " (the " + c.effect + " effect)";
     if (c.kind == Control::Kind::ballast) {
       const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
@@ -883,11 +906,23 @@ class FlightRun::Impl {
       case TriggerId::control_base: break;
     }
     PendingControl& pc = controls_[static_cast<std::size_t>(id - static_cast<int>(TriggerId::control_base))];
-    if (pc.control->at_sun != Control::Sun::none) {
-      // The balloon's sunset or sunrise: the command is due now, or after its delay.
-      pc.sun_crossing_s = t;
-      pc.due_s = t + pc.control->delay_s;
-      if (pc.control->delay_s > 0.0) return false;
+    if (const Control::Sun sun = pc.control->at_sun; sun != Control::Sun::none) {
+      // The balloon's sunset or sunrise: each command waiting for it is due
+      // now, or after its delay. One trigger fires for them all: past the
+      // crossing, the others are no longer armed (a second command at the
+      // same sunset once never came).
+      bool restarted = false;
+      for (PendingControl& other : controls_) {
+        if (other.fired || other.sun_crossing_s || other.control->at_sun != sun) continue;
+        other.sun_crossing_s = t;
+        other.due_s = t + other.control->delay_s;
+        if (other.control->delay_s > 0.0) continue;
+        if (!restarted) restart(t, y);
+        restarted = true;
+        start_control(other, t);
+      }
+      if (restarted) y = integrator_.y();
+      return false;
     } else if (pc.control->when_descending && !pc.above) {
       // Up through the altitude: from here the command waits for the way down.
       pc.above = true;

@@ -52,6 +52,14 @@ SimulationResult fly(const Scenario& s, double stop_time_s) {
   return simulate(FlightModel(s), o);
 }
 
+// The times of a flight's events of these kinds.
+std::vector<double> times_of(const SimulationResult& r, std::initializer_list<FlightEvent::Kind> kinds) {
+  std::vector<double> times;
+  for (const FlightEvent& e : r.events)
+    if (std::find(kinds.begin(), kinds.end(), e.kind) != kinds.end()) times.push_back(e.time_s);
+  return times;
+}
+
 double max_altitude_difference(const Scenario& a_scenario, const Scenario& b_scenario) {
   SimulationOptions o;
   o.sample_interval_s = 10.0;
@@ -673,6 +681,83 @@ TEST(Controls, ANightReleaseWaitsForTheNextSunsetAndDropsAtItsSunrise) {
             "the balloon saw no sunset before the flight reached its stop time at 21600 s");
 }
 
+TEST(Controls, EveryCommandAtOneSunsetComesThere) {
+  // Found writing the commands at every sunset: of two commands at the same
+  // sunset only the first came, as the sun had passed the horizon for the
+  // second ("the balloon saw no sunset" in the summary). Here a drop at the
+  // sunset, a valve at it, and a drop 600 s later, given in that order and in
+  // the reverse one.
+  const auto valve = at_the_sun(Control::Sun::sunset, 0.0, 0.0);
+  const auto drop = at_the_sun(Control::Sun::sunset, 0.0, 30.0);
+  const auto later = at_the_sun(Control::Sun::sunset, 600.0, 40.0);
+  for (const std::vector<Control>& controls : {std::vector<Control>{drop, valve, later}, std::vector<Control>{later, valve, drop}}) {
+    Scenario s = default_scenario();
+    s.controls = controls;
+    const SimulationResult r = fly(s, 20000.0);
+    ASSERT_EQ(r.summary.sunsets_and_sunrises.size(), 1u);
+    const double sunset_s = r.summary.sunsets_and_sunrises[0].time_s;
+    const std::vector<double> starts_s = times_of(r, {FlightEvent::Kind::ballast_start, FlightEvent::Kind::valve_open});
+    ASSERT_EQ(starts_s.size(), 3u);
+    EXPECT_NEAR(starts_s[0], sunset_s, 2e-3);
+    EXPECT_NEAR(starts_s[1], sunset_s, 2e-3);
+    EXPECT_NEAR(starts_s[2], sunset_s + 600.0, 2e-3);
+    EXPECT_TRUE(r.summary.controls_not_done.empty());
+    EXPECT_NEAR(r.summary.ballast_used_kg, 70.0, 1e-6);
+  }
+}
+
+TEST(Controls, ACommandAtEverySunsetDropsAtEachOfTheBalloonsSunsets) {
+  // A two-day flight: 75 kg at each of the balloon's sunsets holds the
+  // default through its first night (its sunrise near 1.6 km; without a drop
+  // it lands after 6.71 h), and the second drop is the rest of its 150 kg,
+  // at the next sunset (near 10.8 km: the second day it rose only to 14 km).
+  Scenario s = default_scenario();
+  Control every = at_the_sun(Control::Sun::sunset, 0.0, 75.0);
+  every.every = true;
+  s.controls.push_back(every);
+  const SimulationResult r = fly(s, 34.0 * 3600.0);
+  std::vector<double> sunsets_s;
+  for (const FlightSummary::SunCrossing& c : r.summary.sunsets_and_sunrises)
+    if (!c.sunrise) sunsets_s.push_back(c.time_s);
+  ASSERT_EQ(sunsets_s.size(), 2u);
+  const std::vector<double> drops_s = times_of(r, {FlightEvent::Kind::ballast_start});
+  ASSERT_EQ(drops_s.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(drops_s[k], sunsets_s[k], 2e-3) << k;
+  std::vector<std::string> said;
+  for (const FlightEvent& e : r.events) said.push_back(e.drop_kg ? e.description : "");
+  said.erase(std::remove(said.begin(), said.end(), ""), said.end());
+  EXPECT_EQ(said, (std::vector<std::string>{"drop 75 kg at 0.5 kg/s (at the balloon's 1st sunset)",
+                                            "drop 75 kg at 0.5 kg/s (at the balloon's 2nd sunset)"}));
+  EXPECT_NEAR(r.summary.ballast_used_kg, 150.0, 1e-6);
+  EXPECT_TRUE(r.summary.controls_not_done.empty());
+  EXPECT_EQ(r.summary.termination, "stop_time");
+  // The same command once (every = false) drops at the first sunset alone.
+  s.controls[0].every = false;
+  EXPECT_EQ(times_of(fly(s, 34.0 * 3600.0), {FlightEvent::Kind::ballast_start}).size(), 1u);
+  // Half a day after each sunset at most, so each one's command comes before the next sunset.
+  s.controls[0].every = true;
+  s.controls[0].delay_s = 50000.0;
+  const InputError e = test::input_error([&] { fly(s, 3600.0); });
+  EXPECT_EQ(e.where(), "controls[0].delay_s");
+  EXPECT_NE(e.message().find("43200"), std::string::npos) << e.what();
+  // Every time, or every altitude, means nothing.
+  s.controls[0] = every;
+  s.controls[0].at_sun = Control::Sun::none;
+  s.controls[0].at_time_s = 3600.0;
+  EXPECT_EQ(test::input_error([&] { fly(s, 3600.0); }).where(), "controls[0].every");
+}
+
+TEST(Controls, ACommandAtEverySunriseThatSeesNoneIsNotDoneAndSaysWhy) {
+  Scenario s = default_scenario();
+  Control valve = at_the_sun(Control::Sun::sunrise, 0.0, 0.0);
+  valve.every = true;
+  s.controls.push_back(valve);
+  const SimulationResult r = fly(s, 8.0 * 3600.0);
+  ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
+  EXPECT_EQ(r.summary.controls_not_done[0].reason,
+            "the balloon saw no sunrise before the flight landed at " + format_number(std::round(r.summary.final_time_s)) + " s");
+}
+
 TEST(Controls, ABalloonTooHeavyToRiseLandsAtRelease) {
   // Negative free lift is allowed (a fit may pass through it); the balloon
   // does not leave the ground, rather than sinking through the sounding
@@ -719,6 +804,9 @@ TEST(Integration, ARestoredFlightKeepsTheSunAndTheStallOfItsSnapshot) {
   // the detour's).
   Scenario day = default_scenario();
   day.controls.push_back(at_the_sun(Control::Sun::sunset, 600.0, 40.0));
+  // And how often a command at every sunset has been carried out.
+  day.controls.push_back(at_the_sun(Control::Sun::sunset, 0.0, 30.0));
+  day.controls.back().every = true;
   Scenario night = default_scenario();
   night.launch.time_utc = "2026-09-15T09:50:00Z";
   struct Case {
@@ -746,7 +834,9 @@ TEST(Integration, ARestoredFlightKeepsTheSunAndTheStallOfItsSnapshot) {
     EXPECT_NEAR(*restored.summary.float_altitude_m, *straight.summary.float_altitude_m, 1.0) << c.snap_s;
     EXPECT_NEAR(restored.summary.min_ascent_rate_mps, straight.summary.min_ascent_rate_mps, 1e-3) << c.snap_s;
     EXPECT_NEAR(restored.summary.ballast_used_kg, straight.summary.ballast_used_kg, 1e-9) << c.snap_s;
-    EXPECT_EQ(restored.events.size(), straight.events.size()) << c.snap_s;
+    ASSERT_EQ(restored.events.size(), straight.events.size()) << c.snap_s;
+    for (std::size_t k = 0; k < straight.events.size(); ++k)
+      EXPECT_EQ(restored.events[k].description, straight.events[k].description) << c.snap_s;
   }
 }
 

@@ -356,6 +356,31 @@ TEST(ScenarioJson, ACommandAtTheSunReadsBackAndNamesWhatDoesNotBelong) {
   EXPECT_NE(message(e).find("86400"), std::string::npos) << message(e);
 }
 
+TEST(ScenarioJson, ACommandAtEverySunsetReadsBackAndBelongsToTheSunAlone) {
+  json d = document_of(default_scenario());
+  d["controls"] = json::array({{{"kind", "ballast"}, {"at_sun", "sunset"}, {"every", true}, {"mass_kg", 50}},
+                               {{"kind", "ballast"}, {"at_sun", "sunset"}, {"mass_kg", 50}}});
+  const Scenario s = scenario_from_json(d);
+  EXPECT_TRUE(s.controls[0].every);
+  EXPECT_FALSE(s.controls[1].every);
+  const json back = scenario_to_json(s);
+  EXPECT_EQ(back["controls"][0]["every"], true);
+  // A command once is written as it was read, without "every".
+  EXPECT_FALSE(back["controls"][1].contains("every"));
+  EXPECT_TRUE(scenario_from_json(back).controls[0].every);
+  json bad = d;
+  bad["controls"][0]["every"] = "yes";
+  EXPECT_EQ(read_error(bad).where(), "controls[0].every");
+  bad = d;
+  bad["controls"][1].erase("at_sun");
+  bad["controls"][1]["at_altitude_m"] = 30000;
+  bad["controls"][1]["every"] = true;
+  const InputError e = read_error(bad);
+  EXPECT_EQ(e.where(), "controls[1].every");
+  EXPECT_NE(std::string(e.what()).find("applies to at_sun only (this control is at_altitude_m)"), std::string::npos)
+      << e.what();
+}
+
 // nlohmann-json keeps the last of two equal keys: 800 kg, then 500 kg, flew with 500.
 TEST(ScenarioJson, AKeyGivenTwiceIsAnInputErrorNamedByItsPath) {
   std::string text = scenario_to_json(default_scenario()).dump();

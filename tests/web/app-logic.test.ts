@@ -6,7 +6,7 @@ import { loadAscent } from './load-ascent.js';
 import { getPath, parsePath, setPath } from '../../web/src/app/paths';
 import { flightTime, formatInput, formatWithError, parseNumber } from '../../web/src/app/numbers';
 import { allFields } from '../../web/src/app/fields';
-import { newControl, rekind, retrigger, triggerOf, type Control } from '../../web/src/app/controls-editor';
+import { maxEverySunDelay_s, newControl, rekind, retrigger, sunChoiceOf, triggerOf, withSunChoice, type Control } from '../../web/src/app/controls-editor';
 import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
 import { climbRows, soundingChart, trajectoryCsv } from '../../web/src/app/charts';
 import { splitMeasured } from '../../web/src/app/uploads';
@@ -159,6 +159,31 @@ describe('controls and drag edits', () => {
     const refused = ascent.simulate({ ...scenario, controls: [{ ...drop(0), delay_s: 90000 }] }, { until_s: 60 });
     expect(refused.ok).toBe(false);
     if (!refused.ok) expect(refused.error.where).toBe('controls[0].delay_s');
+  });
+  it('drops ballast at each of the balloon\'s sunsets of a two-day flight', () => {
+    const once: Control = { kind: 'ballast', at_sun: 'sunset', delay_s: 0, mass_kg: 75, rate_kgps: 0.5 };
+    const each = withSunChoice(once, 'every sunset');
+    expect(each).toEqual({ ...once, every: true });
+    expect(sunChoiceOf(each)).toBe('every sunset');
+    expect(withSunChoice(each, 'sunrise')).toEqual({ ...once, at_sun: 'sunrise' });
+    expect(sunChoiceOf(withSunChoice(each, 'every sunrise'))).toBe('every sunrise');
+    // Leaving the sun drops "every"; a new kind keeps it.
+    expect(retrigger(each, 'time')).toEqual({ kind: 'ballast', at_time_s: 3600, mass_kg: 75, rate_kgps: 0.5 });
+    expect(rekind(each, 'valve')).toEqual({ kind: 'valve', at_sun: 'sunset', every: true, delay_s: 0, duration_s: 300 });
+    const result = ascent.simulate({ ...scenario, controls: [each], integration: { ...(scenario.integration as object), stop_time_s: 34 * 3600 } }, { diagnostics: false });
+    if (!result.ok) throw new Error(result.error.message);
+    const sunsets = result.summary.sunsets_and_sunrises.filter((c) => c.kind === 'sunset');
+    const starts = result.summary.events.filter((e) => e.kind === 'ballast_start');
+    expect(sunsets.length).toBe(2);
+    expect(starts.map((e) => e.description)).toEqual(["drop 75 kg at 0.5 kg/s (at the balloon's 1st sunset)", "drop 75 kg at 0.5 kg/s (at the balloon's 2nd sunset)"]);
+    starts.forEach((e, k) => expect(e.time_s).toBeCloseTo(sunsets[k]!.time_s, 2));
+    // Half a day after each at most, as the cell's range says.
+    const late = ascent.simulate({ ...scenario, controls: [{ ...each, delay_s: maxEverySunDelay_s + 1 }] }, { until_s: 60 });
+    expect(late.ok).toBe(false);
+    if (!late.ok) {
+      expect(late.error.where).toBe('controls[0].delay_s');
+      expect(late.error.message).toContain(String(maxEverySunDelay_s));
+    }
   });
   it('converts drag models', () => {
     const constant: DragModel = { kind: 'constant', drag_coefficient: 0.6 };

@@ -96,6 +96,9 @@ inline constexpr double max_trajectory_rows = 500000;
 inline constexpr double max_stop_time_s = 30.0 * 86400.0;
 // The longest delay of a command after the balloon's sunset or sunrise (Control::delay_s).
 inline constexpr double max_sun_delay_s = 86400.0;
+// The longest for a command at every sunset or sunrise: half a day, so that
+// each one's command comes before the next (Control::every).
+inline constexpr double max_every_sun_delay_s = 43200.0;
 
 SimulationResult simulate(const FlightModel& model, const SimulationOptions& options = {});
 

@@ -64,6 +64,16 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const refused = await commitValue(page, delay, '90000');
     assert.match(refused, /^error: controls\[0\]\.delay_s: /, refused);
     assert.match((await page.locator('[data-error-for="controls[0].delay_s"]').textContent()) ?? '', /86400/);
+    // At each sunset: the drop says which, and the delay is held to half a day.
+    assert.match(await commitValue(page, delay, '1800'), /^ready/);
+    n = await runCount(page);
+    await sun.selectOption('every sunset');
+    assert.match(await waitRunAfter(page, n), /^ready/);
+    assert.match(await cells('ballast_start'), /Ballast drop starts: drop 60 kg at 0\.5 kg\/s \(1800 s after the balloon's 1st sunset\)$/, await cells('ballast_start'));
+    assert.equal((await summary.textContent()) ?? '', later);
+    const halfDay = await commitValue(page, delay, '50000');
+    assert.match(halfDay, /^error: controls\[0\]\.delay_s: /, halfDay);
+    assert.match((await page.locator('[data-error-for="controls[0].delay_s"]').textContent()) ?? '', /43200/);
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -15,6 +15,8 @@ export interface Control {
   at_altitude_m?: number;
   when?: 'ascending' | 'descending';
   at_sun?: 'sunset' | 'sunrise';
+  // At every such sunset or sunrise, not the first alone.
+  every?: boolean;
   delay_s?: number;
   mass_kg?: number;
   rate_kgps?: number;
@@ -31,8 +33,25 @@ export function newControl(kind: Control['kind']): Control {
 
 export type Trigger = 'time' | 'altitude' | 'sun';
 
-// The core's longest delay after the balloon's sunset or sunrise (max_sun_delay_s).
+// The core's longest delay after the balloon's sunset or sunrise
+// (max_sun_delay_s), and after every one (max_every_sun_delay_s).
 export const maxSunDelay_s = 86400;
+export const maxEverySunDelay_s = 43200;
+
+// The sun cell's choice: the first sunset or sunrise after release, or every one.
+export type SunChoice = 'sunset' | 'sunrise' | 'every sunset' | 'every sunrise';
+
+export function sunChoiceOf(control: Control): SunChoice {
+  const sun = control.at_sun ?? 'sunset';
+  return control.every ? `every ${sun}` : sun;
+}
+
+export function withSunChoice(control: Control, choice: SunChoice): Control {
+  const next: Control = { ...control, at_sun: choice.endsWith('sunrise') ? 'sunrise' : 'sunset' };
+  if (choice.startsWith('every ')) next.every = true;
+  else delete next.every;
+  return next;
+}
 
 export function triggerOf(control: Control): Trigger {
   return control.at_altitude_m !== undefined ? 'altitude' : control.at_sun !== undefined ? 'sun' : 'time';
@@ -45,6 +64,7 @@ export function retrigger(control: Control, trigger: Trigger): Control {
   delete next.at_altitude_m;
   delete next.when;
   delete next.at_sun;
+  delete next.every;
   delete next.delay_s;
   if (trigger === 'time') next.at_time_s = control.at_time_s ?? 3600;
   else if (trigger === 'altitude') {
@@ -52,6 +72,7 @@ export function retrigger(control: Control, trigger: Trigger): Control {
     next.when = control.when ?? 'ascending';
   } else {
     next.at_sun = control.at_sun ?? 'sunset';
+    if (control.every) next.every = true;
     next.delay_s = control.delay_s ?? 0;
   }
   return next;
@@ -65,6 +86,7 @@ export function rekind(control: Control, kind: Control['kind']): Control {
     at_altitude_m: control.at_altitude_m,
     when: control.when,
     at_sun: control.at_sun,
+    every: control.every,
     delay_s: control.delay_s,
   };
   for (const key of Object.keys(next) as (keyof Control)[]) if (next[key] === undefined) delete next[key];
@@ -150,12 +172,13 @@ export class ControlsEditor {
       altitude: () => numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r),
       time: () => numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r, [0, maxStopTime_s]),
       // The balloon's own sunset or sunrise: where the sun crosses the horizon seen from its altitude.
-      sun: () => choiceCell(`${p}.at_sun`, `Control ${i + 1} sun`, [['sunset', 'sunset'], ['sunrise', 'sunrise']], control.at_sun ?? 'sunset', (v) => this.change(i, { ...control, at_sun: v as Control['at_sun'] }), r),
+      // The first after release, or every one (each day's drop of a long flight).
+      sun: () => choiceCell(`${p}.at_sun`, `Control ${i + 1} sun`, [['sunset', 'sunset'], ['sunrise', 'sunrise'], ['every sunset', 'each sunset'], ['every sunrise', 'each sunrise']], sunChoiceOf(control), (v) => this.change(i, withSunChoice(control, v as SunChoice)), r),
     };
     const when: Record<Trigger, () => HTMLElement> = {
       altitude: () => choiceCell(`${p}.when`, `Control ${i + 1} when`, [['ascending', 'rising'], ['descending', 'falling']], control.when ?? 'ascending', (v) => this.change(i, { ...control, when: v as Control['when'] }), r),
       time: () => h('td', {}, '—'),
-      sun: () => numberCell(`${p}.delay_s`, `Control ${i + 1} delay after the sun`, 'time', control.delay_s ?? 0, this.units, (v) => this.change(i, { ...control, delay_s: v }), r, [0, maxSunDelay_s]),
+      sun: () => numberCell(`${p}.delay_s`, `Control ${i + 1} delay after the sun`, 'time', control.delay_s ?? 0, this.units, (v) => this.change(i, { ...control, delay_s: v }), r, [0, control.every ? maxEverySunDelay_s : maxSunDelay_s]),
     };
     const cells: HTMLElement[] = [
       choiceCell(`${p}.kind`, `Control ${i + 1} action`, [['ballast', 'ballast'], ['valve', 'valve']], control.kind, (v) => this.change(i, rekind(control, v as Control['kind'])), r),
