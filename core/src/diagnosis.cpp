@@ -708,20 +708,31 @@ class Diagnoser {
 
   // A drop the fit starts near the balloon's sunset or sunrise in the nominal
   // flight is likely the crew's drop there, which a command at the sun
-  // (controls[].at_sun) describes as it was made.
-  static std::string at_the_sun(const EffectDiagnosis& e, const Diagnosis& d) {
+  // (controls[].at_sun) describes as it was made: the reason gives that
+  // control, to paste into the scenario's controls.
+  std::string at_the_sun(const EffectDiagnosis& e, const Diagnosis& d) const {
     constexpr double window_s = 600.0;
-    for (const FittedParameter& p : e.params) {
-      if (p.name != "drop_time_s") continue;
-      for (const FlightSummary::SunCrossing& c : d.baseline.simulation.summary.sunsets_and_sunrises) {
-        const double after_s = p.value - c.time_s;
-        if (!(std::abs(after_s) <= window_s)) continue;
-        const std::string kind = c.sunrise ? "sunrise" : "sunset";
-        return " Its drop starts " + format_number(std::round(std::abs(after_s))) + " s " +
-               (after_s >= 0.0 ? "after" : "before") + " the balloon's " + kind + " in the nominal flight (" +
-               format_number(std::round(c.time_s)) + " s): a drop at " + kind +
-               ", which a control at the sun describes (\"at_sun\": \"" + kind + "\", with its delay_s).";
-      }
+    const auto param = [&](const char* name) -> const FittedParameter* {
+      for (const FittedParameter& p : e.params)
+        if (p.name == name) return &p;
+      return nullptr;
+    };
+    const FittedParameter* time = param("drop_time_s");
+    const FittedParameter* mass = param("drop_mass_kg");
+    if (!time || !mass) return "";
+    for (const FlightSummary::SunCrossing& c : d.baseline.simulation.summary.sunsets_and_sunrises) {
+      const double after_s = time->value - c.time_s;
+      if (!(std::abs(after_s) <= window_s)) continue;
+      const std::string kind = c.sunrise ? "sunrise" : "sunset";
+      // As the effect pours it: within a minute, or at the load's rate if faster.
+      const double rate_kgps = std::max(nominal_.load.ballast_rate_kgps, mass->value / 60.0);
+      const auto rounded = [](double v, double step) { return format_number(std::round(v / step) * step); };
+      return " Its drop starts " + format_number(std::round(std::abs(after_s))) + " s " +
+             (after_s >= 0.0 ? "after" : "before") + " the balloon's " + kind + " in the nominal flight (" +
+             format_number(std::round(c.time_s)) + " s): a drop at " + kind +
+             ", which a control at the sun describes: {\"kind\": \"ballast\", \"at_sun\": \"" + kind +
+             "\", \"delay_s\": " + format_number(std::round(std::max(after_s, 0.0))) +
+             ", \"mass_kg\": " + rounded(mass->value, 0.1) + ", \"rate_kgps\": " + rounded(rate_kgps, 0.01) + "}.";
     }
     return "";
   }

@@ -698,7 +698,9 @@ class FlightRun::Impl {
                (c.every ? ordinal(pc.times) + " " : std::string()) +
                (c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise") + ")";
     if (c.every) {
-      // Armed again for the next crossing, once the sun has gone to its other side.
+      // Armed again for the next crossing, once the sun has gone to its other
+      // side: the next day's, as a balloon cannot climb back into the sun
+      // (the horizon's dip grows 0.1 degree a km, the sun sinks 0.2 degree a minute).
       pc.fired = false;
       pc.due_s.reset();
       pc.sun_crossing_s.reset();

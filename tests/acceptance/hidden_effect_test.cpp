@@ -20,6 +20,7 @@
 #include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
 #include "ascent/result_json.hpp"
+#include "ascent/scenario_json.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/sun.hpp"
 #include "hidden_flight.hpp"
@@ -550,9 +551,26 @@ TEST(HiddenEffect, ADropAtTheBalloonsSunsetIsNamedAsOne) {
     EXPECT_NEAR(drop.params[1].value, sunset_s + 120.0 - before_s, 60.0);
     const std::string named = "s after the balloon's sunset in the nominal flight (" +
                               format_number(std::round(sunset_s)) + " s): a drop at sunset, which a control at the "
-                              "sun describes (\"at_sun\": \"sunset\", with its delay_s).";
-    if (before_s > 0.0) EXPECT_EQ(drop.reason.find("the balloon's sunset"), std::string::npos) << drop.reason;
-    else EXPECT_NE(drop.reason.find(named), std::string::npos) << drop.reason;
+                              "sun describes: {\"kind\": \"ballast\", \"at_sun\": \"sunset\", \"delay_s\": ";
+    if (before_s > 0.0) {
+      EXPECT_EQ(drop.reason.find("the balloon's sunset"), std::string::npos) << drop.reason;
+      continue;
+    }
+    const std::size_t at = drop.reason.find(named);
+    ASSERT_NE(at, std::string::npos) << drop.reason;
+    // The control it gives is one the scenario reads, and flies the drop where the fit put it.
+    const std::size_t open = drop.reason.find('{', at), close = drop.reason.find('}', at);
+    ASSERT_NE(close, std::string::npos) << drop.reason;
+    const nlohmann::json control = nlohmann::json::parse(drop.reason.substr(open, close + 1 - open));
+    EXPECT_NEAR(control["delay_s"].get<double>(), 120.0, 60.0);
+    EXPECT_NEAR(control["mass_kg"].get<double>(), 60.0, 3.0);
+    nlohmann::json doc = scenario_to_json(nominal);
+    doc["controls"].push_back(control);
+    const SimulationResult flown = simulate(FlightModel(scenario_from_json(doc)), {});
+    const auto start = std::find_if(flown.events.begin(), flown.events.end(),
+                                    [](const FlightEvent& ev) { return ev.kind == FlightEvent::Kind::ballast_start; });
+    ASSERT_NE(start, flown.events.end());
+    EXPECT_NEAR(start->time_s, drop.params[1].value, 1.0);
   }
 }
 
