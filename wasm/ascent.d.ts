@@ -237,8 +237,20 @@ export interface DiagnosedEffect {
   // What applyEffect adds to model.effects.
   applied: AppliedEffect[];
   reason: string;
+  // A ballast drop fitted at the balloon's sunset or sunrise in the nominal
+  // flight: the control at the sun that describes it (an entry for
+  // scenario.controls, in place of the effect); null for any other.
+  sun_control: SunControl | null;
   physics: string;
   simulations: number;
+}
+
+export interface SunControl {
+  kind: 'ballast';
+  at_sun: 'sunset' | 'sunrise';
+  delay_s: number;
+  mass_kg: number;
+  rate_kgps: number;
 }
 
 export interface ResidualCorrelation {

@@ -14,9 +14,12 @@
 #endif
 #include <limits>
 
+#include <nlohmann/json.hpp>
+
 #include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
 #include "ascent/flight_data.hpp"
+#include "ascent/scenario_json.hpp"
 
 namespace ascent {
 
@@ -617,7 +620,13 @@ class Diagnoser {
           out.also_explained_by.push_back(d.id);
       }
     correlate(out);
-    for (EffectDiagnosis& d : out.effects) d.reason = reason_for(d, out);
+    for (EffectDiagnosis& d : out.effects) {
+      d.reason = reason_for(d, out);
+      if (const std::optional<SunDrop> sun = sun_drop(d, out)) {
+        d.sun_control = sun->control;
+        d.reason += sun_words(*sun);
+      }
+    }
     out.simulations = simulations_;
     return out;
   }
@@ -708,33 +717,41 @@ class Diagnoser {
 
   // A drop the fit starts near the balloon's sunset or sunrise in the nominal
   // flight is likely the crew's drop there, which a command at the sun
-  // (controls[].at_sun) describes as it was made: the reason gives that
-  // control, to paste into the scenario's controls.
-  std::string at_the_sun(const EffectDiagnosis& e, const Diagnosis& d) const {
+  // (controls[].at_sun) describes as it was made. The effect's alone: a pair
+  // is more than a drop.
+  struct SunDrop {
+    Control control;
+    double crossing_s;
+    double after_s;  // the fitted drop's start after the crossing (negative: before)
+  };
+  std::optional<SunDrop> sun_drop(const EffectDiagnosis& e, const Diagnosis& d) const {
     constexpr double window_s = 600.0;
-    const auto param = [&](const char* name) -> const FittedParameter* {
-      for (const FittedParameter& p : e.params)
-        if (p.name == name) return &p;
-      return nullptr;
-    };
-    const FittedParameter* time = param("drop_time_s");
-    const FittedParameter* mass = param("drop_mass_kg");
-    if (!time || !mass) return "";
+    if (e.members != std::vector<std::string>{"ballast_drop"} || e.params.size() != 2) return std::nullopt;
+    const double mass_kg = std::min(std::round(e.params[0].value * 10.0) / 10.0, nominal_.load.ballast_mass_kg);
+    const double time_s = e.params[1].value;
+    if (!(mass_kg > 0.0)) return std::nullopt;
     for (const FlightSummary::SunCrossing& c : d.baseline.simulation.summary.sunsets_and_sunrises) {
-      const double after_s = time->value - c.time_s;
+      const double after_s = time_s - c.time_s;
       if (!(std::abs(after_s) <= window_s)) continue;
-      const std::string kind = c.sunrise ? "sunrise" : "sunset";
+      SunDrop drop{Control{}, c.time_s, after_s};
+      drop.control.kind = Control::Kind::ballast;
+      drop.control.at_sun = c.sunrise ? Control::Sun::sunrise : Control::Sun::sunset;
+      drop.control.delay_s = std::round(std::max(after_s, 0.0));
+      drop.control.mass_kg = mass_kg;
       // As the effect pours it: within a minute, or at the load's rate if faster.
-      const double rate_kgps = std::max(nominal_.load.ballast_rate_kgps, mass->value / 60.0);
-      const auto rounded = [](double v, double step) { return format_number(std::round(v / step) * step); };
-      return " Its drop starts " + format_number(std::round(std::abs(after_s))) + " s " +
-             (after_s >= 0.0 ? "after" : "before") + " the balloon's " + kind + " in the nominal flight (" +
-             format_number(std::round(c.time_s)) + " s): a drop at " + kind +
-             ", which a control at the sun describes: {\"kind\": \"ballast\", \"at_sun\": \"" + kind +
-             "\", \"delay_s\": " + format_number(std::round(std::max(after_s, 0.0))) +
-             ", \"mass_kg\": " + rounded(mass->value, 0.1) + ", \"rate_kgps\": " + rounded(rate_kgps, 0.01) + "}.";
+      drop.control.rate_kgps =
+          std::round(std::max(nominal_.load.ballast_rate_kgps, e.params[0].value / 60.0) * 100.0) / 100.0;
+      return drop;
     }
-    return "";
+    return std::nullopt;
+  }
+
+  static std::string sun_words(const SunDrop& drop) {
+    const std::string kind = drop.control.at_sun == Control::Sun::sunrise ? "sunrise" : "sunset";
+    return " Its drop starts " + format_number(std::round(std::abs(drop.after_s))) + " s " +
+           (drop.after_s >= 0.0 ? "after" : "before") + " the balloon's " + kind + " in the nominal flight (" +
+           format_number(std::round(drop.crossing_s)) + " s): a drop at " + kind +
+           ", which a control at the sun describes: " + control_to_json(drop.control).dump() + ".";
   }
 
   // What a residual is measured against: the noise, with the model's own accuracy.
@@ -779,7 +796,6 @@ class Diagnoser {
     if (!pinned.empty())
       verdict += " The fit stopped at the edge of the range allowed for " + listed(pinned) +
                  ": the record asks for more than this effect plausibly gives, so it may not be the cause.";
-    verdict += at_the_sun(e, d);
     return e.title + ": rmse " + fixed(e.rmse_before_m, 1) + " m -> " + fixed(e.rmse_after_m, 1) + " m (" +
            fixed(100.0 * e.reduction, 0) + " % less) with " + params + ". " + verdict;
   }

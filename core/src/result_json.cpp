@@ -4,6 +4,7 @@
 
 #include "ascent/effects.hpp"
 #include "ascent/error.hpp"
+#include "ascent/scenario_json.hpp"
 
 namespace ascent {
 
@@ -195,6 +196,7 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
                        {"params", params},
                        {"applied", applied},
                        {"reason", e.reason},
+                       {"sun_control", e.sun_control ? control_to_json(*e.sun_control) : ordered_json()},
                        {"physics", e.physics},
                        {"simulations", e.simulations}});
   }

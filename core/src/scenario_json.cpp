@@ -574,6 +574,27 @@ Scenario scenario_from_json_text(const std::string& text) {
   return scenario_from_json(document);
 }
 
+ordered_json control_to_json(const Control& c) {
+  ordered_json cj = {{"kind", c.kind == Control::Kind::valve ? "valve" : "ballast"}};
+  if (c.at_time_s) cj["at_time_s"] = *c.at_time_s;
+  if (c.at_altitude_m) {
+    cj["at_altitude_m"] = *c.at_altitude_m;
+    cj["when"] = c.when_descending ? "descending" : "ascending";
+  }
+  if (c.at_sun != Control::Sun::none) {
+    cj["at_sun"] = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
+    if (c.every) cj["every"] = true;
+    cj["delay_s"] = c.delay_s;
+  }
+  if (c.kind == Control::Kind::ballast) {
+    cj["mass_kg"] = c.mass_kg;
+    cj["rate_kgps"] = c.rate_kgps;
+  } else {
+    cj["duration_s"] = c.duration_s;
+  }
+  return cj;
+}
+
 ordered_json scenario_to_json(const Scenario& s) {
   ordered_json j;
   j["format"] = "ascent-scenario";
@@ -654,26 +675,7 @@ ordered_json scenario_to_json(const Scenario& s) {
     j["model"]["effects"] = effects;
   }
   ordered_json controls = ordered_json::array();
-  for (const Control& c : s.controls) {
-    ordered_json cj = {{"kind", c.kind == Control::Kind::valve ? "valve" : "ballast"}};
-    if (c.at_time_s) cj["at_time_s"] = *c.at_time_s;
-    if (c.at_altitude_m) {
-      cj["at_altitude_m"] = *c.at_altitude_m;
-      cj["when"] = c.when_descending ? "descending" : "ascending";
-    }
-    if (c.at_sun != Control::Sun::none) {
-      cj["at_sun"] = c.at_sun == Control::Sun::sunset ? "sunset" : "sunrise";
-      if (c.every) cj["every"] = true;
-      cj["delay_s"] = c.delay_s;
-    }
-    if (c.kind == Control::Kind::ballast) {
-      cj["mass_kg"] = c.mass_kg;
-      cj["rate_kgps"] = c.rate_kgps;
-    } else {
-      cj["duration_s"] = c.duration_s;
-    }
-    controls.push_back(cj);
-  }
+  for (const Control& c : s.controls) controls.push_back(control_to_json(c));
   j["controls"] = controls;
   j["integration"] = {{"relative_tolerance", s.integration.relative_tolerance},
                       {"ascent_tolerance_factor", s.integration.ascent_tolerance_factor},

@@ -551,19 +551,23 @@ TEST(HiddenEffect, ADropAtTheBalloonsSunsetIsNamedAsOne) {
     EXPECT_NEAR(drop.params[1].value, sunset_s + 120.0 - before_s, 60.0);
     const std::string named = "s after the balloon's sunset in the nominal flight (" +
                               format_number(std::round(sunset_s)) + " s): a drop at sunset, which a control at the "
-                              "sun describes: {\"kind\": \"ballast\", \"at_sun\": \"sunset\", \"delay_s\": ";
+                              "sun describes: {\"kind\":\"ballast\",\"at_sun\":\"sunset\",\"delay_s\":";
     if (before_s > 0.0) {
       EXPECT_EQ(drop.reason.find("the balloon's sunset"), std::string::npos) << drop.reason;
+      EXPECT_FALSE(drop.sun_control);
       continue;
     }
     const std::size_t at = drop.reason.find(named);
     ASSERT_NE(at, std::string::npos) << drop.reason;
     // The control it gives is one the scenario reads, and flies the drop where the fit put it.
+    ASSERT_TRUE(drop.sun_control);
+    EXPECT_EQ(drop.sun_control->at_sun, Control::Sun::sunset);
+    EXPECT_NEAR(drop.sun_control->delay_s, 120.0, 60.0);
+    EXPECT_NEAR(drop.sun_control->mass_kg, 60.0, 3.0);
     const std::size_t open = drop.reason.find('{', at), close = drop.reason.find('}', at);
     ASSERT_NE(close, std::string::npos) << drop.reason;
     const nlohmann::json control = nlohmann::json::parse(drop.reason.substr(open, close + 1 - open));
-    EXPECT_NEAR(control["delay_s"].get<double>(), 120.0, 60.0);
-    EXPECT_NEAR(control["mass_kg"].get<double>(), 60.0, 3.0);
+    EXPECT_EQ(control, nlohmann::json(control_to_json(*drop.sun_control)));
     nlohmann::json doc = scenario_to_json(nominal);
     doc["controls"].push_back(control);
     const SimulationResult flown = simulate(FlightModel(scenario_from_json(doc)), {});

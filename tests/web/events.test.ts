@@ -1,5 +1,6 @@
 // The flight's timeline under the summary and the commands marked on the
 // altitude plot (web/src/app/events.ts), from flights of the WASM core.
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { commandMarks, eventRows, whenAndWhere } from '../../web/src/app/events';
@@ -111,5 +112,31 @@ describe('the flight events', () => {
     const kinds = eventRows(result.summary, 'si').map((r) => r.kind);
     expect(kinds.slice(0, 4)).toEqual(['release', 'sunrise', 'ballast_start', 'ballast_end']);
     expect(eventRows(result.summary, 'si')[2]!.text).toBe("Ballast drop starts: drop 20 kg at 0.5 kg/s (at the balloon's sunrise)");
+  });
+});
+
+describe('a drop at the balloon\'s sunset, found by the diagnosis', () => {
+  it('comes with the control at the sun that describes it, which flies the same drop', () => {
+    // tests/fixtures/e2e/sunset-drop.csv: 60 kg dropped 120 s after the default's sunset (its making in 43-sunset-drop-control.mjs).
+    const csv = readFileSync(new URL('../fixtures/e2e/sunset-drop.csv', import.meta.url), 'utf8');
+    const parsed = ascent.parseMeasured(csv, scenario, { file_name: 'sunset-drop.csv' });
+    if (!parsed.ok) throw new Error(parsed.error.message);
+    const diagnosed = ascent.diagnose(scenario, parsed.result.measured, { effects: ['ballast_drop', 'drag.scale'], try_pairs: false });
+    if (!diagnosed.ok) throw new Error(diagnosed.error.message);
+    const drop = diagnosed.result.effects.find((e) => e.id === 'ballast_drop')!;
+    const drag = diagnosed.result.effects.find((e) => e.id === 'drag.scale')!;
+    expect(drag.sun_control).toBeNull();
+    const control = drop.sun_control!;
+    expect(control).toMatchObject({ kind: 'ballast', at_sun: 'sunset' });
+    expect(control.delay_s).toBeGreaterThan(60);
+    expect(control.delay_s).toBeLessThan(180);
+    expect(control.mass_kg).toBeCloseTo(60, 0);
+    const quoted = /which a control at the sun describes: (\{[^}]*\})\.$/.exec(drop.reason);
+    expect(quoted, drop.reason).not.toBeNull();
+    expect(JSON.parse(quoted![1]!)).toEqual(control);
+    // In the controls, the drop starts where the fit put it.
+    const flown = fly([control], 21600);
+    const start = flown.summary.events.find((e) => e.kind === 'ballast_start')!;
+    expect(Math.abs(start.time_s - drop.params.drop_time_s!.value)).toBeLessThan(1);
   });
 });

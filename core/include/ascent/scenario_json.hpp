@@ -16,6 +16,8 @@ inline constexpr int scenario_format_version = 1;
 Scenario scenario_from_json(const nlohmann::json& document);
 Scenario scenario_from_json_text(const std::string& text);
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
+// One entry of the document's "controls", as scenario_to_json writes it.
+nlohmann::ordered_json control_to_json(const Control& control);
 
 // The scenario document's "measured" block on its own: {time_s:[...], altitude_m:[...], ...}.
 MeasuredFlight measured_from_json(const nlohmann::json& block, const std::string& path = "measured");

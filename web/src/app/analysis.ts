@@ -21,6 +21,8 @@ export interface AnalysisActions {
   invert(): void;
   // revision: the scenario revision the diagnosis was computed for.
   addEffect(effect: DiagnosedEffect, revision: number): void;
+  // The effect's drop as a control at the balloon's sunset or sunrise instead (effect.sun_control).
+  addSunControl(effect: DiagnosedEffect, revision: number): void;
 }
 
 export class AnalysisPanel {
@@ -120,10 +122,17 @@ export class AnalysisPanel {
       add.disabled = true;
       add.title = 'This fit does not improve on the model: there is nothing to add';
     }
+    const sun = effect.sun_control;
+    const asControl = sun
+      ? [button(`Add as a control at the ${sun.at_sun}`, () => this.actions.addSunControl(effect, revision), {
+          'data-testid': 'add-sun-control',
+          title: `The same drop as a command in the controls, ${sun.delay_s} s after the balloon's ${sun.at_sun}, instead of the effect: it moves with the ${sun.at_sun} when the launch does`,
+        })]
+      : [];
     return h(
       'li',
       { class: `effect-row${effect.significant ? ' significant' : ''}`, 'data-testid': 'effect-row', 'data-effect-id': effect.id },
-      h('div', { class: 'effect-head' }, h('strong', {}, `${rank}. ${effect.title}`), h('code', {}, effect.id), add),
+      h('div', { class: 'effect-head' }, h('strong', {}, `${rank}. ${effect.title}`), h('code', {}, effect.id), add, ...asControl),
       h(
         'div',
         { class: 'effect-numbers' },

@@ -94,6 +94,7 @@ export class App {
       diagnose: () => void this.diagnose(),
       invert: () => void this.invert(),
       addEffect: (effect, revision) => void this.addEffect(effect, revision),
+      addSunControl: (effect, revision) => this.addSunControl(effect, revision),
     });
     this.soundingPanel = new SoundingPanel({
       useSounding: (s, warnings) => this.useSounding(s, warnings),
@@ -695,20 +696,38 @@ export class App {
         this.report([`${effect.id}: ${result.error.message}`], true);
         return;
       }
-      const run = this.run;
-      this.before = run
-        ? { time_s: run.columns.time_s.slice(), altitude_m: run.columns.altitude_m.slice(), rmse: this.comparison?.metrics.rmse_altitude_m ?? null }
-        : null;
-      // The list the Add button was in goes with the scenario it was for:
-      // the keyboard's focus goes to Undo, the next thing to try.
-      const wasFocused = document.activeElement instanceof HTMLElement && document.activeElement.dataset.testid === 'add-effect';
-      this.replace(result.scenario, this.measured, true);
-      if (wasFocused) byTestId<HTMLButtonElement>('undo').focus();
+      this.adoptFitted(result.scenario);
     } catch (error) {
       if (revision === this.revision) this.report([message(error)], true);
     } finally {
       this.adding = false;
     }
+  }
+
+  // A diagnosed ballast drop at the balloon's sunset or sunrise, added as the
+  // control at the sun that describes it instead of as the effect.
+  private addSunControl(effect: DiagnosedEffect, revision: number): void {
+    if (this.adding || !effect.sun_control) return;
+    if (revision !== this.revision) {
+      this.analysis.discardDiagnosis(discarded('diagnosis'));
+      return;
+    }
+    const controls = Array.isArray(this.scenario.controls) ? this.scenario.controls : [];
+    this.adoptFitted({ ...this.scenario, controls: [...controls, effect.sun_control] });
+  }
+
+  // The scenario a diagnosis's Add makes: the run before it stays drawn, for
+  // the change in RMSE.
+  private adoptFitted(scenario: ScenarioDocument): void {
+    const run = this.run;
+    this.before = run
+      ? { time_s: run.columns.time_s.slice(), altitude_m: run.columns.altitude_m.slice(), rmse: this.comparison?.metrics.rmse_altitude_m ?? null }
+      : null;
+    // The list the Add button was in goes with the scenario it was for:
+    // the keyboard's focus goes to Undo, the next thing to try.
+    const testid = document.activeElement instanceof HTMLElement ? document.activeElement.dataset.testid : undefined;
+    this.replace(scenario, this.measured, true);
+    if (testid === 'add-effect' || testid === 'add-sun-control') byTestId<HTMLButtonElement>('undo').focus();
   }
 
   private persist(): void {
