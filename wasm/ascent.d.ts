@@ -239,7 +239,8 @@ export interface DiagnosedEffect {
   reason: string;
   // A ballast drop fitted at the balloon's sunset or sunrise in the nominal
   // flight: the control at the sun that describes it (an entry for
-  // scenario.controls, in place of the effect); null for any other.
+  // scenario.controls, in place of the effect); null for any other effect,
+  // and for a pair with the drop (whose reason still names the sunset).
   sun_control: SunControl | null;
   physics: string;
   simulations: number;

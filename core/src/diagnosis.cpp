@@ -623,7 +623,7 @@ class Diagnoser {
     for (EffectDiagnosis& d : out.effects) {
       d.reason = reason_for(d, out);
       if (const std::optional<SunDrop> sun = sun_drop(d, out)) {
-        d.sun_control = sun->control;
+        if (d.members.size() == 1) d.sun_control = sun->control;
         d.reason += sun_words(*sun);
       }
     }
@@ -717,8 +717,9 @@ class Diagnoser {
 
   // A drop the fit starts near the balloon's sunset or sunrise in the nominal
   // flight is likely the crew's drop there, which a command at the sun
-  // (controls[].at_sun) describes as it was made. The effect's alone: a pair
-  // is more than a drop.
+  // (controls[].at_sun) describes as it was made. A pair with the drop says
+  // so too, but only the drop alone is offered as the control: a pair is
+  // more than a drop.
   struct SunDrop {
     Control control;
     double crossing_s;
@@ -726,10 +727,15 @@ class Diagnoser {
   };
   std::optional<SunDrop> sun_drop(const EffectDiagnosis& e, const Diagnosis& d) const {
     constexpr double window_s = 600.0;
-    if (e.members != std::vector<std::string>{"ballast_drop"} || e.params.size() != 2) return std::nullopt;
-    const double mass_kg = std::min(std::round(e.params[0].value * 10.0) / 10.0, nominal_.load.ballast_mass_kg);
-    const double time_s = e.params[1].value;
-    if (!(mass_kg > 0.0)) return std::nullopt;
+    if (std::find(e.members.begin(), e.members.end(), "ballast_drop") == e.members.end()) return std::nullopt;
+    const auto value_of = [&](const char* name) {
+      for (const FittedParameter& p : e.params)
+        if (p.name == name) return p.value;
+      return std::numeric_limits<double>::quiet_NaN();
+    };
+    const double fitted_kg = value_of("drop_mass_kg"), time_s = value_of("drop_time_s");
+    const double mass_kg = std::min(std::round(fitted_kg * 10.0) / 10.0, nominal_.load.ballast_mass_kg);
+    if (!(mass_kg > 0.0) || !std::isfinite(time_s)) return std::nullopt;
     for (const FlightSummary::SunCrossing& c : d.baseline.simulation.summary.sunsets_and_sunrises) {
       const double after_s = time_s - c.time_s;
       if (!(std::abs(after_s) <= window_s)) continue;
@@ -740,7 +746,7 @@ class Diagnoser {
       drop.control.mass_kg = mass_kg;
       // As the effect pours it: within a minute, or at the load's rate if faster.
       drop.control.rate_kgps =
-          std::round(std::max(nominal_.load.ballast_rate_kgps, e.params[0].value / 60.0) * 100.0) / 100.0;
+          std::round(std::max(nominal_.load.ballast_rate_kgps, fitted_kg / 60.0) * 100.0) / 100.0;
       return drop;
     }
     return std::nullopt;

@@ -72,8 +72,9 @@ struct EffectDiagnosis {
   std::vector<AppliedEffect> applied;   // what adding it puts into model.effects
   int simulations = 0;
   std::string reason;
-  // A ballast drop fitted at the balloon's sunset or sunrise in the nominal
-  // flight: the control at the sun that describes it, which may go into the
+  // A ballast drop (the effect alone, not a pair with it) fitted at the
+  // balloon's sunset or sunrise in the nominal flight: the control at the
+  // sun that describes it, which may go into the
   // scenario's controls instead of the effect (the same drop, and one that
   // moves with the sun when the launch does).
   std::optional<Control> sun_control;
