@@ -11,6 +11,12 @@ std::string format_number(double value) {
   return buffer;
 }
 
+std::string ordinal(int n) {
+  const int tens = n % 100, ones = n % 10;
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th" : ones == 1 ? "st" : ones == 2 ? "nd" : ones == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
 ValueWithError format_with_error(double value, double sigma) {
   char value_text[64];
   char error_text[64];

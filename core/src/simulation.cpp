@@ -48,12 +48,6 @@ FlightIntegratorOptions integrator_options(const FlightModel& model) {
 }
 
 namespace {
-// "1st", "2nd", "3rd", "4th", ... "11th", "12th", "13th", "21st".
-std::string ordinal(int n) {
-  const int tens = n % 100, ones = n % 10;
-  const char* suffix = (tens >= 11 && tens <= 13) ? "th" : ones == 1 ? "st" : ones == 2 ? "nd" : ones == 3 ? "rd" : "th";
-  return std::to_string(n) + suffix;
-}
 
 constexpr double hysteresis_s = 1.0;    // a mode switch cannot be undone for this long
 constexpr long max_steps = 2000000;     // a flight that needs more has stalled

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "ascent/error.hpp"
 
@@ -12,6 +14,13 @@ namespace {
 std::string shown(double value, double sigma) {
   const ValueWithError v = format_with_error(value, sigma);
   return v.value + " +- " + v.error;
+}
+
+// The balloon's sunsets counted in a command's events ("at the balloon's 2nd sunset").
+TEST(Format, OrdinalsReadAsWords) {
+  const std::vector<std::string> expected = {"1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd", "101st", "111th", "112th"};
+  const std::vector<int> n = {1, 2, 3, 4, 10, 11, 12, 13, 21, 22, 23, 101, 111, 112};
+  for (std::size_t i = 0; i < n.size(); ++i) EXPECT_EQ(ordinal(n[i]), expected[i]);
 }
 
 // A message that quotes another's keeps its own field in front once: the

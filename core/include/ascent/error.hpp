@@ -43,6 +43,8 @@ class WithPartial : public Error {
 
 // Formats a number for messages without trailing noise ("0.3", "1e+06").
 std::string format_number(double value);
+// A count in words' order: "1st", "2nd", "3rd", "4th", "11th", "21st".
+std::string ordinal(int n);
 
 // A fitted value and its standard error as a measurement is written: the
 // error to two significant digits and the value to the same decimal place
