@@ -44,6 +44,13 @@ Control at_the_sun(Control::Sun sun, double delay_s, double mass_kg) {
   return c;
 }
 
+// The same at every such crossing (Control::every).
+Control at_every(Control::Sun sun, double mass_kg) {
+  Control c = at_the_sun(sun, 0.0, mass_kg);
+  c.every = true;
+  return c;
+}
+
 // A flight to stop_time_s without rows: its summary and integration statistics.
 SimulationResult fly(const Scenario& s, double stop_time_s) {
   SimulationOptions o;
@@ -712,9 +719,7 @@ TEST(Controls, ACommandAtEverySunsetDropsAtEachOfTheBalloonsSunsets) {
   // it lands after 6.71 h), and the second drop is the rest of its 150 kg,
   // at the next sunset (near 10.8 km: the second day it rose only to 14 km).
   Scenario s = default_scenario();
-  Control every = at_the_sun(Control::Sun::sunset, 0.0, 75.0);
-  every.every = true;
-  s.controls.push_back(every);
+  s.controls.push_back(at_every(Control::Sun::sunset, 75.0));
   const SimulationResult r = fly(s, 34.0 * 3600.0);
   std::vector<double> sunsets_s;
   for (const FlightSummary::SunCrossing& c : r.summary.sunsets_and_sunrises)
@@ -724,8 +729,8 @@ TEST(Controls, ACommandAtEverySunsetDropsAtEachOfTheBalloonsSunsets) {
   ASSERT_EQ(drops_s.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(drops_s[k], sunsets_s[k], 2e-3) << k;
   std::vector<std::string> said;
-  for (const FlightEvent& e : r.events) said.push_back(e.drop_kg ? e.description : "");
-  said.erase(std::remove(said.begin(), said.end(), ""), said.end());
+  for (const FlightEvent& e : r.events)
+    if (e.kind == FlightEvent::Kind::ballast_start) said.push_back(e.description);
   EXPECT_EQ(said, (std::vector<std::string>{"drop 75 kg at 0.5 kg/s (at the balloon's 1st sunset)",
                                             "drop 75 kg at 0.5 kg/s (at the balloon's 2nd sunset)"}));
   EXPECT_NEAR(r.summary.ballast_used_kg, 150.0, 1e-6);
@@ -741,7 +746,7 @@ TEST(Controls, ACommandAtEverySunsetDropsAtEachOfTheBalloonsSunsets) {
   EXPECT_EQ(e.where(), "controls[0].delay_s");
   EXPECT_NE(e.message().find("43200"), std::string::npos) << e.what();
   // Every time, or every altitude, means nothing.
-  s.controls[0] = every;
+  s.controls[0] = at_every(Control::Sun::sunset, 75.0);
   s.controls[0].at_sun = Control::Sun::none;
   s.controls[0].at_time_s = 3600.0;
   EXPECT_EQ(test::input_error([&] { fly(s, 3600.0); }).where(), "controls[0].every");
@@ -749,9 +754,7 @@ TEST(Controls, ACommandAtEverySunsetDropsAtEachOfTheBalloonsSunsets) {
 
 TEST(Controls, ACommandAtEverySunriseThatSeesNoneIsNotDoneAndSaysWhy) {
   Scenario s = default_scenario();
-  Control valve = at_the_sun(Control::Sun::sunrise, 0.0, 0.0);
-  valve.every = true;
-  s.controls.push_back(valve);
+  s.controls.push_back(at_every(Control::Sun::sunrise, 0.0));
   const SimulationResult r = fly(s, 8.0 * 3600.0);
   ASSERT_EQ(r.summary.controls_not_done.size(), 1u);
   EXPECT_EQ(r.summary.controls_not_done[0].reason,
@@ -805,8 +808,7 @@ TEST(Integration, ARestoredFlightKeepsTheSunAndTheStallOfItsSnapshot) {
   Scenario day = default_scenario();
   day.controls.push_back(at_the_sun(Control::Sun::sunset, 600.0, 40.0));
   // And how often a command at every sunset has been carried out.
-  day.controls.push_back(at_the_sun(Control::Sun::sunset, 0.0, 30.0));
-  day.controls.back().every = true;
+  day.controls.push_back(at_every(Control::Sun::sunset, 30.0));
   Scenario night = default_scenario();
   night.launch.time_utc = "2026-09-15T09:50:00Z";
   struct Case {
