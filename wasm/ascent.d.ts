@@ -220,6 +220,10 @@ export interface FittedParameter {
   unit: string;
   // 'lower' or 'upper' when the fit stopped at that bound of the effect's range.
   at_bound: 'lower' | 'upper' | null;
+  // At a bound: true when the record asks for a value beyond it (2 or more
+  // standard errors, and more than 5 % off the rmse), false when the bound
+  // holds the fit back by little (all of a load's ballast dropped); else null.
+  bound_stops_fit: boolean | null;
 }
 
 export interface DiagnosedEffect {

@@ -227,7 +227,14 @@ class Diagnoser {
         if (x[j] >= q.upper - slack) at_bound = "upper";
       }
       const bool determined = improved && at_bound.empty() && pinned;
-      d.params.push_back({q.name, q.unit, x[j], determined ? f.standard_errors[j] : std::nan(""), q.nominal, at_bound});
+      // The Gauss-Newton step beyond the bound, z standard errors long,
+      // lowers the residual sum of squares by z^2 sigma^2, z^2/(n - k) of it.
+      const double z = j < f.beyond_bound_sigmas.size() ? f.beyond_bound_sigmas[j] : 0.0;
+      const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
+      const double rmse_fall = 1.0 - std::sqrt(std::max(0.0, 1.0 - z * z / dof));
+      const bool stops = !at_bound.empty() && z >= o_.bound_stop_sigmas && rmse_fall > o_.min_reduction;
+      d.params.push_back(
+          {q.name, q.unit, x[j], determined ? f.standard_errors[j] : std::nan(""), q.nominal, at_bound, stops});
     }
     d.applied = applied_of(c, x);
     d.simulations = simulations_ - before;
@@ -773,13 +780,16 @@ class Diagnoser {
       const bool has_error = p.at_bound.empty() && !std::isnan(p.sigma);
       const ValueWithError shown = has_error ? format_with_error(p.value, p.sigma) : ValueWithError{format_number(p.value), ""};
       params += (params.empty() ? "" : ", ") + p.name + " = " + shown.value +
-                (!p.at_bound.empty()      ? unit + " (at the " + p.at_bound + " bound of its range)"
+                (!p.at_bound.empty()
+                     ? unit + " (at the " + p.at_bound + " bound of its range" +
+                           (p.bound_stops_fit ? "" : "; beyond it the rmse would fall by less than " +
+                                                         fixed(100.0 * o_.min_reduction, 0) + " %") + ")"
                  : std::isnan(p.sigma) ? unit + " (error undetermined)"
                                        : " +- " + shown.error + unit);
     }
     std::vector<std::string> pinned;
     for (const FittedParameter& p : e.params)
-      if (!p.at_bound.empty()) pinned.push_back(p.name);
+      if (p.bound_stops_fit) pinned.push_back(p.name);
     std::string verdict;
     if (e.significant && e.explains_residual && d.explained_by == e.id && !d.also_explained_by.empty())
       verdict = "It explains the residual, within " + fixed(o_.explained_noise_factor, 0) + "x " + tolerance_words() + ", but " +

@@ -17,6 +17,37 @@ std::vector<double> clamp_to(const std::vector<double>& x, const FitProblem& p) 
   return y;
 }
 
+// Whether a bound stops the fit, or merely lies where the record puts the
+// value (QA: all of a load's 150 kg dropped at sunset is fitted as exactly
+// 150 kg, at the top of the drop's range, and was said to be "asking for
+// more than this effect plausibly gives"). The Gauss-Newton step from the
+// fit, delta = -(J^T J)^-1 J^T r, says where the value would go unbounded;
+// measured in the free parameter's standard error, a step of 2 or more
+// outwards is the record asking for more. With J^T J singular, the step and
+// the error are those of the parameter alone.
+std::vector<double> beyond_bound_sigmas(const FitProblem& p, const std::vector<double>& x, const Eigen::MatrixXd& jac,
+                                        const std::vector<double>& r, const Eigen::MatrixXd& covariance,
+                                        double sigma2) {
+  const std::size_t k = x.size();
+  std::vector<double> out(k, 0.0);
+  if (jac.rows() != static_cast<long>(r.size()) || !(sigma2 > 0.0)) return out;
+  const Eigen::Map<const Eigen::VectorXd> rv(r.data(), static_cast<long>(r.size()));
+  const Eigen::VectorXd gradient = jac.transpose() * rv;
+  const bool full = covariance.allFinite();
+  const Eigen::VectorXd step = full ? Eigen::VectorXd(-(covariance / sigma2) * gradient) : Eigen::VectorXd();
+  for (std::size_t j = 0; j < k; ++j) {
+    const long jj = static_cast<long>(j);
+    const double slack = 1e-9 * (p.upper[j] - p.lower[j]);
+    const int side = x[j] >= p.upper[j] - slack ? 1 : x[j] <= p.lower[j] + slack ? -1 : 0;
+    const double curvature = jac.col(jj).squaredNorm();
+    if (side == 0 || !(curvature > 0.0)) continue;
+    const double delta = full ? step[jj] : -gradient[jj] / curvature;
+    const double sigma = full ? std::sqrt(covariance(jj, jj)) : std::sqrt(sigma2 / curvature);
+    if (side * delta > 0.0 && sigma > 0.0) out[j] = std::abs(delta) / sigma;
+  }
+  return out;
+}
+
 }  // namespace
 
 double bayesian_information_criterion(double rss, std::size_t n, std::size_t k) {
@@ -137,6 +168,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
     const double variance = cov(static_cast<long>(j), static_cast<long>(j));
     out.standard_errors.push_back(std::isnan(variance) ? variance : std::sqrt(std::max(variance, 0.0)));
   }
+  out.beyond_bound_sigmas = beyond_bound_sigmas(p, x, jac, r, cov, sigma2);
   return out;
 }
 

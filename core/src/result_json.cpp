@@ -181,7 +181,8 @@ ordered_json diagnosis_to_json(const Diagnosis& d) {
                         {"sigma", p.sigma},
                         {"nominal", p.nominal},
                         {"unit", p.unit},
-                        {"at_bound", p.at_bound.empty() ? ordered_json(nullptr) : ordered_json(p.at_bound)}};
+                        {"at_bound", p.at_bound.empty() ? ordered_json(nullptr) : ordered_json(p.at_bound)},
+                        {"bound_stops_fit", p.at_bound.empty() ? ordered_json(nullptr) : ordered_json(p.bound_stops_fit)}};
     ordered_json applied = ordered_json::array();
     for (const AppliedEffect& a : e.applied) applied.push_back({{"id", a.id}, {"params", a.params}});
     effects.push_back({{"id", e.id},

@@ -663,7 +663,72 @@ TEST(HiddenEffect, AFitStoppedAtItsRangesBoundSaysSo) {
   EXPECT_TRUE(std::isnan(p.sigma));
   EXPECT_NE(d.effects[0].reason.find("free_lift_change = 0.5 (at the upper bound of its range)"), std::string::npos)
       << d.effects[0].reason;
+  EXPECT_TRUE(p.bound_stops_fit);
   EXPECT_NE(d.effects[0].reason.find("may not be the cause"), std::string::npos) << d.effects[0].reason;
+}
+
+// Found by QA: all of the load's ballast dropped at sunset (150 kg) is fitted
+// as 150 kg, the top of the drop's range, and the fit was said to stop there,
+// "the record asks for more than this effect plausibly gives, so it may not
+// be the cause", of the effect that explains the record to its noise. Beyond
+// the bound the record asks for 0.04 kg more, which would take 1 % off the
+// rmse: a bound that holds the fit back by so little does not stop it.
+TEST(HiddenEffect, AFitMetAtItsRangesBoundIsNotSaidToBeStoppedThere) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 43200.0;
+  const double ballast_kg = nominal.load.ballast_mass_kg;
+  const Scenario truth = test::with_effect(nominal, "ballast_drop", {{"drop_mass_kg", ballast_kg}, {"drop_time_s", 17137.0}});
+  DiagnosisOptions o;
+  o.only = {"ballast_drop"};
+  o.try_pairs = false;
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 3, 721, 43200.0), o);
+  ASSERT_EQ(d.effects.size(), 1u);
+  const EffectDiagnosis& drop = d.effects[0];
+  EXPECT_TRUE(drop.explains_residual) << drop.reason;
+  const FittedParameter& mass = drop.params[0];
+  EXPECT_EQ(mass.at_bound, "upper");
+  EXPECT_DOUBLE_EQ(mass.value, ballast_kg);
+  EXPECT_FALSE(mass.bound_stops_fit);
+  EXPECT_TRUE(std::isnan(mass.sigma));
+  EXPECT_NE(drop.reason.find("drop_mass_kg = 150 kg (at the upper bound of its range; beyond it the rmse would fall by "
+                             "less than 5 %)"),
+            std::string::npos)
+      << drop.reason;
+  EXPECT_EQ(drop.reason.find("may not be the cause"), std::string::npos) << drop.reason;
+  const nlohmann::json j = diagnosis_to_json(d);
+  EXPECT_EQ(j["effects"][0]["params"]["drop_mass_kg"]["bound_stops_fit"], false);
+  EXPECT_TRUE(j["effects"][0]["params"]["drop_time_s"]["bound_stops_fit"].is_null());
+}
+
+// The fit's estimate of how far beyond a bound the record would put a value:
+// the mean of the residuals' offsets is 1.005 and its standard error about
+// 0.02, so a bound at 1 holds the fit back by a quarter of an error. One at
+// 0.5 holds it back by 4.3 errors, as the misfit at the bound widens the
+// error to 0.12. A bound the optimum lies inside of does not at all.
+TEST(HiddenEffect, HowFarBeyondItsBoundTheRecordWouldPutAValue) {
+  FitProblem p;
+  p.start = {0.5};
+  p.lower = {0.0};
+  p.step = {0.01};
+  p.residuals = [](const std::vector<double>& x, std::vector<double>& r) {
+    r.clear();
+    for (int i = 0; i < 20; ++i) r.push_back(x[0] - 1.0 + 0.1 * ((i % 3) - 1));
+    return true;
+  };
+  for (const auto& [upper, low, high] : {std::tuple{1.0, 0.1, 0.5}, std::tuple{0.5, 4.0, 4.6}}) {
+    p.upper = {upper};
+    const FitResult f = levenberg_marquardt(p, 15);
+    ASSERT_EQ(f.beyond_bound_sigmas.size(), 1u);
+    EXPECT_DOUBLE_EQ(f.parameters[0], upper);
+    EXPECT_GT(f.beyond_bound_sigmas[0], low) << upper;
+    EXPECT_LT(f.beyond_bound_sigmas[0], high) << upper;
+  }
+  p.lower = {0.0};
+  p.upper = {2.0};
+  p.start = {1.5};
+  const FitResult inside = levenberg_marquardt(p, 15);
+  EXPECT_NEAR(inside.parameters[0], 1.005, 1e-6);
+  EXPECT_EQ(inside.beyond_bound_sigmas[0], 0.0);
 }
 
 // Found by QA: --apply of a pair with one member at its nominal values wrote

@@ -4,6 +4,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { commandMarks, eventRows, whenAndWhere } from '../../web/src/app/events';
+import { boundWords } from '../../web/src/app/analysis';
 import { altitudeChart } from '../../web/src/app/charts';
 import type { ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, FlightSummary, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
@@ -138,5 +139,33 @@ describe('a drop at the balloon\'s sunset, found by the diagnosis', () => {
     const flown = fly([control], 21600);
     const start = flown.summary.events.find((e) => e.kind === 'ballast_start')!;
     expect(Math.abs(start.time_s - drop.params.drop_time_s!.value)).toBeLessThan(1);
+  });
+
+  it('of all the ballast is fitted at the top of its range, which holds the fit back by little', () => {
+    // 12 h, all 150 kg dropped 120 s after the sunset; 10 m of noise (a fixed pseudo-random sequence) every 60 s.
+    const truth = { ...scenario, model: { ...(scenario.model as object), effects: [{ id: 'ballast_drop', params: { drop_mass_kg: 150, drop_time_s: 17137 } }] } };
+    const flown = fly([], 43200);
+    const real = ascent.simulate({ ...truth, integration: { ...(scenario.integration as object), stop_time_s: 43200 } }, { diagnostics: false, sample_interval_s: 60 });
+    if (!real.ok) throw new Error(real.error.message);
+    let seed = 7;
+    const noise = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5) * 2 * Math.sqrt(3) * 10;
+    const t = real.columns.time_s!, z = real.columns.altitude_m!;
+    const csv = ['time_s,altitude_m', ...Array.from(t, (ts, i) => `${ts},${(z[i]! + noise()).toFixed(2)}`)].join('\n');
+    const parsed = ascent.parseMeasured(csv, scenario, { file_name: 'all-ballast.csv' });
+    if (!parsed.ok) throw new Error(parsed.error.message);
+    const nominal = { ...scenario, integration: { ...(scenario.integration as object), stop_time_s: 43200 } };
+    expect(flown.summary.termination).toBe('landed');
+    const diagnosed = ascent.diagnose(nominal, parsed.result.measured, { effects: ['ballast_drop'], try_pairs: false });
+    if (!diagnosed.ok) throw new Error(diagnosed.error.message);
+    const drop = diagnosed.result.effects[0]!;
+    expect(drop.explains_residual).toBe(true);
+    const mass = drop.params.drop_mass_kg!;
+    expect(mass).toMatchObject({ value: 150, at_bound: 'upper', bound_stops_fit: false, sigma: null });
+    expect(drop.params.drop_time_s!.bound_stops_fit).toBeNull();
+    expect(drop.reason).toContain('drop_mass_kg = 150 kg (at the upper bound of its range; beyond it the rmse would fall by less than 5 %)');
+    expect(drop.reason).not.toContain('may not be the cause');
+    expect(boundWords(mass)).toBe(' (at the upper bound of its range, which holds the fit back by little)');
+    expect(boundWords({ at_bound: 'lower', bound_stops_fit: true })).toBe(' (at the lower bound of its range)');
+    expect(boundWords(drop.params.drop_time_s!)).toBe('');
   });
 });

@@ -38,6 +38,12 @@ struct DiagnosisOptions {
   std::size_t pair_swap_rounds = 2;     // while the best pair does not explain: its members with every other effect
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
   int max_iterations = 15;
+  // A fit at a bound of its range is stopped there when the record would put
+  // the value at least this many standard errors beyond it, and the rmse
+  // would fall there by more than min_reduction. Otherwise the bound holds
+  // it back by little (QA: all of a load's 150 kg dropped at sunset is fitted
+  // at 150 kg, the drop's upper bound, and beyond it 150.04 kg would gain 1 %).
+  double bound_stop_sigmas = 2.0;
   // The fits search at this integration tolerance (or the scenario's, if
   // looser) and report rmse at the scenario's own: 1e-5 moves a 3-hour
   // altitude by about a metre, well inside a flight record's noise.
@@ -55,6 +61,9 @@ struct FittedParameter {
   double sigma;         // NaN when undetermined, and at a bound of the prior
   double nominal;
   std::string at_bound;  // "lower" or "upper" when the fit stopped there (and it is not nominal), else ""
+  // At a bound: whether the record asks for a value beyond it
+  // (DiagnosisOptions::bound_stop_sigmas), or is met there but for a little.
+  bool bound_stops_fit = false;
 };
 
 struct EffectDiagnosis {

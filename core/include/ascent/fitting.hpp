@@ -29,6 +29,11 @@ struct FitResult {
   int evaluations = 0;
   bool converged = false;
   Eigen::MatrixXd covariance;
+  // Of a parameter the fit left at a bound of its range: how far beyond it
+  // the record would put the value, in standard errors (the Gauss-Newton
+  // step from the fit, over the error the parameter would have if it were
+  // free). 0 elsewhere, and where the record pulls back inside the range.
+  std::vector<double> beyond_bound_sigmas;
 };
 
 FitResult levenberg_marquardt(const FitProblem& problem, int max_iterations = 30);

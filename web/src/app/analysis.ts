@@ -1,7 +1,7 @@
 // The comparison panel (metrics, segments, spans where the model fails),
 // the drag inversion (interval table, CD against Re, Fr and VB with the
 // fitted regression) and the ranked diagnosis with its add-effect buttons.
-import type { Comparison, DiagnosedEffect, Diagnosis, DragFit, DragInversion, DragInterval } from '../engine/types';
+import type { Comparison, DiagnosedEffect, Diagnosis, DragFit, DragInversion, DragInterval, FittedParameter } from '../engine/types';
 import { formatNumber, type Chart, type ChartSpec } from '../plots';
 import { figureChart } from './plots-board';
 import { button, byTestId, h } from './dom';
@@ -113,7 +113,11 @@ export class AnalysisPanel {
 
   private effectRow(effect: DiagnosedEffect, rank: number, revision: number): HTMLElement {
     const params = Object.entries(effect.params).map(([name, p]) =>
-      h('li', { 'data-at-bound': p.at_bound ?? undefined }, `${name} = ${shownWithError(p.value, p.sigma)}${p.unit ? ` ${p.unit}` : ''}${p.at_bound ? ` (at the ${p.at_bound} bound of its range)` : ''}`),
+      h(
+        'li',
+        { 'data-at-bound': p.at_bound ?? undefined, 'data-bound-stops-fit': p.at_bound ? String(p.bound_stops_fit) : undefined },
+        `${name} = ${shownWithError(p.value, p.sigma)}${p.unit ? ` ${p.unit}` : ''}${boundWords(p)}`,
+      ),
     );
     const add = button('Add to the model', () => this.actions.addEffect(effect, revision), { 'data-testid': 'add-effect', 'aria-label': `Add ${effect.title} to the model` });
     // A fit that does not improve on the model is reported at its nominal
@@ -231,6 +235,13 @@ function scatter(intervals: DragInterval[], key: keyof DragInterval, name: strin
   const series = [{ label: 'CD (inverted)', color: '#1f5fbf', points: true, values: Float64Array.from(sorted, (i) => i.drag_coefficient) }];
   if (fit) series.push({ label: 'CD (regression)', color: '#c0392b', points: true, values: Float64Array.from(sorted, (i) => fitted(fit, i)) });
   return { xLabel: name, yLabel: 'CD', compactX: key === 'reynolds_number', tables: [{ x, series }] };
+}
+
+// Where the fit left a value at a bound of the effect's range: stopped there,
+// or held back by little (the core's bound_stops_fit, its reason says which).
+export function boundWords(p: Pick<FittedParameter, 'at_bound' | 'bound_stops_fit'>): string {
+  if (!p.at_bound) return '';
+  return ` (at the ${p.at_bound} bound of its range${p.bound_stops_fit === false ? ', which holds the fit back by little' : ''})`;
 }
 
 // "1.964 ± 0.019", or the value alone when its error is undetermined.
