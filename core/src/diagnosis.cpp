@@ -534,33 +534,71 @@ class Diagnoser {
         for (const EffectDiagnosis& e : out.effects) k += e.members.size() == 2 ? 1 : 0;
         return k;
       }();
-      for (std::size_t round = 0; round < o_.pair_swap_rounds; ++round) {
-        const EffectDiagnosis* best_pair = nullptr;
+      const auto best_pair = [&]() -> const EffectDiagnosis* {
+        const EffectDiagnosis* best = nullptr;
         for (const EffectDiagnosis& e : out.effects)
-          if (e.members.size() == 2 && (!best_pair || e.bic_delta < best_pair->bic_delta)) best_pair = &e;
-        if (!best_pair || best_pair->rmse_after_m <= explained_at) break;
-        const EffectDiagnosis anchor = *best_pair;
-        std::vector<PairTask> swaps;
-        for (std::size_t k = 0; k < 2; ++k) {
-          const Effect& keep = find_effect(anchor.members[k], "");
-          std::vector<double> start;
-          for (const EffectParameter& q : candidate_of({&keep}, applied_).params)
-            start.push_back(anchor.applied[k].params.at(q.name));
-          for (std::size_t j = 0; j < singles; ++j) {
-            const std::string& other = out.effects[j].id;
-            if (out.effects[j].members.size() == 2 || other == keep.id() || !note_tried(keep.id(), other)) continue;
-            swaps.push_back({&keep, start, &find_effect(other, "")});
+          if (e.members.size() == 2 && (!best || e.bic_delta < best->bic_delta)) best = &e;
+        return best;
+      };
+      const auto explained = [&] {
+        const EffectDiagnosis* best = best_pair();
+        return best && best->rmse_after_m <= explained_at;
+      };
+      const auto swap_rounds = [&] {
+        for (std::size_t round = 0; round < o_.pair_swap_rounds; ++round) {
+          if (!best_pair() || explained()) break;
+          const EffectDiagnosis anchor = *best_pair();
+          std::vector<PairTask> swaps;
+          for (std::size_t k = 0; k < 2; ++k) {
+            const Effect& keep = find_effect(anchor.members[k], "");
+            std::vector<double> start;
+            for (const EffectParameter& q : candidate_of({&keep}, applied_).params)
+              start.push_back(anchor.applied[k].params.at(q.name));
+            for (std::size_t j = 0; j < singles; ++j) {
+              const std::string& other = out.effects[j].id;
+              if (out.effects[j].members.size() == 2 || other == keep.id() || !note_tried(keep.id(), other)) continue;
+              swaps.push_back({&keep, start, &find_effect(other, "")});
+            }
           }
+          std::vector<EffectDiagnosis> found;
+          for (PairTry& t : try_pairs(swaps))
+            if (t.pair && beats_singles(*t.pair)) found.push_back(std::move(*t.pair));
+          bool better = false;
+          for (EffectDiagnosis& d : found) {
+            better = better || d.bic_delta < anchor.bic_delta - o_.significance_bic;
+            out.effects.push_back(std::move(d));
+          }
+          if (!better) break;
         }
-        std::vector<EffectDiagnosis> found;
-        for (PairTry& t : try_pairs(swaps))
-          if (t.pair && beats_singles(*t.pair)) found.push_back(std::move(*t.pair));
+      };
+      swap_rounds();
+      // Wider anchors: while no pair explains the record, the next best
+      // singles after the first two, one at a time, each with every effect
+      // not yet tried with it, and swaps from a better pair they find. QA's
+      // 3 %/h leak with the film-air convection x2 over 3 h had left 93.8 m
+      // as solar absorption with a payload error, the leak the fourth single
+      // (546 m) and the film-air factor alone fitted the wrong way (0.42, the
+      // seventh): the leak's pairs find the truth, 9.1 m.
+      for (std::size_t a = anchors; a < std::min(anchors + o_.pair_more_anchors, singles); ++a) {
+        if (explained()) break;
+        const EffectDiagnosis* before = best_pair();
+        const double bic_before = before ? before->bic_delta : 0.0;
+        const Effect& keep = find_effect(out.effects[a].id, "");
+        std::vector<double> start;
+        for (const auto& p : out.effects[a].params) start.push_back(p.value);
+        std::vector<PairTask> wider;
+        for (std::size_t j = 0; j < singles; ++j) {
+          const std::string& other = out.effects[j].id;
+          if (other == keep.id() || !note_tried(keep.id(), other)) continue;
+          wider.push_back({&keep, start, &find_effect(other, "")});
+        }
         bool better = false;
-        for (EffectDiagnosis& d : found) {
-          better = better || d.bic_delta < anchor.bic_delta - o_.significance_bic;
-          out.effects.push_back(std::move(d));
-        }
-        if (!better) break;
+        for (PairTry& t : try_pairs(wider))
+          if (t.pair && beats_singles(*t.pair)) {
+            better = better || t.pair->bic_delta < bic_before - o_.significance_bic;
+            out.effects.push_back(std::move(*t.pair));
+          }
+        if (better) swap_rounds();
       }
       // Two effects that share a partner they both lack (two drag laws,
       // neither with drag.scale) with it as a third: QA's oracle CD = 0.8

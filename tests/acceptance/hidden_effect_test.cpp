@@ -509,6 +509,40 @@ TEST(HiddenEffect, TwoEffectsNeitherAmongTheBestSinglesAreFoundByTheirPair) {
 // fitted as a 63 min wave, 130 m left of 10 m of noise; the whole flight: a
 // 6 min one). The fit now starts from the residual's strongest periods too,
 // and steps the period finely enough for many cycles.
+// Found by QA: a 3 %/h leak with the film-air convection doubled, over 3 h,
+// was blamed on solar absorption with a payload error (93.8 m left): the leak
+// alone ranked fourth and the film-air factor alone went the wrong way (0.42),
+// so neither the first pairs nor the swaps from the best one reached the
+// truth. The next singles as anchors do.
+TEST(HiddenEffect, APairTheSwapsDoNotReachIsFoundFromTheNextSingles) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 10800.0;
+  Scenario truth = test::with_effect(nominal, "gas_leak", {{"leak_fraction_per_hour", 0.03}});
+  truth = test::with_effect(truth, "convection.film_air", {{"film_air_factor", 2.0}});
+  const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, 4, 361, 10800.0));
+  print_ranking("a leak with the film-air convection doubled", d);
+  const auto rank_of = [&](const std::string& id) {
+    std::size_t k = 0;
+    for (const EffectDiagnosis& e : d.effects)
+      if (e.members.size() == 1) {
+        if (e.id == id) return k;
+        ++k;
+      }
+    return k;
+  };
+  EXPECT_GE(rank_of("gas_leak"), 2u);  // not one of the first two anchors
+  ASSERT_TRUE(d.explained_by.has_value()) << d.why;
+  EXPECT_EQ(*d.explained_by, "convection.film_air+gas_leak");
+  const EffectDiagnosis& pair = d.effects.front();
+  const auto value = [&](const std::string& id, const std::string& name) {
+    for (const AppliedEffect& a : pair.applied)
+      if (a.id == id) return a.params.at(name);
+    return std::nan("");
+  };
+  EXPECT_NEAR(value("gas_leak", "leak_fraction_per_hour"), 0.03, 0.001);
+  EXPECT_NEAR(value("convection.film_air", "film_air_factor"), 2.0, 0.05);
+}
+
 TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
   Scenario nominal = default_scenario();
   nominal.integration.stop_time_s = 18000.0;

@@ -36,6 +36,7 @@ struct DiagnosisOptions {
   std::size_t pair_anchors = 2;         // each of the best this many single effects with every other one
   std::size_t pair_candidates = 4;      // pairs of the best this many single effects
   std::size_t pair_swap_rounds = 2;     // while the best pair does not explain: its members with every other effect
+  std::size_t pair_more_anchors = 2;    // and then: the next this many singles, one at a time, with every other effect
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
   int max_iterations = 15;
   // A fit at a bound of its range is stopped there when the record would put
