@@ -166,10 +166,26 @@ class Diagnoser {
       // Where the search's looser tolerance is not good enough (a 6.7 h
       // flight with twice the solar heating: 144 m rms at the truth against
       // 9.7 m at the scenario's own tolerance), the fit goes on at the
-      // scenario's own from where the search stopped.
-      if (std::isfinite(f.rss) && f.rss > 1.2 * searched) {
+      // scenario's own from where the search stopped. Not good enough is a
+      // change of the rss by more than o_.refine_rss_sigmas times the fit's
+      // sigma^2 = rss/(n - k), which only a fit near the noise sees (QA: the
+      // oracle's night flight with the film's emission x0.8 and 20 kg more
+      // payload, fitted at the search's tolerance as 0.79919 and 20.98 kg,
+      // 11.3 m left where the truth leaves 10.1 m; once 1.2 times the rss).
+      const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
+      if (std::isfinite(f.rss) && std::abs(f.rss - searched) > o_.refine_rss_sigmas * searched / dof) {
         FitProblem own = p;
         own.start = f.parameters;
+        // Near the optimum, differences over a few of the search's standard
+        // errors: over the typical steps a curved, narrow valley's slopes
+        // lead across it (the payload's 7.5 kg against its error of 0.14 kg).
+        // Its standard errors are still those over the typical steps: over
+        // a few errors the slopes are the integration's roughness (QA: the
+        // payload's error read 0.007 kg where seeds scatter by 0.11 kg).
+        own.error_step = p.step;
+        for (std::size_t j = 0; j < own.step.size() && j < f.standard_errors.size(); ++j)
+          if (std::isfinite(f.standard_errors[j]) && f.standard_errors[j] > 0.0)
+            own.step[j] = std::clamp(3.0 * f.standard_errors[j], 1e-3 * p.step[j], p.step[j]);
         own.residuals = [&](const std::vector<double>& x, std::vector<double>& rr) { return residuals(c, x, rr, false); };
         const FitResult g = levenberg_marquardt(own, o_.max_iterations);
         if (std::isfinite(g.rss) && g.rss < f.rss) f = g;

@@ -18,12 +18,13 @@ std::vector<double> clamp_to(const std::vector<double>& x, const FitProblem& p) 
 }
 
 // Whether a bound stops the fit, or merely lies where the record puts the
-// value (QA: all of a load's 150 kg dropped at sunset is fitted as exactly
+// value (QA: all of a load's 150 kg dropped at sunset was fitted as exactly
 // 150 kg, at the top of the drop's range, and was said to be "asking for
 // more than this effect plausibly gives"). The Gauss-Newton step from the
 // fit, delta = -(J^T J)^-1 J^T r, says where the value would go unbounded;
 // measured in the free parameter's standard error, a step of 2 or more
-// outwards is the record asking for more. With J^T J singular, the step and
+// outwards is the record asking for more (the diagnosis asks as well that
+// it take more than min_reduction off the rmse). With J^T J singular, the step and
 // the error are those of the parameter alone.
 std::vector<double> beyond_bound_sigmas(const FitProblem& p, const std::vector<double>& x, const Eigen::MatrixXd& jac,
                                         const std::vector<double>& r, const Eigen::MatrixXd& covariance,
@@ -46,6 +47,25 @@ std::vector<double> beyond_bound_sigmas(const FitProblem& p, const std::vector<d
     if (side * delta > 0.0 && sigma > 0.0) out[j] = std::abs(delta) / sigma;
   }
   return out;
+}
+
+// Forward differences at x (residuals r there), stepping inwards at the bounds.
+void forward_jacobian(const FitProblem& p, const std::vector<double>& step, double scale, const std::vector<double>& x,
+                      const std::vector<double>& r, Eigen::MatrixXd& jac, int& evaluations) {
+  const std::size_t n = r.size();
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    std::vector<double> xp = x;
+    double h = step[j] * scale;
+    if (xp[j] + h > p.upper[j]) h = -h;
+    xp[j] += h;
+    std::vector<double> rp;
+    ++evaluations;
+    if (!p.residuals(xp, rp) || rp.size() != n) {
+      jac.col(static_cast<long>(j)).setZero();
+      continue;
+    }
+    for (std::size_t i = 0; i < n; ++i) jac(static_cast<long>(i), static_cast<long>(j)) = (rp[i] - r[i]) / h;
+  }
 }
 
 }  // namespace
@@ -81,20 +101,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   Eigen::MatrixXd jac(n, k);
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     out.iterations = iteration + 1;
-    // Forward differences, stepping inwards at the bounds.
-    for (std::size_t j = 0; j < k; ++j) {
-      std::vector<double> xp = x;
-      double h = p.step[j] * step_scale;
-      if (xp[j] + h > p.upper[j]) h = -h;
-      xp[j] += h;
-      std::vector<double> rp;
-      ++out.evaluations;
-      if (!p.residuals(xp, rp) || rp.size() != n) {
-        jac.col(static_cast<long>(j)).setZero();
-        continue;
-      }
-      for (std::size_t i = 0; i < n; ++i) jac(static_cast<long>(i), static_cast<long>(j)) = (rp[i] - r[i]) / h;
-    }
+    forward_jacobian(p, p.step, step_scale, x, r, jac, out.evaluations);
     const Eigen::Map<const Eigen::VectorXd> rv(r.data(), static_cast<long>(n));
     const Eigen::MatrixXd jtj = jac.transpose() * jac;
     const Eigen::VectorXd jtr = jac.transpose() * rv;
@@ -138,6 +145,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   }
   out.parameters = x;
   out.rss = rss;
+  if (!p.error_step.empty()) forward_jacobian(p, p.error_step, 1.0, x, r, jac, out.evaluations);
   const Eigen::MatrixXd jtj = jac.transpose() * jac;
   const double sigma2 = n > k ? rss / static_cast<double>(n - k) : rss;
   // A parameter the residuals do not see (a vertical wind's period at zero

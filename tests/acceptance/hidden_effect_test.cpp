@@ -543,6 +543,38 @@ TEST(HiddenEffect, APairTheSwapsDoNotReachIsFoundFromTheNextSingles) {
   EXPECT_NEAR(value("convection.film_air", "film_air_factor"), 2.0, 0.05);
 }
 
+// Found by QA: over the oracle's 3-hour night flight, the film's emission
+// x0.8 with 20 kg more payload was fitted at the search's tolerance as
+// 0.79919 and 20.98 +- 0.11 kg, 11.3 m left where the truth leaves 10.1 m:
+// the two tolerances' sums of squares differed by 16 %, under the 20 % that
+// sent a fit on at the scenario's own. A difference of 4 sigma^2 does, with
+// steps of a few errors, and the errors still from the typical steps (over
+// a few errors they read the integration's roughness: 0.007 kg).
+TEST(HiddenEffect, AFitNearTheNoiseGoesOnAtTheScenariosOwnTolerance) {
+  const Scenario nominal = oracle_nominal("night.fly", 10800.0);
+  Scenario truth = test::with_effect(nominal, "film_ir_emission", {{"film_ir_emission_factor", 0.8}});
+  truth = test::with_effect(truth, "payload_mass", {{"payload_mass_change_kg", 20.0}});
+  DiagnosisOptions o;
+  o.only = {"film_ir_emission", "payload_mass"};
+  const MeasuredFlight measured = test::synthesize(truth, sigma_m, 8, 361, 10800.0);
+  const Diagnosis d = diagnose(nominal, measured, o);
+  print_ranking("night: film emission x0.8, payload +20 kg", d);
+  ASSERT_TRUE(d.explained_by.has_value()) << d.why;
+  ASSERT_EQ(*d.explained_by, "film_ir_emission+payload_mass");
+  const EffectDiagnosis& pair = d.effects.front();
+  const double at_truth_m = compare_flight(FlightModel(truth), measured).metrics.rmse_altitude_m;
+  std::printf("  at the truth %.2f m; fitted %.2f m\n", at_truth_m, pair.rmse_after_m);
+  EXPECT_LT(pair.rmse_after_m, at_truth_m + 0.2);
+  for (const FittedParameter& p : pair.params) std::printf("  %s = %.5f +- %.5f\n", p.name.c_str(), p.value, p.sigma);
+  const bool payload_first = pair.params[0].name == "payload_mass_change_kg";
+  const FittedParameter& payload = pair.params[payload_first ? 0 : 1];
+  const FittedParameter& emission = pair.params[payload_first ? 1 : 0];
+  EXPECT_NEAR(payload.value, 20.0, 0.7);
+  EXPECT_NEAR(emission.value, 0.8, 0.0015);
+  EXPECT_GT(payload.sigma, 0.05);  // seeds of the payload alone scatter by 0.11 kg
+  EXPECT_LT(payload.sigma, 0.5);
+}
+
 TEST(HiddenEffect, AVerticalWindIsFoundOnARecordLongerThanThreeHours) {
   Scenario nominal = default_scenario();
   nominal.integration.stop_time_s = 18000.0;
@@ -701,12 +733,15 @@ TEST(HiddenEffect, AFitStoppedAtItsRangesBoundSaysSo) {
   EXPECT_NE(d.effects[0].reason.find("may not be the cause"), std::string::npos) << d.effects[0].reason;
 }
 
-// Found by QA: all of the load's ballast dropped at sunset (150 kg) is fitted
+// Found by QA: all of the load's ballast dropped at sunset (150 kg) was fitted
 // as 150 kg, the top of the drop's range, and the fit was said to stop there,
 // "the record asks for more than this effect plausibly gives, so it may not
 // be the cause", of the effect that explains the record to its noise. Beyond
-// the bound the record asks for 0.04 kg more, which would take 1 % off the
-// rmse: a bound that holds the fit back by so little does not stop it.
+// the bound the record asked for 0.04 kg more, 4 errors of 0.01 kg, which
+// would take 1 % off the rmse: a bound that holds the fit back by so little
+// does not stop it. (The fit now goes on at the scenario's own tolerance and
+// ends within the range, 150.0000 +- 0.0089 kg; a free lift just beyond its
+// range's end is held at the bound.)
 TEST(HiddenEffect, AFitMetAtItsRangesBoundIsNotSaidToBeStoppedThere) {
   Scenario nominal = default_scenario();
   nominal.integration.stop_time_s = 43200.0;
@@ -720,18 +755,32 @@ TEST(HiddenEffect, AFitMetAtItsRangesBoundIsNotSaidToBeStoppedThere) {
   const EffectDiagnosis& drop = d.effects[0];
   EXPECT_TRUE(drop.explains_residual) << drop.reason;
   const FittedParameter& mass = drop.params[0];
-  EXPECT_EQ(mass.at_bound, "upper");
-  EXPECT_DOUBLE_EQ(mass.value, ballast_kg);
+  EXPECT_NEAR(mass.value, ballast_kg, 0.05);
   EXPECT_FALSE(mass.bound_stops_fit);
-  EXPECT_TRUE(std::isnan(mass.sigma));
-  EXPECT_NE(drop.reason.find("drop_mass_kg = 150 kg (at the upper bound of its range; beyond it the rmse would fall by "
-                             "less than 5 %)"),
-            std::string::npos)
-      << drop.reason;
   EXPECT_EQ(drop.reason.find("may not be the cause"), std::string::npos) << drop.reason;
-  const nlohmann::json j = diagnosis_to_json(d);
-  EXPECT_EQ(j["effects"][0]["params"]["drop_mass_kg"]["bound_stops_fit"], false);
-  EXPECT_TRUE(j["effects"][0]["params"]["drop_time_s"]["bound_stops_fit"].is_null());
+
+  Scenario short_flight = default_scenario();
+  short_flight.integration.stop_time_s = 5400.0;
+  Scenario lifted = short_flight;
+  lifted.load.free_lift_fraction += 0.5001;  // 0.0001 beyond the free-lift change's range
+  DiagnosisOptions lift;
+  lift.only = {"free_lift"};
+  lift.try_pairs = false;
+  const Diagnosis l = diagnose(short_flight, test::synthesize(lifted, sigma_m, 9, 150, 5400.0), lift);
+  ASSERT_EQ(l.effects.size(), 1u);
+  std::printf("  %s\n", l.effects[0].reason.c_str());
+  const FittedParameter& p = l.effects[0].params[0];
+  EXPECT_EQ(p.at_bound, "upper");
+  EXPECT_FALSE(p.bound_stops_fit);
+  EXPECT_TRUE(std::isnan(p.sigma));
+  EXPECT_NE(l.effects[0].reason.find("free_lift_change = 0.5 (at the upper bound of its range; beyond it the rmse "
+                                     "would fall by less than 5 %)"),
+            std::string::npos)
+      << l.effects[0].reason;
+  EXPECT_EQ(l.effects[0].reason.find("may not be the cause"), std::string::npos) << l.effects[0].reason;
+  const nlohmann::json j = diagnosis_to_json(l);
+  EXPECT_EQ(j["effects"][0]["params"]["free_lift_change"]["bound_stops_fit"], false);
+  EXPECT_TRUE(diagnosis_to_json(d)["effects"][0]["params"]["drop_time_s"]["bound_stops_fit"].is_null());
 }
 
 // The fit's estimate of how far beyond a bound the record would put a value:

@@ -141,30 +141,45 @@ describe('a drop at the balloon\'s sunset, found by the diagnosis', () => {
     expect(Math.abs(start.time_s - drop.params.drop_time_s!.value)).toBeLessThan(1);
   });
 
-  it('of all the ballast is fitted at the top of its range, which holds the fit back by little', () => {
-    // 12 h, all 150 kg dropped 120 s after the sunset; 10 m of noise (a fixed pseudo-random sequence) every 60 s.
-    const truth = { ...scenario, model: { ...(scenario.model as object), effects: [{ id: 'ballast_drop', params: { drop_mass_kg: 150, drop_time_s: 17137 } }] } };
-    const flown = fly([], 43200);
-    const real = ascent.simulate({ ...truth, integration: { ...(scenario.integration as object), stop_time_s: 43200 } }, { diagnostics: false, sample_interval_s: 60 });
-    if (!real.ok) throw new Error(real.error.message);
-    let seed = 7;
-    const noise = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5) * 2 * Math.sqrt(3) * 10;
-    const t = real.columns.time_s!, z = real.columns.altitude_m!;
-    const csv = ['time_s,altitude_m', ...Array.from(t, (ts, i) => `${ts},${(z[i]! + noise()).toFixed(2)}`)].join('\n');
-    const parsed = ascent.parseMeasured(csv, scenario, { file_name: 'all-ballast.csv' });
-    if (!parsed.ok) throw new Error(parsed.error.message);
-    const nominal = { ...scenario, integration: { ...(scenario.integration as object), stop_time_s: 43200 } };
-    expect(flown.summary.termination).toBe('landed');
-    const diagnosed = ascent.diagnose(nominal, parsed.result.measured, { effects: ['ballast_drop'], try_pairs: false });
+  it('of all the ballast is fitted whole, and a free lift just beyond its range is held back by little', () => {
+    // 10 m of noise (a fixed pseudo-random sequence, uniform) on a flight of the truth, from its release.
+    const noisy = (truth: ScenarioDocument, stop_time_s: number, interval_s: number, name: string) => {
+      const real = ascent.simulate({ ...truth, integration: { ...(scenario.integration as object), stop_time_s } }, { diagnostics: false, sample_interval_s: interval_s });
+      if (!real.ok) throw new Error(real.error.message);
+      let seed = 7;
+      const noise = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648 - 0.5) * 2 * Math.sqrt(3) * 10;
+      const t = real.columns.time_s!, z = real.columns.altitude_m!;
+      // From release on: the rows before it, on the pad, would leave the reader to find the release.
+      const rows = Array.from(t, (ts, i) => [ts, z[i]!] as const).filter(([ts]) => ts >= 0);
+      const csv = ['time_s,altitude_m', ...rows.map(([ts, zs]) => `${ts},${(zs + noise()).toFixed(2)}`)].join('\n');
+      const parsed = ascent.parseMeasured(csv, scenario, { file_name: name });
+      if (!parsed.ok) throw new Error(parsed.error.message);
+      const nominal = { ...scenario, integration: { ...(scenario.integration as object), stop_time_s } };
+      return { nominal, measured: parsed.result.measured };
+    };
+    // 12 h, all 150 kg dropped 120 s after the sunset: the nominal flight lands, the record floats on.
+    const dropped = { ...scenario, model: { ...(scenario.model as object), effects: [{ id: 'ballast_drop', params: { drop_mass_kg: 150, drop_time_s: 17137 } }] } };
+    expect(fly([], 43200).summary.termination).toBe('landed');
+    const all = noisy(dropped, 43200, 60, 'all-ballast.csv');
+    const diagnosed = ascent.diagnose(all.nominal, all.measured, { effects: ['ballast_drop'], try_pairs: false });
     if (!diagnosed.ok) throw new Error(diagnosed.error.message);
     const drop = diagnosed.result.effects[0]!;
     expect(drop.explains_residual).toBe(true);
-    const mass = drop.params.drop_mass_kg!;
-    expect(mass).toMatchObject({ value: 150, at_bound: 'upper', bound_stops_fit: false, sigma: null });
+    expect(drop.params.drop_mass_kg!.value).toBeCloseTo(150, 1);
+    expect(drop.params.drop_mass_kg!.bound_stops_fit).not.toBe(true);
     expect(drop.params.drop_time_s!.bound_stops_fit).toBeNull();
-    expect(drop.reason).toContain('drop_mass_kg = 150 kg (at the upper bound of its range; beyond it the rmse would fall by less than 5 %)');
     expect(drop.reason).not.toContain('may not be the cause');
-    expect(boundWords(mass)).toBe(' (at the upper bound of its range, which holds the fit back by little)');
+    // 90 min, a free lift 0.0001 beyond the free-lift change's range (0.5).
+    const lifted = { ...scenario, load: { ...(scenario.load as object), free_lift_fraction: 0.12 + 0.5001 } };
+    const lift = noisy(lifted, 5400, 36, 'lifted.csv');
+    const fitted = ascent.diagnose(lift.nominal, lift.measured, { effects: ['free_lift'], try_pairs: false });
+    if (!fitted.ok) throw new Error(fitted.error.message);
+    const effect = fitted.result.effects[0]!;
+    const change = effect.params.free_lift_change!;
+    expect(change).toMatchObject({ value: 0.5, at_bound: 'upper', bound_stops_fit: false, sigma: null });
+    expect(effect.reason).toContain('free_lift_change = 0.5 (at the upper bound of its range; beyond it the rmse would fall by less than 5 %)');
+    expect(effect.reason).not.toContain('may not be the cause');
+    expect(boundWords(change)).toBe(' (at the upper bound of its range, which holds the fit back by little)');
     expect(boundWords({ at_bound: 'lower', bound_stops_fit: true })).toBe(' (at the lower bound of its range)');
     expect(boundWords(drop.params.drop_time_s!)).toBe('');
   });

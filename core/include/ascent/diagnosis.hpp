@@ -42,13 +42,17 @@ struct DiagnosisOptions {
   // A fit at a bound of its range is stopped there when the record would put
   // the value at least this many standard errors beyond it, and the rmse
   // would fall there by more than min_reduction. Otherwise the bound holds
-  // it back by little (QA: all of a load's 150 kg dropped at sunset is fitted
+  // it back by little (QA: all of a load's 150 kg dropped at sunset was fitted
   // at 150 kg, the drop's upper bound, and beyond it 150.04 kg would gain 1 %).
   double bound_stop_sigmas = 2.0;
   // The fits search at this integration tolerance (or the scenario's, if
   // looser) and report rmse at the scenario's own: 1e-5 moves a 3-hour
   // altitude by about a metre, well inside a flight record's noise.
   double search_relative_tolerance = 1e-5;
+  // A fit goes on at the scenario's own tolerance from where the search
+  // stopped when the rss there differs by more than this many of the fit's
+  // sigma^2 = rss/(n - k).
+  double refine_rss_sigmas = 4.0;
   // Threads for the single effects' fits, which are independent of one
   // another (the results do not depend on it): 0 for one per core, 1 for the
   // calling thread alone. A build without threads (WebAssembly) uses one.

@@ -15,6 +15,11 @@ struct FitProblem {
   std::vector<double> start;
   std::vector<double> lower, upper;
   std::vector<double> step;  // finite-difference step per parameter
+  // When set, the standard errors come from differences over these steps at
+  // the fit, formed anew: a search with steps shorter than the residuals'
+  // own roughness (an adaptive integration's) finds the optimum, but over
+  // them its slopes are that roughness and its errors far too small.
+  std::vector<double> error_step;
   // Fills the residuals for parameters x; returns false when x cannot be evaluated.
   std::function<bool(const std::vector<double>& x, std::vector<double>& residuals)> residuals;
 };
