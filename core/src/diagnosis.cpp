@@ -158,6 +158,8 @@ class Diagnoser {
     }
     p.start = start;
     p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) { return residuals(c, x, r); };
+    // The fit's degrees of freedom, n - k: its sigma^2 is rss/dof.
+    const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
     FitResult f = levenberg_marquardt(p, o_.max_iterations);
     if (std::isfinite(f.rss)) {
       std::vector<double> r;
@@ -172,7 +174,6 @@ class Diagnoser {
       // oracle's night flight with the film's emission x0.8 and 20 kg more
       // payload, fitted at the search's tolerance as 0.79919 and 20.98 kg,
       // 11.3 m left where the truth leaves 10.1 m; once 1.2 times the rss).
-      const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
       if (std::isfinite(f.rss) && std::abs(f.rss - searched) > o_.refine_rss_sigmas * searched / dof) {
         FitProblem own = p;
         own.start = f.parameters;
@@ -246,7 +247,6 @@ class Diagnoser {
       // The Gauss-Newton step beyond the bound, z standard errors long,
       // lowers the residual sum of squares by z^2 sigma^2, z^2/(n - k) of it.
       const double z = j < f.beyond_bound_sigmas.size() ? f.beyond_bound_sigmas[j] : 0.0;
-      const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
       const double rmse_fall = 1.0 - std::sqrt(std::max(0.0, 1.0 - z * z / dof));
       const bool stops = !at_bound.empty() && z >= o_.bound_stop_sigmas && rmse_fall > o_.min_reduction;
       d.params.push_back(

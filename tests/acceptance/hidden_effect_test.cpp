@@ -564,11 +564,13 @@ TEST(HiddenEffect, AFitNearTheNoiseGoesOnAtTheScenariosOwnTolerance) {
   const EffectDiagnosis& pair = d.effects.front();
   const double at_truth_m = compare_flight(FlightModel(truth), measured).metrics.rmse_altitude_m;
   std::printf("  at the truth %.2f m; fitted %.2f m\n", at_truth_m, pair.rmse_after_m);
+  // Within 0.2 m of the truth's rmse (10.24 m); the search's fit, not gone on, left 10.76 m.
   EXPECT_LT(pair.rmse_after_m, at_truth_m + 0.2);
   for (const FittedParameter& p : pair.params) std::printf("  %s = %.5f +- %.5f\n", p.name.c_str(), p.value, p.sigma);
   const bool payload_first = pair.params[0].name == "payload_mass_change_kg";
   const FittedParameter& payload = pair.params[payload_first ? 0 : 1];
   const FittedParameter& emission = pair.params[payload_first ? 1 : 0];
+  // 20.58 +- 0.18 kg for this seed; the search's fit was 20.89, and 20.98 for the CLI's seed 8.
   EXPECT_NEAR(payload.value, 20.0, 0.7);
   EXPECT_NEAR(emission.value, 0.8, 0.0015);
   EXPECT_GT(payload.sigma, 0.05);  // seeds of the payload alone scatter by 0.11 kg
