@@ -53,6 +53,10 @@ export interface MeasuredFlight {
   gas_temperature_K?: number[];
   film_temperature_K?: number[];
   ascent_rate_mps?: number[];
+  // When the reader found the release from the record's rows on the pad:
+  // the record times (from that release) between which a comparison places
+  // the model's release, where the model's climb meets the record's.
+  release_range?: { earliest_s: number; latest_s: number };
 }
 
 export interface MeasuredOptions {
@@ -140,6 +144,12 @@ export interface Comparison {
   // code: the error's ('model', or 'input' for an input error the flight
   // found partway, drag terms below zero where it goes).
   model_failure: { code: 'model' | 'input'; message: string; time_s: number; altitude_m: number; points_after: number } | null;
+  // Where the model's release was placed in a record whose release the reader
+  // found from its pad rows (measured.release_range): time_s in the record's
+  // times from that release, at_bound when the climb asked for more than the
+  // range allows; null for a record that counts from release. The series'
+  // time_s are then on the model's clock (the record's less release.time_s).
+  release: { time_s: number; standard_error_s: number; earliest_s: number; latest_s: number; at_bound: boolean } | null;
   // At the measurement times; errors are model - measured.
   series: {
     time_s: number[];

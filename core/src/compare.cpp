@@ -59,6 +59,32 @@ std::vector<double> padded_altitude(const SimulationResult& r, double ground_m, 
 
 }  // namespace
 
+ReleaseFit place_release(const std::vector<double>& t, const std::vector<double>& z, const std::vector<double>& v,
+                         const std::vector<double>& measured, const ReleaseRange& range, double ground_m,
+                         std::vector<double>& shifted) {
+  // Least squares in the shift d of sum (z_i - v_i d - m_i)^2.
+  const std::size_t n = t.size();
+  double svr = 0.0, svv = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    svr += v[i] * (z[i] - measured[i]);
+    svv += v[i] * v[i];
+  }
+  ReleaseFit fit;
+  fit.earliest_s = range.earliest_s;
+  fit.latest_s = range.latest_s;
+  const double unbounded = svv > 0.0 ? svr / svv : 0.0;
+  fit.time_s = std::clamp(unbounded, range.earliest_s, range.latest_s);
+  fit.at_bound = fit.time_s != unbounded;
+  shifted.resize(n);
+  double rss = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    shifted[i] = t[i] - fit.time_s <= 0.0 ? ground_m : z[i] - v[i] * fit.time_s;
+    rss += (shifted[i] - measured[i]) * (shifted[i] - measured[i]);
+  }
+  fit.standard_error_s = svv > 0.0 && n > 1 ? std::sqrt(rss / static_cast<double>(n - 1) / svv) : 0.0;
+  return fit;
+}
+
 std::vector<std::size_t> flight_points(const MeasuredFlight& m) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < m.time_s.size(); ++i)
@@ -104,9 +130,19 @@ std::vector<double> altitude_errors(const FlightModel& model, const MeasuredFlig
   std::vector<double> times;
   for (std::size_t i : idx) times.push_back(m.time_s[i]);
   const SimulationResult r = simulate_at(model, times, false);
-  const std::vector<double> z = padded_altitude(r, model.scenario().launch.elevation_m, times.size());
+  const double ground_m = model.scenario().launch.elevation_m;
+  std::vector<double> z = padded_altitude(r, ground_m, times.size());
+  std::vector<double> measured(times.size());
+  for (std::size_t k = 0; k < times.size(); ++k) measured[k] = m.altitude_m[idx[k]];
+  if (m.release_range) {
+    std::vector<double> v = r.trajectory.column(Channel::velocity_mps);
+    v.resize(times.size(), 0.0);  // at rest where it landed
+    std::vector<double> shifted;
+    place_release(times, z, v, measured, *m.release_range, ground_m, shifted);
+    z = std::move(shifted);
+  }
   std::vector<double> e(times.size());
-  for (std::size_t k = 0; k < times.size(); ++k) e[k] = z[k] - m.altitude_m[idx[k]];
+  for (std::size_t k = 0; k < times.size(); ++k) e[k] = z[k] - measured[k];
   return e;
 }
 
@@ -161,6 +197,29 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   c.fractional_volume = padded(tr.column(Channel::fractional_volume), n);
   c.solar_elevation_deg = padded(tr.column(Channel::solar_elevation_deg), n);
   c.venting = padded(tr.column(Channel::venting), n);
+  if (m.release_range) {
+    // The model's release where its climb meets the record's, and the
+    // record's times on the model's clock.
+    std::vector<double> v = tr.column(Channel::velocity_mps);
+    v.resize(n, 0.0);
+    std::vector<double> shifted;
+    c.release = place_release(c.time_s, c.model_altitude_m, v, c.measured_altitude_m, *m.release_range,
+                              model.scenario().launch.elevation_m, shifted);
+    c.model_altitude_m = std::move(shifted);
+    for (double& t : c.time_s) t -= c.release->time_s;
+    const ReleaseFit& f = *c.release;
+    const double moved_s = std::round(std::abs(f.time_s) * 10.0) / 10.0;
+    if (f.at_bound)
+      c.notes.push_back("the model's climb asks for the record's release beyond the " + format_number(moved_s) + " s " +
+                        (f.time_s < 0.0 ? "before" : "after") +
+                        " the release found that its pad rows allow: it is placed there, and what is left of the "
+                        "climb's misfit is the model's (its free lift, its drag), not the release's");
+    else if (moved_s >= 0.1)
+      c.notes.push_back("the record's release, found from its pad rows, is placed " + format_number(moved_s) + " s " +
+                        (f.time_s < 0.0 ? "earlier" : "later") + " (+- " +
+                        format_number(std::round(f.standard_error_s * 10.0) / 10.0) +
+                        " s), where the model's climb meets the record's; its times count from there");
+  }
   for (std::size_t k = 0; k < n; ++k) c.altitude_error_m.push_back(c.model_altitude_m[k] - c.measured_altitude_m[k]);
 
   // Ascent rates: the same local regression on both altitude series, so the

@@ -158,8 +158,11 @@ class Diagnoser {
     }
     p.start = start;
     p.residuals = [&](const std::vector<double>& x, std::vector<double>& r) { return residuals(c, x, r); };
-    // The fit's degrees of freedom, n - k: its sigma^2 is rss/dof.
-    const double dof = static_cast<double>(n > c.params.size() ? n - c.params.size() : 1);
+    // The fit's degrees of freedom, n - k: its sigma^2 is rss/dof. A release
+    // placed by the comparison (MeasuredFlight::release_range) is one more
+    // parameter fitted.
+    const std::size_t k = c.params.size() + (measured_.release_range ? 1 : 0);
+    const double dof = static_cast<double>(n > k ? n - k : 1);
     FitResult f = levenberg_marquardt(p, o_.max_iterations);
     if (std::isfinite(f.rss)) {
       std::vector<double> r;

@@ -50,17 +50,31 @@ double median(std::vector<double> v) {
 //   log the first tens of metres are climb, not ground.
 // Times in seconds of the record's clock, sorted; nullopt when the record
 // does not start on the ground.
+constexpr double release_reach_sigmas = 8.0;
+constexpr double min_release_reach_s = 5.0;
 struct Release {
   double time_s;
   double ground_altitude_m;
+  // The record times between which the release may lie: the fit's time
+  // within release_reach_sigmas of its standard errors (min_release_reach_s
+  // at least), and not after the first row off the pad's wander band.
+  double earliest_s;
+  double latest_s;
+};
+// A release time and its standard error (nullopt when the fit leaves no
+// degrees of freedom to estimate one).
+struct ReleaseEstimate {
+  double time_s;
+  std::optional<double> standard_error_s;
 };
 // The release time of rows (t_j, z_j - ground) on a climb from rest at
 // acceleration a0 to a speed v against a quadratic drag, the speed drifting
 // after by c s + q s^2/2: dz = (v^2/a0) ln cosh(a0 s/v) + c s^2/2 + q s^3/6
 // with s = t - t_r, by Gauss-Newton in t_r, v, c (five rows or more) and q
 // (eight or more) from a line's intercept less (v/a0) ln 2, its lag on the
-// asymptote. nullopt when it does not converge.
-std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, const std::vector<double>& dz,
+// asymptote, with the standard error of t_r from the Gauss-Newton
+// covariance. nullopt when it does not converge.
+std::optional<ReleaseEstimate> release_on_climb_from_rest(const std::vector<double>& t, const std::vector<double>& dz,
                                                  double intercept_s, double slope_mps, double a0) {
   double tr = intercept_s - slope_mps / a0 * std::log(2.0);
   double v = slope_mps, c = 0.0, q = 0.0;
@@ -69,17 +83,21 @@ std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, c
   for (int iteration = 0; iteration < 100; ++iteration) {
     Eigen::Matrix4d jtj = Eigen::Matrix4d::Zero();
     Eigen::Vector4d jtr = Eigen::Vector4d::Zero();
+    double rss = 0.0;
     for (std::size_t j = 0; j < t.size(); ++j) {
       const double s = t[j] - tr;
       if (s <= 0.0) {
+        rss += dz[j] * dz[j];
         continue;  // on the ground: no slope in any parameter
       }
       const double u = a0 * s / v;
       const double l = ln_cosh(u), th = std::tanh(u);
       // d dz / d (t_r, v, c, q)
       const Eigen::Vector4d g(-v * th - c * s - 0.5 * q * s * s, 2.0 * v / a0 * l - s * th, 0.5 * s * s, s * s * s / 6.0);
+      const double r = dz[j] - v * v / a0 * l - 0.5 * c * s * s - q * s * s * s / 6.0;
       jtj += g * g.transpose();
-      jtr += g * (dz[j] - v * v / a0 * l - 0.5 * c * s * s - q * s * s * s / 6.0);
+      jtr += g * r;
+      rss += r * r;
     }
     const Eigen::MatrixXd m = jtj.topLeftCorner(n, n);
     if (std::abs(m.determinant()) < 1e-12 * (1.0 + m.squaredNorm())) return std::nullopt;
@@ -92,7 +110,12 @@ std::optional<double> release_on_climb_from_rest(const std::vector<double>& t, c
     if (n >= 3) c += damp * step[2];
     if (n == 4) q += damp * step[3];
     if (!std::isfinite(tr) || !std::isfinite(v) || v <= 0.0) return std::nullopt;
-    if (damp == 1.0 && std::abs(step[0]) < 1e-6 && std::abs(step[1]) < 1e-9 * v) return tr;
+    if (damp == 1.0 && std::abs(step[0]) < 1e-6 && std::abs(step[1]) < 1e-9 * v) {
+      ReleaseEstimate e{tr, std::nullopt};
+      if (t.size() > static_cast<std::size_t>(n))
+        e.standard_error_s = std::sqrt(rss / static_cast<double>(t.size() - n) * m.inverse()(0, 0));
+      return e;
+    }
   }
   return std::nullopt;
 }
@@ -164,6 +187,21 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
   for (std::size_t j = still + 1; j <= std::max(climb, std::min(n - 1, still + 2)); ++j) early.push_back(j);
   const auto [a, b] = line(early);
   double release = b > 0.0 ? (ground_z - a) / b : t[still + 1];
+  // The line's time at the ground, and its standard error by the delta
+  // method: s/b sqrt(1/m + (t0 - mean t)^2 / sum (t - mean t)^2).
+  std::optional<double> standard_error_s;
+  if (b > 0.0 && early.size() > 2) {
+    double mean_t = 0.0, rss = 0.0, stt = 0.0;
+    for (std::size_t j : early) mean_t += t[j] / static_cast<double>(early.size());
+    for (std::size_t j : early) {
+      rss += (z[j] - a - b * t[j]) * (z[j] - a - b * t[j]);
+      stt += (t[j] - mean_t) * (t[j] - mean_t);
+    }
+    const double m = static_cast<double>(early.size());
+    if (stt > 0.0)
+      standard_error_s = std::sqrt(rss / (m - 2.0)) / b *
+                         std::sqrt(1.0 / m + (release - mean_t) * (release - mean_t) / stt);
+  }
   if (b > 0.0 && acceleration_mps2 && *acceleration_mps2 > 0.0) {
     // The climb from rest: the line meets the ground late. Fitted through
     // the first 3000 m, with the climbing speed's drift, so that noisy rows
@@ -177,15 +215,29 @@ std::optional<Release> release_time(const std::vector<double>& t, const std::vec
         te.push_back(t[j]), dz.push_back(z[j] - ground_z);
       if (te.size() >= 5) break;
     }
-    const std::optional<double> fitted = release_on_climb_from_rest(te, dz, release, b, *acceleration_mps2);
-    release = fitted ? *fitted : release - b / *acceleration_mps2 * std::log(2.0);
+    const std::optional<ReleaseEstimate> fitted = release_on_climb_from_rest(te, dz, release, b, *acceleration_mps2);
+    if (fitted) {
+      release = fitted->time_s;
+      standard_error_s = fitted->standard_error_s;
+    } else {
+      release -= b / *acceleration_mps2 * std::log(2.0);
+    }
   }
   // No later than the first row off the pad's whole wander band (a noisy
   // pad row above half the band is not yet the climb: 10 m of noise once
   // put a 60 s record's release at its last pad row but one, 60 s early).
   std::size_t off = still + 1;
   while (off < climb && z[off] <= ground_z + band) ++off;
-  return Release{std::clamp(release, t[0], t[off]), ground_z};
+  release = std::clamp(release, t[0], t[off]);
+  // Where else it may lie: within 8 standard errors of the fit (the
+  // releases found on QA's fast climbs lay up to 3.6 of them off), 5 s at
+  // least; without an error, half the time from the
+  // last row near the ground to the first off the pad's band; never before
+  // the first row nor after that one.
+  const double reach_s = standard_error_s && std::isfinite(*standard_error_s)
+                             ? std::max(release_reach_sigmas * *standard_error_s, min_release_reach_s)
+                             : std::max(0.5 * (t[off] - t[still]), min_release_reach_s);
+  return Release{release, ground_z, std::max(release - reach_s, t[0]), std::min(release + reach_s, t[off])};
 }
 
 // Hours as a reader takes them in: "3.5 h", or "1774.7 days" past two days.
@@ -717,6 +769,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     if (const std::optional<Release> release = release_time(t, z, options.release_acceleration_mps2)) {
       offset = release->time_s;
       ground_m = release->ground_altitude_m;
+      report.flight.release_range = ReleaseRange{release->earliest_s - offset, release->latest_s - offset};
       // launch.time_utc between the rows around the release found: the
       // record cannot place release more closely than its own sampling, and
       // the scenario's time is taken (QA: the pad's noisy rows put it 3.6 s
@@ -734,6 +787,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                                  "so release is taken at launch.time_utc (on the ground until then, at " +
                                  format_number(release->ground_altitude_m) + " m), and times count from it");
           offset = 0.0;
+          report.flight.release_range.reset();  // the scenario's release is the record's
           clock_from_release_noted = true;
         }
       }
@@ -743,9 +797,14 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       std::string where = format_number(ground_s) + " s after its first row";
       if (clock_from_release)
         where += ", " + format_number(std::abs(offset)) + " s " + (offset >= 0.0 ? "after" : "before") + " launch.time_utc";
-      if (!clock_from_release_noted)
+      if (!clock_from_release_noted) {
+        const ReleaseRange& range = *report.flight.release_range;
+        const auto tenths = [](double s) { return format_number(std::round(std::abs(s) * 10.0) / 10.0); };
         report.notes.push_back("release found " + where + " (on the ground until then, at " + format_number(*ground_m) +
-                               " m); times count from it");
+                               " m); times count from it, and a comparison places the model's release from " +
+                               tenths(range.earliest_s) + " s before it to " + tenths(range.latest_s) +
+                               " s after, where the model's climb meets the record's");
+      }
     } else if (clock_from_release && clean.front().t < 0.0) {
       // Airborne before the scenario's release time: that time is not the record's.
       offset = clean.front().t;

@@ -111,7 +111,14 @@ ordered_json comparison_to_json(const Comparison& c, bool with_series) {
                     {"measured_float", float_to_json(c.measured_float)},
                     {"model_float", float_to_json(c.model_float)},
                     {"notes", c.notes},
+                    {"release", nullptr},
                     {"model_failure", nullptr}};
+  if (c.release)
+    j["release"] = {{"time_s", c.release->time_s},
+                    {"standard_error_s", c.release->standard_error_s},
+                    {"earliest_s", c.release->earliest_s},
+                    {"latest_s", c.release->latest_s},
+                    {"at_bound", c.release->at_bound}};
   if (c.model_failure)
     j["model_failure"] = {{"code", c.model_failure->code},
                           {"message", c.model_failure->message},

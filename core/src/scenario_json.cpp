@@ -391,6 +391,9 @@ Control read_control(Node n) {
   return c;
 }
 
+// A release range beyond an hour either way is no record's pad.
+constexpr double max_release_range_s = 3600.0;
+
 MeasuredFlight read_measured(Node n) {
   MeasuredFlight m;
   m.source = n.text("source", "");
@@ -433,6 +436,15 @@ MeasuredFlight read_measured(Node n) {
       throw InputError(n.at("pressure_Pa") + "[" + std::to_string(i) + "]",
                        "must be above 0 Pa and at most " + format_number(max_measured_pressure_Pa) + " Pa (got " +
                            format_number(p) + " Pa)");
+  if (n.has("release_range")) {
+    // Where the reader's release may lie: around t = 0, within an hour.
+    Node r = n.child("release_range");
+    ReleaseRange range{r.number("earliest_s"), r.number("latest_s")};
+    require_range(r.at("earliest_s"), range.earliest_s, -max_release_range_s, 0.0, "s");
+    require_range(r.at("latest_s"), range.latest_s, 0.0, max_release_range_s, "s");
+    r.finish();
+    m.release_range = range;
+  }
   n.finish();
   return m;
 }
@@ -699,6 +711,8 @@ ordered_json measured_to_json(const MeasuredFlight& mf) {
   if (!mf.film_temperature_K.empty()) mj["film_temperature_K"] = mf.film_temperature_K;
   if (!mf.pressure_Pa.empty()) mj["pressure_Pa"] = mf.pressure_Pa;
   if (!mf.ascent_rate_mps.empty()) mj["ascent_rate_mps"] = mf.ascent_rate_mps;
+  if (mf.release_range)
+    mj["release_range"] = {{"earliest_s", mf.release_range->earliest_s}, {"latest_s", mf.release_range->latest_s}};
   return mj;
 }
 

@@ -19,6 +19,7 @@
 #include "ascent/diagnosis.hpp"
 #include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
+#include "ascent/flight_data.hpp"
 #include "ascent/result_json.hpp"
 #include "ascent/scenario_json.hpp"
 #include "ascent/simulation.hpp"
@@ -790,6 +791,43 @@ TEST(HiddenEffect, AFitMetAtItsRangesBoundIsNotSaidToBeStoppedThere) {
 // 0.02, so a bound at 1 holds the fit back by a quarter of an error. One at
 // 0.5 holds it back by 4.3 errors, as the misfit at the bound widens the
 // error to 0.12. A bound the optimum lies inside of does not at all.
+// QA: 90 minutes of the default at 52 % free lift (the scenario's 12 % and
+// 0.4 more), 10 m of noise every 36 s from 600 s on the pad. The pad's rows
+// put the release seconds off, and the free-lift fit, the truth, left more
+// than the noise. Each fit places the release in the range the rows allow,
+// as the comparison does.
+TEST(HiddenEffect, APadRecordsReleaseIsPlacedInEveryFit) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 5400.0;
+  const Scenario truth = test::with_effect(nominal, "free_lift", {{"free_lift_change", 0.4}});
+  const FlightModel model(nominal);
+  DiagnosisOptions o;
+  o.only = {"free_lift", "drag.scale"};
+  o.try_pairs = false;
+  int seen_off = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const double release_s = 600.0 + 7.0 * seed;
+    const MeasuredReadReport r = read_measured_csv(test::pad_record_csv(truth, 36.0, release_s, 5400.0, sigma_m, seed),
+                                                   "pad.csv", read_options_for(nominal, model.atmosphere()));
+    ASSERT_TRUE(r.flight.release_range);
+    const Diagnosis d = diagnose(nominal, r.flight, o);
+    ASSERT_FALSE(d.effects.empty());
+    const EffectDiagnosis& lift = d.effects.front();
+    MeasuredFlight as_found = r.flight;
+    as_found.release_range.reset();
+    const Diagnosis unplaced = diagnose(nominal, as_found, o);
+    std::printf("  seed %u: release found %+.2f s off; free lift %.4f +- %.4f, %.1f m (as found: %.4f, %.1f m)\n", seed,
+                r.launch_offset_s - release_s, lift.params[0].value, lift.params[0].sigma, lift.rmse_after_m,
+                unplaced.effects.front().params[0].value, unplaced.effects.front().rmse_after_m);
+    EXPECT_EQ(lift.id, "free_lift") << lift.reason;
+    EXPECT_TRUE(lift.explains_residual) << lift.reason;
+    EXPECT_LT(lift.rmse_after_m, 11.5) << "seed " << seed;
+    EXPECT_NEAR(lift.params[0].value, 0.4, 4.0 * lift.params[0].sigma) << "seed " << seed;
+    if (unplaced.effects.front().rmse_after_m > 15.0) ++seen_off;
+  }
+  EXPECT_GE(seen_off, 1) << "no seed's release was found far enough off for this test to mean anything";
+}
+
 TEST(HiddenEffect, HowFarBeyondItsBoundTheRecordWouldPutAValue) {
   FitProblem p;
   p.start = {0.5};

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <map>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -49,6 +52,34 @@ inline MeasuredFlight synthesize(const Scenario& truth, double sigma, std::uint3
   o.stop_time_s = duration_s;
   const SimulationResult r = simulate(FlightModel(truth), o);
   return measured_from(times, r.trajectory.column(Channel::altitude_m), sigma, seed);
+}
+
+// A record on a regular clock, rows every interval_s from time 0, that sits
+// on the pad (at the launch elevation, with noise) until release_s, not on
+// a row, and then flies the truth until duration_s after release: the CSV
+// text of time_s and altitude_m.
+inline std::string pad_record_csv(const Scenario& truth, double interval_s, double release_s, double duration_s,
+                                  double sigma, std::uint32_t seed) {
+  std::vector<double> flight_times;
+  for (double t = 0.0; t <= release_s + duration_s; t += interval_s)
+    if (t > release_s) flight_times.push_back(t - release_s);
+  SimulationOptions o;
+  o.sample_times_s = flight_times;
+  o.diagnostics = false;
+  o.stop_time_s = duration_s;
+  const std::vector<double> z = simulate(FlightModel(truth), o).trajectory.column(Channel::altitude_m);
+  Noise noise(seed);
+  std::string csv = "time_s,altitude_m\n";
+  char line[64];
+  for (double t = 0.0; t <= release_s; t += interval_s) {
+    std::snprintf(line, sizeof line, "%.3f,%.3f\n", t, truth.launch.elevation_m + noise.gaussian(sigma));
+    csv += line;
+  }
+  for (std::size_t k = 0; k < flight_times.size() && k < z.size(); ++k) {
+    std::snprintf(line, sizeof line, "%.3f,%.3f\n", flight_times[k] + release_s, z[k] + noise.gaussian(sigma));
+    csv += line;
+  }
+  return csv;
 }
 
 inline Scenario with_effect(Scenario s, const std::string& id, const std::map<std::string, double>& params) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ascent/compare.hpp"
 #include "ascent/deck_io.hpp"
@@ -18,6 +19,7 @@
 #include "ascent/drag_regression.hpp"
 #include "ascent/error.hpp"
 #include "ascent/flight_data.hpp"
+#include "ascent/scenario_json.hpp"
 #include "ascent/simulation.hpp"
 #include "ascent/sun.hpp"
 #include "core/oracle_units.hpp"
@@ -395,6 +397,104 @@ TEST(MeasuredCsv, AUtcPadRecordWhoseReleaseFallsBetweenTheRowsAroundTheLaunchTim
                                  "so release is taken at launch.time_utc"),
             std::string::npos)
       << r.notes.front();
+  EXPECT_FALSE(r.flight.release_range) << "the scenario's release is the record's: nothing for a comparison to place";
+}
+
+// QA: a fast climb (the default at 62 % free lift) on 36 s rows with 10 m of
+// noise, from 600 s on the pad: the rows put its release 3.1 s late, and the
+// truth itself then missed its record by 25.5 m rms. The reader gives the
+// range its rows allow (8 standard errors of its fit, 5 s at least, never
+// past the first row off the pad), and a comparison places the model's
+// release in it, where the model's climb meets the record's.
+TEST(MeasuredCsv, AComparisonPlacesTheReleaseThePadRowsFoundWhereTheModelsClimbMeetsTheRecords) {
+  Scenario s = default_scenario();
+  s.load.free_lift_fraction = 0.62;
+  s.integration.stop_time_s = 5400.0;
+  const FlightModel model(s);
+  double worst_unplaced_m = 0.0;
+  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+    // The release between rows, at a different phase for each seed.
+    const double release_s = 600.0 + 4.5 * seed;
+    const std::string csv = test::pad_record_csv(s, 36.0, release_s, 5400.0, 10.0, seed);
+    const MeasuredReadReport r = read_measured_csv(csv, "pad.csv", read_options_for(s, model.atmosphere()));
+    ASSERT_TRUE(r.flight.release_range) << "seed " << seed;
+    const double truth_s = release_s - r.launch_offset_s;  // where the release is, in the record's times
+    const ReleaseRange range = *r.flight.release_range;
+    EXPECT_LE(range.earliest_s, std::min(truth_s, -5.0)) << "seed " << seed;
+    EXPECT_GE(range.latest_s, std::max(truth_s, 5.0)) << "seed " << seed;
+    ASSERT_FALSE(r.notes.empty());
+    EXPECT_NE(r.notes.back().find("a comparison places the model's release from "), std::string::npos) << r.notes.back();
+
+    const Comparison placed = compare_flight(model, r.flight);
+    ASSERT_TRUE(placed.release) << "seed " << seed;
+    EXPECT_NEAR(placed.release->time_s, truth_s, 0.5) << "seed " << seed << ": found " << -truth_s << " s off";
+    EXPECT_FALSE(placed.release->at_bound);
+    EXPECT_GT(placed.release->standard_error_s, 0.01);
+    EXPECT_LT(placed.release->standard_error_s, 0.5);
+    EXPECT_LT(placed.metrics.rmse_altitude_m, 11.5) << "seed " << seed;
+    // The series on the model's clock: the record's times less the shift.
+    EXPECT_NEAR(placed.time_s.front(), r.flight.time_s.front() - placed.release->time_s, 1e-9);
+    // The fits see the same residuals.
+    const std::vector<double> fitted = altitude_errors(model, r.flight);
+    ASSERT_EQ(fitted.size(), placed.altitude_error_m.size());
+    for (std::size_t k = 0; k < fitted.size(); ++k) EXPECT_NEAR(fitted[k], placed.altitude_error_m[k], 1e-6);
+
+    MeasuredFlight unplaced = r.flight;
+    unplaced.release_range.reset();
+    const Comparison as_found = compare_flight(model, unplaced);
+    EXPECT_FALSE(as_found.release);
+    worst_unplaced_m = std::max(worst_unplaced_m, as_found.metrics.rmse_altitude_m);
+    std::printf("  seed %u: release found %+.2f s off, placed %+.2f +- %.2f s: rmse %.1f m (as found %.1f m)\n", seed,
+                -truth_s, placed.release->time_s - truth_s, placed.release->standard_error_s,
+                placed.metrics.rmse_altitude_m, as_found.metrics.rmse_altitude_m);
+  }
+  EXPECT_GT(worst_unplaced_m, 15.0) << "no seed's release was found far enough off for this test to mean anything";
+
+  // A model whose climb is wrong (the scenario's 12 % free lift against the
+  // record's 62 %) asks for a release beyond the range: held at its end, and
+  // the note says whose the rest of the misfit is.
+  const Scenario slow = default_scenario();
+  const MeasuredReadReport r = read_measured_csv(test::pad_record_csv(s, 36.0, 604.5, 5400.0, 10.0, 1), "pad.csv",
+                                                 read_options_for(slow, FlightModel(slow).atmosphere()));
+  ASSERT_TRUE(r.flight.release_range);
+  const Comparison wrong = compare_flight(FlightModel(slow), r.flight);
+  ASSERT_TRUE(wrong.release);
+  EXPECT_TRUE(wrong.release->at_bound);
+  EXPECT_EQ(wrong.release->time_s, r.flight.release_range->earliest_s) << "the slow model's climb comes late: its release earlier";
+  ASSERT_FALSE(wrong.notes.empty());
+  EXPECT_NE(wrong.notes.back().find("s before the release found that its pad rows allow: it is placed there, and what is "
+                                    "left of the climb's misfit is the model's (its free lift, its drag)"),
+            std::string::npos)
+      << wrong.notes.back();
+}
+
+// The range a reader found travels with the record in the scenario document,
+// and a range that does not hold t = 0 is refused by name.
+TEST(MeasuredCsv, TheReleaseRangeTravelsWithTheRecordAndIsCheckedByName) {
+  MeasuredFlight m;
+  m.time_s = {0.0, 60.0, 120.0, 180.0, 240.0};
+  m.altitude_m = {1260.0, 1560.0, 1860.0, 2160.0, 2460.0};
+  m.release_range = ReleaseRange{-12.5, 7.25};
+  const MeasuredFlight back = measured_from_json(nlohmann::json::parse(measured_to_json(m).dump()), "measured");
+  ASSERT_TRUE(back.release_range);
+  EXPECT_EQ(back.release_range->earliest_s, -12.5);
+  EXPECT_EQ(back.release_range->latest_s, 7.25);
+  const auto refusal = [](const nlohmann::json& block) -> std::string {
+    try {
+      measured_from_json(block, "measured");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  nlohmann::json j = nlohmann::json::parse(measured_to_json(m).dump());
+  j["release_range"]["earliest_s"] = 3.0;
+  EXPECT_EQ(refusal(j), "measured.release_range.earliest_s: must be between -3600 s and 0 s (got 3 s)");
+  j["release_range"] = {{"earliest_s", -1.0}};
+  EXPECT_EQ(refusal(j), "measured.release_range.latest_s: is required (a number)");
+  MeasuredFlight none = m;
+  none.release_range.reset();
+  EXPECT_FALSE(nlohmann::json::parse(measured_to_json(none).dump()).contains("release_range"));
 }
 
 // A 1 Hz pad log with GPS wander (about 10 m, and one 33 m jump for a few

@@ -137,6 +137,60 @@ describe('ascent.d.ts: model against measurement', () => {
     expect(Object.keys(failed.partial.model_failure)).toEqual(['code', 'message', 'time_s', 'altitude_m', 'points_after']);
   });
 
+  it('places the release of a record found on the pad', () => {
+    // The default at 62 % free lift, on 30 s rows from 600 s on the pad,
+    // released at 613 s (between rows): the reader finds the release a few
+    // seconds off, and the comparison places it where the model's climb meets
+    // the record's, within the range the reader gives.
+    const fast = structuredClone(scenario);
+    fast.load.free_lift_fraction = 0.62;
+    fast.integration = { ...fast.integration, stop_time_s: 5400 };
+    const flight = ascent.simulate(fast, { until_s: 5400 });
+    expect(flight.ok).toBe(true);
+    const t = flight.columns.time_s;
+    const z = flight.columns.altitude_m;
+    const at = (s) => {
+      let k = 1;
+      while (k < t.length - 1 && t[k] < s) k++;
+      return z[k - 1] + ((z[k] - z[k - 1]) * (s - t[k - 1])) / (t[k] - t[k - 1]);
+    };
+    // 10 m of noise, Box-Muller on a fixed linear congruential sequence.
+    let state = 7;
+    const uniform = () => ((state = (Math.imul(state, 1103515245) + 12345) >>> 0) + 1) / 4294967297;
+    const noise = () => 10 * Math.sqrt(-2 * Math.log(uniform())) * Math.cos(2 * Math.PI * uniform());
+    const release = 613;
+    let csv = 'time_s,altitude_m\n';
+    for (let s = 0; s <= release + 5400; s += 30)
+      csv += `${s},${((s < release ? 1260 : at(s - release)) + noise()).toFixed(2)}\n`;
+    const parsed = ascent.parseMeasured(csv, fast, { file_name: 'pad.csv' });
+    expect(parsed.ok).toBe(true);
+    const record = parsed.result.measured;
+    expectShape(record, 'MeasuredFlight');
+    expect(Object.keys(record.release_range)).toEqual(['earliest_s', 'latest_s']);
+    expect(record.release_range.earliest_s).toBeLessThanOrEqual(-5);
+    expect(record.release_range.latest_s).toBeGreaterThanOrEqual(5);
+    const compared = ascent.compare(fast, record);
+    expect(compared.ok).toBe(true);
+    const placed = compared.result.release;
+    expect(Object.keys(placed)).toEqual(['time_s', 'standard_error_s', 'earliest_s', 'latest_s', 'at_bound']);
+    expect(placed.at_bound).toBe(false);
+    expect(placed.earliest_s).toBe(record.release_range.earliest_s);
+    // The truth, in the record's times from the release found.
+    const truth = release - parsed.result.launch_offset_s;
+    expect(Math.abs(truth)).toBeGreaterThan(1.5);
+    expect(Math.abs(placed.time_s - truth)).toBeLessThan(0.5);
+    expect(compared.result.series.time_s[0]).toBeCloseTo(record.time_s[0] - placed.time_s, 9);
+    expect(compared.result.metrics.rmse_altitude_m).toBeLessThan(11);
+    // Without its range the record is compared as found, and the seconds off are metres.
+    const { release_range: _range, ...asFound } = record;
+    const unplaced = ascent.compare(fast, asFound);
+    expect(unplaced.result.release).toBe(null);
+    expect(unplaced.result.metrics.rmse_altitude_m).toBeGreaterThan(compared.result.metrics.rmse_altitude_m + 5);
+    // The range travels in the scenario document's measured block.
+    const withRecord = ascent.compare({ ...fast, measured: record }, null);
+    expect(withRecord.result.release.time_s).toBeCloseTo(placed.time_s, 12);
+  });
+
   it('describes a drag inversion', () => {
     const inverted = ascent.invertDrag(scenario, measured);
     expect(inverted.ok).toBe(true);

@@ -51,6 +51,29 @@ struct SegmentStats {
   double last_time_s = 0.0;
 };
 
+// The model's release placed in a record whose release the reader found
+// from its rows on the pad (MeasuredFlight::release_range): the rows place it
+// to a few seconds (3.2 s rms for 10 m of noise every 60 s), and on a fast
+// climb a few seconds are tens of metres (3.1 s left the truth itself 25.5 m
+// from its record, 10 m of noise every 36 s at 62 % free lift). The record's
+// times are moved so that the model's climb meets the record's best, within
+// the range the rows allow, by least squares to first order in the shift
+// (the model's altitude at t - shift is z(t) - v(t) shift, and the ground
+// before its release).
+struct ReleaseFit {
+  double time_s = 0.0;            // the model's release in the record's times from the release found
+  double standard_error_s = 0.0;  // from the residual's scatter and the climb's speed
+  double earliest_s = 0.0;        // the range allowed, as the record's
+  double latest_s = 0.0;
+  bool at_bound = false;          // the least-squares shift lay beyond the range
+};
+// The shift for model altitudes and vertical velocities at the record's times
+// (ground_m before its release), and the model's altitudes at the shifted
+// times (to first order) in shifted_altitude_m.
+ReleaseFit place_release(const std::vector<double>& time_s, const std::vector<double>& model_altitude_m,
+                         const std::vector<double>& model_velocity_mps, const std::vector<double>& measured_altitude_m,
+                         const ReleaseRange& range, double ground_m, std::vector<double>& shifted_altitude_m);
+
 struct ExceedanceSpan {
   double start_s;
   double end_s;
@@ -81,6 +104,10 @@ struct Comparison {
     std::size_t points_after;  // the record's points after it, not compared
   };
   std::optional<ModelFailure> model_failure;
+  // Where the model's release was placed in a record whose release was found
+  // from its pad rows; time_s below is then the record's time less
+  // release->time_s, on the model's clock.
+  std::optional<ReleaseFit> release;
   // At each measurement time inside the simulated flight.
   std::vector<double> time_s, measured_altitude_m, model_altitude_m, altitude_error_m;
   std::vector<double> measured_rate_mps, model_rate_mps, rate_error_mps;

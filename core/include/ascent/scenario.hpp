@@ -136,6 +136,16 @@ struct IntegrationSpec {
 };
 
 // A measured flight profile (time from release, altitude above MSL).
+// Where a record's release may lie when the reader found it from the
+// record's rows on the pad: record times (from the release found, t = 0)
+// between which the comparison places the model's release, where the
+// model's climb meets the record's (the rows place it to a few seconds, and
+// on a fast climb a few seconds are tens of metres).
+struct ReleaseRange {
+  double earliest_s;
+  double latest_s;
+};
+
 struct MeasuredFlight {
   std::string source;
   std::vector<double> time_s;
@@ -144,6 +154,9 @@ struct MeasuredFlight {
   std::vector<double> film_temperature_K;
   std::vector<double> pressure_Pa;
   std::vector<double> ascent_rate_mps;     // measured directly (else derived from altitude)
+  // Absent when the record's times count from release as they are (time_s,
+  // launch.time_utc, no pad rows): the release is then t = 0.
+  std::optional<ReleaseRange> release_range;
 };
 
 // FINDCD's settings from the deck (CD, ERR, DCD).
