@@ -32,7 +32,13 @@ export interface AscentModule {
   // FINDCD's per-interval drag coefficients and the Section 3.3 regression.
   invertDrag(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null): Outcome<DragInversion>;
   // Every catalog effect fitted to the measurement, ranked best first.
-  diagnose(scenario: ScenarioDocument | string, measured?: MeasuredFlight | null, options?: DiagnoseOptions): Outcome<Diagnosis>;
+  // progress is called after each fit, as the diagnosis goes (a page's worker posts it on).
+  diagnose(
+    scenario: ScenarioDocument | string,
+    measured?: MeasuredFlight | null,
+    options?: DiagnoseOptions,
+    progress?: (now: DiagnosisProgress) => void,
+  ): Outcome<Diagnosis>;
   // The scenario with a diagnosed effect (its "applied" list) or {id, params} added to model.effects.
   applyEffect(scenario: ScenarioDocument | string, effect: DiagnosedEffect | AppliedEffect): ScenarioResult;
   // The effect catalog; nominal parameter values for the scenario when given.
@@ -57,6 +63,14 @@ export interface MeasuredFlight {
   // the record times (from that release) between which a comparison places
   // the model's release, where the model's climb meets the record's.
   release_range?: { earliest_s: number; latest_s: number };
+}
+
+// How far a diagnosis has come: the fits of its stage finished and queued so
+// far (pairs are queued in rounds, each after the last one's results).
+export interface DiagnosisProgress {
+  stage: 'single effects' | 'pairs';
+  done: number;
+  total: number;
 }
 
 export interface MeasuredOptions {

@@ -22,8 +22,15 @@ EMSCRIPTEN_BINDINGS(ascent) {
   function("invertDrag", &api::invert_drag);
   function("invertDrag", optional_override([](const val& s) { return api::invert_drag(s, val::undefined()); }));
   function("diagnose", &api::diagnose);
-  function("diagnose", optional_override([](const val& s, const val& m) { return api::diagnose(s, m, val::undefined()); }));
-  function("diagnose", optional_override([](const val& s) { return api::diagnose(s, val::undefined(), val::undefined()); }));
+  function("diagnose", optional_override([](const val& s, const val& m, const val& o) {
+             return api::diagnose(s, m, o, val::undefined());
+           }));
+  function("diagnose", optional_override([](const val& s, const val& m) {
+             return api::diagnose(s, m, val::undefined(), val::undefined());
+           }));
+  function("diagnose", optional_override([](const val& s) {
+             return api::diagnose(s, val::undefined(), val::undefined(), val::undefined());
+           }));
   function("applyEffect", &api::apply_effect);
   function("effectCatalog", &api::effect_catalog);
   function("effectCatalog", optional_override([]() { return api::effect_catalog(val::undefined()); }));

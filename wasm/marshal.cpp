@@ -285,7 +285,7 @@ val invert_drag(const val& scenario_value, const val& measured_value) {
   });
 }
 
-val diagnose(const val& scenario_value, const val& measured_value, const val& options_value) {
+val diagnose(const val& scenario_value, const val& measured_value, const val& options_value, const val& progress) {
   return guarded([&] {
     const Scenario scenario = scenario_argument(scenario_value);
     const MeasuredFlight measured = measured_argument(measured_value, scenario);
@@ -310,6 +310,17 @@ val diagnose(const val& scenario_value, const val& measured_value, const val& op
     if (options.contains("try_pairs")) {
       if (!options["try_pairs"].is_boolean()) throw InputError("options.try_pairs", "must be true or false");
       o.try_pairs = options["try_pairs"].get<bool>();
+    }
+    if (!progress.isUndefined() && !progress.isNull()) {
+      if (progress.typeOf().as<std::string>() != "function")
+        throw InputError("progress", "must be a function of {stage, done, total}, or left out");
+      o.progress = [&progress](const DiagnosisProgress& p) {
+        val now = val::object();
+        now.set("stage", p.stage);
+        now.set("done", static_cast<double>(p.done));
+        now.set("total", static_cast<double>(p.total));
+        progress(now);
+      };
     }
     const Diagnosis d = ascent::diagnose(scenario, measured, o);
     ordered_json result = diagnosis_to_json(d);

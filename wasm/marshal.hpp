@@ -29,7 +29,9 @@ emscripten::val compare(const emscripten::val& scenario, const emscripten::val& 
 // FINDCD's drag inversion and the Section 3.3 regression of its result.
 emscripten::val invert_drag(const emscripten::val& scenario, const emscripten::val& measured);
 // The effect catalog fitted to the measurement, ranked. options: {noise_m, effects: [ids], try_pairs}.
-emscripten::val diagnose(const emscripten::val& scenario, const emscripten::val& measured, const emscripten::val& options);
+// progress: undefined, or a function called with {stage, done, total} after each fit.
+emscripten::val diagnose(const emscripten::val& scenario, const emscripten::val& measured, const emscripten::val& options,
+                         const emscripten::val& progress);
 // The scenario with effects added to model.effects: effect is one diagnosed
 // entry (its "applied" list) or {id, params}.
 emscripten::val apply_effect(const emscripten::val& scenario, const emscripten::val& effect);

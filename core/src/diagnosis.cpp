@@ -5,6 +5,8 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <cstdio>
@@ -391,11 +393,28 @@ class Diagnoser {
     return out;
   }
 
+  // Progress (DiagnosisOptions::progress): `count` more fits queued in a
+  // stage, and one of them finished.
+  void queued(const char* stage, std::size_t count) {
+    const std::lock_guard<std::mutex> lock(progress_->mutex);
+    if (progress_->now.stage != stage) progress_->now = DiagnosisProgress{stage, 0, 0};
+    progress_->now.total += count;
+  }
+  void finished_one() {
+    const std::lock_guard<std::mutex> lock(progress_->mutex);
+    ++progress_->now.done;
+    if (o_.progress) o_.progress(progress_->now);
+  }
+
   // The single effects' fits, in the catalog's order, shared out among threads.
   std::vector<EffectDiagnosis> fit_singles(const std::vector<const Effect*>& effects, double rss_before,
                                            std::size_t n) {
     std::vector<EffectDiagnosis> fits(effects.size());
-    on_threads(effects.size(), [&](Diagnoser& own, std::size_t i) { fits[i] = own.fit_single(*effects[i], rss_before, n); });
+    queued("single effects", effects.size());
+    on_threads(effects.size(), [&](Diagnoser& own, std::size_t i) {
+      fits[i] = own.fit_single(*effects[i], rss_before, n);
+      own.finished_one();
+    });
     return fits;
   }
 
@@ -504,8 +523,10 @@ class Diagnoser {
       };
       const auto try_pairs = [&](const std::vector<PairTask>& tasks) {
         std::vector<PairTry> tries(tasks.size());
+        queued("pairs", tasks.size());
         on_threads(tasks.size(), [&](Diagnoser& own, std::size_t i) {
           tries[i] = own.try_pair(*tasks[i].keep, tasks[i].start, *tasks[i].other, rss_before, n);
+          own.finished_one();
         });
         for (const PairTry& t : tries) note_alone(t.alone);
         return tries;
@@ -880,6 +901,12 @@ class Diagnoser {
   const Scenario applied_;
   const MeasuredFlight& measured_;
   const DiagnosisOptions& o_;
+  // The stage's fits, shared by the threads' copies of the diagnoser.
+  struct ProgressState {
+    std::mutex mutex;
+    DiagnosisProgress now;
+  };
+  std::shared_ptr<ProgressState> progress_ = std::make_shared<ProgressState>();
   int simulations_ = 0;
   double accuracy_m_ = 5.0;  // the model accuracy used (DiagnosisOptions::model_accuracy_m, or from the record)
   const Comparison* baseline_ = nullptr;  // the nominal model against the record

@@ -664,18 +664,41 @@ TEST(HiddenEffect, ASolarFactorIsFoundOnTheWholeFlight) {
 // per core by default); each fit depends on its effect and the record alone,
 // so the diagnosis is the same to the last bit with one thread or three, on
 // a record whose singles do not explain it (the pairs then start from them).
-TEST(HiddenEffect, TheDiagnosisIsTheSameOnOneThreadOrSeveral) {
+TEST(HiddenEffect, TheDiagnosisIsTheSameOnOneThreadOrSeveralAndSaysHowFarItHasCome) {
   Scenario nominal = default_scenario();
   nominal.integration.stop_time_s = 5400.0;
   Scenario truth = test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}});
   truth = test::with_effect(truth, "gas_leak", {{"leak_fraction_per_hour", 0.02}});
   const MeasuredFlight measured = test::synthesize(truth, sigma_m, 7, 271, 5400.0);
+  // Progress too (a page's worker posts it on): each fit, one call at a time.
+  std::vector<DiagnosisProgress> told_one, told_three;
   DiagnosisOptions one;
   one.threads = 1;
+  one.progress = [&](const DiagnosisProgress& p) { told_one.push_back(p); };
   DiagnosisOptions three;
   three.threads = 3;
+  three.progress = [&](const DiagnosisProgress& p) { told_three.push_back(p); };
   const Diagnosis a = diagnose(nominal, measured, one);
   const Diagnosis b = diagnose(nominal, measured, three);
+  for (const auto* told : {&told_one, &told_three}) {
+    std::size_t singles = 0, pairs = 0;
+    for (std::size_t i = 0; i < told->size(); ++i) {
+      const DiagnosisProgress& p = (*told)[i];
+      EXPECT_LE(p.done, p.total) << i;
+      if (p.stage == "single effects") {
+        EXPECT_EQ(pairs, 0u) << "the singles come first";
+        EXPECT_EQ(p.done, ++singles);
+        EXPECT_EQ(p.total, effect_catalog().size());
+      } else {
+        EXPECT_EQ(p.stage, "pairs");
+        EXPECT_EQ(p.done, ++pairs);
+      }
+    }
+    EXPECT_EQ(singles, effect_catalog().size());
+    EXPECT_GE(pairs, 4u) << "the pairs ran";
+    EXPECT_EQ(told->back().done, told->back().total) << "every fit queued was told";
+  }
+  EXPECT_EQ(told_one.size(), told_three.size());
   EXPECT_EQ(a.simulations, b.simulations);
   EXPECT_EQ(a.explained_by, b.explained_by);
   EXPECT_EQ(a.why, b.why);

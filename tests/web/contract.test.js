@@ -219,6 +219,14 @@ describe('ascent.d.ts: model against measurement', () => {
     const hours = (times.at(-1) - times[0]) / 3600;
     expect(d.model_accuracy_m).toBeCloseTo(Math.max(5, 2 * hours), 9);
     expect(d.tolerance_m).toBeCloseTo(Math.hypot(d.noise_m, d.model_accuracy_m), 9);
+    // Progress after each fit, as the page's worker posts it: the singles, then the pairs.
+    const told = [];
+    const withProgress = ascent.diagnose(scenario, measured, { effects: ['drag.froude', 'free_lift', 'gas_leak'] }, (now) => told.push(now));
+    expect(withProgress.ok).toBe(true);
+    for (const now of told) expectShape(now, 'DiagnosisProgress');
+    expect(told.slice(0, 3)).toEqual([1, 2, 3].map((done) => ({ stage: 'single effects', done, total: 3 })));
+    expect(told.at(-1).done).toBe(told.at(-1).total);
+    expect(ascent.diagnose(scenario, measured, {}, 'not a function')).toMatchObject({ ok: false, error: { where: 'progress' } });
     const given = ascent.diagnose(scenario, measured, { effects: ['free_lift'], try_pairs: false, model_accuracy_m: 5 });
     expect(given.result.model_accuracy_m).toBe(5);
     // An empty or unknown list of effects is refused, not read as the whole catalog.

@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { commandMarks, eventRows, whenAndWhere } from '../../web/src/app/events';
-import { boundWords } from '../../web/src/app/analysis';
+import { boundWords, progressWords } from '../../web/src/app/analysis';
 import { altitudeChart } from '../../web/src/app/charts';
 import type { ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, FlightSummary, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
@@ -182,5 +182,14 @@ describe('a drop at the balloon\'s sunset, found by the diagnosis', () => {
     expect(boundWords(change)).toBe(' (at the upper bound of its range, which holds the fit back by little)');
     expect(boundWords({ at_bound: 'lower', bound_stops_fit: true })).toBe(' (at the lower bound of its range)');
     expect(boundWords(drop.params.drop_time_s!)).toBe('');
+  });
+
+  it('says how far a diagnosis has come', () => {
+    expect(progressWords({ stage: 'single effects', done: 12, total: 31 })).toBe(
+      'Fitting every catalog effect to the measurement: 12 of 31 single effects fitted…',
+    );
+    expect(progressWords({ stage: 'pairs', done: 3, total: 16 })).toBe(
+      'Fitting every catalog effect to the measurement: the single effects fitted; pairs of effects, 3 of 16 tried so far…',
+    );
   });
 });

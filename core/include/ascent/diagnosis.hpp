@@ -6,6 +6,7 @@
 // why, in words and numbers.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,15 @@
 #include "ascent/scenario.hpp"
 
 namespace ascent {
+
+// How far a diagnosis has come, for a page that waits on it: the fits of
+// one stage, those finished and those queued so far (pairs are queued in
+// rounds, each after the last one's results).
+struct DiagnosisProgress {
+  std::string stage;      // "single effects" or "pairs"
+  std::size_t done = 0;   // fits finished in this stage
+  std::size_t total = 0;  // fits queued in this stage so far
+};
 
 struct DiagnosisOptions {
   ComparisonOptions comparison;
@@ -57,6 +67,9 @@ struct DiagnosisOptions {
   // another (the results do not depend on it): 0 for one per core, 1 for the
   // calling thread alone. A build without threads (WebAssembly) uses one.
   unsigned threads = 0;
+  // Told after each fit of the single effects and of the pairs, one call at a
+  // time (from whichever thread finished it); it must not throw.
+  std::function<void(const DiagnosisProgress&)> progress;
 };
 
 struct FittedParameter {

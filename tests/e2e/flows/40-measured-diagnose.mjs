@@ -24,7 +24,11 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     // The diagnosis takes seconds: run-status says so and offers Cancel.
     await page.waitForFunction(() => /^running/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), undefined, { timeout: 5000 });
     assert.ok(await page.getByTestId('cancel').isVisible(), 'Cancel is offered while the diagnosis runs');
+    // And the panel says how far it has come (it once said only "Fitting every catalog effect…" for seconds).
+    await page.waitForFunction(() => /^single effects \d+\/\d+$|^pairs \d+\/\d+$/.test(document.querySelector('[data-testid="diagnosis-why"]')?.getAttribute('data-progress') ?? ''), undefined, { timeout: 10000 });
+    assert.match((await page.getByTestId('diagnosis-why').textContent()) ?? '', /^Fitting every catalog effect to the measurement: (\d+ of \d+ single effects fitted|the single effects fitted; pairs of effects, \d+ of \d+ tried so far)…$/);
     await page.getByTestId('effect-row').first().waitFor({ timeout: 60000 });
+    assert.equal(await page.getByTestId('diagnosis-why').getAttribute('data-progress'), null, 'no progress once the diagnosis is shown');
     assert.match((await page.getByTestId('run-status').textContent()) ?? '', /^ready/);
     const rows = page.getByTestId('effect-row');
     const ids = await rows.evaluateAll((els) => els.map((e) => e.getAttribute('data-effect-id')));

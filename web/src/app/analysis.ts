@@ -1,7 +1,16 @@
 // The comparison panel (metrics, segments, spans where the model fails),
 // the drag inversion (interval table, CD against Re, Fr and VB with the
 // fitted regression) and the ranked diagnosis with its add-effect buttons.
-import type { Comparison, DiagnosedEffect, Diagnosis, DragFit, DragInversion, DragInterval, FittedParameter } from '../engine/types';
+import type {
+  Comparison,
+  DiagnosedEffect,
+  Diagnosis,
+  DiagnosisProgress,
+  DragFit,
+  DragInversion,
+  DragInterval,
+  FittedParameter,
+} from '../engine/types';
 import { formatNumber, type Chart, type ChartSpec } from '../plots';
 import { figureChart } from './plots-board';
 import { button, byTestId, h } from './dom';
@@ -97,6 +106,13 @@ export class AnalysisPanel {
     this.effects.replaceChildren();
     this.diagnosisWhy.textContent = text;
     delete this.diagnosisWhy.dataset.discarded;
+    delete this.diagnosisWhy.dataset.progress;
+  }
+
+  // How far the diagnosis running has come (data-progress: "stage done/total").
+  diagnosisProgress(now: DiagnosisProgress): void {
+    this.diagnosisWhy.textContent = progressWords(now);
+    this.diagnosisWhy.dataset.progress = `${now.stage} ${now.done}/${now.total}`;
   }
 
   // A diagnosis computed for an earlier scenario: nothing of it is shown.
@@ -242,6 +258,15 @@ function scatter(intervals: DragInterval[], key: keyof DragInterval, name: strin
 export function boundWords(p: Pick<FittedParameter, 'at_bound' | 'bound_stops_fit'>): string {
   if (!p.at_bound) return '';
   return ` (at the ${p.at_bound} bound of its range${p.bound_stops_fit === false ? ', which holds the fit back by little' : ''})`;
+}
+
+// What the panel says while a diagnosis runs: the single effects fitted so
+// far, then the pairs tried of those queued (the pairs come in rounds, each
+// queued after the last one's results, so their total grows).
+export function progressWords(now: DiagnosisProgress): string {
+  const head = 'Fitting every catalog effect to the measurement';
+  if (now.stage === 'single effects') return `${head}: ${now.done} of ${now.total} single effects fitted…`;
+  return `${head}: the single effects fitted; pairs of effects, ${now.done} of ${now.total} tried so far…`;
 }
 
 // "1.964 ± 0.019", or the value alone when its error is undetermined.

@@ -8,7 +8,7 @@
 // applied. While the form holds a value the page refuses (not a number),
 // the results are marked stale and the status names the field.
 import { CancelledError, EngineClient } from '../engine/client';
-import type { CatalogEffect, Comparison, DiagnosedEffect, MeasuredFlight, ScenarioDocument } from '../engine/types';
+import type { CatalogEffect, Comparison, DiagnosedEffect, DiagnosisProgress, MeasuredFlight, ScenarioDocument } from '../engine/types';
 import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingAgeNote, soundingForLaunch, type Sounding } from '../lib/sounding';
@@ -656,7 +656,12 @@ export class App {
     if (!measured) return;
     const scenario = this.scenario;
     this.analysis.clearDiagnosis('Fitting every catalog effect to the measurement…');
-    const shown = await this.analyse('diagnosis', () => this.engine.call('diagnose', scenario, measured), {
+    const revision = this.revision;
+    // Its progress while this scenario is the one shown (an edit cancels it).
+    const progress = (now: DiagnosisProgress) => {
+      if (revision === this.revision) this.analysis.diagnosisProgress(now);
+    };
+    const shown = await this.analyse('diagnosis', () => this.engine.callWithProgress('diagnose', progress, scenario, measured), {
       clear: (text) => this.analysis.clearDiagnosis(text),
       discard: (text) => this.analysis.discardDiagnosis(text),
       show: (result, revision) => this.analysis.showDiagnosis(result, revision),

@@ -2,10 +2,12 @@
 // worker (stopping whatever runs in it) and starts a fresh one; onBusy tells
 // the page when a call has been running for longer than busyDelay_ms.
 import type { EngineCalls, Method, Request, Response } from './protocol';
+import type { DiagnosisProgress } from './types';
 
 interface Pending {
   resolve: (value: unknown) => void;
   reject: (reason: Error) => void;
+  onProgress?: (now: DiagnosisProgress) => void;
 }
 
 export class CancelledError extends Error {
@@ -32,10 +34,28 @@ export class EngineClient {
   }
 
   call<M extends Method>(method: M, ...args: EngineCalls[M]['args']): Promise<EngineCalls[M]['result']> {
+    return this.send(method, args, undefined);
+  }
+
+  // A call that reports how far it has come (protocol.ts, progressArgument)
+  // to onProgress before it settles.
+  callWithProgress<M extends Method>(
+    method: M,
+    onProgress: (now: DiagnosisProgress) => void,
+    ...args: EngineCalls[M]['args']
+  ): Promise<EngineCalls[M]['result']> {
+    return this.send(method, args, onProgress);
+  }
+
+  private send<M extends Method>(
+    method: M,
+    args: EngineCalls[M]['args'],
+    onProgress: ((now: DiagnosisProgress) => void) | undefined,
+  ): Promise<EngineCalls[M]['result']> {
     const id = this.nextId++;
-    const request: Request<M> = { id, method, args };
+    const request: Request<M> = { id, method, args, ...(onProgress ? { progress: true } : {}) };
     return new Promise((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (value: unknown) => void, reject, method });
+      this.pending.set(id, { resolve: resolve as (value: unknown) => void, reject, method, onProgress });
       this.watch();
       this.worker.postMessage(request);
     });
@@ -67,6 +87,10 @@ export class EngineClient {
   private settle(response: Response): void {
     const pending = this.pending.get(response.id);
     if (!pending) return;
+    if ('progress' in response) {
+      pending.onProgress?.(response.progress);
+      return;
+    }
     this.pending.delete(response.id);
     this.watch();
     if ('failure' in response) pending.reject(new Error(response.failure));

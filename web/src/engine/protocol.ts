@@ -15,6 +15,7 @@ import type {
   DiagnoseOptions,
   DiagnoseResult,
   DiagnosedEffect,
+  DiagnosisProgress,
   InvertResult,
   Measured,
   ModelFileKind,
@@ -45,13 +46,24 @@ export interface EngineCalls {
 }
 export type Method = keyof EngineCalls;
 
+// The calls that report progress as they go, and after how many arguments
+// the worker passes its callback (the module's diagnose(scenario, measured,
+// options, progress)).
+export const progressArgument: Partial<Record<Method, number>> = { diagnose: 3 };
+
 export interface Request<M extends Method = Method> {
   id: number;
   method: M;
   args: EngineCalls[M]['args'];
+  // Whether to post the call's progress (a call of progressArgument).
+  progress?: boolean;
 }
 
 // failure: the worker could not run the call at all (the module did not
 // load, or it lacks the function); errors in the input come back inside
-// result as {ok: false}.
-export type Response = { id: number; result: unknown } | { id: number; failure: string };
+// result as {ok: false}. progress: how far the call has come, before its
+// result.
+export type Response =
+  | { id: number; result: unknown }
+  | { id: number; failure: string }
+  | { id: number; progress: DiagnosisProgress };

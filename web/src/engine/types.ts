@@ -21,6 +21,7 @@ export type {
   DiagnoseOptions,
   DiagnosedEffect,
   Diagnosis,
+  DiagnosisProgress,
   DragFit,
   DragInterval,
   DragInversion,

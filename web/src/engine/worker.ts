@@ -3,7 +3,7 @@
 /// <reference lib="webworker" />
 import createAscent from '../generated/ascent.mjs';
 import wasmUrl from '../generated/ascent.wasm?url';
-import type { Request, Response } from './protocol';
+import { progressArgument, type Request, type Response } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -32,14 +32,20 @@ function trimmed(args: readonly unknown[]): unknown[] {
 }
 
 self.onmessage = async (event: MessageEvent<Request>) => {
-  const { id, method, args } = event.data;
+  const { id, method, args, progress } = event.data;
   let response: Response;
   let transfer: Transferable[] = [];
   try {
     const module = (await engine) as unknown as Record<string, unknown>;
     const call = module[method];
     if (typeof call !== 'function') throw new Error(`this build of the engine has no ${method}()`);
-    const result: unknown = (call as (...a: unknown[]) => unknown)(...trimmed(args));
+    const at = progressArgument[method];
+    // The arguments before the callback as given (undefined where left out), then the callback.
+    const list =
+      progress && at !== undefined
+        ? [...Array.from({ length: at }, (_, i) => (args as readonly unknown[])[i]), (now: unknown) => self.postMessage({ id, progress: now } as Response)]
+        : trimmed(args);
+    const result: unknown = (call as (...a: unknown[]) => unknown)(...list);
     response = { id, result };
     transfer = transferables(result);
   } catch (error) {
