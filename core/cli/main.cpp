@@ -42,7 +42,7 @@ const char* usage = R"(usage:
                        [--effects ID,ID] [--json] [--apply ID --out scenario.json]
   ascent effects [FILE] [--json]
   ascent synthesize FILE [--effect ID:NAME=VALUE[,NAME=VALUE]]... [--noise METRES]
-                       [--interval SECONDS] [--until SECONDS] [--seed N] --out measured.csv
+                       [--interval SECONDS] [--until SECONDS] [--seed N] [--pad SECONDS] --out measured.csv
   ascent convert FILE.fly [--rfv F.rfv] [--cmv F.cmv] [--gaf F.gaf] [--agas 0|1] --to scenario.json
   ascent example [default] [--to scenario.json]
 
@@ -75,7 +75,7 @@ Arguments parse(int argc, char** argv) {
   a.command = argv[1];
   static const std::vector<std::string> with_value = {"--rfv",      "--cmv",   "--gaf",   "--agas",  "--until",
                                                       "--out",      "--to",    "--measured", "--noise", "--apply",
-                                                      "--effects",  "--effect", "--interval", "--seed", "--model-accuracy",
+                                                      "--effects",  "--effect", "--interval", "--seed", "--pad", "--model-accuracy",
                                                       "--altitude-unit", "--altitude-column"};
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -116,7 +116,7 @@ void check_options(const Arguments& a) {
       {"compare", join(join(model, measured), {"--noise", "--json"})},
       {"invert-drag", join(join(model, measured), {"--json"})},
       {"diagnose", join(join(model, measured), {"--noise", "--model-accuracy", "--effects", "--apply", "--out", "--json"})},
-      {"synthesize", join(model, {"--effect", "--noise", "--interval", "--until", "--seed", "--out"})},
+      {"synthesize", join(model, {"--effect", "--noise", "--interval", "--until", "--seed", "--pad", "--out"})},
       {"effects", join(model, {"--json"})},
       {"convert", join(model, {"--to"})},
       {"example", {"--to"}},
@@ -560,14 +560,32 @@ int synthesize_command(const Arguments& a) {
   const double until = a.options.count("--until") ? until_option(a) : s.integration.stop_time_s;
   const double noise = noise_option(a).value_or(0.0);
   const unsigned seed = a.options.count("--seed") ? seed_option(a.options.at("--seed")) : 1u;
+  // --pad: the record sits this long on the pad before release, its rows
+  // every --interval from its first, so that the release falls between rows
+  // unless the pad is a whole number of intervals, as a log's does.
+  double pad_s = 0.0;
+  if (a.options.count("--pad")) {
+    const std::string& text = a.options.at("--pad");
+    if (!parse_decimal(text, pad_s) || !(pad_s >= 0.0 && pad_s <= 86400.0))
+      throw InputError("--pad", "must be a number of seconds from 0 to 86400, in decimal (got " + quoted(text) + ")");
+  }
   if (!a.options.count("--out")) throw InputError("--out", "is required: the measured.csv to write");
-  if (until / interval > max_trajectory_rows)
+  if ((until + pad_s) / interval > max_trajectory_rows)
     throw InputError("--interval", format_number(interval) + " s would give more than " +
                                        format_number(max_trajectory_rows) + " points over " + format_number(until) +
                                        " s (use at least " + format_number(until / max_trajectory_rows) +
                                        " s, or a shorter --until)");
+  // The record's times from its first row: on the pad before pad_s, the
+  // flight at t - pad_s after.
+  std::vector<double> record_s;
+  for (std::size_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * interval;
+    if (t > pad_s + until + 1e-9) break;
+    record_s.push_back(t);
+  }
   SimulationOptions o;
-  for (double t = 0.0; t <= until + 1e-9; t += interval) o.sample_times_s.push_back(t);
+  for (double t : record_s)
+    if (t >= pad_s) o.sample_times_s.push_back(t - pad_s);
   o.diagnostics = false;
   o.stop_time_s = until;
   const SimulationResult r = simulate(FlightModel(s), o);
@@ -593,8 +611,13 @@ int synthesize_command(const Arguments& a) {
   const auto& z = r.trajectory.column(Channel::altitude_m);
   const auto& tg = r.trajectory.column(Channel::gas_temperature_K);
   char line[96];
+  // On the pad: the launch site, and the gas as at release.
+  for (std::size_t k = 0; k < record_s.size() && record_s[k] < pad_s && !tg.empty(); ++k) {
+    std::snprintf(line, sizeof line, "%.1f,%.2f,%.2f\n", record_s[k], s.launch.elevation_m + noise * gaussian(engine), tg[0]);
+    csv << line;
+  }
   for (std::size_t i = 0; i < t.size(); ++i) {
-    std::snprintf(line, sizeof line, "%.1f,%.2f,%.2f\n", t[i], z[i] + noise * gaussian(engine), tg[i]);
+    std::snprintf(line, sizeof line, "%.1f,%.2f,%.2f\n", t[i] + pad_s, z[i] + noise * gaussian(engine), tg[i]);
     csv << line;
   }
   write_text(a.options.at("--out"), csv.str());

@@ -290,6 +290,37 @@ TEST_F(Cli, DiagnoseApplyWritesTheEffectAndTheErrorFalls) {
   EXPECT_LT(rmse_after, 20.0);  // 2x the 10 m noise
 }
 
+// synthesize --pad: a record that sits on the pad before release, its rows on
+// its own clock, which the reader finds the release in and compare places.
+TEST_F(Cli, SynthesizeWithAPadWritesARecordWhoseReleaseIsFoundAndPlaced) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  const Outcome made = ascent("synthesize '" + path("s.json") + "' --noise 10 --interval 60 --until 5400 --seed 25 --pad 922.6"
+                          " --out '" + path("pad.csv") + "'");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string csv = read_text(path("pad.csv"));
+  EXPECT_EQ(csv.rfind("time_s,altitude_m,gas_temperature_K\n0.0,", 0), 0u) << csv.substr(0, 80);
+  EXPECT_NE(csv.find("\n900.0,"), std::string::npos) << "the rows keep the record's clock";
+  EXPECT_NE(csv.find("\n960.0,"), std::string::npos) << "the first row after release, 37.4 s into the flight";
+  const Outcome compared = ascent("compare '" + path("s.json") + "' --measured '" + path("pad.csv") + "' --json");
+  ASSERT_EQ(compared.exit_code, 0) << compared.err;
+  EXPECT_NE(compared.err.find("release found "), std::string::npos) << compared.err;
+  const json c = json::parse(compared.out);
+  ASSERT_TRUE(c["release"].is_object()) << compared.out.substr(0, 400);
+  for (const char* key : {"time_s", "standard_error_s", "earliest_s", "latest_s", "at_bound"})
+    EXPECT_TRUE(c["release"].contains(key)) << key;
+  EXPECT_FALSE(c["release"]["at_bound"].get<bool>());
+  EXPECT_LT(c["metrics"]["rmse_altitude_m"].get<double>(), 12.0);
+  // Without --pad the record is as before: from release, nothing to place.
+  ASSERT_EQ(ascent("synthesize '" + path("s.json") + "' --interval 60 --until 600 --out '" + path("plain.csv") + "'").exit_code, 0);
+  EXPECT_EQ(read_text(path("plain.csv")).rfind("time_s,altitude_m,gas_temperature_K\n0.0,1260.00,", 0), 0u);
+  const json plain = json::parse(ascent("compare '" + path("s.json") + "' --measured '" + path("plain.csv") + "' --json").out);
+  EXPECT_TRUE(plain["release"].is_null());
+  const Outcome refused = ascent("synthesize '" + path("s.json") + "' --pad -3 --out '" + path("m.csv") + "'");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--pad: must be a number of seconds from 0 to 86400, in decimal (got \"-3\")"), std::string::npos)
+      << refused.err;
+}
+
 TEST_F(Cli, BadInputExitsWithCodeTwoAndNamesTheField) {
   ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
   json scenario = json::parse(read_text(path("s.json")));
