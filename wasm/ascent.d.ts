@@ -261,6 +261,13 @@ export interface DiagnosedEffect {
   rmse_after_m: number;
   reduction: number;
   bic_delta: number;
+  // The lag-1 autocorrelation of what the fit leaves (near 0 for noise).
+  residual_correlation: number;
+  // For a fit that explains the residual but leaves it correlated: the
+  // independent points the record is worth and the BIC change over them,
+  // which decides significant; null otherwise.
+  effective_points: number | null;
+  effective_bic_delta: number | null;
   params: Record<string, FittedParameter>;
   // What applyEffect adds to model.effects.
   applied: AppliedEffect[];

@@ -166,10 +166,14 @@ class Diagnoser {
     const std::size_t k = c.params.size() + (measured_.release_range ? 1 : 0);
     const double dof = static_cast<double>(n > k ? n - k : 1);
     FitResult f = levenberg_marquardt(p, o_.max_iterations);
+    double correlation = 0.0;
     if (std::isfinite(f.rss)) {
       std::vector<double> r;
       const double searched = f.rss;
       f.rss = residuals(c, f.parameters, r, false) ? sum_of_squares(r) : std::numeric_limits<double>::infinity();
+      // How correlated what it leaves is (from the search's end: a refined
+      // fit below moves by a few standard errors, which changes it little).
+      if (std::isfinite(f.rss)) correlation = lag_one_correlation(r);
       // Where the search's looser tolerance is not good enough (a 6.7 h
       // flight with twice the solar heating: 144 m rms at the truth against
       // 9.7 m at the scenario's own tolerance), the fit goes on at the
@@ -230,6 +234,7 @@ class Diagnoser {
     d.reduction = d.rmse_before_m > 0 ? 1.0 - d.rmse_after_m / d.rmse_before_m : 0.0;
     d.bic_delta = bayesian_information_criterion(rss_after, n, c.params.size()) -
                   bayesian_information_criterion(rss_before, n, 0);
+    d.residual_correlation = improved ? correlation : 0.0;
     for (std::size_t j = 0; j < c.params.size(); ++j) {
       // A value the prior's range stopped has no error bar of its own, and
       // says so (QA: a latex record's free-lift change "0.5 +- 0.0029", at its bound).
@@ -677,7 +682,19 @@ class Diagnoser {
     }
     for (EffectDiagnosis& d : out.effects) {
       d.explains_residual = d.rmse_after_m <= explained_at;
-      d.significant = anything_to_explain && d.bic_delta < -o_.significance_bic && d.reduction > o_.min_reduction;
+      // What explains the residual must leave noise: one that leaves it
+      // correlated is judged over the independent points that are left.
+      double bic = d.bic_delta;
+      const double rho = d.residual_correlation;
+      if (d.explains_residual && rho > o_.correlated_residual) {
+        const double k = static_cast<double>(d.params.size());
+        const double points = static_cast<double>(n);
+        const double effective = std::clamp(points * (1.0 - rho) / (1.0 + rho), std::min(points, k + 2.0), points);
+        bic = effective / points * (d.bic_delta - k * std::log(points)) + k * std::log(effective);
+        d.effective_points = effective;
+        d.effective_bic_delta = bic;
+      }
+      d.significant = anything_to_explain && bic < -o_.significance_bic && d.reduction > o_.min_reduction;
     }
     const EffectDiagnosis* best = nullptr;
     for (const EffectDiagnosis& d : out.effects)
@@ -878,6 +895,14 @@ class Diagnoser {
                 "x " + tolerance_words() + ".";
     else if (e.significant)
       verdict = "It helps, but the residual stays above " + tolerance_words() + ": something else is missing too.";
+    else if (e.effective_bic_delta && *e.effective_bic_delta >= -o_.significance_bic &&
+             e.bic_delta < -o_.significance_bic)
+      verdict = "What it leaves is correlated from point to point (r = " + fixed(e.residual_correlation, 2) +
+                "), as correlated noise or something still missing leaves it: over the " +
+                fixed(*e.effective_points, 0) + " independent points that makes of the " +
+                std::to_string(d.baseline.altitude_error_m.size()) +
+                ", the improvement does not earn its parameters (BIC change " + fixed(*e.effective_bic_delta, 1) +
+                ", " + fixed(e.bic_delta, 1) + " over all the points).";
     else if (e.bic_delta >= -o_.significance_bic)
       verdict = "The improvement does not earn its parameters (BIC change " + fixed(e.bic_delta, 1) + ").";
     else if (d.baseline.metrics.rmse_altitude_m <= o_.unexplained_noise_factor * d.tolerance_m)

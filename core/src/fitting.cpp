@@ -186,4 +186,16 @@ double sum_of_squares(const std::vector<double>& residuals) {
   return s;
 }
 
+double lag_one_correlation(const std::vector<double>& r) {
+  if (r.size() < 3) return 0.0;
+  double mean = 0.0;
+  for (double x : r) mean += x / static_cast<double>(r.size());
+  double lagged = 0.0, squares = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    squares += (r[i] - mean) * (r[i] - mean);
+    if (i > 0) lagged += (r[i] - mean) * (r[i - 1] - mean);
+  }
+  return squares > 0.0 ? lagged / squares : 0.0;
+}
+
 }  // namespace ascent

@@ -851,6 +851,56 @@ TEST(HiddenEffect, APadRecordsReleaseIsPlacedInEveryFit) {
   EXPECT_GE(seen_off, 1) << "no seed's release was found far enough off for this test to mean anything";
 }
 
+// The default flight sampled every 60 s with noise correlated over five
+// minutes (AR(1), 10 m) and 3 m of white noise, as a GPS altitude's error is.
+MeasuredFlight with_correlated_noise(const Scenario& truth, std::uint32_t seed) {
+  MeasuredFlight m = test::synthesize(truth, 0.0, seed, 181, 10800.0);
+  test::Noise noise(seed);
+  const double phi = std::exp(-60.0 / 300.0);
+  double e = noise.gaussian(10.0);
+  for (double& z : m.altitude_m) {
+    e = phi * e + std::sqrt(1.0 - phi * phi) * noise.gaussian(10.0);
+    z += e + noise.gaussian(3.0);
+  }
+  return m;
+}
+
+// QA: on the default with nothing hidden, noise correlated over five minutes
+// was "explained" by a vertical wind of 0.04 m/s (10.3 m -> 9.2 m, BIC -26),
+// as the scatter about neighbours (5.6 m) reads such noise low and every
+// point counts as independent. What explains the residual must leave noise:
+// a fit that leaves it correlated is judged over the independent points
+// left. A true effect under the same noise is still found.
+TEST(HiddenEffect, CorrelatedNoiseIsNotExplainedByAnEffect) {
+  EXPECT_NEAR(lag_one_correlation({1.0, 2.0, 3.0, 4.0, 5.0, 6.0}), 0.5, 1e-12);
+  EXPECT_NEAR(lag_one_correlation({1.0, -1.0, 1.0, -1.0, 1.0, -1.0}), -5.0 / 6.0, 1e-12);
+  EXPECT_EQ(lag_one_correlation({1.0, 2.0}), 0.0);
+
+  const Scenario nominal = default_scenario();
+  DiagnosisOptions o;
+  o.only = {"vertical_air_motion", "drag.reynolds", "film_ir", "drag.froude"};
+  o.try_pairs = false;
+  const Diagnosis quiet = diagnose(nominal, with_correlated_noise(nominal, 5), o);
+  EXPECT_FALSE(quiet.explained_by) << quiet.why;
+  const EffectDiagnosis& top = quiet.effects.front();
+  std::printf("  nothing hidden: %s\n", top.reason.c_str());
+  EXPECT_TRUE(top.explains_residual) << "the rmse alone would call it an explanation";
+  EXPECT_LT(top.bic_delta, -o.significance_bic) << "and so would the BIC over all the points";
+  EXPECT_FALSE(top.significant);
+  EXPECT_GT(top.residual_correlation, 0.5);
+  ASSERT_TRUE(top.effective_points);
+  EXPECT_LT(*top.effective_points, 0.4 * 181.0);
+  EXPECT_NE(top.reason.find("What it leaves is correlated from point to point"), std::string::npos) << top.reason;
+  const nlohmann::json j = diagnosis_to_json(quiet);
+  EXPECT_TRUE(j["effects"][0]["effective_points"].is_number());
+  EXPECT_TRUE(j["effects"][0]["residual_correlation"].is_number());
+
+  const Diagnosis found =
+      diagnose(nominal, with_correlated_noise(test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}}), 5), o);
+  EXPECT_EQ(found.explained_by.value_or(""), "drag.froude") << found.why;
+  EXPECT_NEAR(found.effects.front().params[0].value, 0.3, 0.01);
+}
+
 TEST(HiddenEffect, HowFarBeyondItsBoundTheRecordWouldPutAValue) {
   FitProblem p;
   p.start = {0.5};

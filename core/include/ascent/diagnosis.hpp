@@ -55,6 +55,13 @@ struct DiagnosisOptions {
   // it back by little (QA: all of a load's 150 kg dropped at sunset was fitted
   // at 150 kg, the drop's upper bound, and beyond it 150.04 kg would gain 1 %).
   double bound_stop_sigmas = 2.0;
+  // A fit that explains the residual but leaves it correlated from point to
+  // point by more than this (lag-1) is judged over the independent points
+  // that leaves, n (1 - r)/(1 + r): correlated noise is not explained by an
+  // effect (QA: GPS-like noise correlated over 5 minutes, 10 m, on the
+  // default with nothing hidden, was "explained" by a vertical wind of
+  // 0.04 m/s, 10.3 m -> 9.2 m, BIC -26; r = 0.8 left, 19 points' worth).
+  double correlated_residual = 0.3;
   // The fits search at this integration tolerance (or the scenario's, if
   // looser) and report rmse at the scenario's own: 1e-5 moves a 3-hour
   // altitude by about a metre, well inside a flight record's noise.
@@ -95,6 +102,16 @@ struct EffectDiagnosis {
   double rmse_after_m = 0.0;
   double reduction = 0.0;               // 1 - rmse_after/rmse_before
   double bic_delta = 0.0;               // BIC(with the effect) - BIC(without); negative is better
+  // The lag-1 autocorrelation of what the fit leaves (the residual from one
+  // point to the next): near 0 for measurement noise, high where the
+  // residual is smooth (correlated noise, or something still missing).
+  double residual_correlation = 0.0;
+  // For a fit that explains the residual but leaves it correlated (above
+  // DiagnosisOptions::correlated_residual): the independent points the
+  // record is worth, n (1 - r)/(1 + r), and the BIC change counted over
+  // those, which decides whether it is significant. Unset otherwise.
+  std::optional<double> effective_points;
+  std::optional<double> effective_bic_delta;
   std::vector<FittedParameter> params;
   std::vector<AppliedEffect> applied;   // what adding it puts into model.effects
   int simulations = 0;

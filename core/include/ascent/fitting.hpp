@@ -49,5 +49,8 @@ double bayesian_information_criterion(double rss, std::size_t n, std::size_t k);
 
 // The residual sum of squares.
 double sum_of_squares(const std::vector<double>& residuals);
+// The lag-1 autocorrelation of residuals in their order, about their mean
+// (0 for fewer than three): near 0 for independent noise.
+double lag_one_correlation(const std::vector<double>& residuals);
 
 }  // namespace ascent
