@@ -693,6 +693,9 @@ class Diagnoser {
         bic = effective / points * (d.bic_delta - k * std::log(points)) + k * std::log(effective);
         d.effective_points = effective;
         d.effective_bic_delta = bic;
+        // And its standard errors over those points: sqrt(n / n_eff) wider.
+        for (FittedParameter& q : d.params)
+          if (std::isfinite(q.sigma)) q.sigma *= std::sqrt(points / effective);
       }
       d.significant = anything_to_explain && bic < -o_.significance_bic && d.reduction > o_.min_reduction;
     }

@@ -880,8 +880,13 @@ TEST(HiddenEffect, CorrelatedNoiseIsNotExplainedByAnEffect) {
   DiagnosisOptions o;
   o.only = {"vertical_air_motion", "drag.reynolds", "film_ir", "drag.froude"};
   o.try_pairs = false;
-  const Diagnosis quiet = diagnose(nominal, with_correlated_noise(nominal, 5), o);
+  const MeasuredFlight quiet_record = with_correlated_noise(nominal, 5);
+  const Diagnosis quiet = diagnose(nominal, quiet_record, o);
   EXPECT_FALSE(quiet.explained_by) << quiet.why;
+  // Counting every point as independent, as before, claims one.
+  DiagnosisOptions independent = o;
+  independent.correlated_residual = 1.0;
+  EXPECT_TRUE(diagnose(nominal, quiet_record, independent).explained_by);
   const EffectDiagnosis& top = quiet.effects.front();
   std::printf("  nothing hidden: %s\n", top.reason.c_str());
   EXPECT_TRUE(top.explains_residual) << "the rmse alone would call it an explanation";
@@ -898,7 +903,17 @@ TEST(HiddenEffect, CorrelatedNoiseIsNotExplainedByAnEffect) {
   const Diagnosis found =
       diagnose(nominal, with_correlated_noise(test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}}), 5), o);
   EXPECT_EQ(found.explained_by.value_or(""), "drag.froude") << found.why;
-  EXPECT_NEAR(found.effects.front().params[0].value, 0.3, 0.01);
+  const EffectDiagnosis& froude = found.effects.front();
+  std::printf("  drag.froude 0.3 hidden: %s (%.0f independent points)\n", froude.reason.c_str(), froude.effective_points.value_or(0.0));
+  EXPECT_NEAR(froude.params[0].value, 0.3, 0.01);
+  // Its error bar over the independent points, sqrt(n / n_eff) wider than
+  // over all the points as if independent (0.0038 against 0.0013 here).
+  ASSERT_TRUE(froude.effective_points);
+  const Diagnosis as_independent =
+      diagnose(nominal, with_correlated_noise(test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}}), 5), independent);
+  const double raw_sigma = as_independent.effects.front().params[0].sigma;
+  EXPECT_NEAR(froude.params[0].sigma, raw_sigma * std::sqrt(181.0 / *froude.effective_points), 1e-9 * raw_sigma);
+  EXPECT_NEAR(froude.params[0].value, 0.3, 3.0 * froude.params[0].sigma);
 }
 
 TEST(HiddenEffect, HowFarBeyondItsBoundTheRecordWouldPutAValue) {

@@ -109,7 +109,8 @@ struct EffectDiagnosis {
   // For a fit that explains the residual but leaves it correlated (above
   // DiagnosisOptions::correlated_residual): the independent points the
   // record is worth, n (1 - r)/(1 + r), and the BIC change counted over
-  // those, which decides whether it is significant. Unset otherwise.
+  // those, which decides whether it is significant (its parameters' sigma
+  // are over those points too, sqrt(n / n_eff) wider). Unset otherwise.
   std::optional<double> effective_points;
   std::optional<double> effective_bic_delta;
   std::vector<FittedParameter> params;
