@@ -54,8 +54,9 @@ struct SegmentStats {
 // The model's release placed in a record whose release the reader found
 // from its rows on the pad (MeasuredFlight::release_range): the rows place it
 // to a few seconds (3.2 s rms for 10 m of noise every 60 s), and on a fast
-// climb a few seconds are tens of metres (3.1 s left the truth itself 25.5 m
-// from its record, 10 m of noise every 36 s at 62 % free lift). The record's
+// climb a few seconds are tens of metres (MeasuredCsv.AComparisonPlaces...:
+// 2.8 s left the truth itself 25.0 m from its record, 10 m of noise every
+// 36 s at 62 % free lift). The record's
 // times are moved so that the model's climb meets the record's best, within
 // the range the rows allow, by least squares to first order in the shift
 // (the model's altitude at t - shift is z(t) - v(t) shift, and the ground
