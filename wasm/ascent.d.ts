@@ -513,6 +513,10 @@ export interface FlightSummary {
   // The balloon's sunsets and sunrises: where the sun crosses the horizon seen
   // from its altitude (later than the ground's sunset at float), in time order.
   sunsets_and_sunrises: { kind: 'sunset' | 'sunrise'; time_s: number; altitude_m: number }[];
+  // The flight above its atmosphere's top level (geometric top_m), where the
+  // air is held at that level's temperature as VIRON holds it: when the
+  // balloon first rose above it (at a step's end). null when it stayed below.
+  above_atmosphere: { top_m: number; top_temperature_K: number; time_s: number } | null;
   events: FlightEvent[];
   float_oscillations: FloatOscillation[];
   integration: IntegrationStats;

@@ -267,6 +267,10 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
     }
     print_event(r.events[i++]);
   }
+  if (const auto& above = f.above_atmosphere)
+    std::printf("  above the atmosphere's top level (%.0f m) from %.0f s, up to %.0f m: the air there is taken at "
+                "the top level's %.1f K, as VIRON takes it; give levels up to the flight's top\n",
+                above->top_m, above->time_s, f.max_altitude_m, above->top_temperature_K);
   for (const FlightSummary::ControlNotDone& c : f.controls_not_done) {
     if (c.effect.empty())
       std::printf("  not done: controls[%zu]: %s\n", c.index, c.reason.c_str());
@@ -362,14 +366,17 @@ unsigned seed_option(const std::string& text) {
   return static_cast<unsigned>(v);
 }
 
-std::optional<double> noise_option(const Arguments& a) {
+// --noise: a record's noise for compare and diagnose (above 0), or the noise
+// synthesize adds, where 0 is none, as without the flag (QA: refused).
+std::optional<double> noise_option(const Arguments& a, bool zero_allowed = false) {
   if (!a.options.count("--noise")) return std::nullopt;
   const std::string& text = a.options.at("--noise");
   double v = 0.0;
   // Up to 10 km: a noisier altitude record says nothing (1e300 wrote
   // 300-digit altitudes that no reader takes).
-  if (!parse_decimal(text, v) || !(v > 0.0) || !(v <= 10000.0))
-    throw InputError("--noise", "must be a number of metres above 0 and at most 10000, in decimal (got " + quoted(text) + ")");
+  if (!parse_decimal(text, v) || !(zero_allowed ? v >= 0.0 : v > 0.0) || !(v <= 10000.0))
+    throw InputError("--noise", std::string("must be a number of metres ") + (zero_allowed ? "from 0" : "above 0") +
+                                    " and at most 10000, in decimal (got " + quoted(text) + ")");
   return v;
 }
 
@@ -558,7 +565,7 @@ int synthesize_command(const Arguments& a) {
   }
   const double interval = a.options.count("--interval") ? seconds_option(a, "--interval") : 36.0;
   const double until = a.options.count("--until") ? until_option(a) : s.integration.stop_time_s;
-  const double noise = noise_option(a).value_or(0.0);
+  const double noise = noise_option(a, true).value_or(0.0);
   const unsigned seed = a.options.count("--seed") ? seed_option(a.options.at("--seed")) : 1u;
   // --pad: the record sits this long on the pad before release, its rows
   // every --interval from its first, so that the release falls between rows

@@ -475,6 +475,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   bool utc_clock = false;           // ISO timestamps (t_origin in Unix seconds)
   double day_offset_s = 0.0;
   double previous_clock_s = 0.0;
+  bool first_row_clock_noted = false;  // a note says that times count from the first row
   while (std::getline(in, line)) {
     ++line_number;
     if (trim(line).empty() || trim(line)[0] == '#') continue;
@@ -484,6 +485,15 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
         std::any_of(cells.begin() + static_cast<long>(header.size()), cells.end(), [](const std::string& c) { return !trim(c).empty(); })) {
       warn(line_number, "has " + std::to_string(cells.size()) + " fields where the header names " +
                             std::to_string(header.size()) + "; row skipped");
+      continue;
+    }
+    // The file ends inside this row, short of the fields the header names:
+    // it was cut there, and its last number may be cut too (QA: "5280.0,21",
+    // the 21573 m of a file cut short, was read as 21 m).
+    if (in.eof() && cells.size() < header.size()) {
+      warn(line_number, "ends the file without a line break and with " + std::to_string(cells.size()) + " of the " +
+                            std::to_string(header.size()) +
+                            " fields the header names: the file was cut short in this row; row skipped");
       continue;
     }
     const auto cell = [&](int c) { return c >= 0 && c < static_cast<int>(cells.size()) ? cells[static_cast<std::size_t>(c)] : std::string(); };
@@ -539,6 +549,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                 t_origin = *options.release_unix_s;
                 clock_from_release = true;
               } else {
+                first_row_clock_noted = true;
                 report.notes.push_back("the first timestamp (line " + std::to_string(line_number) + ") is " +
                                        duration_text(from_release_s) + (from_release_s < 0.0 ? " before" : " after") +
                                        " launch.time_utc; times count from that row");
@@ -826,6 +837,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       clock_from_release = false;
     } else if (!z.empty() && *std::max_element(z.begin(), z.end()) <=
                                  *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) + 100.0) {
+      first_row_clock_noted = true;
       // No climb at all (a float segment, or the pad): say where its times count from.
       const std::string clock = clock_from_release     ? "times count from launch.time_utc"
                           : clock_from_first_row ? "times count from its first row"
@@ -835,6 +847,30 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     }
   }
   if (clock_from_release && offset == 0.0 && !clock_from_release_noted) report.notes.push_back("times count from launch.time_utc");
+  // Clock times, or timestamps without launch.time_utc to count from, and no
+  // release found on the pad: say where time 0 is (QA: hh:mm:ss times got
+  // no note at all).
+  if (clock_from_first_row && !ground_m && !first_row_clock_noted && !clean.empty())
+    report.notes.push_back("times count from its first row (line " + std::to_string(clean.front().line) +
+                           "), taken as release");
+  // Rows before time 0 are not compared (QA: a record airborne 5000 s
+  // before it lost 84 of its rows without a word). Before a release found on
+  // the pad they are its ground, which that note gives.
+  if (!ground_m && !clean.empty() && clean.front().t - offset < 0.0) {
+    std::size_t before = 0;
+    double highest_m = clean.front().z;
+    while (before < clean.size() && clean[before].t - offset < 0.0) highest_m = std::max(highest_m, clean[before++].z);
+    const double ground_ref_m = options.launch_elevation_m ? *options.launch_elevation_m : clean.front().z;
+    std::string note = std::to_string(before) + (before == 1 ? " row" : " rows") + " (from line " +
+                       std::to_string(clean.front().line) + ", at " + format_number(clean.front().t - offset) +
+                       " s) come before release, time 0, and are left out of comparisons";
+    if (highest_m > ground_ref_m + 100.0)
+      note += ": they rise to " + format_number(std::round(highest_m)) + " m, " +
+              format_number(std::round(highest_m - ground_ref_m)) + " m above " +
+              (options.launch_elevation_m ? "launch.elevation_m" : "its first row") +
+              ", so the balloon is in the air before time 0: do its times count from release?";
+    report.notes.push_back(note);
+  }
   if (utc_clock) {
     report.release_utc = iso8601_from_unix_seconds(std::round(t_origin + offset));
     if (!clock_from_release)
@@ -852,6 +888,12 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       report.notes.push_back("the record's ground is at " + format_number(*ground_m) + " m, " +
                              format_number(std::abs(*ground_m - site_m)) + " m " +
                              (*ground_m > site_m ? "above" : "below") + " launch.elevation_m (" +
+                             format_number(site_m) + " m): is it the same site?");
+    else if (!ground_m && clean.front().z < site_m - 100.0)
+      // Below the site and climbing at once (QA: SHAB10V starts 152 m under
+      // it, and only records that start above got a note).
+      report.notes.push_back("the record starts at " + format_number(clean.front().z) + " m, " +
+                             format_number(site_m - clean.front().z) + " m below launch.elevation_m (" +
                              format_number(site_m) + " m): is it the same site?");
     else if (!ground_m && clean.front().z > site_m + 100.0)
       report.notes.push_back("the record starts at " + format_number(clean.front().z) + " m, " +

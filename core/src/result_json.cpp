@@ -62,6 +62,11 @@ ordered_json summary_to_json(const SimulationResult& r) {
             {"elevation_deg", s.sun_elevation_at_release_deg},
             {"local_solar_time_h", s.local_solar_time_at_release_h}}},
           {"sunsets_and_sunrises", sun_crossings},
+          {"above_atmosphere",
+           s.above_atmosphere ? ordered_json{{"top_m", s.above_atmosphere->top_m},
+                                             {"top_temperature_K", s.above_atmosphere->top_temperature_K},
+                                             {"time_s", s.above_atmosphere->time_s}}
+                              : ordered_json()},
           {"events", events},
           {"float_oscillations", oscillations},
           {"integration",

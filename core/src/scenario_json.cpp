@@ -1,6 +1,7 @@
 #include "ascent/scenario_json.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -382,6 +383,11 @@ Control read_control(Node n) {
       throw InputError(n.at(key), std::string("applies to at_sun only (this control is ") +
                                       (c.at_time_s ? "at_time_s" : "at_altitude_m") + ")");
   if (c.kind == Control::Kind::ballast) {
+    // A valve opening without its kind reads as a drop (QA: the message
+    // named mass_kg, not the kind left out).
+    if (!n.has("kind") && !n.has("mass_kg") && n.has("duration_s"))
+      throw InputError(n.at("kind"), "is required for a valve opening (\"kind\": \"valve\"): without it a control "
+                                     "is a ballast drop, which needs mass_kg");
     c.mass_kg = n.number("mass_kg");
     c.rate_kgps = n.number("rate_kgps", 0.0);
   } else {
@@ -731,6 +737,13 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
       throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
     }
   }
+  // An empty file named as JSON is an empty document, not an empty deck
+  // (QA: "x.json: is empty (expected a title line)").
+  const bool json_name = name.size() >= 5 && std::equal(name.end() - 5, name.end(), ".json", [](char a, char b) {
+                           return std::tolower(static_cast<unsigned char>(a)) == b;
+                         });
+  if (first == std::string::npos && json_name)
+    throw InputError(name, "is empty (expected a scenario JSON document; `ascent example default --to FILE` writes one)");
   std::istringstream deck(text);
   return read_fly(deck, name);
 }

@@ -207,6 +207,9 @@ class FlightRun::Impl {
     const double solar_time_h = std::fmod(12.0 + (sun.greenwich_hour_angle_deg + sun.longitude_east_deg) / 15.0, 24.0);
     summary_.local_solar_time_at_release_h = solar_time_h < 0.0 ? solar_time_h + 24.0 : solar_time_h;
     summary_.max_altitude_m = y[kAltitude];
+    const SoundingLevel& top = model_.atmosphere().levels().back();
+    atmosphere_top_m_ = geometric_from_geopotential(top.geopotential_altitude_m);
+    atmosphere_top_K_ = top.temperature_K;
     build_samples(t);
     sound_t_ = t;
     sound_y_ = y;
@@ -388,8 +391,20 @@ class FlightRun::Impl {
     if (!summary_.envelope_full && summary_.time_to_float_s &&
         summary_.max_altitude_m - *summary_.float_altitude_m >
             stall_fraction * (summary_.max_altitude_m - scenario_.launch.elevation_m)) {
-      summary_.time_to_float_s = summary_.max_altitude_time_s;
-      summary_.float_altitude_m = summary_.max_altitude_m;
+      if (summary_.max_altitude_time_s >= t && y[kVelocity] > ceiling_speed_mps) {
+        // Its top is where the flight ended, and it was still climbing
+        // there: it has not floated (QA: released at night, it stalled near
+        // 14 km, climbed after sunrise and was "floating at 30000 m after
+        // 28800 s", the stop time, at 4.2 m/s). Its ascent-rate range runs
+        // over the whole flight.
+        summary_.time_to_float_s.reset();
+        summary_.float_altitude_m.reset();
+        summary_.min_ascent_rate_mps = std::min(summary_.min_ascent_rate_mps, rates_past_ceiling_[0]);
+        summary_.max_ascent_rate_mps = std::max(summary_.max_ascent_rate_mps, rates_past_ceiling_[1]);
+      } else {
+        summary_.time_to_float_s = summary_.max_altitude_time_s;
+        summary_.float_altitude_m = summary_.max_altitude_m;
+      }
     }
     summary_.reached_float = summary_.time_to_float_s.has_value();
     const std::string ended = std::string("the flight ") +
@@ -962,6 +977,8 @@ class FlightRun::Impl {
     if (y[kAltitude] > summary_.max_altitude_m) {
       summary_.max_altitude_m = y[kAltitude];
       summary_.max_altitude_time_s = t;
+      if (!summary_.above_atmosphere && y[kAltitude] > atmosphere_top_m_)
+        summary_.above_atmosphere = FlightSummary::AboveAtmosphere{atmosphere_top_m_, atmosphere_top_K_, t};
     }
     if (!mode_.launched) return;
     const double v = y[kVelocity];
@@ -1053,6 +1070,8 @@ class FlightRun::Impl {
   bool window_started_ = false;
   bool float_at_ceiling_ = false;  // the float so far is a ceiling's, not a fill's
   // The lowest and highest rate since that ceiling.
+  double atmosphere_top_m_ = 0.0;  // the atmosphere's top level, geometric
+  double atmosphere_top_K_ = 0.0;
   std::array<double, 2> rates_past_ceiling_{std::numeric_limits<double>::infinity(),
                                             -std::numeric_limits<double>::infinity()};
   bool finished_ = false;

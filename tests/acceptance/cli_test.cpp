@@ -321,6 +321,63 @@ TEST_F(Cli, SynthesizeWithAPadWritesARecordWhoseReleaseIsFoundAndPlaced) {
       << refused.err;
 }
 
+// synthesize --noise 0 is no noise, as without the flag; compare and
+// diagnose still need a noise above 0 (QA: synthesize refused 0).
+TEST_F(Cli, SynthesizeTakesNoiseZeroAsNoNoise) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  ASSERT_EQ(ascent("synthesize '" + path("s.json") + "' --interval 60 --until 600 --out '" + path("plain.csv") + "'").exit_code, 0);
+  const Outcome zero =
+      ascent("synthesize '" + path("s.json") + "' --noise 0 --interval 60 --until 600 --out '" + path("zero.csv") + "'");
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  EXPECT_EQ(read_text(path("zero.csv")), read_text(path("plain.csv")));
+  const Outcome compared = ascent("compare '" + path("s.json") + "' --measured '" + path("zero.csv") + "' --noise 0");
+  EXPECT_EQ(compared.exit_code, 2);
+  EXPECT_NE(compared.err.find("--noise: must be a number of metres above 0"), std::string::npos) << compared.err;
+}
+
+// Scenario documents that were read as something else (QA): an empty .json
+// file, and a valve opening without its kind.
+TEST_F(Cli, AScenarioIsRefusedForWhatItIsNot) {
+  std::ofstream(path("empty.json")).flush();
+  const Outcome empty = ascent("simulate '" + path("empty.json") + "'");
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("empty.json: is empty (expected a scenario JSON document"), std::string::npos) << empty.err;
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  json scenario = json::parse(read_text(path("s.json")));
+  scenario["controls"] = json::array({{{"at_time_s", 9000.0}, {"duration_s", 600.0}}});
+  std::ofstream(path("valve.json")) << scenario.dump();
+  const Outcome valve = ascent("simulate '" + path("valve.json") + "'");
+  EXPECT_EQ(valve.exit_code, 2);
+  EXPECT_NE(valve.err.find("controls[0].kind: is required for a valve opening"), std::string::npos) << valve.err;
+}
+
+// A sounding that ends below the flight: the air above its top is held at
+// the top's temperature, as VIRON holds it, and the summary says so.
+TEST_F(Cli, AFlightAboveItsSoundingsTopSaysSo) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  json scenario = json::parse(read_text(path("s.json")));
+  scenario["atmosphere"] = {{"kind", "sounding"},
+                            {"levels", json::array({json::array({0.0, 288.15}), json::array({11000.0, 216.65}),
+                                                    json::array({20000.0, 216.65})})},
+                            {"first_level_pressure_Pa", 101325.0},
+                            {"tropopause", "wmo"}};
+  std::ofstream(path("low.json")) << scenario.dump();
+  const Outcome text = ascent("simulate '" + path("low.json") + "'");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("above the atmosphere's top level (20063 m) from "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("the air there is taken at the top level's 216.7 K, as VIRON takes it"), std::string::npos)
+      << text.out;
+  const json j = json::parse(ascent("simulate '" + path("low.json") + "' --json").out);
+  ASSERT_TRUE(j["above_atmosphere"].is_object());
+  EXPECT_NEAR(j["above_atmosphere"]["top_m"].get<double>(), 20063.2, 0.5);
+  EXPECT_DOUBLE_EQ(j["above_atmosphere"]["top_temperature_K"].get<double>(), 216.65);
+  EXPECT_GT(j["above_atmosphere"]["time_s"].get<double>(), 3000.0);
+  EXPECT_LT(j["above_atmosphere"]["time_s"].get<double>(), j["time_to_float_s"].get<double>());
+  // The standard atmosphere reaches 88.7 km: nothing to say.
+  const json standard = json::parse(ascent("simulate '" + path("s.json") + "' --json").out);
+  EXPECT_TRUE(standard["above_atmosphere"].is_null());
+}
+
 TEST_F(Cli, BadInputExitsWithCodeTwoAndNamesTheField) {
   ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
   json scenario = json::parse(read_text(path("s.json")));
@@ -384,7 +441,7 @@ TEST_F(Cli, NumericFlagsAreDecimalNumbersOnly) {
   expect_refused({
       {"simulate '" + day_deck + "' --until 0x10", "--until: must be a positive number of seconds, in decimal (got \"0x10\")"},
       {"synthesize '" + day_deck + "' --interval 0x3C --out '" + path("m.csv") + "'", "--interval: must be a positive number of seconds, in decimal"},
-      {"synthesize '" + day_deck + "' --noise 0x10 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000, in decimal"},
+      {"synthesize '" + day_deck + "' --noise 0x10 --out '" + path("m.csv") + "'", "--noise: must be a number of metres from 0 and at most 10000, in decimal"},
       {"synthesize '" + day_deck + "' --seed 0x10 --out '" + path("m.csv") + "'", "--seed: must be a whole number from 0 to 4294967295, in decimal"},
       {"synthesize '" + day_deck + "' --effect drag.scale:factor=0x2 --out '" + path("m.csv") + "'", "--effect: expected ID:NAME=VALUE[,NAME=VALUE], each VALUE a decimal number"},
   });
@@ -630,7 +687,7 @@ TEST_F(Cli, OptionsACommandDoesNotTakeAreErrorsThatNameThem) {
       {"simulate '" + day_deck + "' '" + day_deck + "'", ": is a second FILE: simulate reads one"},
       {"diagnose '" + day_deck + "' --out '" + path("s.json") + "'", "--out: writes the scenario with an effect added"},
       {"simulate '" + day_deck + "' --out - --json", "--out: \"-\" and --json would both write to standard output"},
-      {"synthesize '" + day_deck + "' --noise 1e300 --out '" + path("m.csv") + "'", "--noise: must be a number of metres above 0 and at most 10000"},
+      {"synthesize '" + day_deck + "' --noise 1e300 --out '" + path("m.csv") + "'", "--noise: must be a number of metres from 0 and at most 10000"},
       {"synthesize '" + day_deck + "' --effect drag.scale --out '" + path("m.csv") + "'", "without a value the effect would change nothing"},
   });
   EXPECT_FALSE(fs::exists(path("s.json")));

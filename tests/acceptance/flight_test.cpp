@@ -221,6 +221,36 @@ TEST(Integration, ABalloonThatStallsAtNightAndFillsAfterSunriseFloatsWhereItFill
   EXPECT_NEAR(stalled.summary.min_ascent_rate_mps, 0.0, 0.5);
 }
 
+// Released at 23:08 local solar time, the balloon stalls at night and climbs
+// after its sunrise; stopped at 8 h while still climbing, it has not floated
+// (QA: "float: 30000 m after 28800 s", the stop time, at 4.2 m/s).
+TEST(Integration, ABalloonStillClimbingAtTheStopTimeHasNotFloated) {
+  Scenario s = default_scenario();
+  s.launch.time_utc = "2026-09-15T06:00:00Z";
+  SimulationOptions o;
+  o.stop_time_s = 28800.0;
+  o.diagnostics = false;
+  const SimulationResult r = simulate(FlightModel(s), o);
+  ASSERT_EQ(r.summary.termination, "stop_time");
+  EXPECT_FALSE(r.summary.envelope_full);
+  const std::vector<double>& velocity = r.trajectory.column(Channel::velocity_mps);
+  ASSERT_FALSE(velocity.empty());
+  const double final_velocity_mps = velocity.back();
+  ASSERT_GT(final_velocity_mps, 2.0) << "the test needs a balloon still climbing at its stop";
+  EXPECT_EQ(r.summary.max_altitude_time_s, r.summary.final_time_s);
+  EXPECT_FALSE(r.summary.reached_float);
+  EXPECT_FALSE(r.summary.time_to_float_s.has_value());
+  EXPECT_FALSE(r.summary.float_altitude_m.has_value());
+  // No float: the ascent-rate range runs over the whole flight, its sinking
+  // after the stall and its climb at the end included.
+  EXPECT_GE(r.summary.max_ascent_rate_mps, final_velocity_mps);
+  EXPECT_LT(r.summary.min_ascent_rate_mps, -0.5);
+  // Stopped at 4 h, before its sunrise, the stall is its float (a slack ceiling).
+  const SimulationResult stalled = fly(s, 14400.0);
+  ASSERT_TRUE(stalled.summary.time_to_float_s.has_value());
+  EXPECT_LT(*stalled.summary.float_altitude_m, 20000.0);
+}
+
 TEST(Integration, ADragTooSteepToFollowEndsTheFlightInsteadOfHanging) {
   // Found by fuzzing the .RFV import (exponents up to 5 are allowed): drags
   // that pin the balloon at a fraction of a millimetre per second, relaxing

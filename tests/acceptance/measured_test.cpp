@@ -177,6 +177,57 @@ TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
   EXPECT_EQ(read_measured_csv(cr, "mac.csv", o).flight.altitude_m.back(), 2160.0);
 }
 
+// Found by QA: a file cut short in its last row read the 21573 m cut to
+// "21" as 21 m; only a row that ends the file without its line break and
+// short of the header's fields is taken as cut.
+TEST(MeasuredCsv, ARowTheFileWasCutShortInIsSkipped) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const std::string rows = "0,1260,280\n60,1560,279\n120,1860,278\n180,2160,277\n";
+  const MeasuredReadReport cut = read_measured_csv("time_s,altitude_m,gas_temperature_K\n" + rows + "240,21", "cut.csv", o);
+  EXPECT_EQ(cut.flight.time_s.size(), 4u);
+  ASSERT_EQ(cut.warnings.size(), 1u);
+  EXPECT_EQ(cut.warnings[0], "line 6: ends the file without a line break and with 2 of the 3 fields the header names: "
+                             "the file was cut short in this row; row skipped");
+  // With its line break, or all its fields, the last row is read.
+  EXPECT_EQ(read_measured_csv("time_s,altitude_m,gas_temperature_K\n" + rows + "240,2460\n", "short.csv", o).flight.time_s.size(), 5u);
+  EXPECT_EQ(read_measured_csv("time_s,altitude_m,gas_temperature_K\n" + rows + "240,2460,276", "whole.csv", o).flight.time_s.size(), 5u);
+}
+
+// Found by QA: rows before time 0 were left out of comparisons without a
+// word, also when the balloon was in the air there; and a record of clock
+// times, or one that starts well below the launch site, had no note.
+TEST(MeasuredCsv, RowsBeforeReleaseAndTheClockAndAGroundBelowTheSiteAreNoted) {
+  MeasuredReadOptions o;
+  o.launch_elevation_m = 1260.0;
+  std::string early = "time_s,altitude_m\n";
+  for (int k = -10; k <= 20; ++k) early += std::to_string(60 * k) + "," + std::to_string(1260 + 300 * (k + 10)) + "\n";
+  const MeasuredReadReport airborne = read_measured_csv(early, "early.csv", o);
+  EXPECT_EQ(airborne.flight.time_s.size(), 31u);  // the rows are kept; comparisons leave them out
+  ASSERT_FALSE(airborne.notes.empty());
+  EXPECT_EQ(airborne.notes.back(), "10 rows (from line 2, at -600 s) come before release, time 0, and are left out of "
+                                   "comparisons: they rise to 3960 m, 2700 m above launch.elevation_m, so the balloon "
+                                   "is in the air before time 0: do its times count from release?");
+  std::string clock = "time_utc,altitude_m\n";
+  for (int k = 0; k < 20; ++k) {
+    const int minute_of_day = 23 * 60 + 40 + k;  // 23:40 to 00:19
+    char line[64];
+    std::snprintf(line, sizeof line, "%02d:%02d:00,%d\n", minute_of_day / 60 % 24, minute_of_day % 60, 1260 + 300 * k);
+    clock += line;
+  }
+  const MeasuredReadReport clocked = read_measured_csv(clock, "clock.csv", o);
+  EXPECT_EQ(clocked.flight.time_s.back(), 19 * 60.0);  // past midnight
+  EXPECT_NE(std::find(clocked.notes.begin(), clocked.notes.end(), "times count from its first row (line 2), taken as release"),
+            clocked.notes.end());
+  std::string below = "time_s,altitude_m\n";
+  for (int k = 0; k < 20; ++k) below += std::to_string(60 * k) + "," + std::to_string(1107 + 300 * k) + "\n";
+  const MeasuredReadReport low = read_measured_csv(below, "below.csv", o);
+  EXPECT_NE(std::find(low.notes.begin(), low.notes.end(),
+                      "the record starts at 1107 m, 153 m below launch.elevation_m (1260 m): is it the same site?"),
+            low.notes.end());
+  for (const std::string& n : low.notes) EXPECT_EQ(n.find("before release"), std::string::npos) << n;
+}
+
 // Found by QA: the optional columns were read as given (a gas at -5 K or
 // 1e9 K gave an rmse of 4.47e8 K), and a cell that was not a number was
 // dropped without a word. Each is now skipped with its line, its column and

@@ -13,7 +13,7 @@ import { defaultStopTime_s, groundPressureNote, percentBeyond, stopTimeNote } fr
 import { messageInDisplayUnits } from '../../web/src/lib/units';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
-import { describeSummary } from '../../web/src/app/status';
+import { describeAboveAtmosphere, describeSummary } from '../../web/src/app/status';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { decodeShare, encodeShare } from '../../web/src/lib/share';
 import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
@@ -157,6 +157,27 @@ describe('the end of the run', () => {
       expect(modelEndNote(whole, within.result)).toBeNull();
       expect(altitudeChart(whole, 'si', { comparison: within.result }).tables).toHaveLength(2);
     }
+  });
+});
+
+describe('a flight above its atmosphere', () => {
+  // QA: a scenario whose sounding ended at 10.5 km held the air at its top
+  // level's temperature up to float, and nothing said so.
+  it("says where the flight rose above the sounding's top and what air it flew in there", () => {
+    const doc = clone(scenario) as ScenarioDocument & { atmosphere: unknown };
+    doc.atmosphere = { kind: 'sounding', levels: [[0, 288.15], [11000, 216.65], [20000, 216.65]], first_level_pressure_Pa: 101325, tropopause: 'wmo' };
+    const run = ascent.simulate(doc) as SimulationSuccess;
+    expect(run.ok).toBe(true);
+    const above = run.summary.above_atmosphere!;
+    expect(above.top_m).toBeCloseTo(20063.2, 0);
+    expect(above.top_temperature_K).toBe(216.65);
+    expect(above.time_s).toBeLessThan(run.summary.time_to_float_s!);
+    const said = describeAboveAtmosphere(run.summary, 'si')!;
+    expect(said).toMatch(/^The flight rose above its atmosphere's top level, 20063 m, after 1\.\d\d h, and up to 3\d{4} m: the air there is taken at the top level's 216\.7 K, as the seed's VIRON takes it\./);
+    expect(describeAboveAtmosphere(run.summary, 'imperial')).toMatch(/top level, 65824 ft, .* -69\.\d °F/);
+    const standard = ascent.simulate(scenario) as SimulationSuccess;
+    expect(standard.summary.above_atmosphere).toBeNull();
+    expect(describeAboveAtmosphere(standard.summary, 'si')).toBeNull();
   });
 });
 

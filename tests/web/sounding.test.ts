@@ -240,6 +240,25 @@ describe('errors and robustness', () => {
     expect(atBreak.sounding.levels).toEqual(whole.sounding.levels);
   });
 
+  it('skips the last row of a CSV sounding that the file was cut short in (QA: "-17.9" cut to "-1" read 17 K too warm)', () => {
+    const text = fixture('wyoming.csv').trimEnd();
+    const whole = ok(parseSounding(`${text}\n`, 'whole.csv'));
+    const rows = text.split('\n');
+    const lastRow = rows[rows.length - 1]!;
+    const cutRow = lastRow.slice(0, lastRow.indexOf('-58.9') + 2); // "..., 50.0,20700,-5"
+    const cut = ok(parseSounding([...rows.slice(0, -1), cutRow].join('\n'), 'cut.csv'));
+    expect(cut.sounding.levels).toEqual(whole.sounding.levels.slice(0, -1));
+    expect(warningAt(cut, rows.length)).toBe(
+      `line ${rows.length}: the file ends inside this row ("${cutRow.trim().slice(0, 60)}", 6 of the header's 13 fields, no line break after it): it was cut short there; row skipped`,
+    );
+    // All its fields, or a line break after it: the row is read.
+    expect(ok(parseSounding(text, 'unterminated.csv')).sounding.levels).toEqual(whole.sounding.levels);
+    expect(ok(parseSounding('height_m,pressure_hPa,temperature_C\n0,1013.25,15\n1000,898.7,8.5\n3000,701.1,-4.5', 'plain.csv')).sounding.levels).toHaveLength(3);
+    const plainCut = ok(parseSounding('height_m,pressure_hPa,temperature_C\n0,1013.25,15\n1000,898.7,8.5\n3000,701.1,-4.5\n5000,540', 'plain.csv'));
+    expect(plainCut.sounding.levels).toHaveLength(3);
+    expect(plainCut.warnings.some((w) => /the file ends inside this row \("5000,540", 2 of the header's 3 fields/.test(w.message))).toBe(true);
+  });
+
   it('never throws on truncated or shuffled fixtures', () => {
     let seed = 7;
     const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);

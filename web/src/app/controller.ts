@@ -21,7 +21,7 @@ import { clone, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
-import { describeSummary, describeSun, RunStatus } from './status';
+import { describeAboveAtmosphere, describeSummary, describeSun, RunStatus } from './status';
 import { applyUploads, releaseDiffers, splitMeasured } from './uploads';
 
 interface Snapshot {
@@ -78,6 +78,7 @@ export class App {
   private readonly persistence = new Persistence();
   private readonly summary = byTestId('summary');
   private readonly sunNote = byTestId('sun-note');
+  private readonly aboveAtmosphere = byTestId('above-atmosphere');
   private readonly notDone = byTestId('controls-not-done');
   private readonly events = byTestId('flight-events');
   private readonly uploadLog = byTestId('upload-log');
@@ -553,6 +554,9 @@ export class App {
     this.summary.textContent = this.describe(this.run);
     this.sunNote.textContent = describeSun(this.run.summary, this.units, this.runTimeGiven);
     this.sunNote.hidden = false;
+    const above = describeAboveAtmosphere(this.run.summary, this.units);
+    this.aboveAtmosphere.textContent = above ?? '';
+    this.aboveAtmosphere.hidden = above === null;
     // Controls the flight never reached (QA: a drop at 40 km on a balloon
     // that floats at 32 km, or after the landing, ran without a word).
     const notDone = this.run.summary.controls_not_done ?? [];

@@ -274,14 +274,25 @@ export function findCsvHeader<C>(lines: readonly string[], findColumns: (header:
 export function readCsvTable<C>(
   text: string,
   findColumns: (header: string[]) => C | null,
-): { headerLine: number; columns: C | null; rows: { line: number; cells: string[] }[] } {
+): { headerLine: number; columns: C | null; rows: { line: number; cells: string[] }[]; cut: { line: number; message: string } | null } {
   const lines = splitLines(text);
   const header = findCsvHeader(lines, findColumns);
-  if (!header) return { headerLine: firstContentLine(lines) + 1, columns: null, rows: [] };
+  if (!header) return { headerLine: firstContentLine(lines) + 1, columns: null, rows: [], cut: null };
   const rows: { line: number; cells: string[] }[] = [];
   for (let i = header.index + 1; i < lines.length; i++) {
     const t = lines[i]!.trim();
     if (t !== '' && !t.startsWith('#')) rows.push({ line: i + 1, cells: splitCsvLine(lines[i]!, header.delimiter) });
   }
-  return { headerLine: header.index + 1, columns: header.columns, rows };
+  // The file ends inside its last row, short of the header's fields: it was
+  // cut there, and the row's last number may be cut too (QA: a Wyoming CSV
+  // cut in "-17.9" read the level as -1 °C, 17 K too warm, without a word).
+  // The row is left out; a line break after it, or all its fields, keep it.
+  const fields = splitCsvLine(lines[header.index]!, header.delimiter).length;
+  const last = rows[rows.length - 1];
+  let cut: { line: number; message: string } | null = null;
+  if (last && last.line === lines.length && last.cells.length < fields) {
+    rows.pop();
+    cut = { line: last.line, message: `the file ends inside this row ("${lines[last.line - 1]!.trim().slice(0, 60)}", ${last.cells.length} of the header's ${fields} fields, no line break after it): it was cut short there; row skipped` };
+  }
+  return { headerLine: header.index + 1, columns: header.columns, rows, cut };
 }

@@ -64,6 +64,7 @@ export function parsePlainCsv(text: string): SoundingResult {
   if (!columns)
     return { ok: false, error: { line: table.headerLine, message: 'the header must name a height (height_m, altitude_m, geopotential_altitude_m, height_ft, ...) and a temperature (temperature_K, temperature_C, temperature_F)' } };
   const rows = new RowCollector();
+  if (table.cut) rows.warn(table.cut.line, table.cut.message);
   for (const { line, cells } of table.rows) {
     rows.add(
       line,

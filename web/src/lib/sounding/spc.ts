@@ -58,6 +58,7 @@ export function parseRaobCsv(text: string): SoundingResult {
   const columns = table.columns;
   if (!columns) return { ok: false, error: { line: table.headerLine, message: 'the header does not name LINTYP, PRESSURE, HEIGHT and TEMP: not a RAOB CSV' } };
   const rows = new RowCollector();
+  if (table.cut) rows.warn(table.cut.line, table.cut.message);
   const meta: SoundingMeta = {};
   for (const { line, cells } of table.rows) {
     const pressure = readField(cells[columns.pressure], [99999]);

@@ -116,6 +116,7 @@ export function parseWyomingCsv(text: string): SoundingResult {
   const columns = table.columns;
   if (!columns) return { ok: false, error: { line: table.headerLine, message: 'the header does not name pressure_hPa, geopotential height_m and temperature_C (or PRES, HGHT, TEMP): not a Wyoming CSV' } };
   const rows = new RowCollector();
+  if (table.cut) rows.warn(table.cut.line, table.cut.message);
   const meta: SoundingMeta = {};
   for (const { line, cells } of table.rows) {
     if (meta.time_utc === undefined && columns.time >= 0) {
