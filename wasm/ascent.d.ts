@@ -373,6 +373,9 @@ export interface AscentError {
 export interface Failure {
   ok: false;
   error: AscentError;
+  // When the scenario's checks refused more than one field in one pass:
+  // all of them, error first, in the order checked.
+  errors?: AscentError[];
 }
 
 // Channels that every run returns.

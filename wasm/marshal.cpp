@@ -37,6 +37,24 @@ val failure(const char* code, const std::string& where, const std::string& messa
   return out;
 }
 
+// An input error, with every other field refused in the same pass as
+// "errors" (the first included), so that the page can mark them all.
+val input_failure(const InputError& e) {
+  val out = failure("input", e.where(), e.what());
+  if (e.others().empty()) return out;
+  val errors = val::array();
+  errors.call<void>("push", out["error"]);
+  for (const InputError& other : e.others()) {
+    val error = val::object();
+    error.set("code", std::string("input"));
+    error.set("where", other.where());
+    error.set("message", std::string(other.what()));
+    errors.call<void>("push", error);
+  }
+  out.set("errors", errors);
+  return out;
+}
+
 // Runs body and turns whatever it throws into a failure result: nothing may
 // cross into JavaScript as an exception.
 template <typename Body>
@@ -44,7 +62,7 @@ val guarded(Body&& body) {
   try {
     return body();
   } catch (const InputError& e) {
-    return failure("input", e.where(), e.what());
+    return input_failure(e);
   } catch (const ModelError& e) {
     return failure("model", "", e.what());
   } catch (const std::exception& e) {

@@ -160,7 +160,7 @@ void in_scenario_file(const std::string& name, Body&& body) {
   try {
     body();
   } catch (const InputError& e) {
-    throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
+    throw e.at_file(name);
   }
 }
 
@@ -685,6 +685,7 @@ int main(int argc, char** argv) {
     throw InputError(a.command, "unknown command\n" + std::string(usage));
   } catch (const ascent::InputError& e) {
     std::cerr << "ascent: " << e.what() << '\n';
+    for (const ascent::InputError& other : e.others()) std::cerr << "ascent: also " << other.what() << '\n';
     return 2;
   } catch (const ascent::ModelError& e) {
     std::cerr << "ascent: the model failed: " << e.what() << '\n';

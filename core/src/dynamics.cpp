@@ -16,47 +16,55 @@ constexpr double ir_area_specific_lift_kgpm3 = 0.00626 * units::kgpm3_per_lbpft3
 // FROUDE's RA = 53.35 ft/R, the gas constant of air in Eq. (7).
 constexpr double seed_air_gas_constant_JpkgK = 53.35 * units::Jpkg_K_per_ft_R;
 
+// Every field refused is named at once (InputErrors): the checks are independent.
 Scenario validated(const Scenario& s) {
   Scenario out = s;
+  InputErrors problems;
+  const auto check_range = [&](const std::string& field, double value, double lo, double hi, const char* unit = "") {
+    problems.check([&] { require_range(field, value, lo, hi, unit); });
+  };
+  const auto check_above = [&](const std::string& field, double value, double lo) {
+    problems.check([&] { require_above(field, value, lo); });
+  };
   const LoadSpec& load = s.load;
-  require_range("load.payload_mass_kg", load.payload_mass_kg, 0.01, 50000.0, "kg");
-  require_range("load.ballast_mass_kg", load.ballast_mass_kg, 0.0, 50000.0, "kg");
-  require_range("load.free_lift_fraction", load.free_lift_fraction, -0.5, 3.0);
-  require_range("load.ballast_rate_kgps", load.ballast_rate_kgps, 0.0, 1000.0, "kg/s");
+  check_range("load.payload_mass_kg", load.payload_mass_kg, 0.01, 50000.0, "kg");
+  check_range("load.ballast_mass_kg", load.ballast_mass_kg, 0.0, 50000.0, "kg");
+  check_range("load.free_lift_fraction", load.free_lift_fraction, -0.5, 3.0);
+  check_range("load.ballast_rate_kgps", load.ballast_rate_kgps, 0.0, 1000.0, "kg/s");
   const LaunchSpec& l = s.launch;
-  require_range("launch.elevation_m", l.elevation_m, -500.0, 6000.0, "m");
-  require_range("launch.latitude_deg", l.latitude_deg, -90.0, 90.0, "deg");
-  require_range("launch.longitude_deg", l.longitude_deg, -360.0, 360.0, "deg");
-  require_range("launch.greenwich_hour_angle_deg", l.greenwich_hour_angle_deg, -720.0, 720.0, "deg");
-  require_range("launch.declination_deg", l.declination_deg, -23.5, 23.5, "deg");
-  require_range("launch.ground_wind_mps", l.ground_wind_mps, 0.0, 60.0, "m/s");
-  require_range("launch.stabilization_s", l.stabilization_s, 0.0, 86400.0, "s");
-  if (l.pressure_Pa) require_range("launch.pressure_Pa", *l.pressure_Pa, 30000.0, 110000.0, "Pa");
+  check_range("launch.elevation_m", l.elevation_m, -500.0, 6000.0, "m");
+  check_range("launch.latitude_deg", l.latitude_deg, -90.0, 90.0, "deg");
+  check_range("launch.longitude_deg", l.longitude_deg, -360.0, 360.0, "deg");
+  check_range("launch.greenwich_hour_angle_deg", l.greenwich_hour_angle_deg, -720.0, 720.0, "deg");
+  check_range("launch.declination_deg", l.declination_deg, -23.5, 23.5, "deg");
+  check_range("launch.ground_wind_mps", l.ground_wind_mps, 0.0, 60.0, "m/s");
+  check_range("launch.stabilization_s", l.stabilization_s, 0.0, 86400.0, "s");
+  if (l.pressure_Pa) check_range("launch.pressure_Pa", *l.pressure_Pa, 30000.0, 110000.0, "Pa");
   const ModelSpec& m = s.model;
-  require_range("model.added_mass_coefficient", m.added_mass_coefficient, 0.0, 5.0);
-  require_range("model.solar_radiation_factor", m.solar_radiation_factor, 0.0, 10.0);
-  require_range("model.gas.cv_JpkgK", m.gas.cv_JpkgK, 100.0, 20000.0, "J/(kg K)");
-  require_range("model.gas.gas_constant_JpkgK", m.gas.gas_constant_JpkgK, 100.0, 10000.0, "J/(kg K)");
-  require_above("model.gas.viscosity_coefficient", m.gas.viscosity_coefficient, 0.0);
+  check_range("model.added_mass_coefficient", m.added_mass_coefficient, 0.0, 5.0);
+  check_range("model.solar_radiation_factor", m.solar_radiation_factor, 0.0, 10.0);
+  check_range("model.gas.cv_JpkgK", m.gas.cv_JpkgK, 100.0, 20000.0, "J/(kg K)");
+  check_range("model.gas.gas_constant_JpkgK", m.gas.gas_constant_JpkgK, 100.0, 10000.0, "J/(kg K)");
+  check_above("model.gas.viscosity_coefficient", m.gas.viscosity_coefficient, 0.0);
   // Helium's viscosity goes as T^0.68, a gas's between T^0.5 and T^1; a
   // steeper law makes the gas-film exchange explode before release.
-  require_range("model.gas.viscosity_exponent", m.gas.viscosity_exponent, 0.0, 1.5);
-  require_range("model.gas.conductivity_factor_JpkgK", m.gas.conductivity_factor_JpkgK, 100.0, 100000.0, "J/(kg K)");
-  require_range("model.gas.prandtl_number", m.gas.prandtl_number, 0.1, 10.0);
-  require_range("model.film.specific_heat_JpkgK", m.film.specific_heat_JpkgK, 100.0, 10000.0, "J/(kg K)");
-  require_range("model.film.density_kgpm3", m.film.density_kgpm3, 100.0, 5000.0, "kg/m3");
-  require_range("model.heat_transfer.effective_zero_velocity_mps", m.heat.effective_zero_velocity_mps, 0.0, 10.0,
+  check_range("model.gas.viscosity_exponent", m.gas.viscosity_exponent, 0.0, 1.5);
+  check_range("model.gas.conductivity_factor_JpkgK", m.gas.conductivity_factor_JpkgK, 100.0, 100000.0, "J/(kg K)");
+  check_range("model.gas.prandtl_number", m.gas.prandtl_number, 0.1, 10.0);
+  check_range("model.film.specific_heat_JpkgK", m.film.specific_heat_JpkgK, 100.0, 10000.0, "J/(kg K)");
+  check_range("model.film.density_kgpm3", m.film.density_kgpm3, 100.0, 5000.0, "kg/m3");
+  check_range("model.heat_transfer.effective_zero_velocity_mps", m.heat.effective_zero_velocity_mps, 0.0, 10.0,
                 "m/s");
   for (std::size_t i = 0; i < 11; ++i)
-    require_range("model.heat_transfer.correction_factors.q" + std::to_string(i + 1), m.heat.correction[i], 0.0,
+    check_range("model.heat_transfer.correction_factors.q" + std::to_string(i + 1), m.heat.correction[i], 0.0,
                   100.0);
   // GN1-GN3 scale Nusselt numbers as the CQ scale heat terms; a negative one
   // would run heat from cold to warm.
-  require_range("model.heat_transfer.nusselt_factors.gas_film", m.heat.gas_film_nusselt_factor, 0.0, 100.0);
-  require_range("model.heat_transfer.nusselt_factors.film_air_free", m.heat.film_air_free_nusselt_factor, 0.0, 100.0);
-  require_range("model.heat_transfer.nusselt_factors.film_air_forced", m.heat.film_air_forced_nusselt_factor, 0.0,
+  check_range("model.heat_transfer.nusselt_factors.gas_film", m.heat.gas_film_nusselt_factor, 0.0, 100.0);
+  check_range("model.heat_transfer.nusselt_factors.film_air_free", m.heat.film_air_free_nusselt_factor, 0.0, 100.0);
+  check_range("model.heat_transfer.nusselt_factors.film_air_forced", m.heat.film_air_forced_nusselt_factor, 0.0,
                 100.0);
-  require_range("model.heat_transfer.air_prandtl_number", m.heat.air_prandtl_number, 0.1, 10.0);
+  check_range("model.heat_transfer.air_prandtl_number", m.heat.air_prandtl_number, 0.1, 10.0);
   // FROUDE's film optics (AYV + RYV + TYV, AYR + RYR + TYR): the film absorbs,
   // reflects or lets through what falls on it, no more (0.5 + 0.5 + 0.5 once
   // flew). Within 0.03: the calibrated preset before 2026-12-12 raised the
@@ -68,27 +76,28 @@ Scenario validated(const Scenario& s) {
                            format_number(a) + " + " + format_number(r) + " + " + format_number(t) + " = " +
                            format_number(a + r + t) + ")");
   };
-  all_the_light("solar", m.film.solar_absorptivity, m.film.solar_reflectivity, m.film.solar_transmissivity);
-  all_the_light("ir", m.film.ir_absorptivity, m.film.ir_reflectivity, m.film.ir_transmissivity);
+  problems.check([&] { all_the_light("solar", m.film.solar_absorptivity, m.film.solar_reflectivity, m.film.solar_transmissivity); });
+  problems.check([&] { all_the_light("ir", m.film.ir_absorptivity, m.film.ir_reflectivity, m.film.ir_transmissivity); });
   if (m.drag.kind == DragModel::Kind::constant)
-    require_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
+    check_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
   if (m.drag.kind == DragModel::Kind::power_sum && (m.drag.terms.empty() || m.drag.terms.size() > 20))
-    throw InputError("model.drag.terms", "needs 1 to 20 terms (got " + std::to_string(m.drag.terms.size()) + ")");
+    problems.check([&] { throw InputError("model.drag.terms", "needs 1 to 20 terms (got " + std::to_string(m.drag.terms.size()) + ")"); });
   // A term's drag, 0.5*RO*CD*HC*v^2, goes as v^(2 + a + 2b) for RN^a*FR^b
   // (RN ~ v, FR ~ v^2). Below v^1 (Stokes drag, CD ~ 1/RN) it does not
   // vanish with the speed as a drag must: with FR^-1 it is a constant force
   // that pins the balloon at rest, in microsecond steps.
   for (std::size_t i = 0; i < m.drag.terms.size(); ++i) {
     const DragTerm& t = m.drag.terms[i];
-    require_range("model.drag.terms[" + std::to_string(i) + "].coefficient", t.coefficient, -1e6, 1e6);
+    check_range("model.drag.terms[" + std::to_string(i) + "].coefficient", t.coefficient, -1e6, 1e6);
     const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
     if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
-      throw InputError("model.drag.terms[" + std::to_string(i) + "]",
+      problems.check([&] { throw InputError("model.drag.terms[" + std::to_string(i) + "]",
                        "its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) does: "
                        "2 + reynolds_exponent + 2*froude_exponent must be at least 1 (got " +
-                       format_number(speed_exponent) + ")");
+                       format_number(speed_exponent) + ")"); });
   }
-  out.balloon = resolve_balloon(s.balloon, s.load, s.model.film.density_kgpm3);
+  problems.check([&] { out.balloon = resolve_balloon(s.balloon, s.load, s.model.film.density_kgpm3); });
+  problems.throw_if_any();
   return out;
 }
 }  // namespace

@@ -41,22 +41,30 @@ EnvelopeState Envelope::state(double volume_m3, double max_volume_m3) const {
 
 BalloonSpec resolve_balloon(const BalloonSpec& in, const LoadSpec& load, double film_density) {
   BalloonSpec b = in;
-  require_range("balloon.max_volume_m3", b.max_volume_m3, 10.0, 5e6, "m3");
-  require_range("balloon.duct_area_m2", b.duct_area_m2, 0.0, 1000.0, "m2");
-  require_range("balloon.cap_thickness_m", b.cap_thickness_m, 0.0, 1e-3, "m");
-  require_range("balloon.film_thickness_m", b.film_thickness_m, 0.0, 1e-3, "m");
+  // Every field refused is named at once (InputErrors), before any is used.
+  InputErrors problems;
+  const auto check_range = [&](const char* field, double value, double lo, double hi, const char* unit) {
+    problems.check([&] { require_range(field, value, lo, hi, unit); });
+  };
+  check_range("balloon.max_volume_m3", b.max_volume_m3, 10.0, 5e6, "m3");
+  check_range("balloon.duct_area_m2", b.duct_area_m2, 0.0, 1000.0, "m2");
+  check_range("balloon.cap_thickness_m", b.cap_thickness_m, 0.0, 1e-3, "m");
+  check_range("balloon.film_thickness_m", b.film_thickness_m, 0.0, 1e-3, "m");
   // 0 asks for a value derived from the others; a negative one is a typing error.
-  const auto zero_or_more = [](const char* field, double value, const char* unit) {
+  const auto zero_or_more = [&](const char* field, double value, const char* unit) {
     if (value < 0.0)
-      throw InputError(field, std::string("must be 0 (derived from the other balloon values) or more (got ") +
-                                  format_number(value) + (*unit ? std::string(" ") + unit : "") + ")");
+      problems.check([&] {
+        throw InputError(field, std::string("must be 0 (derived from the other balloon values) or more (got ") +
+                                    format_number(value) + (*unit ? std::string(" ") + unit : "") + ")");
+      });
   };
   zero_or_more("balloon.balloon_mass_kg", b.balloon_mass_kg, "kg");
   zero_or_more("balloon.design_sigma", b.design_sigma, "");
   zero_or_more("balloon.gore_length_m", b.gore_length_m, "m");
   zero_or_more("balloon.cap_length_m", b.cap_length_m, "m");
   const double suspended = load.payload_mass_kg + load.ballast_mass_kg;
-  require_above("load.payload_mass_kg", load.payload_mass_kg, 0.0, "kg");
+  problems.check([&] { require_above("load.payload_mass_kg", load.payload_mass_kg, 0.0, "kg"); });
+  problems.throw_if_any();
   if (b.balloon_mass_kg <= 0.0) {
     if (b.film_thickness_m <= 0.0)
       throw InputError("balloon.balloon_mass_kg",

@@ -5,6 +5,38 @@
 
 namespace ascent {
 
+// Kept flat: an error added with others of its own brings them along.
+void InputError::add_other(const InputError& other) {
+  others_.emplace_back(other.where_, other.message_);
+  for (const InputError& more : other.others_) others_.push_back(more);
+}
+
+InputError InputError::at_file(const std::string& name) const {
+  InputError named(where_.empty() ? name : name + ": " + where_, message_);
+  for (const InputError& o : others_) named.add_other(o.at_file(name));
+  return named;
+}
+
+// The first refusal of each field: a value refused by two checks (the
+// payload's range, then its being above 0 for the balloon) is named once.
+void InputErrors::throw_if_any() const {
+  if (found_.empty()) return;
+  InputError first = found_.front();
+  const auto named = [&](const InputError& e) {
+    if (e.where() == first.where()) return true;
+    for (const InputError& o : first.others())
+      if (o.where() == e.where()) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < found_.size(); ++i) {
+    std::vector<InputError> each{InputError(found_[i].where(), found_[i].message())};
+    each.insert(each.end(), found_[i].others().begin(), found_[i].others().end());
+    for (const InputError& e : each)
+      if (!named(e)) first.add_other(e);
+  }
+  throw first;
+}
+
 std::string format_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);

@@ -734,7 +734,7 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
       if (s.model.drag.source.empty()) s.model.drag.source = name + ": model.drag.terms";
       return s;
     } catch (const InputError& e) {
-      throw InputError(name + ": " + e.where(), std::string(e.what()).substr(e.where().empty() ? 0 : e.where().size() + 2));
+      throw e.at_file(name);
     }
   }
   // An empty file named as JSON is an empty document, not an empty deck

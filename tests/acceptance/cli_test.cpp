@@ -349,6 +349,18 @@ TEST_F(Cli, AScenarioIsRefusedForWhatItIsNot) {
   const Outcome valve = ascent("simulate '" + path("valve.json") + "'");
   EXPECT_EQ(valve.exit_code, 2);
   EXPECT_NE(valve.err.find("controls[0].kind: is required for a valve opening"), std::string::npos) << valve.err;
+  // Values refused by independent checks are all named, each once.
+  scenario = json::parse(read_text(path("s.json")));
+  scenario["launch"]["elevation_m"] = 9000.0;
+  scenario["balloon"]["film_thickness_m"] = 0.002;
+  scenario["load"]["payload_mass_kg"] = -5.0;
+  std::ofstream(path("three.json")) << scenario.dump();
+  const Outcome three = ascent("simulate '" + path("three.json") + "'");
+  EXPECT_EQ(three.exit_code, 2);
+  const std::string at = path("three.json") + ": ";
+  EXPECT_EQ(three.err, "ascent: " + at + "load.payload_mass_kg: must be between 0.01 kg and 50000 kg (got -5 kg)\n" +
+                           "ascent: also " + at + "launch.elevation_m: must be between -500 m and 6000 m (got 9000 m)\n" +
+                           "ascent: also " + at + "balloon.film_thickness_m: must be between 0 m and 0.001 m (got 0.002 m)\n");
 }
 
 // A sounding that ends below the flight: the air above its top is held at

@@ -38,6 +38,40 @@ TEST(InputError, ItsMessageIsWhatWithoutTheField) {
   EXPECT_EQ(copy.message(), e.message());
 }
 
+// Independent checks name every field they refuse at once, each field once,
+// the first thrown with the others on it, and named at a file together.
+TEST(InputErrors, EveryFieldRefusedIsNamedOnceWithTheFirst) {
+  InputErrors none;
+  none.check([] {});
+  EXPECT_FALSE(none.any());
+  EXPECT_NO_THROW(none.throw_if_any());
+  InputErrors problems;
+  problems.check([] { require_range("load.payload_mass_kg", -5.0, 0.01, 50000.0, "kg"); });
+  problems.check([] { require_range("launch.elevation_m", 9000.0, -500.0, 6000.0, "m"); });
+  problems.check([] {
+    InputErrors inner;  // a check that collects its own, one of them a field already named
+    inner.check([] { require_range("balloon.film_thickness_m", 0.002, 0.0, 1e-3, "m"); });
+    inner.check([] { require_above("load.payload_mass_kg", -5.0, 0.0, "kg"); });
+    inner.throw_if_any();
+  });
+  ASSERT_TRUE(problems.any());
+  try {
+    problems.throw_if_any();
+    FAIL() << "nothing thrown";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "load.payload_mass_kg");
+    ASSERT_EQ(e.others().size(), 2u);
+    EXPECT_EQ(e.others()[0].where(), "launch.elevation_m");
+    EXPECT_EQ(e.others()[1].where(), "balloon.film_thickness_m");
+    EXPECT_STREQ(e.others()[1].what(), "balloon.film_thickness_m: must be between 0 m and 0.001 m (got 0.002 m)");
+    const InputError named = e.at_file("day.json");
+    EXPECT_STREQ(named.what(), "day.json: load.payload_mass_kg: must be between 0.01 kg and 50000 kg (got -5 kg)");
+    ASSERT_EQ(named.others().size(), 2u);
+    EXPECT_EQ(named.others()[0].where(), "day.json: launch.elevation_m");
+    EXPECT_EQ(InputError("", "is empty").at_file("day.json").where(), "day.json");
+  }
+}
+
 TEST(FormatWithError, TheErrorHasTwoSignificantDigitsAndTheValueItsDecimalPlace) {
   // Figures from the page's diagnosis of the example flight, as the fit gave them.
   EXPECT_EQ(shown(1.96447, 0.0192661), "1.964 +- 0.019");

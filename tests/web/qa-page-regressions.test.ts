@@ -160,6 +160,29 @@ describe('the end of the run', () => {
   });
 });
 
+describe('several fields the core refuses', () => {
+  // QA: the page marked one value the core refused at a time, and a new one
+  // wiped out the mark of one still refused.
+  it('are all returned, the first as error', () => {
+    const doc = clone(scenario) as ScenarioDocument & { launch: Record<string, unknown>; balloon: Record<string, unknown>; load: Record<string, unknown> };
+    doc.launch.elevation_m = 9000;
+    doc.balloon.film_thickness_m = 0.002;
+    doc.load.payload_mass_kg = -5;
+    const refused = ascent.simulate(doc);
+    expect(refused.ok).toBe(false);
+    if (refused.ok) return;
+    expect(refused.errors?.map((e) => e.where)).toEqual(['load.payload_mass_kg', 'launch.elevation_m', 'balloon.film_thickness_m']);
+    expect(refused.errors?.[0]).toEqual(refused.error);
+    expect(refused.errors?.[2]).toEqual({ code: 'input', where: 'balloon.film_thickness_m', message: 'balloon.film_thickness_m: must be between 0 m and 0.001 m (got 0.002 m)' });
+    // One refused: error alone, as before.
+    doc.launch.elevation_m = 1260;
+    doc.balloon.film_thickness_m = 2.032e-5;
+    const one = ascent.simulate(doc);
+    expect(one.ok).toBe(false);
+    if (!one.ok) expect(one.errors).toBeUndefined();
+  });
+});
+
 describe('a flight above its atmosphere', () => {
   // QA: a scenario whose sounding ended at 10.5 km held the air at its top
   // level's temperature up to float, and nothing said so.

@@ -119,6 +119,9 @@ describe('share links', () => {
       expect(r?.ok, h).toBe(false);
       if (r && !r.ok) expect(r.error).toMatch(/^the link is damaged: /);
     }
+    // Text that is no longer JSON is said to be so, not in the parser's words (QA).
+    const notJson = decodeShare(`#v1=${LZString.compressToEncodedURIComponent('{"scenario":{"load":1e}}')}`);
+    expect(notJson).toEqual({ ok: false, error: 'the link is damaged: its data decompress, but not to a scenario (was a character changed or lost in copying?)' });
   });
 });
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ascent {
 
@@ -16,10 +17,37 @@ class InputError : public std::runtime_error {
   const std::string& where() const { return where_; }
   // What is wrong and what is allowed, without the field: what() is "where: message".
   const std::string& message() const { return message_; }
+  // Other fields refused in the same pass (InputErrors), after this one.
+  const std::vector<InputError>& others() const { return others_; }
+  void add_other(const InputError& other);
+  // The same errors named at a file: "day.json: launch.elevation_m: ...".
+  InputError at_file(const std::string& name) const;
 
  private:
   std::string where_;
   std::string message_;
+  std::vector<InputError> others_;
+};
+
+// Collects the refusals of independent checks, so that every field refused
+// is named at once (QA: the page marked one value the core refused at a
+// time, and a new one wiped out the mark of one still refused): the first
+// is thrown, with the others on it.
+class InputErrors {
+ public:
+  template <typename Check>
+  void check(Check&& run) {
+    try {
+      run();
+    } catch (const InputError& e) {
+      found_.push_back(e);
+    }
+  }
+  bool any() const { return !found_.empty(); }
+  void throw_if_any() const;
+
+ private:
+  std::vector<InputError> found_;
 };
 
 // A numeric failure of the model itself (NaN state, step size underflow).

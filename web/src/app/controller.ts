@@ -139,6 +139,7 @@ export class App {
   async start(): Promise<void> {
     try {
       const restored = this.persistence.restore();
+      const typed = this.persistence.typed();
       const state = restored.state;
       const lines: (string | HTMLElement)[] = [];
       if (restored.error) lines.push(`the shared link was not read: ${restored.error}`);
@@ -154,6 +155,15 @@ export class App {
       if (restored.replacedWork)
         this.onUndo = { depth: this.undo.length, restore: () => this.report(['undone: your earlier work is back'], false) };
       this.showUnits();
+      const retyped = typed ? this.form.retype(typed) : [];
+      if (retyped.length) {
+        const refused = this.form.pageErrors().filter((e) => retyped.includes(e.path));
+        if (refused.length)
+          this.uploadLog.append(
+            h('li', { 'data-testid': 'typed-restored' },
+              `the text typed before the reload is back in its field${refused.length === 1 ? '' : 's'}, which the page cannot read: ${refused.map((e) => `${e.label} ("${typed![e.path]}")`).join(', ')}; the flight uses the last value read`),
+          );
+      }
       window.addEventListener('hashchange', () => this.openPastedLink());
       const run = this.rerun();
       const catalog = await this.engine.call('effectCatalog');
@@ -373,7 +383,7 @@ export class App {
         ? changes.map((c) => `the sounding changed ${describeLaunchChange(c)}`)
         : [
             hasStationInfo(sounding)
-              ? `the launch is unchanged: the sounding reaches down to its elevation${typeof current.elevation_m === 'number' ? ` (${current.elevation_m} m)` : ''}`
+              ? `the launch is unchanged: the sounding reaches down to its elevation${typeof current.elevation_m === 'number' ? ` (${current.elevation_m} m)` : ''}${sounding.latitude_deg === undefined || sounding.longitude_deg === undefined ? ', and it gives no station position to move the launch to' : ''}`
               : 'the launch is unchanged: a table without station information never moves it',
           ]),
     ];
@@ -469,7 +479,7 @@ export class App {
       const result = await simulated;
       if (seq !== this.seq) return;
       if (!result.ok) {
-        this.form.showErrors([result.error]);
+        this.form.showErrors(result.errors ?? [result.error]);
         // Listed under the reader's warnings; a refusal of another field leaves the last word on the atmosphere.
         if (result.error.where.startsWith('atmosphere')) this.soundingPanel.coreError(result.error.message);
         this.failure = result.error;
@@ -610,6 +620,7 @@ export class App {
 
   // The page started or stopped refusing a typed value.
   private validityChanged(): void {
+    this.persistence.keepTyped(this.form.typedTexts());
     const refused = this.form.pageErrors();
     if (refused.length) {
       document.body.classList.add('stale');
@@ -743,6 +754,7 @@ export class App {
     const state: PageState = { scenario: this.scenario, units: this.units };
     if (this.measured) state.measured = this.measured;
     const saved = this.persistence.save(state, !this.viewingLink);
+    this.persistence.keepTyped(this.form.typedTexts());
     if (saved.measuredLost && !this.lossReported) {
       this.lossReported = true;
       const log = this.uploadLog;

@@ -242,6 +242,30 @@ export class ScenarioForm {
     return out;
   }
 
+  // The text of each field the page refuses now, by path: what a reload puts back.
+  typedTexts(): Record<string, string> {
+    const out: Record<string, string> = {};
+    for (const e of this.pageErrors()) {
+      const input = this.inputs.get(e.path)?.input;
+      if (input instanceof HTMLInputElement) out[e.path] = input.value;
+    }
+    return out;
+  }
+
+  // Puts text typed before a reload back in its fields, where the page
+  // refuses it again as it did; the paths of those it was put in.
+  retype(texts: Record<string, string>): string[] {
+    const done: string[] = [];
+    for (const [path, text] of Object.entries(texts)) {
+      const input = this.inputs.get(path)?.input;
+      if (!(input instanceof HTMLInputElement) || input.type !== 'text') continue;
+      input.value = text;
+      input.dispatchEvent(new Event('change'));
+      done.push(path);
+    }
+    return done;
+  }
+
   // Forgets the page's refusals (a reset or an undo replaces what was typed):
   // the next show() puts the scenario's values back in those inputs.
   clearRefusals(): void {

@@ -41,6 +41,8 @@ export interface TabRecord {
   hash: string;
   local: boolean;
   measured?: MeasuredRef;
+  // Text typed in fields that the page cannot read as a value, by field path.
+  typed?: Record<string, string>;
 }
 
 function storage(kind: 'localStorage' | 'sessionStorage' = 'localStorage'): Storage | null {
@@ -222,6 +224,33 @@ export class Persistence {
       }
     }
     return { measuredLost: state.measured !== undefined && !measuredIncluded && !kept };
+  }
+
+  // Text typed in fields that the page cannot read as a value never reaches
+  // the scenario, so the hash cannot carry it: this tab's record keeps it
+  // with the hash it goes with, for a reload (QA: "abc" typed as the
+  // ballast came back as 150 kg without a word).
+  keepTyped(texts: Record<string, string>): void {
+    const session = storage('sessionStorage');
+    const tab = readTab(session);
+    if (!tab || tab.hash !== this.written) return;
+    const next: TabRecord = { ...tab };
+    if (Object.keys(texts).length) next.typed = texts;
+    else delete next.typed;
+    try {
+      session?.setItem(TAB_KEY, JSON.stringify(next));
+    } catch {
+      // No room: a reload shows the last values read, as before.
+    }
+  }
+
+  // What this tab had typed and the page could not read, if it goes with the
+  // hash shown now (read before the page saves anything); null when none.
+  typed(): Record<string, string> | null {
+    const tab = readTab(storage('sessionStorage'));
+    if (!tab || tab.hash !== window.location.hash || !tab.typed || typeof tab.typed !== 'object') return null;
+    const texts = Object.entries(tab.typed).filter((e): e is [string, string] => typeof e[1] === 'string');
+    return texts.length ? Object.fromEntries(texts) : null;
   }
 
   // A page preference kept in this browser only (not in the scenario or the

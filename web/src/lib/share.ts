@@ -149,7 +149,16 @@ export function decodeShare(hash: string): { ok: true; state: SharedState } | { 
     if (payload.includes('%')) payload = decodeURIComponent(payload);
     const json = LZString.decompressFromEncodedURIComponent(payload);
     if (!json) return { ok: false, error: 'the link is damaged: its data do not decompress (was it cut short?)' };
-    const checked = validateSharedState(JSON.parse(json));
+    let parsed: unknown;
+    try {
+      parsed = JSON.parse(json);
+    } catch {
+      // A character changed in the link decompresses to text that is no
+      // longer JSON (QA: the parser's own "Exponent part is missing a number
+      // in JSON at position 13481" was shown).
+      return { ok: false, error: 'the link is damaged: its data decompress, but not to a scenario (was a character changed or lost in copying?)' };
+    }
+    const checked = validateSharedState(parsed);
     return checked.ok ? checked : { ok: false, error: `the link is damaged: ${checked.error}` };
   } catch (e) {
     return { ok: false, error: `the link is damaged: ${e instanceof Error ? e.message : String(e)}` };
