@@ -240,8 +240,13 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
     std::printf("  float: not reached by %.0f s\n", f.final_time_s);
   std::printf("  ascent rate: %.2f to %.2f m/s\n", tidy(f.min_ascent_rate_mps), tidy(f.max_ascent_rate_mps));
   std::printf("  maximum altitude: %.0f m; at %.0f s: %.0f m\n", f.max_altitude_m, f.final_time_s, f.final_altitude_m);
-  std::printf("  gas vented: %.2f kg of %.2f kg; ballast used: %.2f kg\n", tidy(f.gas_vented_kg), f.initial_gas_mass_kg,
-              tidy(f.ballast_used_kg));
+  // The gas let out, through the ducts and the valve, and by a leak the
+  // gas_leak effect adds (QA: a leak's loss read as "vented" by a balloon
+  // that never filled).
+  const bool leaks = std::any_of(s.model.effects.begin(), s.model.effects.end(),
+                                 [](const AppliedEffect& e) { return e.id == "gas_leak"; });
+  std::printf("  gas %s: %.2f kg of %.2f kg; ballast used: %.2f kg\n", leaks ? "vented or leaked" : "vented",
+              tidy(f.gas_vented_kg), f.initial_gas_mass_kg, tidy(f.ballast_used_kg));
   const int solar_minutes = static_cast<int>(std::lround(f.local_solar_time_at_release_h * 60.0)) % 1440;
   std::printf("  sun at release: %.1f deg %s the horizon, %02d:%02d local solar time",
               std::abs(f.sun_elevation_at_release_deg), f.sun_elevation_at_release_deg >= 0.0 ? "above" : "below",

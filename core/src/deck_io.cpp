@@ -451,7 +451,7 @@ DragModel read_rfv(std::istream& in, const std::string& name) {
     // out of range is named at its line in this file (they named the deck).
     t.coefficient = r.value(term + " coefficient");
     if (!(t.coefficient >= -1e6 && t.coefficient <= 1e6))
-      throw InputError(at(), term + " coefficient must be between -1e+06 and 1e+06 (got " +
+      throw InputError(at(), term + " coefficient must be between -1000000 and 1000000 (got " +
                                  format_number(t.coefficient) + ")");
     const auto exponent = [&](const char* which) {
       const double e = r.value(term + " " + which + " exponent");

@@ -171,11 +171,17 @@ FlightModel::FlightModel(const Scenario& scenario)
   const StateVector y0 = initial_state();
   if (!(y0[kVolume] > 0.0) || !std::isfinite(y0[kVolume]))
     throw InputError("load.free_lift_fraction", "gives no lifting gas: the initial volume is not positive");
-  if (y0[kVolume] >= envelope_.max_volume_m3(y0[kSuspendedMass]))
-    throw InputError("load.free_lift_fraction", "fills the balloon on the ground: the launch volume " +
-                                                    format_number(y0[kVolume]) + " m3 exceeds the maximum " +
-                                                    format_number(envelope_.max_volume_m3(y0[kSuspendedMass])) +
-                                                    " m3");
+  if (const double max_m3 = envelope_.max_volume_m3(y0[kSuspendedMass]); y0[kVolume] >= max_m3) {
+    // Either field may be the one to change: both are named (QA: the
+    // volume just typed had no mark, the free lift beside it had).
+    InputError e("load.free_lift_fraction", "fills the balloon on the ground: the launch volume " +
+                                                format_number(y0[kVolume]) + " m3 exceeds the maximum " +
+                                                format_number(max_m3) + " m3");
+    e.add_other(InputError("balloon.max_volume_m3", "holds " + format_number(max_m3) +
+                                                        " m3 at launch, less than the launch volume of " +
+                                                        format_number(y0[kVolume]) + " m3 that the free lift asks for"));
+    throw e;
+  }
 }
 
 StateVector FlightModel::initial_state() const {

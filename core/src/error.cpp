@@ -39,7 +39,12 @@ void InputErrors::throw_if_any() const {
 
 std::string format_number(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  // A whole number under a billion in all its digits: a stop time of up to
+  // "2592000 s", as the page writes it, not "2.592e+06 s" (QA).
+  if (std::isfinite(value) && std::abs(value) < 1e9 && value == std::round(value))
+    std::snprintf(buffer, sizeof buffer, "%.0f", value == 0.0 ? 0.0 : value);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
 }
 

@@ -361,6 +361,31 @@ TEST_F(Cli, AScenarioIsRefusedForWhatItIsNot) {
   EXPECT_EQ(three.err, "ascent: " + at + "load.payload_mass_kg: must be between 0.01 kg and 50000 kg (got -5 kg)\n" +
                            "ascent: also " + at + "launch.elevation_m: must be between -500 m and 6000 m (got 9000 m)\n" +
                            "ascent: also " + at + "balloon.film_thickness_m: must be between 0 m and 0.001 m (got 0.002 m)\n");
+  // A refusal of two fields together names both: either may be the one to change.
+  scenario = json::parse(read_text(path("s.json")));
+  scenario["balloon"]["max_volume_m3"] = 10.0;
+  std::ofstream(path("small.json")) << scenario.dump();
+  const Outcome small = ascent("simulate '" + path("small.json") + "'");
+  EXPECT_EQ(small.exit_code, 2);
+  const std::string small_at = path("small.json") + ": ";
+  EXPECT_NE(small.err.find("ascent: " + small_at + "load.free_lift_fraction: fills the balloon on the ground"), std::string::npos)
+      << small.err;
+  EXPECT_NE(small.err.find("ascent: also " + small_at + "balloon.max_volume_m3: holds 10 m3 at launch, less than the launch volume"),
+            std::string::npos)
+      << small.err;
+}
+
+// The gas a leak lets out is not called vented (QA: a balloon that never
+// filled "vented" 40.88 kg).
+TEST_F(Cli, TheSummaryCallsALeaksGasLeaked) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  EXPECT_NE(ascent("simulate '" + path("s.json") + "'").out.find("  gas vented: "), std::string::npos);
+  json scenario = json::parse(read_text(path("s.json")));
+  scenario["model"]["effects"] = json::array({{{"id", "gas_leak"}, {"params", {{"leak_fraction_per_hour", 0.05}}}}});
+  std::ofstream(path("leak.json")) << scenario.dump();
+  const Outcome leak = ascent("simulate '" + path("leak.json") + "'");
+  ASSERT_EQ(leak.exit_code, 0) << leak.err;
+  EXPECT_NE(leak.out.find("  gas vented or leaked: "), std::string::npos) << leak.out;
 }
 
 // A sounding that ends below the flight: the air above its top is held at
@@ -525,7 +550,7 @@ TEST_F(Cli, EveryScenarioFieldAndRfvErrorNamesItsFile) {
       {"simulate '" + path("grid.json") + "'", path("grid.json") + ": integration.output_interval_s: 0.01 s would give"},
       {"simulate '" + path("negsum.json") + "'", path("negsum.json") + ": model.drag.terms: the drag terms sum to a negative"},
       {"simulate '" + day_deck + "' --rfv '" + path("huge.rfv") + "'",
-       "ascent: " + path("huge.rfv") + ":3: term 1 coefficient must be between -1e+06 and 1e+06 (got 1e+07)"},
+       "ascent: " + path("huge.rfv") + ":3: term 1 coefficient must be between -1000000 and 1000000 (got 10000000)"},
       {"simulate '" + path("ballast.json") + "' --rfv '" + path("huge.rfv") + "'", "ascent: " + path("huge.rfv") + ":3: "},
       {"simulate '" + day_deck + "' --rfv '" + path("stokes.rfv") + "'",
        "ascent: " + path("stokes.rfv") + ":5: term 1: its drag must grow at least as fast as the speed"},

@@ -410,7 +410,7 @@ TEST(DeckIo, RfvValuesOutOfRangeAreNamedAtTheirLineInTheRfv) {
   };
   InputError e = rfv_error("T\n1\n1e7\n0\n0\n0\n");
   EXPECT_EQ(e.where(), "m.rfv:3");
-  EXPECT_NE(std::string(e.what()).find("term 1 coefficient must be between -1e+06 and 1e+06 (got 1e+07)"),
+  EXPECT_NE(std::string(e.what()).find("term 1 coefficient must be between -1000000 and 1000000 (got 10000000)"),
             std::string::npos) << e.what();
   e = rfv_error("T\n2\n0.5\n0\n0\n0\n6\n0\n-1\n0\n");  // term 2: 6 Fr^-1, a constant force
   EXPECT_EQ(e.where(), "m.rfv:9");

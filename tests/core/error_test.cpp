@@ -16,6 +16,18 @@ std::string shown(double value, double sigma) {
   return v.value + " +- " + v.error;
 }
 
+// Numbers in messages: whole ones under a billion in all their digits (the
+// longest stop time, 2592000 s, was "2.592e+06 s"), others to six digits.
+TEST(Format, NumbersInMessagesReadAsTyped) {
+  EXPECT_EQ(format_number(2592000.0), "2592000");
+  EXPECT_EQ(format_number(-1e6), "-1000000");
+  EXPECT_EQ(format_number(-0.0), "0");
+  EXPECT_EQ(format_number(0.3), "0.3");
+  EXPECT_EQ(format_number(1e12), "1e+12");
+  EXPECT_EQ(format_number(1234567.5), "1.23457e+06");
+  EXPECT_EQ(format_number(2.032e-5), "2.032e-05");
+}
+
 // The balloon's sunsets counted in a command's events ("at the balloon's 2nd sunset").
 TEST(Format, OrdinalsReadAsWords) {
   const std::vector<std::string> expected = {"1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd", "101st", "111th", "112th"};

@@ -67,8 +67,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(await set(stopAltitude, ''), /^ready: float \d+ m after 2\.\d\d h, landed after 6\.\d\d h/);
 
     // The core's refusals sit under the fields and mark them.
-    assert.match(await set(stopTime, '0.5'), /^error: integration\.stop_time_s: must be between 1 s and 2\.592e\+06 s \(got 0\.5 s\)/);
-    assert.match((await page.locator('[data-error-for="integration.stop_time_s"]').textContent()) ?? '', /between 1 s and 2\.592e\+06 s/);
+    assert.match(await set(stopTime, '0.5'), /^error: integration\.stop_time_s: must be between 1 s and 2592000 s \(got 0\.5 s\)/);
+    assert.match((await page.locator('[data-error-for="integration.stop_time_s"]').textContent()) ?? '', /between 1 s and 2592000 s/);
     assert.equal(await stopTime.getAttribute('aria-invalid'), 'true');
     assert.match(await set(stopTime, '28800'), /^ready/);
 

@@ -14,6 +14,9 @@ export interface NumberField {
   // only to word a value too large for a number ("out of range"): the core
   // still checks every value. tests/web/app-logic.test.ts checks each against the core.
   range?: readonly [number, number];
+  // What is allowed, in words, for a field without a fixed range (QA: an
+  // empty gore length said only "enter a finite number").
+  allowed?: string;
 }
 export interface TextField {
   kind: 'text';
@@ -88,12 +91,12 @@ export const fieldGroups: FieldGroup[] = [
     title: 'Balloon',
     fields: [
       n('balloon.max_volume_m3', 'Maximum volume', 'volume', { range: [10, 5e6] }),
-      n('balloon.gore_length_m', 'Gore length', 'length', { hint: '0 = derived' }),
-      n('balloon.design_sigma', 'Design sigma', 'dimensionless', { hint: '0 = natural shape' }),
+      n('balloon.gore_length_m', 'Gore length', 'length', { hint: '0 = derived', allowed: '0 (derived from the other balloon values) or more' }),
+      n('balloon.design_sigma', 'Design sigma', 'dimensionless', { hint: '0 = natural shape', allowed: '0 (the natural shape) or more' }),
       n('balloon.film_thickness_m', 'Film thickness', 'thickness', { range: [0, 1e-3] }),
-      n('balloon.cap_length_m', 'Cap length', 'length'),
+      n('balloon.cap_length_m', 'Cap length', 'length', { allowed: '0 (derived from the other balloon values) or more' }),
       n('balloon.cap_thickness_m', 'Cap thickness', 'thickness', { range: [0, 1e-3] }),
-      n('balloon.balloon_mass_kg', 'Balloon mass', 'mass', { hint: '0 = derived' }),
+      n('balloon.balloon_mass_kg', 'Balloon mass', 'mass', { hint: '0 = derived', allowed: '0 (derived from the other balloon values) or more' }),
       n('balloon.duct_area_m2', 'Duct area', 'area', { range: [0, 1000] }),
     ],
   },
@@ -131,7 +134,7 @@ export const fieldGroups: FieldGroup[] = [
     title: 'End of the run',
     fields: [
       n('integration.stop_time_s', 'Stop time', 'time', { hint: 'from release; at most 30 days (2592000 s)', range: [1, maxStopTime_s] }),
-      n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none' }),
+      n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none', allowed: 'an altitude above the launch elevation, or nothing for none' }),
     ],
   },
   {

@@ -12,9 +12,9 @@ export const validityEvent = 'ascent-validity';
 // Why a typed number is refused: "not a number", or "out of range" for one
 // beyond what a number can hold (1e400, Infinity), with the range the core
 // accepts when the field knows it.
-export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quantity' | 'range'>, units: UnitSystem): string | null {
+export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quantity' | 'range' | 'allowed'>, units: UnitSystem): string | null {
   const allowed = () => {
-    if (!field.range) return 'a finite number';
+    if (!field.range) return field.allowed ? `a number: ${field.allowed}` : 'a finite number';
     const u = unit(field.quantity, units);
     const [lo, hi] = field.range.map((v) => formatInput(u.toDisplay(v)));
     return `a number between ${lo} and ${hi}${u.symbol ? ` ${u.symbol}` : ''}`;
