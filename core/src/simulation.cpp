@@ -1069,9 +1069,9 @@ class FlightRun::Impl {
   bool fast_ = false;
   bool window_started_ = false;
   bool float_at_ceiling_ = false;  // the float so far is a ceiling's, not a fill's
-  // The lowest and highest rate since that ceiling.
   double atmosphere_top_m_ = 0.0;  // the atmosphere's top level, geometric
-  double atmosphere_top_K_ = 0.0;
+  double atmosphere_top_K_ = 0.0;  // and its temperature, held above it
+  // The lowest and highest rate since that ceiling.
   std::array<double, 2> rates_past_ceiling_{std::numeric_limits<double>::infinity(),
                                             -std::numeric_limits<double>::infinity()};
   bool finished_ = false;
