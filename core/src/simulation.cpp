@@ -130,7 +130,12 @@ void check_run(const Scenario& scenario, const SimulationOptions& options) {
                        "must be above the launch elevation, launch.elevation_m = " +
                            format_number(scenario.launch.elevation_m) + " m (got " + format_number(*stop) +
                            " m): the flight would stop at release");
-    require_range("integration.stop_altitude_m", *stop, scenario.launch.elevation_m, 100000.0, "m");
+    // Above the launch, which itself is refused (QA: "between 1260 m and
+    // 100000 m" read as if 1260 m were allowed).
+    if (!(*stop <= 100000.0))
+      throw InputError("integration.stop_altitude_m", "must be above the launch elevation (" +
+                                                          format_number(scenario.launch.elevation_m) +
+                                                          " m) and at most 100000 m (got " + format_number(*stop) + " m)");
   }
   for (std::size_t i = 0; i < scenario.controls.size(); ++i) {
     const Control& c = scenario.controls[i];

@@ -1282,6 +1282,11 @@ TEST(Controls, StopAltitudeEndsTheFlightThere) {
   const InputError e = test::input_error([&] { simulate(FlightModel(s), {}); });
   EXPECT_EQ(e.where(), "integration.stop_altitude_m");
   EXPECT_NE(std::string(e.what()).find("must be above the launch elevation"), std::string::npos) << e.what();
+  // Beyond 100 km: the allowed range starts above the launch, not at it.
+  s.integration.stop_altitude_m = 1e30;
+  const InputError high = test::input_error([&] { simulate(FlightModel(s), {}); });
+  EXPECT_EQ(std::string(high.what()), "integration.stop_altitude_m: must be above the launch elevation (" +
+                                          format_number(s.launch.elevation_m) + " m) and at most 100000 m (got 1e+30 m)");
 }
 
 }  // namespace
