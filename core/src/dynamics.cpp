@@ -76,12 +76,16 @@ Scenario validated(const Scenario& s) {
                            format_number(a) + " + " + format_number(r) + " + " + format_number(t) + " = " +
                            format_number(a + r + t) + ")");
   };
-  problems.check([&] { all_the_light("solar", m.film.solar_absorptivity, m.film.solar_reflectivity, m.film.solar_transmissivity); });
+  problems.check([&] {
+    all_the_light("solar", m.film.solar_absorptivity, m.film.solar_reflectivity, m.film.solar_transmissivity);
+  });
   problems.check([&] { all_the_light("ir", m.film.ir_absorptivity, m.film.ir_reflectivity, m.film.ir_transmissivity); });
   if (m.drag.kind == DragModel::Kind::constant)
     check_range("model.drag.drag_coefficient", m.drag.constant_coefficient, 0.0, 10.0);
   if (m.drag.kind == DragModel::Kind::power_sum && (m.drag.terms.empty() || m.drag.terms.size() > 20))
-    problems.check([&] { throw InputError("model.drag.terms", "needs 1 to 20 terms (got " + std::to_string(m.drag.terms.size()) + ")"); });
+    problems.check([&] {
+      throw InputError("model.drag.terms", "needs 1 to 20 terms (got " + std::to_string(m.drag.terms.size()) + ")");
+    });
   // A term's drag, 0.5*RO*CD*HC*v^2, goes as v^(2 + a + 2b) for RN^a*FR^b
   // (RN ~ v, FR ~ v^2). Below v^1 (Stokes drag, CD ~ 1/RN) it does not
   // vanish with the speed as a drag must: with FR^-1 it is a constant force
@@ -91,10 +95,12 @@ Scenario validated(const Scenario& s) {
     check_range("model.drag.terms[" + std::to_string(i) + "].coefficient", t.coefficient, -1e6, 1e6);
     const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
     if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
-      problems.check([&] { throw InputError("model.drag.terms[" + std::to_string(i) + "]",
-                       "its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) does: "
-                       "2 + reynolds_exponent + 2*froude_exponent must be at least 1 (got " +
-                       format_number(speed_exponent) + ")"); });
+      problems.check([&] {
+        throw InputError("model.drag.terms[" + std::to_string(i) + "]",
+                         "its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) does: "
+                         "2 + reynolds_exponent + 2*froude_exponent must be at least 1 (got " +
+                         format_number(speed_exponent) + ")");
+      });
   }
   problems.check([&] { out.balloon = resolve_balloon(s.balloon, s.load, s.model.film.density_kgpm3); });
   problems.throw_if_any();

@@ -17,23 +17,22 @@ InputError InputError::at_file(const std::string& name) const {
   return named;
 }
 
-// The first refusal of each field: a value refused by two checks (the
-// payload's range, then its being above 0 for the balloon) is named once.
+// A value refused by two checks (the payload's range, then its being above 0
+// for the balloon) is named once, by the first.
+void InputErrors::add(const InputError& e) {
+  const auto keep = [&](const InputError& one) {
+    for (const InputError& f : found_)
+      if (f.where() == one.where()) return;
+    found_.emplace_back(one.where(), one.message());
+  };
+  keep(e);
+  for (const InputError& o : e.others()) keep(o);
+}
+
 void InputErrors::throw_if_any() const {
   if (found_.empty()) return;
   InputError first = found_.front();
-  const auto named = [&](const InputError& e) {
-    if (e.where() == first.where()) return true;
-    for (const InputError& o : first.others())
-      if (o.where() == e.where()) return true;
-    return false;
-  };
-  for (std::size_t i = 0; i < found_.size(); ++i) {
-    std::vector<InputError> each{InputError(found_[i].where(), found_[i].message())};
-    each.insert(each.end(), found_[i].others().begin(), found_[i].others().end());
-    for (const InputError& e : each)
-      if (!named(e)) first.add_other(e);
-  }
+  for (std::size_t i = 1; i < found_.size(); ++i) first.add_other(found_[i]);
   throw first;
 }
 

@@ -406,6 +406,7 @@ TEST_F(Cli, AFlightAboveItsSoundingsTopSaysSo) {
       << text.out;
   const json j = json::parse(ascent("simulate '" + path("low.json") + "' --json").out);
   ASSERT_TRUE(j["above_atmosphere"].is_object());
+  // 20 km geopotential is 20063 m geometric (the 1962 Standard Atmosphere's r0 = 6356766 m).
   EXPECT_NEAR(j["above_atmosphere"]["top_m"].get<double>(), 20063.2, 0.5);
   EXPECT_DOUBLE_EQ(j["above_atmosphere"]["top_temperature_K"].get<double>(), 216.65);
   EXPECT_GT(j["above_atmosphere"]["time_s"].get<double>(), 3000.0);

@@ -192,6 +192,7 @@ describe('a flight above its atmosphere', () => {
     const run = ascent.simulate(doc) as SimulationSuccess;
     expect(run.ok).toBe(true);
     const above = run.summary.above_atmosphere!;
+    // 20 km geopotential is 20063 m geometric (r0 = 6356766 m), 65824 ft; 216.65 K is -69.7 °F.
     expect(above.top_m).toBeCloseTo(20063.2, 0);
     expect(above.top_temperature_K).toBe(216.65);
     expect(above.time_s).toBeLessThan(run.summary.time_to_float_s!);

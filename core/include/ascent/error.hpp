@@ -40,9 +40,11 @@ class InputErrors {
     try {
       run();
     } catch (const InputError& e) {
-      found_.push_back(e);
+      add(e);
     }
   }
+  // e and the others on it, each field once (the first refusal of it).
+  void add(const InputError& e);
   bool any() const { return !found_.empty(); }
   void throw_if_any() const;
 
