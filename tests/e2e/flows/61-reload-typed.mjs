@@ -4,7 +4,7 @@
 // back with its message). The field shows the text again with the page's
 // message, the upload log says so, and once the field is fixed nothing is
 // put back by the next reload.
-import { assertNoProblems, openPage, statusText, waitReady } from './_support.mjs';
+import { assertFixedSurvivesReload, assertNoProblems, openPage, statusText, waitReady } from './_support.mjs';
 
 export const name = 'reload-typed';
 
@@ -32,14 +32,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.screenshot({ path: `${screenshotDir}reload-typed.png` });
 
     // Fixed, it is the scenario's value, and a reload puts nothing back.
-    await ballast.fill('120');
-    await ballast.press('Enter');
-    await page.waitForFunction(() => /^ready/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''));
-    await page.reload();
-    await waitReady(page);
-    assert.equal(await ballast.inputValue(), '120');
-    assert.equal(await error.textContent(), '');
-    assert.equal(await page.getByTestId('typed-restored').count(), 0);
+    await assertFixedSurvivesReload(page, assert, ballast, error, '120');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -104,3 +104,16 @@ export async function shareNoteAfterRefusal(page) {
   await page.waitForFunction(() => /Copy the link from the field/.test(document.querySelector('[data-testid="share-note"]')?.textContent ?? ''), undefined, { timeout: 5000 });
   return (await page.getByTestId('share-note').textContent()) ?? '';
 }
+
+// A refused text fixed with a valid value: the flight runs, and a reload
+// shows that value, no message and nothing put back (flows 61 and 63).
+export async function assertFixedSurvivesReload(page, assert, input, error, value) {
+  await input.fill(value);
+  await input.press('Enter');
+  await page.waitForFunction(() => /^ready/.test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''));
+  await page.reload();
+  await waitReady(page);
+  assert.equal(await input.inputValue(), value);
+  assert.equal(await error.textContent(), '');
+  assert.equal(await page.getByTestId('typed-restored').count(), 0);
+}

@@ -242,28 +242,37 @@ export class ScenarioForm {
     return out;
   }
 
-  // The text of each field the page refuses now, by path: what a reload puts back.
+  // The text of each field or table cell the page refuses now, by path:
+  // what a reload puts back.
   typedTexts(): Record<string, string> {
     const out: Record<string, string> = {};
     for (const e of this.pageErrors()) {
-      const input = this.inputs.get(e.path)?.input;
-      if (input instanceof HTMLInputElement) out[e.path] = input.value;
+      const input = this.textInput(e.path);
+      if (input) out[e.path] = input.value;
     }
     return out;
   }
 
-  // Puts text typed before a reload back in its fields, where the page
-  // refuses it again as it did; the paths of those it was put in.
+  // Puts text typed before a reload back in its fields and cells, where the
+  // page refuses it again as it did; the paths of those it was put in.
   retype(texts: Record<string, string>): string[] {
     const done: string[] = [];
     for (const [path, text] of Object.entries(texts)) {
-      const input = this.inputs.get(path)?.input;
-      if (!(input instanceof HTMLInputElement) || input.type !== 'text') continue;
+      const input = this.textInput(path);
+      if (!input) continue;
       input.value = text;
       input.dispatchEvent(new Event('change'));
       done.push(path);
     }
     return done;
+  }
+
+  // The text input of a field, or of a table cell (the tables render their
+  // own inputs, named by their paths; a refused cell's text once came back
+  // after a reload as the last value read, where a field's text came back).
+  private textInput(path: string): HTMLInputElement | null {
+    const input = this.inputs.get(path)?.input ?? this.root.querySelector(`input[name="${CSS.escape(path)}"]`);
+    return input instanceof HTMLInputElement && input.type === 'text' ? input : null;
   }
 
   // Forgets the page's refusals (a reset or an undo replaces what was typed):
