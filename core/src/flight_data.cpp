@@ -476,6 +476,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   double day_offset_s = 0.0;
   double previous_clock_s = 0.0;
   bool first_row_clock_noted = false;  // a note says that times count from the first row
+  int unterminated_line = 0;           // the last row, when the file ends inside it
   while (std::getline(in, line)) {
     ++line_number;
     if (trim(line).empty() || trim(line)[0] == '#') continue;
@@ -496,6 +497,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                             " fields the header names: the file was cut short in this row; row skipped");
       continue;
     }
+    if (in.eof()) unterminated_line = line_number;
     const auto cell = [&](int c) { return c >= 0 && c < static_cast<int>(cells.size()) ? cells[static_cast<std::size_t>(c)] : std::string(); };
     const auto number = [&](int c, double& out) { return c >= 0 && parse_decimal(cell(c), out); };
     // An optional reading, in SI (times scale): a blank cell is a missing
@@ -650,13 +652,28 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   // without a word). No balloon moves like that: a fall after a burst is
   // fast one way only. First runs of up to six rows off together, then
   // single rows further off their neighbours' chord than 50 m/s for the
-  // shorter of the times to them.
+  // shorter of the times to them. Either way also more than 10 times the
+  // record's scatter: at 4 rows a second, 5 m of noise is 20 m/s away and
+  // back (QA: a 4 Hz record lost 8101 of its rows as glitches).
   {
     constexpr double glitch_speed_mps = 50.0;
     const auto speed = [](const Row& a, const Row& b) { return (b.z - a.z) / std::max(b.t - a.t, 1e-9); };
+    const auto off_chord = [](const Row& a, const Row& r, const Row& b) {
+      return std::abs(r.z - (a.z + (b.z - a.z) * (r.t - a.t) / std::max(b.t - a.t, 1e-9)));
+    };
+    // The rows' scatter: for noise of deviation s, a row lies s * sqrt(1.5)
+    // off the chord through its neighbours, on average.
+    double scatter_m = 0.0;
+    if (clean.size() >= 3) {
+      std::vector<double> off;
+      for (std::size_t k = 1; k + 1 < clean.size(); ++k) off.push_back(off_chord(clean[k - 1], clean[k], clean[k + 1]));
+      scatter_m = 1.4826 * median(off) / std::sqrt(1.5);
+    }
+    const double floor_m = 10.0 * scatter_m;
     const auto skip = [&](const Row& r, double off_m) {
       warn(r.line, "altitude " + format_number(r.z) + " m lies " + format_number(off_m) +
-                       " m off the line through its neighbours, more than 50 m/s away and back; row skipped as a GPS glitch");
+                       " m off the line through its neighbours, more than 50 m/s away and back and more than 10 times "
+                       "the record's scatter; row skipped as a GPS glitch");
     };
     std::vector<Row> kept;
     for (std::size_t i = 0; i < clean.size();) {
@@ -671,6 +688,8 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
               std::abs(speed(before, clean[j])) < glitch_speed_mps)
             end = j;
         }
+        for (std::size_t k = i; k < end; ++k)
+          if (off_chord(before, clean[k], clean[end]) <= floor_m) end = i;
       }
       if (end == i) {
         kept.push_back(clean[i++]);
@@ -694,7 +713,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
           continue;
         const double line_z = a.z + (b.z - a.z) * (r.t - a.t) / std::max(b.t - a.t, 1e-9);
         off_m[k] = std::abs(r.z - line_z);
-        off_row[k] = off_m[k] > glitch_speed_mps * std::min(r.t - a.t, b.t - r.t);
+        off_row[k] = off_m[k] > std::max(glitch_speed_mps * std::min(r.t - a.t, b.t - r.t), floor_m);
         any = any || off_row[k];
       }
       if (!any) break;
@@ -742,6 +761,29 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
         next.push_back(kept[k]);
       }
       kept = std::move(next);
+    }
+    // The file ends inside its last row, which has all its fields: its last
+    // number may still be cut ("20400.0,21" from 21573 m). Off the line
+    // through the four rows before it by more than 10 times the record's
+    // scatter, and 100 m at least, it is taken as cut.
+    if (unterminated_line != 0 && kept.size() >= 5 && kept.back().line == unterminated_line) {
+      const Row& last = kept.back();
+      double st = 0, sz = 0, stt = 0, stz = 0;
+      for (std::size_t k = kept.size() - 5; k + 1 < kept.size(); ++k) {
+        const double dt = kept[k].t - last.t;
+        st += dt, sz += kept[k].z, stt += dt * dt, stz += dt * kept[k].z;
+      }
+      const double d = 4.0 * stt - st * st;
+      const double slope = d > 0.0 ? (4.0 * stz - st * sz) / d : 0.0;
+      const double off_m = std::abs(last.z - (sz - slope * st) / 4.0);
+      const double limit_m = std::max(100.0, floor_m);
+      if (off_m > limit_m) {
+        warn(last.line, "ends the file without a line break, and its altitude " + format_number(last.z) + " m lies " +
+                            format_number(std::round(off_m)) + " m off the line through the four rows before it (more than " +
+                            format_number(std::round(limit_m)) +
+                            " m): the file was cut short in this row; row skipped");
+        kept.pop_back();
+      }
     }
     clean = std::move(kept);
   }
@@ -835,6 +877,20 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                              " after launch.time_utc, and climbs at once: release is taken at its first row, and "
                              "times count from it");
       clock_from_release = false;
+    } else if (time_col >= 0 && clean.front().t > 60.0 && options.launch_elevation_m &&
+               std::abs(clean.front().z - *options.launch_elevation_m) <= 30.0 &&
+               *std::max_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) >
+                   clean.front().z + 100.0) {
+      // Seconds since release whose first row is on the ground at the site,
+      // long after release, and climbs at once: a clock started before the
+      // release (QA: a record 5000 s late was compared as it was, 11 km off,
+      // and "explained" by vertical air motion).
+      offset = clean.front().t;
+      ground_m = clean.front().z;
+      report.notes.push_back("the record starts on the ground at the launch site at " + format_number(offset) + " s (line " +
+                             std::to_string(clean.front().line) + ") and climbs at once, so " +
+                             header[static_cast<std::size_t>(time_col)] +
+                             " does not count from release: release is taken at its first row, and times count from it");
     } else if (!z.empty() && *std::max_element(z.begin(), z.end()) <=
                                  *std::min_element(z.begin(), z.begin() + static_cast<long>(std::min<std::size_t>(10, z.size()))) + 100.0) {
       first_row_clock_noted = true;

@@ -194,6 +194,68 @@ TEST(MeasuredCsv, ARowTheFileWasCutShortInIsSkipped) {
   EXPECT_EQ(read_measured_csv("time_s,altitude_m,gas_temperature_K\n" + rows + "240,2460,276", "whole.csv", o).flight.time_s.size(), 5u);
 }
 
+// QA: a 4 Hz record with 5 m of noise lost 8101 of its 97132 rows as GPS
+// glitches, since 5 m between rows a quarter of a second apart is 20 m/s.
+// A glitch must also lie 10 times the record's scatter off its neighbours.
+TEST(MeasuredCsv, ADenseRecordsNoiseIsNotTakenForGlitches) {
+  test::Noise noise(3);
+  std::string csv = "time_s,altitude_m\n";
+  for (int k = 0; k < 4000; ++k) {
+    const double t = 0.25 * k;
+    double z = 1260.0 + 5.0 * t + noise.gaussian(5.0);
+    if (k == 2000) z += 800.0;  // one real glitch
+    csv += format_number(t) + "," + format_number(z) + "\n";
+  }
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  const MeasuredReadReport r = read_measured_csv(csv, "dense.csv", o);
+  EXPECT_EQ(r.skipped_rows, 1);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("line 2002: "), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("more than 10 times the record's scatter"), std::string::npos) << r.warnings[0];
+}
+
+// QA: a file cut inside the last number of its last row ("20400.0,21" of
+// 21573 m), with all the row's fields, was read as 21 m. Unterminated and far
+// off the line through the rows before it, the row is taken as cut; with its
+// line break, or near that line, it is read.
+TEST(MeasuredCsv, ALastRowCutInItsLastNumberIsSkipped) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  std::string rows = "time_s,altitude_m\n";
+  for (int k = 0; k < 10; ++k) rows += std::to_string(18000 + 300 * k) + "," + std::to_string(20000 + 150 * k) + "\n";
+  const MeasuredReadReport cut = read_measured_csv(rows + "21000.0,21", "cut.csv", o);
+  EXPECT_EQ(cut.flight.time_s.size(), 10u);
+  ASSERT_EQ(cut.warnings.size(), 1u);
+  EXPECT_EQ(cut.warnings[0], "line 12: ends the file without a line break, and its altitude 21 m lies 21479 m off the "
+                             "line through the four rows before it (more than 100 m): the file was cut short in this "
+                             "row; row skipped");
+  EXPECT_EQ(read_measured_csv(rows + "21000.0,21\n", "ended.csv", o).flight.time_s.size(), 11u);
+  EXPECT_EQ(read_measured_csv(rows + "21000.0,21500", "whole.csv", o).flight.time_s.size(), 11u);
+}
+
+// QA: seconds whose first row is on the ground at the site 5000 s "after
+// release", climbing at once, were compared as they were: 11 km off, and the
+// diagnosis explained it by vertical air motion. Release is that first row.
+TEST(MeasuredCsv, SecondsThatStartOnTheGroundLongAfterReleaseCountFromTheFirstRow) {
+  MeasuredReadOptions o;
+  o.launch_elevation_m = 1260.0;
+  std::string late = "time_s,altitude_m\n";
+  for (int k = 0; k < 20; ++k) late += std::to_string(5000 + 30 * k) + "," + std::to_string(1262 + 150 * k) + "\n";
+  const MeasuredReadReport r = read_measured_csv(late, "late.csv", o);
+  ASSERT_EQ(r.flight.time_s.size(), 20u);
+  EXPECT_EQ(r.flight.time_s.front(), 0.0);
+  EXPECT_EQ(r.launch_offset_s, 5000.0);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_EQ(r.notes[0], "the record starts on the ground at the launch site at 5000 s (line 2) and climbs at once, "
+                        "so time_s does not count from release: release is taken at its first row, and times count "
+                        "from it");
+  // A minute late is the logger's start, not another clock: read as it is.
+  std::string minute = "time_s,altitude_m\n";
+  for (int k = 0; k < 20; ++k) minute += std::to_string(50 + 30 * k) + "," + std::to_string(1262 + 150 * k) + "\n";
+  EXPECT_EQ(read_measured_csv(minute, "minute.csv", o).flight.time_s.front(), 50.0);
+}
+
 // Found by QA: rows before time 0 were left out of comparisons without a
 // word, also when the balloon was in the air there; and a record of clock
 // times, or one that starts well below the launch site, had no note.
