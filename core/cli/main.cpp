@@ -80,6 +80,7 @@ Arguments parse(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--json") {
+      if (a.json) throw InputError(arg, "is given twice: give it once");
       a.json = true;
     } else if (arg.rfind("--", 0) == 0) {
       bool known = false;
@@ -408,6 +409,9 @@ void print_comparison(const Arguments& a, const Comparison& c, const std::vector
   std::printf("%zu points, noise %.1f m\n  altitude: rmse %.1f m, max %.1f m, mean %+.1f m (model minus measured)\n",
               mt.points, c.noise_m, mt.rmse_altitude_m, mt.max_abs_altitude_error_m, mt.mean_altitude_error_m);
   std::printf("  ascent rate: rmse %.3f m/s\n", mt.rmse_ascent_rate_mps);
+  // The record's temperatures, as --json gives them (QA: the text left them out).
+  if (mt.rmse_gas_temperature_K) std::printf("  gas temperature: rmse %.2f K\n", *mt.rmse_gas_temperature_K);
+  if (mt.rmse_film_temperature_K) std::printf("  film temperature: rmse %.2f K\n", *mt.rmse_film_temperature_K);
   if (mt.float_altitude_error_m)
     std::printf("  float: altitude %+.0f m, time %+.0f s\n", *mt.float_altitude_error_m, *mt.time_to_float_error_s);
   for (const SegmentStats& g : c.segments)
@@ -646,9 +650,10 @@ int effects_command(const Arguments& a) {
   for (const auto& e : catalog) {
     std::printf("%s: %s\n", e["id"].get<std::string>().c_str(), e["title"].get<std::string>().c_str());
     for (const auto& p : e["params"])
-      std::printf("    %s [%s]: nominal %g, range %g to %g, %s\n", p["name"].get<std::string>().c_str(),
-                  p["unit"].get<std::string>().c_str(), p["nominal"].get<double>(), p["lower"].get<double>(),
-                  p["upper"].get<double>(), p["meaning"].get<std::string>().c_str());
+      std::printf("    %s [%s]: nominal %g, range %s to %s, %s\n", p["name"].get<std::string>().c_str(),
+                  p["unit"].get<std::string>().c_str(), p["nominal"].get<double>(),
+                  format_range_end(p["lower"].get<double>(), RangeEnd::lower).c_str(),
+                  format_range_end(p["upper"].get<double>(), RangeEnd::upper).c_str(), p["meaning"].get<std::string>().c_str());
   }
   return 0;
 }

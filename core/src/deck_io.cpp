@@ -149,6 +149,10 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   check(25, 0.0, 86400.0);
   check(26, 2.0, 30.0);
   check(27, 0.0, 100000.0);
+  // Counts (QA: XIN 2.5 flew on 2 levels, 29.5 dropped the 30th, without a word).
+  for (const int i : {26, 27})
+    if (x[i] != std::floor(x[i]))
+      throw InputError(where(i), std::string(fields[i].meaning) + " must be a whole number (got " + format_number(x[i]) + ")");
 
   s.balloon.design_sigma = x[0];
   s.balloon.gore_length_m = x[1] * units::m_per_ft;

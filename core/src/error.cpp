@@ -1,6 +1,7 @@
 #include "ascent/error.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 namespace ascent {
@@ -45,6 +46,17 @@ std::string format_number(double value) {
   else
     std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
+}
+
+std::string format_range_end(double value, RangeEnd end) {
+  std::string s = format_number(value);
+  const double shown = std::strtod(s.c_str(), nullptr);
+  if (!std::isfinite(value) || value == 0.0 || (end == RangeEnd::lower ? shown >= value : shown <= value)) return s;
+  // One step of the sixth significant digit inwards: that decimal lies
+  // strictly inside, so the double read from it does too.
+  const double step = std::pow(10.0, std::floor(std::log10(std::abs(value))) - 5.0);
+  const double inward = end == RangeEnd::lower ? std::ceil(value / step) * step : std::floor(value / step) * step;
+  return format_number(inward);
 }
 
 std::string ordinal(int n) {
@@ -114,8 +126,7 @@ std::string shortened(const std::string& text) {
   return prefix(text) + "... (" + std::to_string(n) + " characters)";
 }
 
-static std::string with_unit(double v, const char* unit) {
-  std::string s = format_number(v);
+static std::string with_unit(std::string s, const char* unit) {
   if (unit && *unit) s += std::string(" ") + unit;
   return s;
 }
@@ -125,7 +136,8 @@ static std::string with_unit(double v, const char* unit) {
 static std::string refused_with_unit(double v, double lo, double hi, const char* unit) {
   if (!std::isfinite(v)) return "a non-number";
   std::string s = format_number(v);
-  for (int digits = 7; digits <= 17 && ((v != lo && s == format_number(lo)) || (v != hi && s == format_number(hi)));
+  for (int digits = 7; digits <= 17 && ((v != lo && s == format_range_end(lo, RangeEnd::lower)) ||
+                                        (v != hi && s == format_range_end(hi, RangeEnd::upper)));
        ++digits) {
     char buffer[40];
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
@@ -137,14 +149,15 @@ static std::string refused_with_unit(double v, double lo, double hi, const char*
 
 void require_range(const std::string& field, double value, double lo, double hi, const char* unit) {
   if (!std::isfinite(value) || value < lo || value > hi) {
-    throw InputError(field, "must be between " + with_unit(lo, unit) + " and " + with_unit(hi, unit) +
+    throw InputError(field, "must be between " + with_unit(format_range_end(lo, RangeEnd::lower), unit) + " and " +
+                                with_unit(format_range_end(hi, RangeEnd::upper), unit) +
                                 " (got " + refused_with_unit(value, lo, hi, unit) + ")");
   }
 }
 
 void require_above(const std::string& field, double value, double lo, const char* unit) {
   if (!std::isfinite(value) || value <= lo) {
-    throw InputError(field, "must be greater than " + with_unit(lo, unit) + " (got " +
+    throw InputError(field, "must be greater than " + with_unit(format_number(lo), unit) + " (got " +
                                 refused_with_unit(value, lo, lo, unit) + ")");
   }
 }

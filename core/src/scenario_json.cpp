@@ -54,7 +54,7 @@ class Node {
 
   double number(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
   double number(const std::string& key) {
-    if (!has(key)) throw InputError(at(key), "is required (a number)");
+    if (!has(key)) throw InputError(at(key), "is required (a number)" + near_miss(key));
     const json& v = j_.at(key);
     if (!v.is_number()) throw InputError(at(key), "must be a number (got " + std::string(v.type_name()) + ")");
     const double x = v.get<double>();
@@ -106,6 +106,31 @@ class Node {
       out.push_back(v[i].get<double>());
     }
     return out;
+  }
+
+  // A key of this object that looks like the one required, said with the
+  // requirement (QA: "payload_mass_kG" got only "payload_mass_kg: is
+  // required"): the same but for case, or two edits from it.
+  std::string near_miss(const std::string& key) const {
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      if (const std::size_t d = edit_distance(it.key(), key); it.key() != key && (d == 0 || (d <= 2 && key.size() >= 6)))
+        return "; " + quoted(it.key()) + " is given: is that it?";
+    return "";
+  }
+  static std::size_t edit_distance(const std::string& a, const std::string& b) {
+    const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1)});
+        diagonal = up;
+      }
+    }
+    return row[b.size()];
   }
 
   // Call after reading: any key not asked for is an error.
@@ -418,9 +443,12 @@ MeasuredFlight read_measured(Node n) {
   for (const auto& [key, values] : optional_columns)
     if (!values->empty() && values->size() != m.time_s.size())
       throw InputError(n.at(key), "must be empty or have one value per time_s");
+  // The column that holds the null is named (QA: a null altitude was
+  // reported at time_s).
   for (std::size_t i = 0; i < m.time_s.size(); ++i)
-    if (!std::isfinite(m.time_s[i]) || !std::isfinite(m.altitude_m[i]))
-      throw InputError(n.at("time_s") + "[" + std::to_string(i) + "]", "time and altitude must be numbers");
+    for (const auto& [key, values] : {std::pair{"time_s", &m.time_s}, std::pair{"altitude_m", &m.altitude_m}})
+      if (!std::isfinite((*values)[i]))
+        throw InputError(n.at(key) + "[" + std::to_string(i) + "]", "must be a number: every time has its altitude");
   for (std::size_t i = 0; i < m.altitude_m.size(); ++i) {
     require_range(n.at("altitude_m") + "[" + std::to_string(i) + "]", m.altitude_m[i], min_measured_altitude_m,
                   max_measured_altitude_m, "m");

@@ -375,6 +375,57 @@ TEST_F(Cli, AScenarioIsRefusedForWhatItIsNot) {
       << small.err;
 }
 
+// QA's slips, each named: a range's printed end refused ("between -149.865
+// and 149.865 (got 149.86500000000001)"), --json given twice, a null
+// altitude reported at time_s, a key mistyped in its case reported only as
+// missing, and a deck's level count of 2.5 flown on 2 levels.
+TEST_F(Cli, PrintedRangeEndsAreTakenAndSlipsAreNamed) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  const Outcome listed = ascent("effects '" + path("s.json") + "'");
+  EXPECT_NE(listed.out.find("balloon_mass_change_kg [kg]: nominal 0, range -149.864 to 149.864,"), std::string::npos)
+      << listed.out;
+  EXPECT_NE(listed.out.find("phase_rad [rad]: nominal 0, range -6.28318 to 6.28318,"), std::string::npos) << listed.out;
+  const Outcome edge = ascent("synthesize '" + path("s.json") +
+                              "' --effect balloon_mass:balloon_mass_change_kg=149.864 --until 600 --out '" + path("m.csv") + "'");
+  EXPECT_EQ(edge.exit_code, 0) << edge.err;
+  const Outcome beyond = ascent("synthesize '" + path("s.json") +
+                                "' --effect balloon_mass:balloon_mass_change_kg=149.865 --until 600 --out '" + path("m.csv") + "'");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("must be between -149.864 kg and 149.864 kg (got 149.865 kg)"), std::string::npos) << beyond.err;
+
+  const Outcome twice = ascent("simulate '" + path("s.json") + "' --json --json");
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_EQ(twice.err, "ascent: --json: is given twice: give it once\n");
+
+  json scenario = json::parse(read_text(path("s.json")));
+  scenario["measured"] = {{"time_s", {0, 60, 120, 180, 240, 300}}, {"altitude_m", {1260, nullptr, 1750, 2000, 2250, 2500}}};
+  std::ofstream(path("null.json")) << scenario.dump();
+  const Outcome null_altitude = ascent("compare '" + path("null.json") + "'");
+  EXPECT_EQ(null_altitude.exit_code, 2);
+  EXPECT_NE(null_altitude.err.find("measured.altitude_m[1]: must be a number: every time has its altitude"), std::string::npos)
+      << null_altitude.err;
+
+  scenario = json::parse(read_text(path("s.json")));
+  scenario["load"]["payload_mass_kG"] = scenario["load"]["payload_mass_kg"];
+  scenario["load"].erase("payload_mass_kg");
+  std::ofstream(path("case.json")) << scenario.dump();
+  const Outcome case_slip = ascent("simulate '" + path("case.json") + "'");
+  EXPECT_EQ(case_slip.exit_code, 2);
+  EXPECT_NE(case_slip.err.find("load.payload_mass_kg: is required (a number); \"payload_mass_kG\" is given: is that it?"),
+            std::string::npos)
+      << case_slip.err;
+
+  std::string deck = read_text(fixtures + "/oracle/night.fly");
+  const std::size_t xin = deck.find("3.0000000000E+01   XIN");
+  ASSERT_NE(xin, std::string::npos);
+  deck.replace(xin, 16, "2.5000000000E+00");
+  std::ofstream(path("half.fly")) << deck;
+  const Outcome half = ascent("simulate '" + path("half.fly") + "' --until 600");
+  EXPECT_EQ(half.exit_code, 2);
+  EXPECT_NE(half.err.find("half.fly:28 XIN: number of sounding levels must be a whole number (got 2.5)"), std::string::npos)
+      << half.err;
+}
+
 // The gas a leak lets out is not called vented (QA: a balloon that never
 // filled "vented" 40.88 kg).
 TEST_F(Cli, TheSummaryCallsALeaksGasLeaked) {

@@ -73,6 +73,11 @@ class WithPartial : public Error {
 
 // Formats a number for messages without trailing noise ("0.3", "1e+06").
 std::string format_number(double value);
+// A range's end as format_number writes it, rounded into the range, so that
+// the value printed is one the range takes: 2 pi as an upper end is
+// "6.28318", not "6.28319" (QA: the printed ends were refused).
+enum class RangeEnd { lower, upper };
+std::string format_range_end(double value, RangeEnd end);
 // A count in words' order: "1st", "2nd", "3rd", "4th", "11th", "21st".
 std::string ordinal(int n);
 

@@ -1,7 +1,7 @@
 // The example measured flight: compare, diagnose (the hidden effect is drag
 // depending on the Froude number), add it, and the altitude RMSE falls.
 import { fileURLToPath } from 'node:url';
-import { assertNoProblems, openPage, rmse, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, rmse, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'measured-diagnose';
 const example = fileURLToPath(new URL('../../../web/public/examples/measured-flight.csv', import.meta.url));
@@ -10,9 +10,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const { context, page, problems } = await openPage(browser, baseUrl);
   try {
     await waitReady(page);
-    let count = await runCount(page);
-    await page.getByTestId('measured-upload').setInputFiles(example);
-    await waitRunAfter(page, count);
+    await uploadMeasured(page, example);
     await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
     const first = await rmse(page);
     assert.ok(Number.isFinite(first) && first > 50, `the default model misses the example by ${first} m`);
@@ -50,7 +48,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.screenshot({ path: `${screenshotDir}diagnosis.png`, fullPage: false });
 
     // Added from the keyboard, the focus goes to Undo (it once fell to the page's body).
-    count = await runCount(page);
+    let count = await runCount(page);
     await rows.first().getByTestId('add-effect').focus();
     await page.keyboard.press('Enter');
     await waitRunAfter(page, count);

@@ -10,7 +10,7 @@
 //   ascent synthesize d.json --effect ballast_drop:drop_mass_kg=60,drop_time_s=17137 \
 //     --noise 10 --interval 60 --until 21600 --seed 7 --out sunset-drop.csv
 import { fileURLToPath } from 'node:url';
-import { assertNoProblems, openPage, rmse, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, rmse, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'sunset-drop-control';
 const record = fileURLToPath(new URL('../../fixtures/e2e/sunset-drop.csv', import.meta.url));
@@ -19,9 +19,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const { context, page, problems } = await openPage(browser, baseUrl);
   try {
     await waitReady(page);
-    let count = await runCount(page);
-    await page.getByTestId('measured-upload').setInputFiles(record);
-    await waitRunAfter(page, count);
+    await uploadMeasured(page, record);
     await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
     const first = await rmse(page);
     assert.ok(first > 300, `the model without the drop misses the record by ${first} m`);
@@ -37,7 +35,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const asControl = top.getByTestId('add-sun-control');
     assert.equal((await asControl.textContent()) ?? '', 'Add as a control at the sunset');
 
-    count = await runCount(page);
+    let count = await runCount(page);
     await asControl.focus();
     await page.keyboard.press('Enter');
     await waitRunAfter(page, count);

@@ -117,3 +117,10 @@ export async function assertFixedSurvivesReload(page, assert, input, error, valu
   assert.equal(await error.textContent(), '');
   assert.equal(await page.getByTestId('typed-restored').count(), 0);
 }
+
+// Uploads a measured flight and waits for the run it starts.
+export async function uploadMeasured(page, file) {
+  const count = await runCount(page);
+  await page.getByTestId('measured-upload').setInputFiles(file);
+  await waitRunAfter(page, count);
+}

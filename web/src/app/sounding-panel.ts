@@ -3,6 +3,7 @@
 // skipped, and go back to the standard atmosphere.
 import type { ScenarioDocument } from '../engine/types';
 import { parseSounding, type Sounding } from '../lib/sounding';
+import { notASoundingReason } from '../lib/upload';
 import type { UnitSystem } from '../lib/units';
 import { soundingChart } from './charts';
 import { figureChart } from './plots-board';
@@ -62,7 +63,9 @@ export class SoundingPanel {
   read(text: string, fileName: string | undefined): { ok: boolean; lines: string[] } {
     const parsed = parseSounding(text, fileName);
     if (!parsed.ok) {
-      const line = `${fileName ? `${fileName}: ` : ''}the sounding was not read: ${parsed.error.message}`;
+      // Another slot's file, or an empty one, says so, and which slot takes it.
+      const reason = notASoundingReason(fileName ?? '', text) ?? parsed.error.message;
+      const line = `${fileName ? `${fileName}: ` : ''}the sounding was not read: ${reason}`;
       this.refused = `${line}; the atmosphere in use is kept`;
       this.render();
       this.actions.problem(line);

@@ -98,6 +98,32 @@ export function keptMeasurementLine(fileNames: string[], kept: MeasuredFlight): 
   return `${fileNames.join(', ')} ${fileNames.length > 1 ? 'were' : 'was'} not loaded: the previous measurement, ${name} (${kept.time_s.length} points), is kept, and the comparison is with it`;
 }
 
+// The fewest points after release (time 0 on, with an altitude) that a
+// comparison takes. This mirrors the core's rule (min_compared_points in
+// core/include/ascent/compare.hpp, "needs at least 5 points after release to
+// compare"): a record the reader takes but the comparison would refuse is
+// refused at its upload, so that it never replaces the measurement loaded.
+export const MIN_COMPARED_POINTS = 5;
+
+// The record's points a comparison uses, counted as the core counts them.
+export function pointsAfterRelease(measured: MeasuredFlight): number {
+  return measured.time_s.filter((t, i) => t >= 0 && Number.isFinite(measured.altitude_m[i])).length;
+}
+
+// Why a record read from a file cannot be compared with, or null when it can.
+export function tooFewPoints(measured: MeasuredFlight): string | null {
+  const points = pointsAfterRelease(measured);
+  if (points >= MIN_COMPARED_POINTS) return null;
+  return `needs at least ${MIN_COMPARED_POINTS} points after release to compare (got ${points}${points === measured.time_s.length ? '' : ` of its ${measured.time_s.length}`})`;
+}
+
+// A deck without flight points leaves the measurement loaded: said, by name,
+// as a refused record's is (the log once said "deck imported" alone).
+export function deckKeepsMeasurementLine(kept: MeasuredFlight): string {
+  const name = typeof kept.source === 'string' && kept.source ? kept.source : 'the measurement loaded before';
+  return `it has no flight points, so the measurement, ${name} (${kept.time_s.length} points), is kept, and the comparison is with it`;
+}
+
 // The scenario with its measured block taken out (the page keeps the measurement apart).
 export function splitMeasured(scenario: ScenarioDocument): { scenario: ScenarioDocument; measured: MeasuredFlight | null } {
   const { measured, ...rest } = scenario as ScenarioDocument & { measured?: MeasuredFlight };
@@ -147,7 +173,17 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       const parsed = splitMeasured(namedDeck(result.scenario, item.name));
       scenario = parsed.scenario;
-      measured = parsed.measured;
+      // A deck's flight points are its measurement, as a scenario's measured
+      // block is: they replace the one loaded. A deck without them (a
+      // prediction deck, written before the flight) carries none, as a
+      // scenario without the block does, and the record loaded stays: it is
+      // most often the flight the deck describes, and removing it once lost
+      // the measurement without a word.
+      if (parsed.measured) measured = parsed.measured;
+      // Said here unless a record uploaded with it follows (it replaces the
+      // one loaded, or its refusal says which one is kept).
+      const recordFollows = items.some((i) => i.kind === 'measured_csv');
+      const keeps = parsed.measured || recordFollows || measured !== undefined ? null : target.measured?.();
       changed = true;
       // The companions applied with it, by name (the log once named the deck alone).
       const applied = (['rfv', 'cmv', 'gaf'] as const).flatMap((k) => {
@@ -155,7 +191,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         return file ? [`${file.name} (${k.toUpperCase()})`] : [];
       });
       lines.push(
-        `${item.name}: deck imported${parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}`,
+        `${item.name}: deck imported${parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}${keeps ? `; ${deckKeepsMeasurementLine(keeps)}` : ''}`,
       );
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
@@ -187,6 +223,16 @@ export async function applyUploads(files: { name: string; text: string }[], engi
             ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
             : fileLine(item.name, result.error.message),
         );
+        refusedRecords.push(item.name);
+        failed = true;
+        continue;
+      }
+      // A record the comparison would refuse is refused here, as one the
+      // reader refuses is: it once replaced the measurement loaded, and the
+      // comparison then failed naming no file.
+      const few = tooFewPoints(result.result.measured);
+      if (few) {
+        lines.push(fileLine(item.name, few));
         refusedRecords.push(item.name);
         failed = true;
         continue;

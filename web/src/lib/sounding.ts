@@ -126,6 +126,16 @@ export function extensionLevels(topH_m: number, topT_K: number, top_m: number): 
     });
 }
 
+/** The atmosphere's source, as the Atmosphere panel names it: "72365 ABQ
+ *  2012-06-22T12:00:00Z (abq.txt), wyoming_list". The file is in brackets
+ *  only after the station and time; a table without them is named by its
+ *  file alone (the panel once read "Sounding: (pdas_us1976_table.csv), ..."). */
+export function soundingSource(s: Pick<Sounding, 'station' | 'time_utc' | 'file_name' | 'format'>): string {
+  const label = [s.station, s.time_utc].filter(Boolean).join(' ');
+  const named = label && s.file_name ? `${label} (${s.file_name})` : label || s.file_name || 'sounding';
+  return `${named}, ${s.format}`;
+}
+
 /** The scenario's atmosphere block and launch fields from a sounding, and
  *  how many of its levels it keeps (`kept`: thinned to fit MAX_SCENARIO_LEVELS
  *  with the `added` levels above its top). */
@@ -138,8 +148,7 @@ export function soundingToScenario(
   const extension = extensionLevels(top[0], top[1], options?.extendToGeopotential_m ?? 50000).slice(0, MAX_SCENARIO_LEVELS - 2);
   const thinned = thinLevels(observed, MAX_SCENARIO_LEVELS - extension.length);
   const levels = [...thinned, ...extension];
-  const source = [s.station, s.time_utc, s.file_name ? `(${s.file_name})` : undefined].filter(Boolean).join(' ');
-  const atmosphere: ScenarioAtmosphere = { kind: 'sounding', levels, tropopause: 'wmo', source: `${source || 'sounding'}, ${s.format}` };
+  const atmosphere: ScenarioAtmosphere = { kind: 'sounding', levels, tropopause: 'wmo', source: soundingSource(s) };
   const firstPressure = s.levels[0]?.pressure_Pa;
   if (firstPressure !== undefined) atmosphere.first_level_pressure_Pa = firstPressure;
   const launch: ScenarioLaunchFromSounding = { elevation_m: s.elevation_m ?? s.levels[0]?.geometric_altitude_m };

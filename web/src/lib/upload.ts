@@ -98,3 +98,35 @@ export function classifyUpload(fileName: string, text: string): UploadClass {
   if (format) return { kind: 'sounding', soundingFormat: format };
   return { kind: null, error: `${fileName || 'the file'} is not a file this page reads. Accepted: ${ACCEPTED_UPLOADS}` };
 }
+
+/** The upload that takes every file but a sounding, as its label names it (web/index.html). */
+export const MAIN_UPLOAD = '"Measured flight, deck or files"';
+
+/** Why a file given to the sounding slot is another slot's, or empty: "it is
+ *  a measured flight (columns time_s, altitude_m), not a sounding: ..." (a measured
+ *  CSV, a scenario or a deck there once got the list of sounding formats
+ *  alone, and an empty file too). Null for anything else, whose refusal the
+ *  sounding reader words itself. The reason does not name the file: the
+ *  line it goes in does. */
+export function notASoundingReason(fileName: string, text: string): string | null {
+  if (text.trim() === '') return fileName ? 'the file is empty' : 'the text pasted is empty';
+  const kind = classifyUpload(fileName, text);
+  const elsewhere = `not a sounding: the ${MAIN_UPLOAD} upload takes it`;
+  switch (kind.kind) {
+    case 'measured_csv': {
+      const columns = kind.measuredColumns;
+      const named = columns ? [columns.time, columns.altitude ?? columns.pressure].filter(Boolean).join(', ') : '';
+      return `it is a measured flight${named ? ` (columns ${named})` : ''}, ${elsewhere}`;
+    }
+    case 'scenario_json':
+      return `it is a scenario (JSON), ${elsewhere}`;
+    case 'fly':
+      return `it is a seed deck (.FLY), ${elsewhere}, with its .RFV, .CMV and .GAF`;
+    case 'rfv':
+    case 'cmv':
+    case 'gaf':
+      return `it is a seed file (.${kind.kind.toUpperCase()}), ${elsewhere}, with its .FLY deck or on its own`;
+    default:
+      return null;
+  }
+}

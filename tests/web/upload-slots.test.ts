@@ -1,0 +1,174 @@
+// Regressions from QA on the uploads: a measured log too short to compare
+// with replaced the loaded record; a .FLY deck without flight points removed
+// it without a word; the sounding's source read "(file.csv)" when the table
+// names no station; and the sounding slot called a measured flight, a
+// scenario, a deck or an empty file "not a sounding" with the formats alone.
+// applyUploads runs against the real module through a stand-in engine.
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadAscent } from './load-ascent.js';
+import { MIN_COMPARED_POINTS, applyUploads, pointsAfterRelease, tooFewPoints, type UploadTarget } from '../../web/src/app/uploads';
+import { notASoundingReason } from '../../web/src/lib/upload';
+import { parseSounding, soundingSource } from '../../web/src/lib/sounding';
+import type { EngineClient } from '../../web/src/engine/client';
+import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
+import type { AscentModule } from '../../web/src/generated/ascent.mjs';
+
+let ascent: AscentModule;
+let scenario: ScenarioDocument;
+const example = readFileSync('web/public/examples/measured-flight.csv', 'utf8');
+const firstRows = (n: number) => example.split('\n').slice(0, n + 1).join('\n') + '\n';
+
+beforeAll(async () => {
+  ascent = (await loadAscent()) as AscentModule;
+  scenario = ascent.defaultScenario();
+});
+
+// The engine's calls made on the module itself, as the worker makes them
+// (trailing undefined arguments dropped).
+function moduleEngine(): EngineClient {
+  const call = async (method: string, ...args: unknown[]) => {
+    while (args.length && args[args.length - 1] === undefined) args.pop();
+    return (ascent as unknown as Record<string, (...a: unknown[]) => unknown>)[method]!(...args);
+  };
+  return { call } as unknown as EngineClient;
+}
+
+// A page with `measured` loaded: what the upload replaced and what it logged.
+function page(measured: MeasuredFlight | null) {
+  const seen = { measured, replaced: [] as (MeasuredFlight | null | undefined)[], lines: [] as string[], isError: false };
+  const target: UploadTarget = {
+    scenario: () => scenario,
+    replace: (_scenario, next) => {
+      seen.replaced.push(next);
+      if (next !== undefined) seen.measured = next;
+    },
+    sounding: () => ({ ok: false, lines: [] }),
+    report: (lines, isError) => {
+      seen.lines = lines;
+      seen.isError = isError;
+    },
+    measured: () => seen.measured,
+  };
+  return { seen, target };
+}
+
+async function loaded(): Promise<MeasuredFlight> {
+  const read = ascent.parseMeasured(example, scenario, { file_name: 'measured-flight.csv' });
+  if (!read.ok) throw new Error(read.error.message);
+  return read.result.measured;
+}
+
+describe('a measured log with too few points after release', () => {
+  it('mirrors the core: 4 points are refused by compare, 5 are compared', () => {
+    const record = (n: number) => ({ time_s: Array.from({ length: n }, (_, i) => i * 60), altitude_m: Array.from({ length: n }, (_, i) => 1260 + 300 * i) });
+    const four = ascent.compare(scenario, record(MIN_COMPARED_POINTS - 1));
+    expect(four.ok).toBe(false);
+    if (!four.ok) expect(four.error.message).toMatch(new RegExp(`needs at least ${MIN_COMPARED_POINTS} points after release`));
+    expect(ascent.compare(scenario, record(MIN_COMPARED_POINTS)).ok).toBe(true);
+    expect(tooFewPoints(record(MIN_COMPARED_POINTS))).toBeNull();
+  });
+
+  it('counts the points as the core does: from release on, with an altitude', () => {
+    const padded = { time_s: [-120, -60, 0, 60, 120], altitude_m: [1260, 1260, 1260, Number.NaN, 1800] };
+    expect(pointsAfterRelease(padded)).toBe(2);
+    expect(tooFewPoints(padded)).toBe('needs at least 5 points after release to compare (got 2 of its 5)');
+  });
+
+  it('is refused by name, and the measurement loaded is kept', async () => {
+    const before = await loaded();
+    const { seen, target } = page(before);
+    const changed = await applyUploads([{ name: 'three.csv', text: firstRows(3) }], moduleEngine(), target);
+    expect(changed).toBe(false);
+    expect(seen.replaced).toEqual([]);
+    expect(seen.measured).toBe(before);
+    expect(seen.isError).toBe(true);
+    expect(seen.lines).toEqual([
+      'three.csv: needs at least 5 points after release to compare (got 3)',
+      `three.csv was not loaded: the previous measurement, measured-flight.csv (${before.time_s.length} points), is kept, and the comparison is with it`,
+    ]);
+  });
+
+  it('with nothing loaded, is refused by name too', async () => {
+    const { seen, target } = page(null);
+    expect(await applyUploads([{ name: 'three.csv', text: firstRows(3) }], moduleEngine(), target)).toBe(false);
+    expect(seen.lines).toEqual(['three.csv: needs at least 5 points after release to compare (got 3)']);
+  });
+
+  it('five points are loaded', async () => {
+    const { seen, target } = page(await loaded());
+    expect(await applyUploads([{ name: 'five.csv', text: firstRows(5) }], moduleEngine(), target)).toBe(true);
+    expect(seen.measured?.time_s).toHaveLength(5);
+    expect(seen.lines[0]).toBe('five.csv: 5 measured points');
+  });
+});
+
+describe('a .FLY deck and the measurement loaded', () => {
+  it('without flight points, keeps the record and says so', async () => {
+    const before = await loaded();
+    const { seen, target } = page(before);
+    const text = readFileSync('tests/fixtures/oracle/night.fly', 'utf8');
+    expect(await applyUploads([{ name: 'night.fly', text }], moduleEngine(), target)).toBe(true);
+    // undefined: the page keeps the measurement it has.
+    expect(seen.replaced).toEqual([undefined]);
+    expect(seen.lines).toEqual([
+      `night.fly: deck imported; it has no flight points, so the measurement, measured-flight.csv (${before.time_s.length} points), is kept, and the comparison is with it`,
+    ]);
+  });
+
+  it('with flight points, replaces it with them', async () => {
+    const { seen, target } = page(await loaded());
+    const text = readFileSync('tests/fixtures/oracle/findcd_c.fly', 'utf8');
+    await applyUploads([{ name: 'findcd_c.fly', text }], moduleEngine(), target);
+    expect(seen.replaced).toHaveLength(1);
+    expect(seen.measured?.source).toBe('findcd_c.fly');
+    expect(seen.lines[0]).toMatch(/^findcd_c\.fly: deck imported with \d+ flight points as the measurement$/);
+  });
+
+  it('with a record uploaded beside it, leaves the word to the record', async () => {
+    const { seen, target } = page(await loaded());
+    const text = readFileSync('tests/fixtures/oracle/night.fly', 'utf8');
+    await applyUploads([{ name: 'night.fly', text }, { name: 'five.csv', text: firstRows(5) }], moduleEngine(), target);
+    expect(seen.lines[0]).toBe('night.fly: deck imported');
+    expect(seen.measured?.source).toBe('five.csv');
+  });
+});
+
+describe("the sounding's source", () => {
+  it('names a table without a station by its file, with no empty brackets', () => {
+    const table = 'alt_km,T_K,p_Pa\n-0.5,291.4,107477\n0.0,288.1,101325\n0.5,284.9,95461\n1.0,281.7,89876\n';
+    const read = parseSounding(table, 'pdas_us1976_table.csv');
+    expect(read.ok).toBe(true);
+    if (read.ok) expect(soundingSource(read.sounding)).toBe('pdas_us1976_table.csv, plain_csv');
+  });
+
+  it('puts the file in brackets after the station and time', () => {
+    expect(soundingSource({ station: '72365 ABQ', time_utc: '2012-06-22T12:00:00Z', file_name: 'abq.txt', format: 'wyoming_list' })).toBe(
+      '72365 ABQ 2012-06-22T12:00:00Z (abq.txt), wyoming_list',
+    );
+    expect(soundingSource({ station: '72365 ABQ', format: 'wyoming_list' })).toBe('72365 ABQ, wyoming_list');
+    expect(soundingSource({ format: 'seed_table' })).toBe('sounding, seed_table');
+  });
+});
+
+describe('the sounding slot', () => {
+  it('says which slot takes a measured flight, a scenario or a deck, and calls an empty file empty', () => {
+    expect(notASoundingReason('solar.csv', 'time_s,altitude_m,gas_temperature_K\n0,1260,281\n30,1350,280\n')).toBe(
+      'it is a measured flight (columns time_s, altitude_m), not a sounding: the "Measured flight, deck or files" upload takes it',
+    );
+    expect(notASoundingReason('def.json', JSON.stringify(scenario))).toMatch(/^it is a scenario \(JSON\), not a sounding: the "Measured flight, deck or files" upload takes it$/);
+    expect(notASoundingReason('night.fly', readFileSync('tests/fixtures/oracle/night.fly', 'utf8'))).toMatch(/^it is a seed deck \(\.FLY\), not a sounding: the "Measured flight, deck or files" upload takes it/);
+    expect(notASoundingReason('cd.rfv', '1\n')).toMatch(/^it is a seed file \(\.RFV\)/);
+    expect(notASoundingReason('empty.csv', '')).toBe('the file is empty');
+    expect(notASoundingReason('', ' \n')).toBe('the text pasted is empty');
+    // Anything else is the sounding reader's to word.
+    expect(notASoundingReason('notes.txt', 'hello')).toBeNull();
+    expect(notASoundingReason('s.csv', 'height_m,temperature_K\n0,288\n')).toBeNull();
+  });
+
+  it('is asked only of what the sounding reader refuses', () => {
+    for (const [name, text] of [['solar.csv', 'time_s,altitude_m,gas_temperature_K\n0,1260,281\n'], ['def.json', JSON.stringify(scenario)], ['empty.csv', '']]) {
+      expect(parseSounding(text!, name).ok, name).toBe(false);
+    }
+  });
+});
