@@ -172,6 +172,9 @@ export interface Comparison {
     altitude_error_m: number[];
     measured_rate_mps: number[];
     model_rate_mps: number[];
+    // A record with gas temperatures: its gas less the air at its own
+    // altitude, in the flight's atmosphere (null where it has no reading).
+    measured_superheat_K?: (number | null)[];
   };
 }
 

@@ -287,6 +287,26 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
                         std::to_string(n - 1 - k_top) + " points after the top are the phase \"descent\"");
     }
   }
+  // A fall from the float, by a tenth of the climb: the points after the
+  // record last holds its float band (2 % of the climb under its top, as
+  // find_float's) are the phase "descent" (QA: the night's fall from 32 km
+  // to the ground was the phase "float", its 5 km of rmse with it).
+  if (c.measured_float && n >= 3) {
+    const double top = *std::max_element(c.measured_altitude_m.begin(), c.measured_altitude_m.end());
+    const double climb = top - c.measured_altitude_m.front();
+    std::size_t k_last = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (c.measured_altitude_m[k] >= top - 0.02 * climb) k_last = k;
+    const double lowest_after =
+        k_last + 1 < n ? *std::min_element(c.measured_altitude_m.begin() + static_cast<long>(k_last) + 1, c.measured_altitude_m.end())
+                       : top;
+    if (top - lowest_after > 0.1 * climb) {
+      c.measured_descent_from_s = c.time_s[k_last];
+      c.notes.push_back("the record leaves its float after " + format_number(std::round(c.time_s[k_last])) +
+                        " s and falls " + format_number(std::round(top - lowest_after)) + " m: its " +
+                        std::to_string(n - 1 - k_last) + " points after are the phase \"descent\"");
+    }
+  }
   const auto temperature_rmse = [&](const std::vector<double>& measured, Channel channel) -> std::optional<double> {
     if (measured.empty()) return std::nullopt;
     const std::vector<double> model_t = padded(tr.column(channel), n);
@@ -297,6 +317,15 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
     return rms(e);
   };
   mt.rmse_gas_temperature_K = temperature_rmse(m.gas_temperature_K, Channel::gas_temperature_K);
+  // Against the air where the record's balloon is, not where the model's is
+  // (QA: "measured gas - model air" read +65 K with the record near 1 km
+  // and the model near 12 km).
+  if (!m.gas_temperature_K.empty())
+    for (std::size_t k = 0; k < n; ++k) {
+      const double gas_K = m.gas_temperature_K[idx[k]];
+      c.measured_superheat_K.push_back(std::isfinite(gas_K) ? gas_K - model.atmosphere().at(c.measured_altitude_m[k]).temperature_K
+                                                            : std::nan(""));
+    }
   mt.rmse_film_temperature_K = temperature_rmse(m.film_temperature_K, Channel::film_temperature_K);
 
   // Where it fails: the residuals by segment of the flight.
@@ -312,7 +341,7 @@ Comparison compare_flight(const FlightModel& model, const MeasuredFlight& m, con
   const std::vector<std::pair<std::string, std::function<std::string(std::size_t)>>> groupings = {
       {"phase",
        [&](std::size_t k) {
-         if (c.measured_descent_from_s) return std::string(c.time_s[k] <= *c.measured_descent_from_s ? "ascent" : "descent");
+         if (c.measured_descent_from_s && c.time_s[k] > *c.measured_descent_from_s) return std::string("descent");
          return std::string(c.time_s[k] < float_time ? "ascent" : "float");
        }},
       {"tropopause",

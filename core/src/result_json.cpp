@@ -1,5 +1,7 @@
 #include "ascent/result_json.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "ascent/effects.hpp"
@@ -137,6 +139,11 @@ ordered_json comparison_to_json(const Comparison& c, bool with_series) {
                    {"altitude_error_m", c.altitude_error_m},
                    {"measured_rate_mps", c.measured_rate_mps},
                    {"model_rate_mps", c.model_rate_mps}};
+  if (with_series && !c.measured_superheat_K.empty()) {
+    ordered_json superheat = ordered_json::array();  // null where the record has no gas reading
+    for (double v : c.measured_superheat_K) superheat.push_back(std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr));
+    j["series"]["measured_superheat_K"] = superheat;
+  }
   return j;
 }
 

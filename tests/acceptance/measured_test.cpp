@@ -1052,6 +1052,49 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   });
   ASSERT_NE(descent, fell.segments.end());
   EXPECT_EQ(descent->points, 80u);
+  // A fall from the float is a descent too, after the record last holds
+  // its float's band (QA: the night's fall to the ground was "float").
+  MeasuredFlight night;
+  night.source = "night";
+  for (int i = 0; i <= 180; ++i) night.time_s.push_back(10.0 * i), night.altitude_m.push_back(1260.0 + 40.0 * i);
+  for (int i = 1; i <= 120; ++i) night.time_s.push_back(1800.0 + 10.0 * i), night.altitude_m.push_back(8460.0);
+  for (int i = 1; i <= 50; ++i) night.time_s.push_back(3000.0 + 10.0 * i), night.altitude_m.push_back(8460.0 - 60.0 * i);
+  const Comparison sank = compare_flight(FlightModel(default_scenario()), night);
+  ASSERT_TRUE(sank.measured_float.has_value());
+  ASSERT_EQ(sank.notes.size(), 1u);
+  EXPECT_EQ(sank.notes[0], "the record leaves its float after 3020 s and falls 3000 m: its 48 points after are the "
+                           "phase \"descent\"");
+  std::map<std::string, std::size_t> phases;
+  for (const SegmentStats& g : sank.segments)
+    if (g.kind == "phase") phases[g.name] = g.points;
+  // The float from 1780 s, within 2 % of the climb (144 m) under the top.
+  EXPECT_EQ(phases, (std::map<std::string, std::size_t>{{"ascent", 177u}, {"float", 126u}, {"descent", 48u}}));
+}
+
+// The record's superheat is its gas less the air at its own altitude (QA:
+// against the model's air at the same time, a record 11 km below the model
+// read 65 K of superheat); none where it has no gas reading.
+TEST(Measured, TheRecordsSuperheatIsAgainstTheAirAtItsOwnAltitude) {
+  const FlightModel model(default_scenario());
+  MeasuredFlight m;
+  m.source = "low";
+  for (int i = 0; i <= 30; ++i) {
+    m.time_s.push_back(60.0 * i);
+    m.altitude_m.push_back(1260.0 + 100.0 * i);  // slower than the model's 4 to 5 m/s
+    m.gas_temperature_K.push_back(i == 7 ? std::nan("") : 290.0 - 0.5 * i);
+  }
+  const Comparison c = compare_flight(model, m);
+  ASSERT_EQ(c.measured_superheat_K.size(), c.time_s.size());
+  for (std::size_t k = 0; k < c.time_s.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(c.time_s[k] / 60.0);
+    if (i == 7) {
+      EXPECT_TRUE(std::isnan(c.measured_superheat_K[k]));
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(c.measured_superheat_K[k], m.gas_temperature_K[i] - model.atmosphere().at(m.altitude_m[i]).temperature_K);
+  }
+  m.gas_temperature_K.clear();
+  EXPECT_TRUE(compare_flight(model, m).measured_superheat_K.empty());
 }
 
 // A model that fails before the record's end is compared as far as it flew:

@@ -46,7 +46,7 @@ function warmRecord(run: SimulationSuccess): MeasuredFlight {
 }
 
 describe('measured gas and film temperatures', () => {
-  it('are drawn on the temperature plot and, as gas less the model air, on the superheat plot', () => {
+  it('are drawn on the temperature plot and, as gas less the air at the record\'s altitude, on the superheat plot', () => {
     const run = ascent.simulate(scenario, { until_s: 3 * 3600 }) as SimulationSuccess;
     const measured = warmRecord(run);
     const chart = temperatureChart(run, 'si', measured);
@@ -65,14 +65,21 @@ describe('measured gas and film temperatures', () => {
     expect(temperatureChart(run, 'si').tables).toHaveLength(1);
     expect(temperatureChart(run, 'si', { time_s: [0, 60], altitude_m: [1260, 1500] }).tables).toHaveLength(1);
 
-    const superheat = superheatChart(run, 'si', measured)!;
+    // The record's superheat is the comparison's: its gas less the air at
+    // its own altitude, here the model's, so the model's own superheat 2 K up.
+    const compared = ascent.compare(scenario, measured);
+    expect(compared.ok).toBe(true);
+    if (!compared.ok) return;
+    expect(superheatChart(run, 'si')!.tables).toHaveLength(1);
+    const superheat = superheatChart(run, 'si', compared.result)!;
     expect(superheat.tables).toHaveLength(2);
     const points = superheat.tables[1]!.series[0]!;
-    expect(points.label).toBe('Measured gas − model air (K)');
-    // The model's own superheat, 2 K up: the record's gas is 2 K warmer.
+    expect(points.label).toBe('Measured gas − air at its altitude (K)');
+    const at3600 = compared.result.series.time_s.indexOf(3600);
     const model = columnAt(run.columns.time_s, run.columns.superheat_K as Float64Array, 3600) as number;
-    expect(points.values[12]).toBeCloseTo(model + 2, 6);
-    expect(superheatChart(run, 'imperial', measured)!.tables[1]!.series[0]!.values[12]).toBeCloseTo((model + 2) * 1.8, 6);
+    expect(points.values[at3600]).toBeCloseTo(model + 2, 3);
+    expect(points.values[compared.result.series.time_s.indexOf(1500)]).toBeNull();  // the missing reading
+    expect(superheatChart(run, 'imperial', compared.result)!.tables[1]!.series[0]!.values[at3600]).toBeCloseTo((model + 2) * 1.8, 3);
   });
   it("have the comparison's RMSE, which the page shows", () => {
     const run = ascent.simulate(scenario, { until_s: 3 * 3600 }) as SimulationSuccess;

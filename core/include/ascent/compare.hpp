@@ -89,8 +89,10 @@ struct Comparison {
   std::vector<ExceedanceSpan> exceedances;
   std::optional<FloatPoint> measured_float;
   std::optional<FloatPoint> model_float;
-  // A record without a float that falls after its top (a burst or a
-  // cut-down): the top's time; the phase segment "descent" follows it.
+  // Where the record's fall begins: its top, for a record without a float
+  // that falls after it (a burst or a cut-down), or the last time it holds
+  // its float's band, for one that falls from its float (the night's sink,
+  // a cut-down at float). The phase segment "descent" follows it.
   std::optional<double> measured_descent_from_s;
   std::vector<std::string> notes;  // what the comparison cannot do with the record, in words
   // Where the model's flight was cut short before the record's end, by a
@@ -113,6 +115,10 @@ struct Comparison {
   std::vector<double> time_s, measured_altitude_m, model_altitude_m, altitude_error_m;
   std::vector<double> measured_rate_mps, model_rate_mps, rate_error_mps;
   std::vector<double> froude_number, reynolds_number, fractional_volume, solar_elevation_deg, venting;
+  // The record's superheat: its gas temperature less the air's at its own
+  // altitude, in the flight's atmosphere (NaN where it has no gas reading);
+  // empty for a record without gas temperatures.
+  std::vector<double> measured_superheat_K;
   SimulationResult simulation;  // sampled at the measurement times, with diagnostics
 };
 

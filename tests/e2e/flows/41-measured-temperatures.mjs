@@ -1,5 +1,5 @@
 // A record with gas and film temperatures: they are drawn on the temperature
-// plot (and the gas less the model's air on the superheat plot) as points,
+// plot (and the gas less the air at its own altitude on the superheat plot) as points,
 // like the measured altitude, and their RMSE is in the metrics, in K and,
 // in imperial units, in °F too (QA: the columns were read, never shown).
 import { loadAscent } from '../../web/load-ascent.js';
@@ -35,7 +35,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const metrics = (await page.getByTestId('metrics').innerText()).replace(/\s+/g, ' ');
     assert.match(metrics, /Gas temperature RMSE [\d.]+ K/, metrics);
     assert.match(await legend(page, 'temperature-plot'), /Measured gas \(K\)[\s\S]*Measured film \(K\)/);
-    assert.match(await legend(page, 'superheat-plot'), /Measured gas − model air \(K\)/);
+    assert.match(await legend(page, 'superheat-plot'), /Measured gas − air at its altitude \(K\)/);
     await page.getByTestId('temperature-plot').scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${screenshotDir}measured-temperatures.png`, fullPage: false });
 
@@ -43,7 +43,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const imperial = (await page.getByTestId('metrics').innerText()).replace(/\s+/g, ' ');
     assert.match(imperial, /Gas temperature RMSE [\d.]+ K \(3\.\d\d °F\)/, imperial);
     assert.match(await legend(page, 'temperature-plot'), /Measured gas \(°F\)/);
-    assert.match(await legend(page, 'superheat-plot'), /Measured gas − model air \(°F\)/);
+    assert.match(await legend(page, 'superheat-plot'), /Measured gas − air at its altitude \(°F\)/);
     console.log(`  gas ${gas} K, film ${film} K; ${imperial.match(/Gas temperature RMSE[^)]*\)/)?.[0]}`);
     assertNoProblems(assert, problems);
   } finally {

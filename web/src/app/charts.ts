@@ -259,22 +259,21 @@ export function temperatureChart(run: SimulationSuccess, units: UnitSystem, meas
 }
 
 // Superheat is gas − air (the core's superheat_K). The record's is its gas
-// temperature less the model's air temperature at the same time (the record
-// has no air temperature of its own); none past the model flight's end.
-export function superheatChart(run: SimulationSuccess, units: UnitSystem, measured?: MeasuredFlight | null): ChartSpec | null {
+// temperature less the air's at its own altitude, in the flight's
+// atmosphere (the comparison's measured_superheat_K): the record has no air
+// temperature of its own, and the model's air at the same time is the air
+// at the model's altitude (QA: +65 K with the record near 1 km and the
+// model near 12 km). None past the model flight's end, nor without a
+// comparison.
+export function superheatChart(run: SimulationSuccess, units: UnitSystem, comparison?: Comparison | null): ChartSpec | null {
   const superheat = run.columns.superheat_K;
   if (!superheat) return null;
   const tables: Table[] = [{ x: hours(run.columns.time_s), series: [{ label: label('Gas − air', 'temperature_difference', units), color: '#c0392b', values: convert(superheat, 'temperature_difference', units) }] }];
-  const read = readings(measured, 'gas_temperature_K');
-  const air = run.columns.air_temperature_K;
-  if (read && air) {
+  const measured = comparison?.series.measured_superheat_K;
+  if (comparison && measured?.some((v) => v !== null)) {
     const d = unit('temperature_difference', units);
-    const values = read.values.map((v, i) => {
-      const a = v === null ? null : columnAt(run.columns.time_s, air, read.time_s[i]);
-      return v === null || a === null ? null : d.toDisplay(v - a);
-    });
-    if (values.some((v) => v !== null))
-      tables.push({ x: hours(read.time_s), series: [{ label: label('Measured gas − model air', 'temperature_difference', units), color: measuredColor, points: true, values }] });
+    const values = measured.map((v) => (v === null ? null : d.toDisplay(v)));
+    tables.push({ x: hours(comparison.series.time_s), series: [{ label: label('Measured gas − air at its altitude', 'temperature_difference', units), color: measuredColor, points: true, values }] });
   }
   return { xLabel: timeLabel, yLabel: label('Superheat', 'temperature_difference', units), tables, spans: nightSpans(run) };
 }
