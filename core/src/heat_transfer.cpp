@@ -1,5 +1,6 @@
 #include "ascent/heat_transfer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -124,12 +125,12 @@ HeatRates heat_rates(const HeatInputs& in, const GasProperties& gas, const FilmP
   const double sigma = stefan_boltzmann_Wpm2K4;
 
   // Effective optical properties (Carlson's model, FROUDE "SEE REF. 19, EQ. 24").
-  const double ayrg = o.gas_absorption ? film.gas_solar_absorptivity : 0.0;
+  const double ayrg = o.gas_absorption ? std::min(1.0, o.gas_absorption_factor * film.gas_solar_absorptivity) : 0.0;
   const double ayrg1 = 1.0 - ayrg;
   const double av = film.solar_absorptivity * (1.0 + film.solar_transmissivity * ayrg1 /
                                                          (1.0 - film.solar_reflectivity * ayrg1));
   const double ag = ayrg * film.solar_transmissivity / (1.0 - film.solar_reflectivity * ayrg1);
-  const double eyrg = o.gas_absorption ? 3.42e-6 * std::pow(tg, 0.8152) : 0.0;
+  const double eyrg = o.gas_absorption ? std::min(1.0, o.gas_absorption_factor * 3.42e-6 * std::pow(tg, 0.8152)) : 0.0;
   const double eyrg1 = 1.0 - eyrg;
   const double er = film.ir_emissivity * (1.0 + film.ir_transmissivity * eyrg1 /
                                                     (1.0 - film.ir_reflectivity * eyrg1));

@@ -333,6 +333,27 @@ TEST(HeatTransfer, GasAbsorptionSwitchesQ7ToQ11) {
              1e-12);
 }
 
+// The gas_ir effect's factor scales the gas's absorptivity and emissivity:
+// at 0 every term is AGAS = 0's, the film's Q2, Q5 and Q6 too, and a small
+// factor is close to it (a factor on Q7-Q11 alone left Q2 and Q6 at AGAS = 1's).
+TEST(HeatTransfer, TheGasAbsorptionFactorGoesSmoothlyToNoAbsorption) {
+  const HeatInputs in = day_state();
+  HeatTransferOptions off = seed_options();
+  HeatTransferOptions on = seed_options();
+  on.gas_absorption = true;
+  const HeatRates none = heat_rates(in, seed_gas_properties(), seed_film_properties(), off);
+  const HeatRates full = heat_rates(in, seed_gas_properties(), seed_film_properties(), on);
+  on.gas_absorption_factor = 0.0;
+  const HeatRates zero = heat_rates(in, seed_gas_properties(), seed_film_properties(), on);
+  on.gas_absorption_factor = 1e-6;
+  const HeatRates tiny = heat_rates(in, seed_gas_properties(), seed_film_properties(), on);
+  for (std::size_t i = 0; i < 11; ++i) {
+    EXPECT_EQ(zero.q[i], none.q[i]) << "Q" << i + 1;
+    EXPECT_NEAR(tiny.q[i], none.q[i], 1e-5 * std::abs(full.q[i] - none.q[i]) + 1e-12) << "Q" << i + 1;
+  }
+  EXPECT_NE(full.q[1], none.q[1]);  // the film's direct solar differs with the gas absorbing
+}
+
 TEST(HeatTransfer, SeedGasEmissivityReadingScalesQ10AndQ11) {
   // Oracle README section 8 item 4: EG = EYRG*TYR/(1.+RYR*EYRG1) as printed (both copies), where
   // AG, ER and EI use "1.-". The printed form makes Q10 and Q11 (1-RYR*EYRG1)/(1+RYR*EYRG1) times

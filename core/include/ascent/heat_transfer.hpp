@@ -74,6 +74,9 @@ struct HeatTransferOptions {
   double air_prandtl_number = 0.67;           // printed .67 in both copies; Section 2.2.4.1 says 0.72
   double effective_zero_velocity_mps = 0.01 * units::m_per_ft;  // VL
   bool gas_absorption = false;                // AGAS: Carlson's Q7-Q11
+  // The gas_ir effect's factor on Carlson's gas absorptivity AYRG and
+  // emissivity EYRG (each at most 1): at 0 the film's AV and ER are AGAS = 0's.
+  double gas_absorption_factor = 1.0;
   bool seed_gas_emissivity = true;            // EG = EYRG*TYR/(1.+RYR*EYRG1) as printed, else 1.-
 };
 

@@ -20,7 +20,7 @@ class GasIrEffect : public Effect {
   }
   std::vector<EffectParameter> parameters(const Scenario& s) const override {
     return {{"gas_ir_factor", "", s.model.heat.gas_absorption ? 1.0 : 0.0, 0.0, 20.0, 0.2,
-             "multiplies Carlson's Q7-Q11 (0: no gas absorption)"}};
+             "multiplies Carlson's gas absorptivity AYRG and emissivity EYRG, and so Q7-Q11 (0: no gas absorption)"}};
   }
   // Off, the seed's own AGAS = 1, and either side: the misfit need not fall
   // steadily from off to on (QA: an oracle night flight with AGAS = 1 gave
@@ -28,15 +28,19 @@ class GasIrEffect : public Effect {
   std::vector<std::vector<double>> starting_points(const Scenario&, const RecordResidual&) const override {
     return {{0.0}, {0.5}, {1.0}, {2.0}, {5.0}};
   }
+  // On the gas's absorptivity and emissivity, not on Q7-Q11 alone: with the
+  // gas absorbing, the film's own AV and ER take in the light and IR that the
+  // gas sends back, so that a factor on Q7-Q11 jumped at 0 (QA: 1e-9 flew
+  // 5.3 s later to float than 0, and "0 +- 0.0053" was a fit).
   void configure(const std::vector<double>& v, Scenario& s) const override {
     HeatTransferOptions& h = s.model.heat;
     if (!h.gas_absorption) {
       if (v[0] <= 0.0) return;
       h.gas_absorption = true;
-      for (std::size_t i = 6; i < 11; ++i) h.correction[i] *= v[0];
+      h.gas_absorption_factor = v[0];
       return;
     }
-    for (std::size_t i = 6; i < 11; ++i) h.correction[i] *= v[0];
+    h.gas_absorption_factor *= v[0];
   }
 };
 
