@@ -214,6 +214,9 @@ export interface DragFit {
   dominant_group: 'reynolds_number' | 'froude_number' | 'fractional_volume';
   // The fit as a scenario drag model (model.drag).
   drag: { kind: 'power_sum'; terms: unknown[] };
+  // Why it is no drag law to use, however high its R^2 (a drag that grows
+  // slower than the speed, exponents beyond +-5); empty for a usable fit.
+  warnings: string[];
 }
 
 export interface DragInversion {

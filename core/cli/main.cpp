@@ -468,11 +468,13 @@ int invert_drag_command(const Arguments& a) {
     std::printf("%8.0f %8.0f %12.4g %10.4g %8.4f %8.4f %9.3f%s\n", i.t0_s, i.t1_s, i.reynolds_number, i.froude_number,
                 i.fractional_volume, i.drag_coefficient, i.closure_error_m, i.converged ? "" : "  (not closed)");
   if (!inv.stopped.empty()) std::printf("stopped: %s\n", inv.stopped.c_str());
-  for (const DragFit& f : fits)
+  for (const DragFit& f : fits) {
     std::printf("%s %s (%zu points): CD = %.4g + %.4g Re^%.4f Fr^%.4f VB^%.4f, R^2 %.3f, mostly %s\n",
                 f.method.c_str(), f.segment.c_str(), f.points, f.offset.value, f.coefficient.value,
                 f.reynolds_exponent.value, f.froude_exponent.value, f.fractional_volume_exponent.value, f.r_squared,
                 f.dominant_group.c_str());
+    for (const std::string& w : f.warnings) std::printf("  not a drag law to use: %s\n", w.c_str());
+  }
   if (!fit_note.empty()) std::printf("no regression: %s\n", fit_note.c_str());
   return 0;
 }

@@ -75,6 +75,35 @@ double cd_r2(const std::vector<Sample>& s, const DragModel& m) {
   return tss > 0.0 ? 1.0 - rss / tss : 0.0;
 }
 
+// What makes a fit no drag law, however well it follows the intervals (QA:
+// "CD = 1.669e-16 Re^2.13 Fr^-2.21 VB^0.59, R^2 0.997", whose drag falls as
+// the balloon climbs faster; and Re^16.6 Fr^-9.3): over one ascent Re, Fr and
+// VB change together, and the regression trades their exponents freely.
+std::vector<std::string> fit_warnings(const DragFit& f) {
+  std::vector<std::string> out;
+  for (const DragTerm& t : f.model.terms) {
+    if (t.coefficient == 0.0) continue;
+    // As dynamics.cpp's check: a term's drag goes as v^(2 + a + 2b).
+    const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
+    if (!(speed_exponent >= 1.0))
+      out.push_back("its drag goes as the speed to the power " + format_number(std::round(speed_exponent * 100.0) / 100.0) +
+                    " (2 + Re's exponent + 2 x Fr's), slower than Stokes drag's 1: no drag law, and the model refuses it");
+    const double largest = std::max({std::abs(t.reynolds_exponent), std::abs(t.froude_exponent),
+                                     std::abs(t.fractional_volume_exponent)});
+    if (largest > 5.0)
+      out.push_back("its exponents reach " + format_number(std::round(largest * 100.0) / 100.0) +
+                    ", beyond the +-5 a .RFV term takes");
+  }
+  if (!out.empty() && f.unique_variance.size() >= 2) {
+    double unique = 0.0;
+    for (const auto& [group, share] : f.unique_variance) unique += share;
+    out.push_back("Re, Fr and VB change together over this flight (what each explains that the others do not adds "
+                  "up to " + format_number(std::round(unique * 1000.0) / 10.0) +
+                  " % of the variance), so their exponents are not determined apart");
+  }
+  return out;
+}
+
 void fit_segment(const std::vector<Sample>& s, const std::string& segment, std::vector<DragFit>& out) {
   // Groups that vary over the segment (a constant one cannot be fitted).
   std::vector<int> groups;
@@ -114,6 +143,7 @@ void fit_segment(const std::vector<Sample>& s, const std::string& segment, std::
                                    f.fractional_volume_exponent.value}},
                                  "ascent " + segment + " log-linear fit");
   f.rms_residual = cd_rms(s, f.model);
+  f.warnings = fit_warnings(f);
   out.push_back(f);
 
   // Nonlinear least squares CD = C0 + A G^e in the dominant group G alone: the
@@ -151,6 +181,7 @@ void fit_segment(const std::vector<Sample>& s, const std::string& segment, std::
                                  "ascent " + segment + " nonlinear fit");
   g.r_squared = cd_r2(s, g.model);
   g.rms_residual = cd_rms(s, g.model);
+  g.warnings = fit_warnings(g);
   out.push_back(g);
 }
 

@@ -168,7 +168,8 @@ ordered_json drag_fit_to_json(const DragFit& f) {
           {"variance_explained", f.variance_explained},
           {"unique_variance", f.unique_variance},
           {"dominant_group", f.dominant_group},
-          {"drag", {{"kind", "power_sum"}, {"terms", terms}}}};
+          {"drag", {{"kind", "power_sum"}, {"terms", terms}}},
+          {"warnings", f.warnings}};
 }
 
 ordered_json inversion_to_json(const DragInversion& inv, const std::vector<DragFit>& fits) {

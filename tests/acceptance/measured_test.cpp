@@ -1309,6 +1309,31 @@ TEST(DragRegression, NamesTheFroudeNumberForAFroudeDrag) {
   refitted.model.drag = nonlinear.model;
   const Comparison c = compare_flight(FlightModel(refitted), m);
   EXPECT_LT(c.metrics.rmse_altitude_m, 60.0);
+  EXPECT_TRUE(nonlinear.warnings.empty()) << nonlinear.warnings.front();
+}
+
+// QA: a fit whose drag falls as the balloon climbs faster, or with
+// exponents of 16, was shown as "the fit" with R^2 0.997. Such fits say why
+// they are no drag law to use; a physical one says nothing.
+TEST(DragRegression, AFitThatIsNoDragLawSaysWhy) {
+  std::vector<DragInterval> intervals;
+  for (int i = 0; i < 12; ++i) {
+    DragInterval iv{};
+    iv.reynolds_number = 1e6 * (1.0 + 0.3 * i);
+    iv.froude_number = 0.01 * (1.0 + 0.2 * ((i * 7) % 12));  // not in step with Re
+    iv.fractional_volume = 0.1 + 0.05 * ((i * 5) % 12);
+    iv.drag_coefficient = 0.05 * std::pow(iv.froude_number, -1.2);  // drag as v^-0.4
+    iv.converged = true;
+    intervals.push_back(iv);
+  }
+  const std::vector<DragFit> bad = fit_drag_models(intervals);
+  ASSERT_FALSE(bad.empty());
+  EXPECT_NEAR(bad[0].froude_exponent.value, -1.2, 1e-9);
+  ASSERT_FALSE(bad[0].warnings.empty());
+  EXPECT_EQ(bad[0].warnings[0], "its drag goes as the speed to the power -0.4 (2 + Re's exponent + 2 x Fr's), slower "
+                                "than Stokes drag's 1: no drag law, and the model refuses it");
+  for (DragInterval& iv : intervals) iv.drag_coefficient = 0.6 * std::pow(iv.froude_number / 0.05, 0.3);
+  for (const DragFit& f : fit_drag_models(intervals)) EXPECT_TRUE(f.warnings.empty()) << f.method << ": " << f.warnings.front();
 }
 
 }  // namespace

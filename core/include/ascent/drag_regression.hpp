@@ -37,6 +37,10 @@ struct DragFit {
   std::map<std::string, double> unique_variance;
   std::string dominant_group;         // the group that alone explains most: "reynolds_number", ...
   DragModel model;                    // the fit as a drag model the scenario can use
+  // Why the fit is no drag law to use, in words, however high its R^2: a
+  // term whose drag grows slower than the speed (the model refuses it), or
+  // exponents beyond the .RFV format's +-5. Empty for a usable fit.
+  std::vector<std::string> warnings;
 };
 
 // Fits over the converged intervals; segments with fewer than 6 are left out.

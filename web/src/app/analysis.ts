@@ -242,7 +242,9 @@ export function fitted(fit: DragFit, i: DragInterval): number {
 
 function describeFit(fit: DragFit): string {
   const e = (x: { value: number }) => formatNumber(x.value);
-  return `Fit (${fit.method}, ${fit.segment}, ${fit.points} points): CD = ${e(fit.offset)} + ${e(fit.coefficient)} · Re^${e(fit.reynolds_exponent)} · Fr^${e(fit.froude_exponent)} · VB^${e(fit.fractional_volume_exponent)}, R² = ${fixed(fit.r_squared, 3)}.`;
+  const text = `Fit (${fit.method}, ${fit.segment}, ${fit.points} points): CD = ${e(fit.offset)} + ${e(fit.coefficient)} · Re^${e(fit.reynolds_exponent)} · Fr^${e(fit.froude_exponent)} · VB^${e(fit.fractional_volume_exponent)}, R² = ${fixed(fit.r_squared, 3)}.`;
+  // The core's reasons why it is no drag law to use, however high its R².
+  return fit.warnings.length ? `${text} Not a drag law to use: ${fit.warnings.join('; ')}.` : text;
 }
 
 function scatter(intervals: DragInterval[], key: keyof DragInterval, name: string, fit: DragFit | null): ChartSpec {
