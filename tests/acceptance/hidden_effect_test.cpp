@@ -476,6 +476,35 @@ TEST(HiddenEffect, TwoEffectsAtOnceAreNotReportedAsSolvedByOne) {
   EXPECT_GE(small, 1);
 }
 
+// QA: the pair drag.froude 0.3 + a 2 %/h leak was stopped short of its
+// minimum (0.2935 and 0.019967, 10.49 m left where the truth leaves
+// 10.21 m) by the fit's 15 iterations. Now within 0.1 m of the truth's rmse.
+// Its standard errors are still too small: seeds scatter by 3 to 8 of them
+// (the search tolerance's roughness; the README says so).
+TEST(HiddenEffect, APairIsFittedToItsMinimum) {
+  Scenario nominal = default_scenario();
+  nominal.integration.stop_time_s = 10800.0;
+  Scenario truth = test::with_effect(nominal, "drag.froude", {{"froude_exponent", 0.3}});
+  truth = test::with_effect(truth, "gas_leak", {{"leak_fraction_per_hour", 0.02}});
+  DiagnosisOptions o;
+  o.only = {"drag.froude", "gas_leak"};
+  for (const unsigned seed : {2u, 3u, 4u, 5u}) {
+    const MeasuredFlight measured = test::synthesize(truth, sigma_m, seed);
+    const Diagnosis d = diagnose(nominal, measured, o);
+    ASSERT_TRUE(d.explained_by.has_value()) << seed << ": " << d.why;
+    const EffectDiagnosis& pair = d.effects.front();
+    ASSERT_EQ(pair.id, "drag.froude+gas_leak");
+    const double at_truth_m = compare_flight(FlightModel(truth), measured).metrics.rmse_altitude_m;
+    std::printf("  seed %u: %.3f m left, the truth %.3f m\n", seed, pair.rmse_after_m, at_truth_m);
+    EXPECT_LT(pair.rmse_after_m, at_truth_m + 0.1) << seed;
+    for (const FittedParameter& p : pair.params) {
+      const double true_value = p.name == "froude_exponent" ? 0.3 : 0.02;
+      std::printf("  seed %u: %s = %.5f +- %.5f\n", seed, p.name.c_str(), p.value, p.sigma);
+      EXPECT_NEAR(p.value, true_value, 0.02 * true_value) << seed << " " << p.name;
+    }
+  }
+}
+
 // Found by QA: two effects neither of which is among the best two singles.
 // A free lift 0.03 over with the film's IR emission x1.5 was fitted as solar
 // absorption with the free lift (44.6 m left under 10 m of noise): the film's

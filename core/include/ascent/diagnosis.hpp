@@ -48,7 +48,12 @@ struct DiagnosisOptions {
   std::size_t pair_swap_rounds = 2;     // while the best pair does not explain: its members with every other effect
   std::size_t pair_more_anchors = 2;    // and then: the next this many singles, one at a time, with every other effect
   std::vector<std::string> only;        // restrict to these ids (empty: the whole catalog)
-  int max_iterations = 15;
+  // Levenberg-Marquardt iterations per fit. A pair whose parameters start
+  // far apart needs more than 15 (QA: drag.froude 0.3 with a 2 %/h leak was
+  // stopped at 0.2935 and 0.019967, 5 to 10 standard errors off on every
+  // seed, the truth fitting better; with 40, 0.2985 and 0.019990, 10.16 m
+  // left where the truth leaves 10.21 m). Converged fits stop sooner.
+  int max_iterations = 40;
   // A fit at a bound of its range is stopped there when the record would put
   // the value at least this many standard errors beyond it, and the rmse
   // would fall there by more than min_reduction. Otherwise the bound holds
