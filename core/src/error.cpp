@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 namespace ascent {
 
@@ -132,13 +134,16 @@ static std::string with_unit(std::string s, const char* unit) {
 }
 
 // The refused value with as many digits as it takes not to read as a bound
-// (QA: "between 1 s and 2.592e+06 s (got 2.592e+06 s)" for 2592001).
-static std::string refused_with_unit(double v, double lo, double hi, const char* unit) {
+// as printed (QA: "between 1 s and 2.592e+06 s (got 2.592e+06 s)" for 2592001).
+static std::string refused_with_unit(double v, const std::vector<std::pair<double, std::string>>& ends, const char* unit) {
   if (!std::isfinite(v)) return "a non-number";
   std::string s = format_number(v);
-  for (int digits = 7; digits <= 17 && ((v != lo && s == format_range_end(lo, RangeEnd::lower)) ||
-                                        (v != hi && s == format_range_end(hi, RangeEnd::upper)));
-       ++digits) {
+  const auto reads_as_an_end = [&] {
+    for (const auto& [end, text] : ends)
+      if (v != end && s == text) return true;
+    return false;
+  };
+  for (int digits = 7; digits <= 17 && reads_as_an_end(); ++digits) {
     char buffer[40];
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
     s = buffer;
@@ -149,16 +154,17 @@ static std::string refused_with_unit(double v, double lo, double hi, const char*
 
 void require_range(const std::string& field, double value, double lo, double hi, const char* unit) {
   if (!std::isfinite(value) || value < lo || value > hi) {
-    throw InputError(field, "must be between " + with_unit(format_range_end(lo, RangeEnd::lower), unit) + " and " +
-                                with_unit(format_range_end(hi, RangeEnd::upper), unit) +
-                                " (got " + refused_with_unit(value, lo, hi, unit) + ")");
+    const std::string lo_text = format_range_end(lo, RangeEnd::lower), hi_text = format_range_end(hi, RangeEnd::upper);
+    throw InputError(field, "must be between " + with_unit(lo_text, unit) + " and " + with_unit(hi_text, unit) +
+                                " (got " + refused_with_unit(value, {{lo, lo_text}, {hi, hi_text}}, unit) + ")");
   }
 }
 
 void require_above(const std::string& field, double value, double lo, const char* unit) {
   if (!std::isfinite(value) || value <= lo) {
-    throw InputError(field, "must be greater than " + with_unit(format_number(lo), unit) + " (got " +
-                                refused_with_unit(value, lo, lo, unit) + ")");
+    const std::string lo_text = format_number(lo);
+    throw InputError(field, "must be greater than " + with_unit(lo_text, unit) + " (got " +
+                                refused_with_unit(value, {{lo, lo_text}}, unit) + ")");
   }
 }
 

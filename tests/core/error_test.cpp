@@ -29,6 +29,24 @@ TEST(Format, NumbersInMessagesReadAsTyped) {
 }
 
 // The balloon's sunsets counted in a command's events ("at the balloon's 2nd sunset").
+// QA: the printed ends of a range were refused when typed back ("between
+// -6.28319 rad and 6.28319 rad (got -6.2831900000000003 rad)"). Each end is
+// printed rounded into the range; ends that print exactly stay as they are.
+TEST(Format, RangeEndsArePrintedInsideTheRange) {
+  const double two_pi = 6.283185307179586;
+  EXPECT_EQ(format_range_end(two_pi, RangeEnd::upper), "6.28318");
+  EXPECT_EQ(format_range_end(-two_pi, RangeEnd::lower), "-6.28318");
+  EXPECT_EQ(format_range_end(two_pi, RangeEnd::lower), "6.28319");
+  EXPECT_EQ(format_range_end(0.01, RangeEnd::lower), "0.01");
+  EXPECT_EQ(format_range_end(2592000.0, RangeEnd::upper), "2592000");
+  try {
+    require_range("phase_rad", -6.28319, -two_pi, two_pi, "rad");
+    FAIL() << "-6.28319 is below -2 pi";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "must be between -6.28318 rad and 6.28318 rad (got -6.28319 rad)");
+  }
+}
+
 TEST(Format, OrdinalsReadAsWords) {
   const std::vector<std::string> expected = {"1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd", "101st", "111th", "112th"};
   const std::vector<int> n = {1, 2, 3, 4, 10, 11, 12, 13, 21, 22, 23, 101, 111, 112};
