@@ -4,7 +4,7 @@
 // back with its message). The field shows the text again with the page's
 // message, the upload log says so, and once the field is fixed nothing is
 // put back by the next reload.
-import { assertFixedSurvivesReload, assertNoProblems, openPage, statusText, waitReady } from './_support.mjs';
+import { assertFixedSurvivesReload, assertNoProblems, openPage, waitReady, waitStatus } from './_support.mjs';
 
 export const name = 'reload-typed';
 
@@ -18,7 +18,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await ballast.press('Enter');
     await page.waitForFunction(() => document.querySelector('[data-error-for="load.ballast_mass_kg"]')?.textContent !== '');
     const message = await error.textContent();
-    assert.match(await statusText(page), /^error: .*Ballast/);
+    assert.match(await waitStatus(page, /^error: .*Ballast/), /^error: .*Ballast/);
 
     await page.reload();
     await waitReady(page);
@@ -28,7 +28,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(await ballast.getAttribute('aria-invalid'), 'true');
     const said = (await page.getByTestId('typed-restored').textContent()) ?? '';
     assert.match(said, /the text typed before the reload is back in its field, which the page cannot read: Ballast[^(]*\("abc"\); the flight uses the last value read/);
-    assert.match(await statusText(page), /^error: .*Ballast/);
+    assert.match(await waitStatus(page, /^error: .*Ballast/), /^error: .*Ballast/);
     await page.screenshot({ path: `${screenshotDir}reload-typed.png` });
 
     // Fixed, it is the scenario's value, and a reload puts nothing back.

@@ -3,7 +3,7 @@
 // field's text does (flow 61): the cell shows it again with its message,
 // and the upload log names it. A refused cell's text had come back as the
 // last value read.
-import { assertFixedSurvivesReload, assertNoProblems, openPage, statusText, waitReady } from './_support.mjs';
+import { assertFixedSurvivesReload, assertNoProblems, openPage, waitReady, waitStatus } from './_support.mjs';
 
 export const name = 'reload-typed-cell';
 
@@ -20,7 +20,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.waitForFunction(refused, path);
     const message = (await error.textContent()) ?? '';
     assert.match(message, /not a number/);
-    assert.match(await statusText(page), /^error: .*Drag coefficient/);
+    assert.match(await waitStatus(page, /^error: .*Drag coefficient/), /^error: .*Drag coefficient/);
 
     await page.reload();
     await waitReady(page);

@@ -18,6 +18,14 @@ export async function statusText(page) {
   return (await page.getByTestId('run-status').textContent()) ?? '';
 }
 
+// Waits for the status to match (a refusal's error comes after the run the
+// reload or the edit started: read at once, it was "running… simulate" on
+// a loaded machine) and returns it.
+export async function waitStatus(page, pattern, timeout = 15000) {
+  await page.waitForFunction((source) => new RegExp(source).test(document.querySelector('[data-testid="run-status"]')?.textContent ?? ''), pattern.source, { timeout });
+  return statusText(page);
+}
+
 export async function runCount(page) {
   return Number((await page.getByTestId('run-status').getAttribute('data-run-count')) ?? '0');
 }
