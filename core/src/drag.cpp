@@ -59,6 +59,8 @@ double reynolds_number(double diameter_m, double rho, double speed, double mu) {
 }
 
 // FINDCD: FRD=(SPEED**2)/(2.*XXRM*G), the Froude number on the bubble diameter.
+double drag_speed_exponent(const DragTerm& term) { return 2.0 + term.reynolds_exponent + 2.0 * term.froude_exponent; }
+
 double froude_number(double speed, double diameter_m) {
   return speed * speed / (units::standard_gravity_mps2 * diameter_m);
 }

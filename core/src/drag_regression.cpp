@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "ascent/drag.hpp"
 #include "ascent/error.hpp"
 #include "ascent/fitting.hpp"
 
@@ -83,8 +84,8 @@ std::vector<std::string> fit_warnings(const DragFit& f) {
   std::vector<std::string> out;
   for (const DragTerm& t : f.model.terms) {
     if (t.coefficient == 0.0) continue;
-    // As dynamics.cpp's check: a term's drag goes as v^(2 + a + 2b).
-    const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
+    // As the model's own check of its drag terms (dynamics.cpp).
+    const double speed_exponent = drag_speed_exponent(t);
     if (!(speed_exponent >= 1.0))
       out.push_back("its drag goes as the speed to the power " + format_number(std::round(speed_exponent * 100.0) / 100.0) +
                     " (2 + Re's exponent + 2 x Fr's), slower than Stokes drag's 1: no drag law, and the model refuses it");

@@ -93,7 +93,7 @@ Scenario validated(const Scenario& s) {
   for (std::size_t i = 0; i < m.drag.terms.size(); ++i) {
     const DragTerm& t = m.drag.terms[i];
     check_range("model.drag.terms[" + std::to_string(i) + "].coefficient", t.coefficient, -1e6, 1e6);
-    const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
+    const double speed_exponent = drag_speed_exponent(t);
     if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
       problems.check([&] {
         throw InputError("model.drag.terms[" + std::to_string(i) + "]",

@@ -33,6 +33,10 @@ struct DragModel {
   double coefficient(double reynolds, double froude, double fractional_volume) const;
 };
 
+// A term's drag, 0.5*RO*CD*HC*v^2 with CD ~ Re^a*Fr^b, goes as v^(2 + a + 2b)
+// (Re ~ v, Fr ~ v^2): the power of the speed it grows with.
+double drag_speed_exponent(const DragTerm& term);
+
 // Re = DM*rho*|v|/mu and Fr = v^2/(g*DM), with the bubble diameter DM as length.
 double reynolds_number(double diameter_m, double air_density_kgpm3, double speed_mps, double air_viscosity_Pa_s);
 double froude_number(double speed_mps, double diameter_m);
