@@ -330,9 +330,21 @@ int simulate_command(const Arguments& a) {
   }
 }
 
+// A record with too few points after release to compare is refused at the
+// file it came from (QA: "measured: needs at least 5 points" named none).
+void require_compared_points(const MeasuredFlight& m, const std::string& file, const std::string& field) {
+  const std::size_t n = flight_points(m).size();
+  if (n >= min_compared_points) return;
+  const InputError e(field, "needs at least " + std::to_string(min_compared_points) +
+                                " points after release to compare (got " + std::to_string(n) + ")");
+  throw file.empty() ? e : e.at_file(file);
+}
+
 // The measured flight, and in record_notes what the reader said of its
-// times (also on stderr), for the JSON outputs.
-MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, std::vector<std::string>* record_notes = nullptr) {
+// times (also on stderr), for the JSON outputs. compared: the record is to be
+// compared with the model (compare, diagnose), and needs its points for that.
+MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, bool compared,
+                               std::vector<std::string>* record_notes = nullptr) {
   if (auto it = a.options.find("--measured"); it != a.options.end()) {
     const Atmosphere atmosphere = build_atmosphere(s);
     MeasuredReadOptions o = read_options_for(s, atmosphere);
@@ -354,10 +366,12 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, std::vecto
                 << report.skipped_cells << " cells skipped in all)\n";
     for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
     if (record_notes) *record_notes = report.notes;
+    if (compared) require_compared_points(report.flight, "", shown);
     return report.flight;
   }
   if (!s.measured)
     throw InputError("--measured", "no measured flight: give --measured M.csv, or a scenario or deck with flight points");
+  if (compared) require_compared_points(*s.measured, scenario_name(a), "measured");
   return *s.measured;
 }
 
@@ -426,7 +440,7 @@ void print_comparison(const Arguments& a, const Comparison& c, const std::vector
 int compare_command(const Arguments& a) {
   const Scenario s = load(a);
   std::vector<std::string> record_notes;
-  const MeasuredFlight m = measured_flight(a, s, &record_notes);
+  const MeasuredFlight m = measured_flight(a, s, true, &record_notes);
   ComparisonOptions o;
   o.noise_m = noise_option(a);
   try {
@@ -448,7 +462,7 @@ int compare_command(const Arguments& a) {
 
 int invert_drag_command(const Arguments& a) {
   const Scenario s = load(a);
-  const MeasuredFlight m = measured_flight(a, s);
+  const MeasuredFlight m = measured_flight(a, s, false);
   const DragInversion inv = invert_drag(s, m);
   std::vector<DragFit> fits;
   std::string fit_note;
@@ -502,7 +516,7 @@ std::vector<std::string> effect_ids_option(const std::string& text) {
 int diagnose_command(const Arguments& a) {
   const Scenario s = load(a);
   std::vector<std::string> record_notes;
-  const MeasuredFlight m = measured_flight(a, s, &record_notes);
+  const MeasuredFlight m = measured_flight(a, s, true, &record_notes);
   DiagnosisOptions o;
   o.comparison.noise_m = noise_option(a);
   o.model_accuracy_m = model_accuracy_option(a, o.model_accuracy_m);
@@ -572,7 +586,19 @@ int synthesize_command(const Arguments& a) {
   if (a.options.count("--effect")) {
     std::stringstream list(a.options.at("--effect"));
     std::string one;
-    while (std::getline(list, one, ';')) s.model.effects.push_back(parse_effect(one));
+    while (std::getline(list, one, ';')) {
+      AppliedEffect e = parse_effect(one);
+      // Checked here against the scenario's ranges, so that a refused value
+      // is named at the flag the user typed, not at model.effects[N] of a
+      // document they never wrote (QA).
+      try {
+        effect_values(find_effect(e.id, "--effect"), e, s, "");
+      } catch (const InputError& refused) {
+        const std::string name = refused.where().substr(refused.where().rfind('.') + 1);  // ".params.NAME"
+        throw InputError("--effect", name + " in " + ascent::quoted(one) + " " + refused.message());
+      }
+      s.model.effects.push_back(std::move(e));
+    }
   }
   const double interval = a.options.count("--interval") ? seconds_option(a, "--interval") : 36.0;
   const double until = a.options.count("--until") ? until_option(a) : s.integration.stop_time_s;

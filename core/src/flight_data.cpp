@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,27 @@ double median(std::vector<double> v) {
   const std::size_t mid = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + static_cast<long>(mid), v.end());
   return v[mid];
+}
+
+// The least-squares line through four rows' (time, altitude), as its
+// altitude at time t0 and its slope: the glitch pass's line through a row's
+// neighbours and the cut-row check's line through the rows before the last.
+struct LineThrough {
+  double at_m = 0.0;
+  double slope_mps = 0.0;
+  double z(double t_s, double t0_s) const { return at_m + slope_mps * (t_s - t0_s); }
+};
+LineThrough line_through(const std::array<std::pair<double, double>, 4>& rows, double t0_s) {
+  double st = 0, sz = 0, stt = 0, stz = 0;
+  for (const auto& [t, z] : rows) {
+    const double dt = t - t0_s;
+    st += dt, sz += z, stt += dt * dt, stz += dt * z;
+  }
+  const double d = 4.0 * stt - st * st;
+  LineThrough line;
+  line.slope_mps = d > 0.0 ? (4.0 * stz - st * sz) / d : 0.0;
+  line.at_m = (sz - line.slope_mps * st) / 4.0;
+  return line;
 }
 
 // Release in a record that sits on the ground before it (DATAFORM takes the
@@ -734,16 +756,15 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       std::vector<double> dev(kept.size(), 0.0), own(kept.size(), 0.0);
       std::vector<double> all;
       for (std::size_t k = 2; k + 2 < kept.size(); ++k) {
-        const std::array<const Row*, 4> n{&kept[k - 2], &kept[k - 1], &kept[k + 1], &kept[k + 2]};
-        double st = 0, sz = 0, stt = 0, stz = 0;
-        for (const Row* r : n) st += r->t - kept[k].t, sz += r->z, stt += (r->t - kept[k].t) * (r->t - kept[k].t),
-                               stz += (r->t - kept[k].t) * r->z;
-        const double d = 4.0 * stt - st * st;
-        const double slope = d > 0.0 ? (4.0 * stz - st * sz) / d : 0.0;
-        const double at = (sz - slope * st) / 4.0;  // the line at the row's time
+        std::array<std::pair<double, double>, 4> n;
+        for (std::size_t j = 0; j < 4; ++j) {
+          const Row& r = kept[j < 2 ? k - 2 + j : k - 1 + j];  // k-2, k-1, k+1, k+2
+          n[j] = {r.t, r.z};
+        }
+        const LineThrough fit = line_through(n, kept[k].t);
         double rss = 0.0;
-        for (const Row* r : n) rss += std::pow(r->z - (at + slope * (r->t - kept[k].t)), 2);
-        dev[k] = kept[k].z - at;
+        for (const auto& [t, z] : n) rss += std::pow(z - fit.z(t, kept[k].t), 2);
+        dev[k] = kept[k].z - fit.at_m;
         own[k] = std::sqrt(rss / 2.0);
         all.push_back(std::abs(dev[k]));
       }
@@ -768,14 +789,9 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
     // scatter, and 100 m at least, it is taken as cut.
     if (unterminated_line != 0 && kept.size() >= 5 && kept.back().line == unterminated_line) {
       const Row& last = kept.back();
-      double st = 0, sz = 0, stt = 0, stz = 0;
-      for (std::size_t k = kept.size() - 5; k + 1 < kept.size(); ++k) {
-        const double dt = kept[k].t - last.t;
-        st += dt, sz += kept[k].z, stt += dt * dt, stz += dt * kept[k].z;
-      }
-      const double d = 4.0 * stt - st * st;
-      const double slope = d > 0.0 ? (4.0 * stz - st * sz) / d : 0.0;
-      const double off_m = std::abs(last.z - (sz - slope * st) / 4.0);
+      std::array<std::pair<double, double>, 4> before;
+      for (std::size_t j = 0; j < 4; ++j) before[j] = {kept[kept.size() - 5 + j].t, kept[kept.size() - 5 + j].z};
+      const double off_m = std::abs(last.z - line_through(before, last.t).at_m);
       const double limit_m = std::max(100.0, floor_m);
       if (off_m > limit_m) {
         warn(last.line, "ends the file without a line break, and its altitude " + format_number(last.z) + " m lies " +

@@ -524,6 +524,32 @@ TEST_F(Cli, SynthesizeOfABalloonThatDoesNotLiftOffIsRefused) {
   EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
+// Found by QA: an --effect value out of its range was named at
+// "model.effects[0].params...", a document the user never wrote, and a record
+// too short to compare at "measured", with no file.
+TEST_F(Cli, RefusalsNameTheFlagOrTheFileTheUserGave) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  std::ofstream(path("three.csv")) << "time_s,altitude_m\n0,1260\n10,1300\n20,1350\n";
+  json scenario = json::parse(read_text(path("s.json")));
+  scenario["measured"] = {{"time_s", {0, 10, 20}}, {"altitude_m", {1260, 1300, 1350}}};
+  std::ofstream(path("short.json")) << scenario.dump();
+  expect_refused({
+      {"synthesize '" + path("s.json") + "' --effect gas_leak:leak_fraction_per_hour=0.9 --out '" + path("m.csv") + "'",
+       "ascent: --effect: leak_fraction_per_hour in \"gas_leak:leak_fraction_per_hour=0.9\" must be between 0 1/h "
+       "and 0.5 1/h (got 0.9 1/h)"},
+      {"synthesize '" + path("s.json") + "' --effect gas_leak:rate=0.1 --out '" + path("m.csv") + "'",
+       "ascent: --effect: rate in \"gas_leak:rate=0.1\" is not a parameter of gas_leak (parameters: "
+       "leak_fraction_per_hour)"},
+      {"compare '" + path("s.json") + "' --measured '" + path("three.csv") + "'",
+       "ascent: " + path("three.csv") + ": needs at least 5 points after release to compare (got 3)"},
+      {"diagnose '" + path("short.json") + "'",
+       "ascent: " + path("short.json") + ": measured: needs at least 5 points after release to compare (got 3)"},
+  });
+  EXPECT_FALSE(fs::exists(path("m.csv")));
+  // The drag inversion needs only two: the short record is inverted.
+  EXPECT_EQ(ascent("invert-drag '" + path("short.json") + "'").exit_code, 0);
+}
+
 // Found by QA: CLI numbers were read by strtod, which takes hexadecimal
 // (--until 0x10 ran 16 s) while the CSV reader refuses 0x10.
 TEST_F(Cli, NumericFlagsAreDecimalNumbersOnly) {

@@ -203,7 +203,7 @@ TEST(MeasuredCsv, ADenseRecordsNoiseIsNotTakenForGlitches) {
   for (int k = 0; k < 4000; ++k) {
     const double t = 0.25 * k;
     double z = 1260.0 + 5.0 * t + noise.gaussian(5.0);
-    if (k == 2000) z += 800.0;  // one real glitch
+    if (k == 2000) z += 800.0;  // one real glitch: row 2001, after the header line 2002
     csv += format_number(t) + "," + format_number(z) + "\n";
   }
   MeasuredReadOptions o;
@@ -224,6 +224,8 @@ TEST(MeasuredCsv, ALastRowCutInItsLastNumberIsSkipped) {
   o.detect_release = false;
   std::string rows = "time_s,altitude_m\n";
   for (int k = 0; k < 10; ++k) rows += std::to_string(18000 + 300 * k) + "," + std::to_string(20000 + 150 * k) + "\n";
+  // The rows climb 0.5 m/s, so the line through the last four is at 21500 m
+  // at 21000 s: 21479 m above the cut row's 21 m.
   const MeasuredReadReport cut = read_measured_csv(rows + "21000.0,21", "cut.csv", o);
   EXPECT_EQ(cut.flight.time_s.size(), 10u);
   ASSERT_EQ(cut.warnings.size(), 1u);
@@ -1059,6 +1061,9 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   for (int i = 0; i <= 180; ++i) night.time_s.push_back(10.0 * i), night.altitude_m.push_back(1260.0 + 40.0 * i);
   for (int i = 1; i <= 120; ++i) night.time_s.push_back(1800.0 + 10.0 * i), night.altitude_m.push_back(8460.0);
   for (int i = 1; i <= 50; ++i) night.time_s.push_back(3000.0 + 10.0 * i), night.altitude_m.push_back(8460.0 - 60.0 * i);
+  // The float's band is 2 % of the 7200 m climb, 144 m, under the 8460 m top:
+  // the fall's 8340 m at 3020 s is its last point in it, and 48 of the 50 are
+  // after.
   const Comparison sank = compare_flight(FlightModel(default_scenario()), night);
   ASSERT_TRUE(sank.measured_float.has_value());
   ASSERT_EQ(sank.notes.size(), 1u);
@@ -1067,7 +1072,8 @@ TEST(Measured, ARecordWithoutAFloatHasNoFloatErrors) {
   std::map<std::string, std::size_t> phases;
   for (const SegmentStats& g : sank.segments)
     if (g.kind == "phase") phases[g.name] = g.points;
-  // The float from 1780 s, within 2 % of the climb (144 m) under the top.
+  // The float from 1770 s (8340 m, the climb's first point in the band) to
+  // 3020 s: 4 points of the climb, the 120 at the top and 2 of the fall.
   EXPECT_EQ(phases, (std::map<std::string, std::size_t>{{"ascent", 177u}, {"float", 126u}, {"descent", 48u}}));
 }
 
