@@ -1,8 +1,8 @@
 // Regressions from the page's QA pass (measured temperatures, the stop time
 // and altitude, core messages in table cells, the launch pressure, share
 // links without their record, the sounding's levels, the inversion's note,
-// the segments in imperial units), on the pure parts of the page and
-// against the real module.
+// the segments in imperial units, the status between an upload's calls), on
+// the pure parts of the page and against the real module.
 import { existsSync, readFileSync } from 'node:fs';
 import LZString from 'lz-string';
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -13,7 +13,7 @@ import { defaultStopTime_s, groundPressureNote, percentBeyond, stopTimeNote } fr
 import { messageInDisplayUnits } from '../../web/src/lib/units';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
 import { allFields } from '../../web/src/app/fields';
-import { describeAboveAtmosphere, describeSummary } from '../../web/src/app/status';
+import { describeAboveAtmosphere, describeSummary, RunStatus } from '../../web/src/app/status';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { decodeShare, encodeShare } from '../../web/src/lib/share';
 import type { MeasuredFlight, ScenarioDocument } from '../../web/src/engine/types';
@@ -356,5 +356,74 @@ describe('controls not carried out, in imperial units', () => {
     expect(messageInDisplayUnits('highest 20000 m', 'altitude', 'si', 0)).toBe('highest 20000 m');
     // Without decimals asked for, six digits as before.
     expect(messageInDisplayUnits('highest 20000 m', 'altitude', 'imperial')).toBe('highest 65616.8 ft');
+  });
+});
+
+// QA: after a large measured upload the status read "ready" (the run
+// before's words) between the record's reading and the comparison, and only
+// then "running… compare": the engine goes idle between the calls the page
+// chains, and each idle put the last outcome back.
+describe("the status while an upload's work is under way", () => {
+  // The status element and the cancel button, as far as RunStatus uses them.
+  function status() {
+    const classes = new Set<string>();
+    const element = {
+      textContent: '',
+      dataset: {} as Record<string, string>,
+      classList: { toggle: (c: string, on: boolean) => (on ? classes.add(c) : classes.delete(c)), contains: (c: string) => classes.has(c) },
+      setAttribute: () => {},
+    };
+    const cancel = { hidden: true };
+    const run = new RunStatus(element as unknown as HTMLElement, cancel as unknown as HTMLButtonElement);
+    run.ready('the run before');
+    return { run, element, cancel };
+  }
+
+  function work() {
+    let done!: () => void;
+    const promise = new Promise<void>((resolve) => (done = resolve));
+    return { promise, done };
+  }
+
+  it('stays "running…" while the engine is idle between the calls, until the run is ready', async () => {
+    const { run, element, cancel } = status();
+    const upload = work();
+    const held = run.during(upload.promise);
+    run.busy('parseMeasured');
+    run.idle();
+    expect(element.textContent).toBe('running… parseMeasured');
+    expect(cancel.hidden).toBe(true);
+    run.busy('compare');
+    run.idle();
+    expect(element.textContent).toBe('running… compare');
+    run.ready('the new run', { ms: 1 });
+    upload.done();
+    await held;
+    expect(element.textContent).toBe('ready: the new run');
+    expect(element.dataset.runCount).toBe('1');
+  });
+
+  it('a refused upload, which starts no run, puts the last outcome back when it ends', async () => {
+    const { run, element } = status();
+    const upload = work();
+    const held = run.during(upload.promise);
+    run.busy('parseMeasured');
+    run.idle();
+    expect(element.textContent).toBe('running… parseMeasured');
+    upload.done();
+    await held;
+    expect(element.textContent).toBe('ready: the run before');
+  });
+
+  it('an engine call still running when the work ends keeps "running…"', async () => {
+    const { run, element } = status();
+    const upload = work();
+    const held = run.during(upload.promise);
+    run.busy('diagnose');
+    upload.done();
+    await held;
+    expect(element.textContent).toBe('running… diagnose');
+    run.idle();
+    expect(element.textContent).toBe('ready: the run before');
   });
 });

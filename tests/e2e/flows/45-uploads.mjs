@@ -39,7 +39,9 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitRunAfter(page, count);
     assert.equal(await page.locator('input[name="load.payload_mass_kg"]').inputValue(), '1234');
 
-    // A field log whose altitude column names no unit is refused until the unit is chosen.
+    // A field log whose altitude column names no unit is refused until the
+    // unit is chosen, and choosing it reads the log again (it once had to be
+    // uploaded again).
     const aprsLog = `${screenshotDir}aprs-log.csv`;
     const rows = ['time,altitude'];
     for (let i = 0; i <= 30; ++i) rows.push(`2026-09-15 20:${String(40 + Math.floor(i / 2)).padStart(2, '0')}:${i % 2 ? '30' : '00'},${1260 + 150 * i}`);
@@ -49,13 +51,11 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const refused = (await page.getByTestId('upload-log').textContent()) ?? '';
     assert.match(refused, /Altitude of logs without a unit/, refused);
     assert.match(refused, /m or ft: choose the unit/, `no stray " : " where the CLI hint was: ${refused}`);
-    await page.getByTestId('altitude-unit').selectOption('m');
     count = await runCount(page);
-    await page.getByTestId('measured-upload').setInputFiles([]);
-    await page.getByTestId('measured-upload').setInputFiles(aprsLog);
+    await page.getByTestId('altitude-unit').selectOption('m');
     await waitRunAfter(page, count);
     const accepted = (await page.getByTestId('upload-log').textContent()) ?? '';
-    assert.match(accepted, /aprs-log\.csv: 31 measured points/, accepted);
+    assert.match(accepted, /^aprs-log\.csv: read again, its altitudes in metres \(the unit chosen\)aprs-log\.csv: 31 measured points/, accepted);
     console.log(`  unit-less log: refused, then read in metres (${accepted.slice(0, 60)})`);
     assert.equal(await page.getByTestId('use-record-time').count(), 0, 'a log released at the scenario\'s time needs no offer');
 

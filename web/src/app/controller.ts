@@ -22,7 +22,7 @@ import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
 import { describeAboveAtmosphere, describeSummary, describeSun, RunStatus } from './status';
-import { applyUploads, releaseDiffers, splitMeasured } from './uploads';
+import { applyUploads, releaseDiffers, splitMeasured, unitChosen, type ReadLog } from './uploads';
 
 interface Snapshot {
   scenario: ScenarioDocument;
@@ -68,6 +68,9 @@ export class App {
   private viewingLink = false;
   // An effect being applied (applyEffect in the engine).
   private adding = false;
+  // The last measured log uploaded (refused or loaded), read again when the
+  // altitude unit is chosen; not kept over a reload.
+  private lastLog: ReadLog | null = null;
 
   private readonly status = new RunStatus(byTestId('run-status'), byTestId<HTMLButtonElement>('cancel'));
   private readonly engine = new EngineClient((busy, method) => (busy ? this.status.busy(method ?? '') : this.status.idle()));
@@ -211,26 +214,35 @@ export class App {
     const altitudeUnit = byTestId<HTMLSelectElement>('altitude-unit');
     const savedUnit = this.persistence.preference('altitude-unit');
     if (savedUnit === 'm' || savedUnit === 'ft') altitudeUnit.value = savedUnit;
-    altitudeUnit.addEventListener('change', () => this.persistence.setPreference('altitude-unit', altitudeUnit.value));
+    altitudeUnit.addEventListener('change', () => {
+      this.persistence.setPreference('altitude-unit', altitudeUnit.value);
+      void this.status.during(this.altitudeUnitChosen());
+    });
     byTestId('share-link').addEventListener('click', () => this.share());
   }
 
-  private async upload(files: { name: string; text: string }[]): Promise<void> {
+  // The status says "running…" from the files' reading to the run they start.
+  private upload(files: { name: string; text: string }[]): Promise<void> {
+    return this.status.during(this.applyFiles(files));
+  }
+
+  // `first`: a line the log starts with (why the files are read).
+  private async applyFiles(files: { name: string; text: string }[], first?: string): Promise<void> {
     try {
       const changed = await applyUploads(files, this.engine, {
         scenario: () => this.scenario,
         replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
         sounding: (text, name) => this.soundingPanel.read(text, name),
-        report: (lines, isError) => this.report(lines, isError),
+        report: (lines, isError) => this.report(first ? [first, ...lines] : lines, isError),
         measured: () => this.measured,
         offerReleaseTime: (time, name) => {
           if (!this.measured) return;
           this.offers.set(this.measured, { time, name });
           this.offerReleaseTime(this.measured, time, name);
         },
-        altitudeUnit: () => {
-          const chosen = document.querySelector<HTMLSelectElement>('[data-testid="altitude-unit"]')?.value;
-          return chosen === 'm' || chosen === 'ft' ? chosen : undefined;
+        altitudeUnit: () => this.altitudeUnit(),
+        logRead: (log) => {
+          this.lastLog = log;
         },
       });
       if (changed) await this.sayIfRefused();
@@ -241,6 +253,26 @@ export class App {
         this.offerReleaseTime(this.measured, offer.time, offer.name);
     } catch (error) {
       this.report([error instanceof CancelledError ? 'the upload was cancelled before it was read; upload the files again' : message(error)], true);
+    }
+  }
+
+  private altitudeUnit(): 'm' | 'ft' | undefined {
+    const chosen = byTestId<HTMLSelectElement>('altitude-unit').value;
+    return chosen === 'm' || chosen === 'ft' ? chosen : undefined;
+  }
+
+  // The altitude unit chosen: the last log read in it again (QA: a log
+  // refused for its unit had to be uploaded again), or a line in the log
+  // that says why it is not (unitChosen).
+  private async altitudeUnitChosen(): Promise<void> {
+    try {
+      const choice = await unitChosen(this.altitudeUnit(), this.lastLog, this.measured, this.engine, this.scenario);
+      if (!choice) return;
+      if ('reread' in choice) await this.applyFiles([{ name: choice.reread.name, text: choice.reread.text }], choice.line);
+      // Added under what the log says (the refusal it answers stays).
+      else this.uploadLog.append(h('li', { 'data-testid': 'unit-not-reread' }, choice.line));
+    } catch (error) {
+      this.report([error instanceof CancelledError ? 'reading the log again was cancelled; choose the unit again, or upload it' : message(error)], true);
     }
   }
 
@@ -460,8 +492,9 @@ export class App {
     }
   }
 
+  // The status stays "running…" until the flight and its comparison are both done.
   private rerun(): Promise<void> {
-    this.running = this.runScenario();
+    this.running = this.status.during(this.runScenario());
     return this.running;
   }
 

@@ -119,6 +119,10 @@ export class RunStatus {
   private count = 0;
   // What the status says once no call is running: the last run's outcome.
   private settled: { text: string; state: 'ready' | 'error' } | null = null;
+  // A call is running in the engine (busy until idle).
+  private engineBusy = false;
+  // The page's own work under way (an upload, a run and its comparison).
+  private work = 0;
 
   constructor(
     private readonly element: HTMLElement,
@@ -161,13 +165,37 @@ export class RunStatus {
   }
 
   busy(what: string): void {
+    this.engineBusy = true;
     this.set(`running… ${what}`, 'busy');
     this.cancel.hidden = false;
   }
 
+  // The engine has no call now; the last outcome comes back only if the page
+  // has no work under way either.
   idle(): void {
+    this.engineBusy = false;
     this.cancel.hidden = true;
-    if (this.element.classList.contains('busy')) this.restore();
+    this.settleIfDone();
+  }
+
+  // Holds the status at "running…" while `work` runs: the engine goes idle
+  // between the calls the page chains (a record's reading, the flight, its
+  // comparison), and each idle once put the run before's "ready" back for a
+  // moment, while the comparison was still to come. The work ends with
+  // ready() or error(), or, if it ran nothing more (a refused upload), with
+  // the last outcome back.
+  async during<T>(work: Promise<T>): Promise<T> {
+    this.work += 1;
+    try {
+      return await work;
+    } finally {
+      this.work -= 1;
+      this.settleIfDone();
+    }
+  }
+
+  private settleIfDone(): void {
+    if (this.work === 0 && !this.engineBusy && this.element.classList.contains('busy')) this.restore();
   }
 
   error(text: string): void {

@@ -21,7 +21,20 @@ export interface UploadTarget {
   // A record with UTC timestamps released at another time than the
   // scenario's: offer to fly at its release time (under its sun).
   offerReleaseTime?(releaseUtc: string, fileName: string): void;
+  // A measured log was read: its text, and the record it gave (null: refused).
+  logRead?(log: ReadLog): void;
 }
+
+// A measured log as uploaded, kept so that choosing the altitude unit can read it again.
+export interface ReadLog {
+  name: string;
+  text: string;
+  // The record it gave, or null when it was refused.
+  record: MeasuredFlight | null;
+}
+
+// The reader's refusal of a log whose altitude column names no unit.
+const unitless = /without a unit/;
 
 // Whether a record's release differs from the scenario's release time by
 // more than a minute (or the scenario gives the sun by its angles).
@@ -117,6 +130,14 @@ export function tooFewPoints(measured: MeasuredFlight): string | null {
   return `needs at least ${MIN_COMPARED_POINTS} points after release to compare (got ${points}${points === measured.time_s.length ? '' : ` of its ${measured.time_s.length}`})`;
 }
 
+// Why a scenario's measured block is too short to compare with, or null.
+// A block that is no record (its times or altitudes not lists) is left to
+// the core, whose refusal names the field (measured.time_s).
+export function blockTooShort(measured: MeasuredFlight): string | null {
+  if (!Array.isArray(measured.time_s) || !Array.isArray(measured.altitude_m)) return null;
+  return tooFewPoints(measured);
+}
+
 // A deck without flight points leaves the measurement loaded: said, by name,
 // as a refused record's is (the log once said "deck imported" alone).
 export function deckKeepsMeasurementLine(kept: MeasuredFlight): string {
@@ -157,8 +178,19 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       try {
         const parsed = splitMeasured(JSON.parse(item.text) as ScenarioDocument);
         scenario = parsed.scenario;
-        if (parsed.measured) measured = parsed.measured;
         changed = true;
+        // The scenario is taken (its balloon, load and sounding are the
+        // user's), but a measured block the comparison would refuse is
+        // refused as a CSV as short is: it once replaced the record loaded
+        // without a word.
+        const few = parsed.measured ? blockTooShort(parsed.measured) : null;
+        if (few) {
+          lines.push(`${item.name}: scenario loaded, but not its measured block, which ${few}`);
+          refusedRecords.push(`${item.name}'s measured block`);
+          failed = true;
+          continue;
+        }
+        if (parsed.measured) measured = parsed.measured;
         lines.push(`${item.name}: scenario loaded`);
       } catch (error) {
         lines.push(fileLine(item.name, `not JSON: ${error instanceof Error ? error.message : String(error)}`));
@@ -179,7 +211,13 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       // scenario without the block does, and the record loaded stays: it is
       // most often the flight the deck describes, and removing it once lost
       // the measurement without a word.
-      if (parsed.measured) measured = parsed.measured;
+      // Flight points too few to compare with are refused as a scenario's
+      // short measured block is, and the record loaded stays.
+      const few = parsed.measured ? blockTooShort(parsed.measured) : null;
+      if (few) {
+        refusedRecords.push(`${item.name}'s flight record`);
+        failed = true;
+      } else if (parsed.measured) measured = parsed.measured;
       // Said here unless a record uploaded with it follows (it replaces the
       // one loaded, or its refusal says which one is kept).
       const recordFollows = items.some((i) => i.kind === 'measured_csv');
@@ -191,7 +229,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         return file ? [`${file.name} (${k.toUpperCase()})`] : [];
       });
       lines.push(
-        `${item.name}: deck imported${parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}${keeps ? `; ${deckKeepsMeasurementLine(keeps)}` : ''}`,
+        `${item.name}: deck imported${few ? `, but not its flight points as the measurement: the record ${few}` : parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}${keeps ? `; ${deckKeepsMeasurementLine(keeps)}` : ''}`,
       );
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
@@ -217,13 +255,13 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         ...(unit ? { altitude_unit: unit } : {}),
       });
       if (!result.ok) {
-        const unitless = /without a unit/.test(result.error.message);
         lines.push(
-          unitless
-            ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit" and upload again`
+          unitless.test(result.error.message)
+            ? `${result.error.message.replace(/\s*\(CLI: [^)]*\)/, '')}: choose the unit under "Altitude of logs without a unit", and the page reads it again`
             : fileLine(item.name, result.error.message),
         );
         refusedRecords.push(item.name);
+        target.logRead?.({ name: item.name, text: item.text, record: null });
         failed = true;
         continue;
       }
@@ -234,10 +272,12 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       if (few) {
         lines.push(fileLine(item.name, few));
         refusedRecords.push(item.name);
+        target.logRead?.({ name: item.name, text: item.text, record: null });
         failed = true;
         continue;
       }
       measured = result.result.measured;
+      target.logRead?.({ name: item.name, text: item.text, record: measured });
       changed = true;
       const { warnings, notes, release_utc, skipped_rows, merged_rows } = result.result;
       const commaRow = warnings.find((w) => decimalCommaHint(w) !== '');
@@ -258,4 +298,37 @@ export async function applyUploads(files: { name: string; text: string }[], engi
   target.report(lines, failed);
   if (offer) target.offerReleaseTime?.(offer.time, offer.name);
   return changed;
+}
+
+const unitWords = { m: 'metres', ft: 'feet' } as const;
+
+// What choosing the unit for logs without one does to the last log read
+// (QA: a log refused for its unit had to be uploaded again): it is read
+// again in that unit if the page holds its text, its altitude names no unit
+// (the reader, asked without one, refuses it so) and it was refused or is
+// still the measurement loaded (a record removed or replaced since is not
+// brought back). Otherwise a line for the log says why it is not.
+// "Refuse the log" (no unit) reads nothing again.
+export async function unitChosen(
+  unit: 'm' | 'ft' | undefined,
+  last: ReadLog | null,
+  loaded: MeasuredFlight | null,
+  engine: EngineClient,
+  scenario: ScenarioDocument,
+): Promise<{ reread: ReadLog; line: string } | { line: string } | null> {
+  if (!unit) return null;
+  const from = `logs whose altitude names no unit are read in ${unitWords[unit]} from the next upload on`;
+  if (!last) {
+    if (!loaded) return { line: `No log to read again in ${unitWords[unit]}: none was uploaded since the page was opened; ${from}.` };
+    const name = typeof loaded.source === 'string' && loaded.source ? loaded.source : 'the measurement loaded';
+    return {
+      line: `${name} is not read again in ${unitWords[unit]}: the page does not hold its text (it was read before the page was reloaded, or came with a scenario or a deck); upload it again to read it so, as ${from}.`,
+    };
+  }
+  if (last.record && last.record !== loaded) return { line: `${last.name} is not read again in ${unitWords[unit]}: it is no longer the measurement loaded; ${from}.` };
+  const probe = await engine.call('parseMeasured', last.text, scenario, { file_name: last.name });
+  if (probe.ok) return { line: `${last.name} is not read again: its altitude column names its unit, and the unit chosen is for logs whose altitude names none.` };
+  if (!unitless.test(probe.error.message))
+    return { line: `${last.name} is not read again: the unit chosen does not change its refusal (${fileLine(last.name, probe.error.message)}).` };
+  return { reread: last, line: `${last.name}: read again, its altitudes in ${unitWords[unit]} (the unit chosen)` };
 }
