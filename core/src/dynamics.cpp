@@ -160,12 +160,28 @@ FlightModel::FlightModel(const Scenario& scenario)
                     scenario_.model.night_reflected_solar_factor.value_or(r.reflected_solar_at_night ? 1.0 : 0.0)};
   albedo_ = scenario_.model.albedo.value_or(albedo_for_latitude(l.latitude_deg));
   launch_pressure_Pa_ = atmosphere_.pressure_Pa(l.elevation_m);
+  // VIRON carries the first layer down below the sounding's first level, by
+  // 2 km at most; both ends as geometric altitudes, as the elevation is (QA:
+  // the message gave the first level's geopotential altitude as the lower end,
+  // which refused launches it named inside).
+  const double first_m = geometric_from_geopotential(atmosphere_.levels().front().geopotential_altitude_m);
   const double top = geometric_from_geopotential(atmosphere_.levels().back().geopotential_altitude_m);
-  if (l.elevation_m < geometric_from_geopotential(atmosphere_.levels().front().geopotential_altitude_m) - 2000.0 ||
-      l.elevation_m > top)
-    throw InputError("launch.elevation_m", "must lie within the sounding (" +
-                                               format_number(atmosphere_.levels().front().geopotential_altitude_m) +
-                                               " to " + format_number(top) + " m)");
+  if (l.elevation_m < first_m - 2000.0 || l.elevation_m > top)
+    throw InputError("launch.elevation_m", "must lie within the sounding, from 2000 m below its first level (" +
+                                               format_number(first_m) + " m) up to its top: " +
+                                               format_number(first_m - 2000.0) + " to " + format_number(top) + " m");
+  // The site's pressure from a sounding's first-level pressure, held to what
+  // a launch site has (QA: 9770 Pa, a zero short, flew a balloon that "landed"
+  // at 0 s without a word; 977, hPa for Pa, was blamed on the free lift). A
+  // slip of units is a factor of 10 or 100; the ends leave room for a
+  // sounding's pressure a little off at a site below sea level.
+  if (!l.pressure_Pa && scenario_.atmosphere.kind == AtmosphereSpec::Kind::sounding &&
+      !(launch_pressure_Pa_ >= 30000.0 && launch_pressure_Pa_ <= 120000.0))
+    throw InputError("atmosphere.first_level_pressure_Pa",
+                     format_number(*scenario_.atmosphere.first_level_pressure_Pa) + " Pa gives " +
+                         format_number(std::round(launch_pressure_Pa_)) + " Pa at the launch site (" +
+                         format_number(l.elevation_m) +
+                         " m), outside the 30000 to 120000 Pa of any launch site: it is in Pa (1 hPa = 1 mb = 100 Pa)");
   // Effects that add physics the seed lacks. Their parameter values are read
   // against the scenario as given.
   for (std::size_t i = 0; i < scenario.model.effects.size(); ++i) {

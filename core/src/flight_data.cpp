@@ -436,22 +436,25 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   const int p_pa = find({"pressure_pa"});
   const int p_hpa = find({"pressure_hpa", "pressure_mb"});
   const int rate_col = find({"ascent_rate_mps"});
+  // The header's names, for the messages: a few, each shortened (a header
+  // row may be one 5 MB cell).
+  const auto columns_found = [&] {
+    std::string h;
+    for (std::size_t i = 0; i < std::min<std::size_t>(header.size(), 20); ++i)
+      h += (h.empty() ? "" : ", ") + shortened(header[i]);
+    if (header.size() > 20) h += " and " + std::to_string(header.size() - 20) + " more";
+    return h;
+  };
   if (time_col < 0 && utc_col < 0)
     throw InputError(name, "needs a time column: time_s (seconds from release) or time_utc (ISO 8601); found " +
-                               [&] {
-                                 // A few names, each shortened: a header row may be one 5 MB cell.
-                                 std::string h;
-                                 for (std::size_t i = 0; i < std::min<std::size_t>(header.size(), 20); ++i)
-                                   h += (h.empty() ? "" : ", ") + shortened(header[i]);
-                                 if (header.size() > 20) h += " and " + std::to_string(header.size() - 20) + " more";
-                                 return h;
-                               }());
+                               columns_found());
   // A unit-less altitude column, read only in the unit the caller names.
   const bool chosen = !options.altitude_column.empty();
   const int bare = chosen ? find({options.altitude_column.c_str()})
                           : find({"altitude", "alt", "gps_altitude", "gps altitude", "gps_alt", "height"});
   if (chosen && bare < 0)
-    throw InputError(name, "has no column " + quoted(options.altitude_column) + " (the altitude column asked for)");
+    throw InputError(name, "has no column " + quoted(options.altitude_column) +
+                               " (the altitude column asked for); its columns are " + columns_found());
   if (bare >= 0 && (chosen || (alt_m < 0 && alt_ft < 0))) {
     const std::string& label = header[static_cast<std::size_t>(bare)];
     if (options.altitude_unit == "m") alt_m = bare, alt_ft = -1;
@@ -498,7 +501,11 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   double day_offset_s = 0.0;
   double previous_clock_s = 0.0;
   bool first_row_clock_noted = false;  // a note says that times count from the first row
-  int unterminated_line = 0;           // the last row, when the file ends inside it
+  int unterminated_line = 0;           // the last row, when the file ends inside its altitude
+  // The column the altitude is read from: a file cut inside its last row can
+  // have cut its altitude only when that is the row's last field (QA: SHAB10V's
+  // last fix, its altitude the 7th of 8 fields, was skipped as cut).
+  const int altitude_source = alt_m >= 0 ? alt_m : alt_ft >= 0 ? alt_ft : palt_ft >= 0 ? palt_ft : palt_m >= 0 ? palt_m : p_pa >= 0 ? p_pa : p_hpa;
   while (std::getline(in, line)) {
     ++line_number;
     if (trim(line).empty() || trim(line)[0] == '#') continue;
@@ -519,7 +526,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                             " fields the header names: the file was cut short in this row; row skipped");
       continue;
     }
-    if (in.eof()) unterminated_line = line_number;
+    if (in.eof() && altitude_source == static_cast<int>(cells.size()) - 1) unterminated_line = line_number;
     const auto cell = [&](int c) { return c >= 0 && c < static_cast<int>(cells.size()) ? cells[static_cast<std::size_t>(c)] : std::string(); };
     const auto number = [&](int c, double& out) { return c >= 0 && parse_decimal(cell(c), out); };
     // An optional reading, in SI (times scale): a blank cell is a missing
@@ -581,8 +588,15 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
             }
           }
           r.t = u - t_origin;
-        } catch (const InputError& e) {
-          warn(line_number, e.what());
+        } catch (const InputError&) {
+          // Both forms the column takes (QA: a "time" column of seconds was
+          // told only of the date-time), and where seconds go.
+          double seconds = 0.0;
+          warn(line_number, label + ": must be a UTC date-time like 2026-06-21T05:30:00Z or a clock time hh:mm:ss (got " +
+                                quoted(stamp) + ")" +
+                                (parse_decimal(stamp, seconds)
+                                     ? "; seconds from release go in a column named time_s"
+                                     : ""));
           continue;
         }
       }
@@ -614,7 +628,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       if (have_altitude) r.z = altitude_for_pressure_m(pressure, *options.atmosphere);
     }
     if (!have_altitude || r.z < min_measured_altitude_m || r.z > max_measured_altitude_m) {
-      warn(line_number, "no usable altitude (" + quoted(cell(alt_m >= 0 ? alt_m : alt_ft >= 0 ? alt_ft : palt_ft >= 0 ? palt_ft : palt_m >= 0 ? palt_m : p_pa >= 0 ? p_pa : p_hpa)) + ")");
+      warn(line_number, "no usable altitude (" + quoted(cell(altitude_source)) + ")");
       continue;
     }
     r.p = altitude_from_pressure ? pressure
@@ -783,8 +797,9 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       }
       kept = std::move(next);
     }
-    // The file ends inside its last row, which has all its fields: its last
-    // number may still be cut ("20400.0,21" from 21573 m). Off the line
+    // The file ends inside its last row, which has all its fields and its
+    // altitude last: that number may still be cut ("20400.0,21" from
+    // 21573 m). Off the line
     // through the four rows before it by more than 10 times the record's
     // scatter, and 100 m at least, it is taken as cut.
     if (unterminated_line != 0 && kept.size() >= 5 && kept.back().line == unterminated_line) {
@@ -945,7 +960,16 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
   }
   if (utc_clock) {
     report.release_utc = iso8601_from_unix_seconds(std::round(t_origin + offset));
-    if (!clock_from_release)
+    // A record that starts in the air (a radiosonde's receiver that heard it
+    // first at 2180 m) was released before its first row, which QA found
+    // called its release next to a note that it starts after release.
+    const bool starts_in_air = options.launch_elevation_m && !ground_m && !clean.empty() &&
+                               clean.front().z > *options.launch_elevation_m + 100.0 && !clock_from_release;
+    if (starts_in_air)
+      report.notes.push_back("its first row, already in the air, is at " + *report.release_utc +
+                             ", so its release came before, not at launch.time_utc: set launch.time_utc to its "
+                             "release to fly under the record's sun");
+    else if (!clock_from_release)
       report.notes.push_back("its release is at " + *report.release_utc +
                              ", not at launch.time_utc: set launch.time_utc to it to fly under the record's sun");
     else if (std::abs(offset) > 60.0)

@@ -773,7 +773,33 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
   if (first == std::string::npos && json_name)
     throw InputError(name, "is empty (expected a scenario JSON document; `ascent example default --to FILE` writes one)");
   std::istringstream deck(text);
-  return read_fly(deck, name);
+  try {
+    return read_fly(deck, name);
+  } catch (const InputError&) {
+    // QA: a Wyoming sounding given as FILE was told "value 1 SIG (balloon
+    // shape factor sigma): expected a decimal number".
+    if (const std::string kind = sounding_format(text); !kind.empty())
+      throw InputError(name, "is a sounding (" + kind +
+                                 "), not a scenario or a .FLY deck: a scenario takes it as atmosphere.levels "
+                                 "(geopotential_altitude_m and temperature_K of each level) with "
+                                 "atmosphere.first_level_pressure_Pa; the page's sounding slot reads this file itself");
+    throw;
+  }
+}
+
+std::string sounding_format(const std::string& text) {
+  std::string head = text.substr(0, 4096);
+  for (char& c : head) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (head.find("%RAW%") != std::string::npos) return "SHARPpy";
+  if (head.find("LINTYP") != std::string::npos) return "RAOB";
+  if (head.find("PRES") != std::string::npos && head.find("HGHT") != std::string::npos) return "University of Wyoming";
+  if (head.find("PRESSURE_HPA") != std::string::npos && head.find("GEOPOTENTIAL HEIGHT") != std::string::npos)
+    return "University of Wyoming CSV";
+  // IGRA2: "#USM00070026 2010 06 01 00 2303 ..." (an 11-character station id, then the year).
+  if (head.size() > 17 && head[0] == '#' && std::isalpha(static_cast<unsigned char>(head[1])) && head[12] == ' ' &&
+      std::isdigit(static_cast<unsigned char>(head[13])) && std::isdigit(static_cast<unsigned char>(head[16])))
+    return "IGRA2";
+  return "";
 }
 
 Scenario read_scenario_file(const std::string& path) {

@@ -546,6 +546,14 @@ TEST_F(Cli, RefusalsNameTheFlagOrTheFileTheUserGave) {
        "ascent: " + path("short.json") + ": measured: needs at least 5 points after release to compare (got 3)"},
   });
   EXPECT_FALSE(fs::exists(path("m.csv")));
+  // A sounding given as FILE is told for what it is, not read as a deck
+  // ("value 1 SIG (balloon shape factor sigma): expected a decimal number").
+  std::ofstream(path("oun.txt")) << "72357 OUN Norman Observations at 12Z 22 May 2023\n"
+                                    "   PRES   HGHT   TEMP   DWPT\n    hPa     m      C      C\n"
+                                    " 1000.0    357   25.0   18.0\n  925.0   1040   20.6   16.6\n";
+  expect_refused({{"simulate '" + path("oun.txt") + "'",
+                   "ascent: " + path("oun.txt") + ": is a sounding (University of Wyoming), not a scenario or a .FLY "
+                   "deck: a scenario takes it as atmosphere.levels"}});
   // The drag inversion needs only two: the short record is inverted.
   EXPECT_EQ(ascent("invert-drag '" + path("short.json") + "'").exit_code, 0);
 }

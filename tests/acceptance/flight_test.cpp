@@ -419,6 +419,43 @@ TEST(Integration, ASoundingFromFarBelowSeaLevelFliesALaunchBelowIt) {
   EXPECT_GT(r.summary.final_altitude_m, 10000.0);
 }
 
+// QA: a first-level pressure a zero short (9770 Pa for 97700) flew a balloon
+// that "landed" at 0 s without a word, and one in hPa (977) was blamed on
+// the free lift. The site's pressure it gives must be a launch site's. And
+// the launch's lower bound under a sounding was stated as the first level's
+// geopotential altitude, though 2 km below it (geometric) is taken.
+TEST(Integration, ASoundingsPressureAndReachAreCheckedAtTheLaunchSite) {
+  Scenario s = default_scenario();
+  s.launch.pressure_Pa.reset();
+  s.atmosphere.kind = AtmosphereSpec::Kind::sounding;
+  s.atmosphere.levels = {{1250.0, 295.0}, {11000.0, 216.65}, {20000.0, 216.65}, {32000.0, 228.65}};
+  for (double wrong : {9770.0, 977.0, 150000.0}) {
+    s.atmosphere.first_level_pressure_Pa = wrong;
+    try {
+      FlightModel model(s);
+      FAIL() << wrong << " Pa was taken";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where(), "atmosphere.first_level_pressure_Pa");
+      EXPECT_NE(e.message().find(" Pa at the launch site (1260 m), outside the 30000 to 120000 Pa of any launch site"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  s.atmosphere.first_level_pressure_Pa = 97700.0;
+  EXPECT_NO_THROW(FlightModel{s});
+  s.atmosphere.levels.front().geopotential_altitude_m = 3262.0;  // 2001 m above the site, about
+  try {
+    FlightModel model(s);
+    FAIL() << "a launch more than 2 km under the sounding was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "launch.elevation_m");
+    EXPECT_NE(e.message().find("must lie within the sounding, from 2000 m below its first level (3263.67 m) up to its "
+                               "top: 1263.67 to "),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Integration, ADenseNoisySoundingFliesThroughSunset) {
   // Found on the page: 50,000 levels 0.8 m apart, each up to 0.37 K off the
   // standard lapse. Its first layer warms by 0.31 K, which VIRON carried down

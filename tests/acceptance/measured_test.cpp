@@ -234,6 +234,15 @@ TEST(MeasuredCsv, ALastRowCutInItsLastNumberIsSkipped) {
                              "row; row skipped");
   EXPECT_EQ(read_measured_csv(rows + "21000.0,21\n", "ended.csv", o).flight.time_s.size(), 11u);
   EXPECT_EQ(read_measured_csv(rows + "21000.0,21500", "whole.csv", o).flight.time_s.size(), 11u);
+  // A cut can have shortened the altitude only when it is the row's last
+  // field (QA: SHAB10V's real last fix, 6354 m after a 51-minute gap, its
+  // altitude the 7th of 8 fields, was skipped as cut).
+  std::string three = "time_s,altitude_m,gas_temperature_K\n";
+  for (int k = 0; k < 10; ++k)
+    three += std::to_string(18000 + 300 * k) + "," + std::to_string(20000 + 150 * k) + ",250\n";
+  const MeasuredReadReport fell = read_measured_csv(three + "24000.0,8000,25", "fell.csv", o);
+  EXPECT_EQ(fell.flight.time_s.size(), 11u);
+  EXPECT_DOUBLE_EQ(fell.flight.altitude_m.back(), 8000.0);
 }
 
 // QA: seconds whose first row is on the ground at the site 5000 s "after
@@ -773,6 +782,15 @@ TEST(MeasuredCsv, TimestampsNearTheLaunchTimeCountFromIt) {
   EXPECT_EQ(*other.release_utc, "2026-09-15T20:42:00Z");
   EXPECT_NE(other.notes.back().find("its release is at 2026-09-15T20:42:00Z, not at launch.time_utc"), std::string::npos)
       << other.notes.back();
+  // A record that starts in the air was released before its first row (QA:
+  // a radiosonde heard first at 2180 m had that row called its release).
+  o.launch_elevation_m = 1260.0;
+  const MeasuredReadReport aloft = read_measured_csv(record(87600.0, 91200.0, 86400.0), "aloft.csv", o);
+  ASSERT_GE(aloft.notes.size(), 2u);
+  EXPECT_TRUE(std::any_of(aloft.notes.begin(), aloft.notes.end(), [](const std::string& n) {
+    return n.find("its first row, already in the air, is at 2026-09-16T21:00:00Z, so its release came before") == 0;
+  })) << aloft.notes[1];
+  o.launch_elevation_m.reset();
   // Seconds from release carry no instant.
   EXPECT_FALSE(read_measured_csv("time_s,altitude_m\n0,1260\n60,1560\n", "s.csv", o).release_utc.has_value());
 }
@@ -840,7 +858,33 @@ TEST(MeasuredCsv, ReadsALogWhoseAltitudeNamesNoUnitOnlyInTheUnitGiven) {
   o.altitude_column = "baro altitude";
   EXPECT_NEAR(read_measured_csv(csv, "eoss.csv", o).flight.altitude_m[0], 5000 * 0.3048, 1e-9);
   o.altitude_column = "radar altitude";
-  EXPECT_THROW(read_measured_csv(csv, "eoss.csv", o), InputError);
+  // The columns it has are listed (QA: EOSS spells them "Baro altitude" in
+  // one file and "Baro_altitude" in another).
+  try {
+    read_measured_csv(csv, "eoss.csv", o);
+    FAIL() << "no such column";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no column \"radar altitude\" (the altitude column asked for); its "
+                                         "columns are Time, Baro altitude, GPS altitude"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// QA: a "time" column of seconds was told it must be a UTC date-time, though
+// clock times are taken too; seconds from release go in time_s.
+TEST(MeasuredCsv, ATimeColumnOfSecondsIsToldBothFormsAndWhereSecondsGo) {
+  MeasuredReadOptions o;
+  o.detect_release = false;
+  try {
+    read_measured_csv("time,altitude_m\n0.0,1260\n60,1500\n", "seconds.csv", o);
+    FAIL() << "seconds in a time column";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: time: must be a UTC date-time like 2026-06-21T05:30:00Z or a clock "
+                                         "time hh:mm:ss (got \"0.0\"); seconds from release go in a column named time_s"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MeasuredCsv, ARecordInMetresThatRisesBeyondAnyBalloonsReachAsksWhetherItIsInFeet) {

@@ -28,5 +28,8 @@ nlohmann::ordered_json measured_to_json(const MeasuredFlight& measured);
 // Windows editors write). `name` prefixes the messages (a path, "stdin").
 Scenario read_scenario_text(const std::string& text, const std::string& name);
 Scenario read_scenario_file(const std::string& path);
+// The sounding format a text looks like ("University of Wyoming", "IGRA2",
+// "RAOB", "SHARPpy"), or "": told to whoever gives one as a scenario.
+std::string sounding_format(const std::string& text);
 
 }  // namespace ascent
