@@ -68,6 +68,32 @@ void forward_jacobian(const FitProblem& p, const std::vector<double>& step, doub
   }
 }
 
+// What the linear model promises at x, as a share of the rss: the reduction
+// it predicts for its own best step, Gauss-Newton's (held inside the
+// bounds). Near a minimum the slopes J^T r vanish and it promises nothing;
+// a stall that was promised much is differences that are no slopes on the
+// steps' scale, not a minimum. QA: a ballast drop's time, whose residuals
+// change within a 60 s sample interval, differenced over 144 s gave its
+// slope the wrong sign (Gauss-Newton's step 18 s later, where over 14.4 s it
+// is 46 s earlier), and the fit crawled to a stop 60 s and 5 kg off, 25 m
+// left where the truth leaves 9.8 m, promised 13 % off the rss there.
+double promised_gain(const FitProblem& p, const std::vector<double>& x, const Eigen::MatrixXd& jac,
+                     const Eigen::Map<const Eigen::VectorXd>& r, const Eigen::MatrixXd& jtj, const Eigen::VectorXd& jtr,
+                     double rss) {
+  const std::size_t k = x.size();
+  Eigen::MatrixXd a = jtj;
+  for (std::size_t j = 0; j < k; ++j)
+    a(static_cast<long>(j), static_cast<long>(j)) += 1e-9 * std::max(jtj(static_cast<long>(j), static_cast<long>(j)), 1e-12);
+  const Eigen::VectorXd delta = a.ldlt().solve(-jtr);
+  std::vector<double> xn(k);
+  for (std::size_t j = 0; j < k; ++j) xn[j] = x[j] + delta[static_cast<long>(j)];
+  xn = clamp_to(xn, p);
+  Eigen::VectorXd taken(static_cast<long>(k));
+  for (std::size_t j = 0; j < k; ++j) taken[static_cast<long>(j)] = xn[j] - x[j];
+  const double predicted = rss - (r + jac * taken).squaredNorm();
+  return std::isfinite(predicted) ? predicted / std::max(rss, 1e-300) : 0.0;
+}
+
 }  // namespace
 
 double bayesian_information_criterion(double rss, std::size_t n, std::size_t k) {
@@ -95,7 +121,9 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
   // sharp dependence on the solar factor) the typical steps give a Jacobian
   // that leads nowhere, and the fit stopped at 2.004 for a truth of 2 with
   // 23 m left of 10 m of noise. A stall first retries with steps ten times
-  // shorter, once, when the last step still took off more than 0.1 %.
+  // shorter, once, when the last step still took off more than 0.1 %, or
+  // when the slopes promised more than 0.1 % (promised_gain) and no step
+  // gained more than 1e-6 of it.
   double step_scale = 1.0;
   double last_gain = 1.0;  // of the last step taken: a fit still gaining when it stalls
   Eigen::MatrixXd jac(n, k);
@@ -105,6 +133,7 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
     const Eigen::Map<const Eigen::VectorXd> rv(r.data(), static_cast<long>(n));
     const Eigen::MatrixXd jtj = jac.transpose() * jac;
     const Eigen::VectorXd jtr = jac.transpose() * rv;
+    const double promised = promised_gain(p, x, jac, rv, jtj, jtr, rss);
     bool improved = false;
     double gain = 0.0;
     for (int attempt = 0; attempt < 8; ++attempt) {
@@ -132,10 +161,14 @@ FitResult levenberg_marquardt(const FitProblem& p, int max_iterations) {
       }
       lambda *= 8.0;
     }
+    // A stall, or a step that crawled (gained under 1e-6) where the slopes
+    // had promised more than 0.1 %, retries with the shorter steps too.
+    const bool still_gaining = !improved && last_gain > 1e-3;
     if (improved) last_gain = gain;
-    if (!improved && step_scale > 0.2 && last_gain > 1e-3) {
+    if ((!improved || out.converged) && step_scale > 0.2 && (still_gaining || promised > 1e-3)) {
       step_scale /= 10.0;
       lambda = 1e-3;
+      out.converged = false;
       continue;
     }
     if (!improved || out.converged) {

@@ -676,6 +676,32 @@ TEST(HiddenEffect, ADropAtTheBalloonsSunsetIsNamedAsOne) {
   }
 }
 
+// Found by QA: 50 kg dropped at 9000 s, rows every 60 s over 3 h, against the
+// default scenario, whose 8 h stop time makes the drop time's difference
+// step 144 s. From its start at the change point 9060 s, the record's next
+// row after the drop, the differences over 144 s gave the slope in time the
+// wrong sign (a drop's residuals change within a sample interval), and the
+// fit crawled to 45 kg at 9060 s, 25 m left where the truth leaves 10 m,
+// still "explaining" the record, whose noise the jump had made read up to
+// 1.6 m high. Promised a tenth of its misfit by its slopes and gaining
+// nothing, a fit now retries with shorter steps: 9000 +- 2 s, 50 +- 0.4 kg.
+TEST(HiddenEffect, ADropsTimeIsFoundWhenItsDifferenceStepSpansTheRecordsRows) {
+  const Scenario nominal = default_scenario();  // stop time 8 h: a step of 144 s in the drop's time
+  const Scenario truth = test::with_effect(nominal, "ballast_drop", {{"drop_mass_kg", 50.0}, {"drop_time_s", 9000.0}});
+  DiagnosisOptions drops;
+  drops.only = {"ballast_drop"};
+  for (const std::uint32_t seed : {7u, 8u, 9u}) {  // the seeds whose fits had stopped at 9060 s
+    const Diagnosis d = diagnose(nominal, test::synthesize(truth, sigma_m, seed, 181, 10800.0), drops);
+    ASSERT_EQ(d.effects.size(), 1u);
+    const EffectDiagnosis& drop = d.effects.front();
+    std::printf("  seed %u: %s\n", seed, drop.reason.c_str());
+    EXPECT_NEAR(drop.params[0].value, 50.0, 1.5) << "seed " << seed;
+    EXPECT_NEAR(drop.params[1].value, 9000.0, 10.0) << "seed " << seed;
+    EXPECT_LE(drop.rmse_after_m, 1.15 * sigma_m) << "seed " << seed;
+    EXPECT_TRUE(drop.significant && drop.explains_residual) << "seed " << seed;
+  }
+}
+
 // Found by QA: over the whole flight (6.7 h) the solar factor's valley is so
 // narrow that the fit's finite differences led nowhere: it stopped at 2.004
 // for a truth of 2, 23 m left of 10 m of noise, and a pair with a zero gas
