@@ -443,7 +443,9 @@ TEST(Integration, ASoundingsPressureAndReachAreCheckedAtTheLaunchSite) {
   }
   s.atmosphere.first_level_pressure_Pa = 97700.0;
   EXPECT_NO_THROW(FlightModel{s});
-  s.atmosphere.levels.front().geopotential_altitude_m = 3262.0;  // 2001 m above the site, about
+  // Geopotential 3262 m is geometric 3263.67 m, and 2000 m under it, 1263.67 m,
+  // lies above the 1260 m site.
+  s.atmosphere.levels.front().geopotential_altitude_m = 3262.0;
   try {
     FlightModel model(s);
     FAIL() << "a launch more than 2 km under the sounding was taken";

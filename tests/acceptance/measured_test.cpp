@@ -785,6 +785,8 @@ TEST(MeasuredCsv, TimestampsNearTheLaunchTimeCountFromIt) {
   // A record that starts in the air was released before its first row (QA:
   // a radiosonde heard first at 2180 m had that row called its release).
   o.launch_elevation_m = 1260.0;
+  // Rows from a day and 20 minutes after launch.time_utc (20:40Z + 87600 s
+  // = 21:00Z on the 16th), released 20 minutes before them: 7260 m at first.
   const MeasuredReadReport aloft = read_measured_csv(record(87600.0, 91200.0, 86400.0), "aloft.csv", o);
   ASSERT_GE(aloft.notes.size(), 2u);
   EXPECT_TRUE(std::any_of(aloft.notes.begin(), aloft.notes.end(), [](const std::string& n) {

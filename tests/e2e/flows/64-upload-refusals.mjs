@@ -9,21 +9,11 @@
 // Atmosphere panel; it names the file without brackets.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { assertNoProblems, openPage, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, logMatching, logText, openPage, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'upload-refusals';
 const example = fileURLToPath(new URL('../../../web/public/examples/measured-flight.csv', import.meta.url));
 const nightDeck = fileURLToPath(new URL('../../fixtures/oracle/night.fly', import.meta.url));
-
-async function logText(page) {
-  return (await page.getByTestId('upload-log').textContent()) ?? '';
-}
-
-// Waits for the upload log to match, and returns it.
-async function logMatching(page, pattern) {
-  await page.waitForFunction((source) => new RegExp(source).test(document.querySelector('[data-testid="upload-log"]')?.textContent ?? ''), pattern.source, { timeout: 15000 });
-  return logText(page);
-}
 
 export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const { context, page, problems } = await openPage(browser, baseUrl);

@@ -6,20 +6,10 @@
 // longer holds (after a reload), are not, and the log says why.
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { assertNoProblems, openPage, rmse, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, logMatching, logText, openPage, rmse, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'measured-altitude-unit';
 const example = fileURLToPath(new URL('../../../web/public/examples/measured-flight.csv', import.meta.url));
-
-async function logText(page) {
-  return (await page.getByTestId('upload-log').textContent()) ?? '';
-}
-
-// Waits for the upload log to match, and returns it.
-async function logMatching(page, pattern) {
-  await page.waitForFunction((source) => new RegExp(source).test(document.querySelector('[data-testid="upload-log"]')?.textContent ?? ''), pattern.source, { timeout: 15000 });
-  return logText(page);
-}
 
 // Chooses the unit and waits for the run that reading the log again starts.
 async function chooseAndWait(page, unit) {

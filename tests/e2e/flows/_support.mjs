@@ -26,6 +26,17 @@ export async function waitStatus(page, pattern, timeout = 15000) {
   return statusText(page);
 }
 
+// The upload log's text.
+export async function logText(page) {
+  return (await page.getByTestId('upload-log').textContent()) ?? '';
+}
+
+// Waits for the upload log to match, and returns it.
+export async function logMatching(page, pattern, timeout = 15000) {
+  await page.waitForFunction((source) => new RegExp(source).test(document.querySelector('[data-testid="upload-log"]')?.textContent ?? ''), pattern.source, { timeout });
+  return logText(page);
+}
+
 export async function runCount(page) {
   return Number((await page.getByTestId('run-status').getAttribute('data-run-count')) ?? '0');
 }
