@@ -523,7 +523,7 @@ export interface FlightSummary {
   // from its altitude (later than the ground's sunset at float), in time order.
   sunsets_and_sunrises: { kind: 'sunset' | 'sunrise'; time_s: number; altitude_m: number }[];
   // The flight above its atmosphere's top level (geometric top_m), where the
-  // air is held at that level's temperature as VIRON holds it: when the
+  // air is held at that level's temperature (VIRON has no rule there): when the
   // balloon first rose above it (at a step's end). null when it stayed below.
   above_atmosphere: { top_m: number; top_temperature_K: number; time_s: number } | null;
   events: FlightEvent[];

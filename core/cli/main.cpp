@@ -5,11 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <algorithm>
 #include <map>
+#include <new>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -103,6 +106,8 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
+void refuse_overwriting_an_input(const Arguments& a);
+
 // The options each command reads: any other is an error, not ignored (a
 // script that passes --until to compare must learn that it has no effect).
 void check_options(const Arguments& a) {
@@ -143,32 +148,52 @@ void check_options(const Arguments& a) {
     throw InputError("--out", "writes the scenario with an effect added: give --apply ID with it");
   if (a.command == "simulate" && a.json && a.options.count("--out") && a.options.at("--out") == "-")
     throw InputError("--out", "\"-\" and --json would both write to standard output: give --out a file");
+  for (const char* file : {"--rfv", "--cmv", "--gaf"})
+    if (a.options.count(file) && a.options.at(file) == "-")
+      throw InputError(file, "reads a file: standard input (\"-\") is for FILE or --measured");
+  refuse_overwriting_an_input(a);
 }
 
-std::string read_all(std::istream& in) {
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// An output that is one of the command's own inputs (the same path, a link
+// to it) is refused before anything is written: QA's `simulate self.fly
+// --out self.fly` replaced the deck with its trajectory.
+void refuse_overwriting_an_input(const Arguments& a) {
+  std::vector<std::pair<std::string, std::string>> inputs;  // what names it, the path
+  if (!a.positional.empty() && a.positional[0] != "-") inputs.push_back({"FILE", a.positional[0]});
+  for (const char* option : {"--rfv", "--cmv", "--gaf", "--measured"})
+    if (a.options.count(option) && a.options.at(option) != "-") inputs.push_back({option, a.options.at(option)});
+  for (const char* output : {"--out", "--to"}) {
+    if (!a.options.count(output) || a.options.at(output) == "-") continue;
+    const std::string& path = a.options.at(output);
+    for (const auto& [name, input] : inputs) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(path, input, ec) && !ec)
+        throw InputError(output, "\"" + path + "\" is " + (name == "FILE" ? "the input FILE" : "the " + name + " file") +
+                                     ": writing it would overwrite the input; give another path");
+    }
+  }
 }
 
 // The scenario FILE as its messages name it.
 std::string scenario_name(const Arguments& a) { return a.positional[0] == "-" ? "stdin" : a.positional[0]; }
 
 // Runs body; an error about a scenario field ("controls[0].mass_kg") is
-// named at the file the scenario came from, as the reader names its own.
+// named at the file the scenario came from, as the reader names its own,
+// and at the line a deck gave it on (`origins`, Scenario::field_origins).
 template <class Body>
-void in_scenario_file(const std::string& name, Body&& body) {
+void in_scenario_file(const std::string& name, const std::map<std::string, std::string>& origins, Body&& body) {
   try {
     body();
   } catch (const InputError& e) {
-    throw e.at_file(name);
+    throw e.at_file(name, origins);
   }
 }
 
 Scenario load(const Arguments& a) {
   if (a.positional.empty()) throw InputError("FILE", "is missing (a scenario .json or a .FLY deck)");
   const std::string& path = a.positional[0];
-  Scenario s = path == "-" ? read_scenario_text(read_all(std::cin), "stdin") : read_scenario_file(path);
+  Scenario s = path == "-" ? read_scenario_text(read_text_stream(std::cin, "stdin"), "stdin") : read_scenario_file(path);
+  for (const std::string& note : s.import_notes) std::cerr << "ascent: note: " << note << '\n';
   if (auto it = a.options.find("--gaf"); it != a.options.end()) apply_gaf_file(s, it->second);
   if (auto it = a.options.find("--cmv"); it != a.options.end()) apply_cmv_file(s, it->second);
   if (auto it = a.options.find("--rfv"); it != a.options.end()) apply_rfv_file(s, it->second);
@@ -179,7 +204,7 @@ Scenario load(const Arguments& a) {
   // The model's own checks (ranges, the sounding, the optics) and a run's
   // (the controls, the integration), with the file they came from: a deck's
   // values are named by their scenario fields, in SI.
-  in_scenario_file(scenario_name(a), [&] {
+  in_scenario_file(scenario_name(a), s.field_origins, [&] {
     const FlightModel checked(s);
     SimulationOptions run;
     run.sample_interval_s = s.integration.output_interval_s;
@@ -213,8 +238,9 @@ void write_to(const std::string& path, Write&& write) {
     write(std::cout);
     return;
   }
+  errno = 0;
   std::ofstream out(path);
-  if (!out) throw InputError(path, "cannot be written");
+  if (!out) throw InputError(path, std::string("cannot be written") + (errno ? " (" + std::string(std::strerror(errno)) + ")" : ""));
   write(out);
   if (!out) throw InputError(path, "could not be written completely");
 }
@@ -275,7 +301,7 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
   }
   if (const auto& above = f.above_atmosphere)
     std::printf("  above the atmosphere's top level (%.0f m) from %.0f s, up to %.0f m: the air there is taken at "
-                "the top level's %.1f K, as VIRON takes it; give levels up to the flight's top\n",
+                "the top level's %.1f K (the seed's VIRON has no rule there); give levels up to the flight's top\n",
                 above->top_m, above->time_s, f.max_altitude_m, above->top_temperature_K);
   for (const FlightSummary::ControlNotDone& c : f.controls_not_done) {
     if (c.effect.empty())
@@ -311,7 +337,7 @@ int simulate_command(const Arguments& a) {
   SimulationOptions o;
   o.sample_interval_s = s.integration.output_interval_s;
   if (a.options.count("--until")) o.stop_time_s = until_option(a);
-  in_scenario_file(scenario_name(a), [&] { check_run(s, o); });  // the output grid over this stop time
+  in_scenario_file(scenario_name(a), s.field_origins, [&] { check_run(s, o); });  // the output grid over this stop time
   const auto out = a.options.find("--out");
   try {
     const SimulationResult r = simulate(model, o);
@@ -355,7 +381,7 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, bool compa
     }
     if (auto c = a.options.find("--altitude-column"); c != a.options.end()) o.altitude_column = c->second;
     const MeasuredReadReport report =
-        it->second == "-" ? read_measured_csv(read_all(std::cin), "stdin", o) : read_measured_csv_file(it->second, o);
+        it->second == "-" ? read_measured_csv(read_text_stream(std::cin, "stdin"), "stdin", o) : read_measured_csv_file(it->second, o);
     const std::string shown = it->second == "-" ? "stdin" : it->second;  // as its errors name it
     for (const std::string& w : report.warnings) std::cerr << "ascent: " << shown << ": " << w << '\n';
     if (const int unlisted = report.skipped_rows + report.merged_rows + report.skipped_cells -
@@ -728,6 +754,9 @@ int main(int argc, char** argv) {
   } catch (const ascent::ModelError& e) {
     std::cerr << "ascent: the model failed: " << e.what() << '\n';
     return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ascent: out of memory (is an input far larger than a flight's?)\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "ascent: " << e.what() << '\n';
     return 4;

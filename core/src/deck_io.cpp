@@ -124,9 +124,15 @@ Scenario read_fly(std::istream& in, const std::string& name) {
       throw InputError(where(i), std::string(fields[i].meaning) + " must be between " + format_number(lo) + " and " +
                                      format_number(hi) + " (got " + format_number(x[i]) + ")");
   };
-  check(0, 0.0, 2.5);
+  // SIG as UPSON's fits take it, CLEN as the envelope takes it (at most
+  // 0.7 GL) and PO as a launch site's (30 to 120 kPa): a deck's value that
+  // passed here was refused later by its scenario field, in SI (QA).
+  check(0, 0.0, 1.25);
   check(1, 3.0, 3000.0);
   check(2, 0.0, 2000.0);
+  if (x[2] > 0.7 * x[1])
+    throw InputError(where(2), std::string(fields[2].meaning) + " must be at most 0.7 GL, " + format_number(0.7 * x[1]) +
+                                   " ft for GL " + format_number(x[1]) + " ft (got " + format_number(x[2]) + ")");
   check(3, 0.0, 10000.0);
   check(4, 100.0, 2e8);
   // The scenario's own limits (envelope.cpp, dynamics.cpp), in the deck's units.
@@ -139,7 +145,7 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   check(10, -0.5, 3.0);
   check(11, 0.0, 132277.0);  // 1000 kg/s
   check(12, 0.0, 116.6);     // 60 m/s
-  check(13, 100.0, 1100.0);
+  check(13, 300.0, 1100.0);
   check(19, 0.0, 1.0);
   check(20, -1500.0, 20000.0);
   check(21, -720.0, 720.0);
@@ -177,6 +183,18 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   s.launch.latitude_deg = x[24];
   s.launch.stabilization_s = x[25];
   s.launch.site = s.title;
+  // Where each field came from, for the messages of the checks that involve
+  // several (the free lift against VTM): "deck.fly:12 FL (fractional free lift) = 0.1".
+  static const std::pair<int, const char*> origins[] = {
+      {0, "balloon.design_sigma"},    {1, "balloon.gore_length_m"},     {2, "balloon.cap_length_m"},
+      {3, "balloon.duct_area_m2"},    {4, "balloon.max_volume_m3"},     {5, "balloon.film_thickness_m"},
+      {6, "balloon.cap_thickness_m"}, {7, "balloon.balloon_mass_kg"},   {8, "load.payload_mass_kg"},
+      {9, "load.ballast_mass_kg"},    {10, "load.free_lift_fraction"},  {11, "load.ballast_rate_kgps"},
+      {12, "launch.ground_wind_mps"}, {13, "atmosphere.first_level_pressure_Pa"}, {20, "launch.elevation_m"},
+      {21, "launch.greenwich_hour_angle_deg"}, {22, "launch.declination_deg"}, {23, "launch.longitude_deg"},
+      {24, "launch.latitude_deg"},    {25, "launch.stabilization_s"}};
+  for (const auto& [i, field] : origins)
+    s.field_origins[field] = where(i) + " (" + fields[i].meaning + ") = " + format_number(x[i]);
 
   s.model = seed_1985_model();
   s.model.heat.gas_absorption = x[19] != 0.0;
@@ -184,25 +202,51 @@ Scenario read_fly(std::istream& in, const std::string& name) {
   // the flight uses DATAFORM's suggested estimate.
   s.model.drag = DragModel::constant(0.8);
 
-  const int levels_used = static_cast<int>(x[26]);
+  // FROUDE reads all 30 levels and takes XIN only as the layer VIRON's
+  // search starts from (IN=INT(XIN); LL1=IN): so does the flight, whatever
+  // XIN says (QA: XIN 11 before 30 real levels flew on 11, up to 11 gkm,
+  // 1.2 km under the oracle's flight at 3 h). DATAFORM writes the levels
+  // past a shorter sounding as 0.000 0.000, which FROUDE cannot fly (its
+  // altitudes fall to zero): those are left out, and the flight uses XIN's.
+  const int xin = static_cast<int>(x[26]);
   s.atmosphere.kind = AtmosphereSpec::Kind::sounding;
   s.atmosphere.tropopause = TropopauseRule::first_warming;
   s.atmosphere.first_level_pressure_Pa = x[13] * units::Pa_per_mb;
   s.atmosphere.source = name + " (30-level sounding)";
+  std::vector<std::vector<double>> raw;
+  std::vector<int> raw_line;
   for (int i = 0; i < 30; ++i) {
-    const std::vector<double> level = r.values(2, "sounding level " + std::to_string(i + 1) + " (geopotential km, K)");
-    if (i >= levels_used) continue;
-    const std::string at = name + ":" + std::to_string(r.line());
+    raw.push_back(r.values(2, "sounding level " + std::to_string(i + 1) + " (geopotential km, K)"));
+    raw_line.push_back(r.line());
+  }
+  const bool padded = std::all_of(raw.begin() + xin, raw.end(), [](const std::vector<double>& level) {
+    return level[0] == 0.0 && level[1] == 0.0;
+  });
+  const int levels_used = padded ? xin : 30;
+  if (padded && xin < 30) s.atmosphere.source = name + " (" + std::to_string(xin) + "-level sounding, XIN)";
+  for (int i = 0; i < levels_used; ++i) {
+    const std::vector<double>& level = raw[static_cast<std::size_t>(i)];
+    const std::string at = name + ":" + std::to_string(raw_line[static_cast<std::size_t>(i)]);
+    // Past XIN, with real levels after it: say why this level is read at all.
+    const std::string past_xin = i >= xin ? " (a level past XIN = " + format_number(x[26]) +
+                                                ": the deck's 30 levels are all read, as FROUDE reads them, unless "
+                                                "all past XIN are 0.000 0.000)"
+                                          : "";
     if (!(level[1] > 100.0 && level[1] < 400.0))
-      throw InputError(at, "sounding temperature must be between 100 and 400 K (got " + format_number(level[1]) + ")");
+      throw InputError(at, "sounding temperature must be between 100 and 400 K (got " + format_number(level[1]) + ")" + past_xin);
     if (!(level[0] >= -5.0 && level[0] <= 120.0))
-      throw InputError(at, "sounding altitude must be between -5 and 120 geopotential km (got " + format_number(level[0]) + ")");
+      throw InputError(at, "sounding altitude must be between -5 and 120 geopotential km (got " + format_number(level[0]) +
+                               ")" + past_xin);
     if (!s.atmosphere.levels.empty() && !(level[0] * 1000.0 > s.atmosphere.levels.back().geopotential_altitude_m))
       throw InputError(at, "sounding altitudes must increase (got " + format_number(level[0]) + " gkm after " +
-                               format_number(s.atmosphere.levels.back().geopotential_altitude_m / 1000.0) + ")");
+                               format_number(s.atmosphere.levels.back().geopotential_altitude_m / 1000.0) + ")" + past_xin);
     s.atmosphere.levels.push_back({level[0] * 1000.0, level[1]});
   }
-
+  if (!padded && xin < 30)
+    s.import_notes.push_back(where(26) + " = " + format_number(x[26]) +
+                             ": the flight reads all 30 sounding levels, as FROUDE does, which takes XIN only as "
+                             "the layer its search starts from (levels past XIN that are DATAFORM's 0.000 0.000 "
+                             "padding are left out)");
   const int points = static_cast<int>(x[27]);
   if (points > 0) {
     MeasuredFlight m;

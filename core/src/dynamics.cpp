@@ -332,9 +332,12 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
   dy[kVelocity] = mode.launched ? (g0 * (displaced_mass - system_mass) - drag) /
                                       (system_mass + model.added_mass_coefficient * displaced_mass)
                                 : 0.0;
-  // Eq. (2): D[W] = -DB.
-  const bool ballast_left = y[kSuspendedMass] > scenario_.load.payload_mass_kg;
-  dy[kSuspendedMass] = mode.launched && ballast_left ? -mode.ballast_rate_kgps : 0.0;
+  // Eq. (2): D[W] = -DB. The drop ends at the ballast_end event, at its
+  // target and never below the payload, so the rate holds up to there: a cut
+  // here at the payload put a kink inside the step that emptied the hopper,
+  // and that event was found up to 4 s late (QA: 150 kg at 0.5 kg/s ended
+  // at 1303.85 s, not 1300 s).
+  dy[kSuspendedMass] = mode.launched ? -mode.ballast_rate_kgps : 0.0;
   // Eq. (3): D[Z] = v.
   dy[kAltitude] = mode.launched ? v : 0.0;
 

@@ -14,9 +14,12 @@ void InputError::add_other(const InputError& other) {
   for (const InputError& more : other.others_) others_.push_back(more);
 }
 
-InputError InputError::at_file(const std::string& name) const {
-  InputError named(where_.empty() ? name : name + ": " + where_, message_);
-  for (const InputError& o : others_) named.add_other(o.at_file(name));
+InputError InputError::at_file(const std::string& name, const std::map<std::string, std::string>& origins) const {
+  const auto origin = origins.find(where_);
+  InputError named = origin != origins.end() ? InputError(origin->second, where_ + ": " + message_)
+                     : where_.empty()        ? InputError(name, message_)
+                                             : InputError(name + ": " + where_, message_);
+  for (const InputError& o : others_) named.add_other(o.at_file(name, origins));
   return named;
 }
 

@@ -364,6 +364,14 @@ class FlightRun::Impl {
       if (rows_s.empty() || partial->summary.final_time_s <= rows_s.front()) throw;
       throw FlightInputError(e, std::move(partial));
     }
+    // A flight that ends between the grid's rows (landed, at the stop
+    // altitude, out of gas) gets a row at its end, as the stop time has one:
+    // the trajectory's last row is the summary's end state (QA: a landing's
+    // CSV ended 23 s and 53 m above the ground, its vented gas short of the
+    // summary's). Rows at given times keep to those times.
+    if (options_.record && options_.sample_times_s.empty() &&
+        (trajectory_.size() == 0 || trajectory_.column(Channel::time_s).back() < integrator_.t()))
+      record_row(integrator_.t(), integrator_.y());
     return result(termination_, integrator_.t(), integrator_.y());
   }
 
@@ -722,17 +730,25 @@ class FlightRun::Impl {
     if (!c.effect.empty()) at_sun += " (the " + c.effect + " effect)";
     if (c.kind == Control::Kind::ballast) {
       const double rate = c.rate_kgps > 0.0 ? c.rate_kgps : scenario_.load.ballast_rate_kgps;
-      const double from = mode_.ballast_rate_kgps > 0.0 ? ballast_target_ : y[kSuspendedMass];
+      const bool under_way = mode_.ballast_rate_kgps > 0.0;
+      const double from = under_way ? ballast_target_ : y[kSuspendedMass];
       ballast_target_ = std::max(from - c.mass_kg, payload_);
       mode_.ballast_rate_kgps = std::max(rate, mode_.ballast_rate_kgps);
       // Earlier drops may have left less than this one asks for: it drops what is left, and says so.
       const double left_kg = from - payload_;
+      // A drop under way goes on with this one: what is left of both pours
+      // at the faster rate (QA: the first of two said its own 0.5 kg/s, and
+      // all 50 kg went at the second's 1 kg/s).
+      std::string said = left_kg < 1e-6          ? "no ballast left"
+                         : c.mass_kg > left_kg ? "only " + format_number(left_kg) + " kg left: all of it"
+                                               : "";
+      if (under_way && left_kg >= 1e-6)
+        said += (said.empty() ? "" : "; ") + std::string("with the drop under way, ") +
+                format_number(y[kSuspendedMass] - ballast_target_) + " kg in all at " +
+                format_number(mode_.ballast_rate_kgps) + " kg/s";
       record_event(FlightEvent::Kind::ballast_start, t, y,
                    "drop " + format_number(c.mass_kg) + " kg at " + format_number(rate) + " kg/s" +
-                       (left_kg < 1e-6   ? " (no ballast left)"
-                        : c.mass_kg > left_kg ? " (only " + format_number(left_kg) + " kg left: all of it)"
-                                              : "") +
-                       at_sun);
+                       (said.empty() ? "" : " (" + said + ")") + at_sun);
       events_.back().drop_kg = left_kg < 1e-6 ? 0.0 : std::min(c.mass_kg, left_kg);
       events_.back().drop_rate_kgps = rate;
     } else {

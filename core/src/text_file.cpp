@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,11 +17,28 @@ std::string read_text_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "cannot be read");
-  std::string whole = text.str();
-  check_text(whole, path);
+  return read_text_stream(in, path);
+}
+
+std::string read_text_stream(std::istream& in, const std::string& name) {
+  // Read in pieces, each checked as it comes: a device that never ends
+  // (QA: /dev/zero as FILE) was read until the memory ran out and the
+  // process was killed. Its first NUL byte is refused at once, and text
+  // without end at max_text_file_bytes.
+  std::string whole;
+  char piece[1 << 16];
+  while (in) {
+    in.read(piece, sizeof piece);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    whole.append(piece, got);
+    if (std::memchr(piece, '\0', got)) check_text(whole, name);
+    if (whole.size() > max_text_file_bytes)
+      throw InputError(name, "is larger than " + std::to_string(max_text_file_bytes >> 20) +
+                                 " MiB: no scenario, deck or flight log is that long (is it the right file?)");
+  }
+  if (in.bad()) throw InputError(name, "cannot be read");
+  check_text(whole, name);
   return whole;
 }
 

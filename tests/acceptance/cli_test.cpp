@@ -440,7 +440,7 @@ TEST_F(Cli, TheSummaryCallsALeaksGasLeaked) {
 }
 
 // A sounding that ends below the flight: the air above its top is held at
-// the top's temperature, as VIRON holds it, and the summary says so.
+// the top's temperature (the seed's VIRON has no rule there), and the summary says so.
 TEST_F(Cli, AFlightAboveItsSoundingsTopSaysSo) {
   ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
   json scenario = json::parse(read_text(path("s.json")));
@@ -453,7 +453,7 @@ TEST_F(Cli, AFlightAboveItsSoundingsTopSaysSo) {
   const Outcome text = ascent("simulate '" + path("low.json") + "'");
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("above the atmosphere's top level (20063 m) from "), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("the air there is taken at the top level's 216.7 K, as VIRON takes it"), std::string::npos)
+  EXPECT_NE(text.out.find("the air there is taken at the top level's 216.7 K (the seed's VIRON has no rule there)"), std::string::npos)
       << text.out;
   const json j = json::parse(ascent("simulate '" + path("low.json") + "' --json").out);
   ASSERT_TRUE(j["above_atmosphere"].is_object());
@@ -556,6 +556,51 @@ TEST_F(Cli, RefusalsNameTheFlagOrTheFileTheUserGave) {
                    "deck: a scenario takes it as atmosphere.levels"}});
   // The drag inversion needs only two: the short record is inverted.
   EXPECT_EQ(ascent("invert-drag '" + path("short.json") + "'").exit_code, 0);
+}
+
+// Found by QA: `simulate self.fly --out self.fly` replaced the deck with its
+// trajectory, and /dev/zero as FILE was read until the process was killed.
+TEST_F(Cli, AnOutputThatIsAnInputAndAFileWithoutEndAreRefused) {
+  fs::copy_file(day_deck, path("self.fly"));
+  const std::string deck = read_text(path("self.fly"));
+  fs::create_symlink(path("self.fly"), path("link.fly"));
+  std::ofstream(path("cd.rfv")) << "constant\n1\n0.5\n0\n0\n0\n";
+  expect_refused({
+      {"simulate '" + path("self.fly") + "' --out '" + path("self.fly") + "'",
+       "ascent: --out: \"" + path("self.fly") + "\" is the input FILE: writing it would overwrite the input"},
+      {"convert '" + path("self.fly") + "' --to '" + path("link.fly") + "'", "is the input FILE"},
+      {"simulate '" + path("self.fly") + "' --rfv '" + path("cd.rfv") + "' --out '" + path("cd.rfv") + "'",
+       "is the --rfv file"},
+      {"simulate '" + path("self.fly") + "' --rfv -", "ascent: --rfv: reads a file"},
+      {"simulate /dev/zero", "ascent: /dev/zero:1: holds a NUL byte"},
+      {"simulate - < /dev/zero", "ascent: stdin:1: holds a NUL byte"},
+      {"simulate '" + path("self.fly") + "' --out '" + dir_.string() + "'", "cannot be written (Is a directory)"},
+  });
+  EXPECT_EQ(read_text(path("self.fly")), deck);
+  EXPECT_EQ(read_text(path("cd.rfv")), "constant\n1\n0.5\n0\n0\n0\n");
+}
+
+// Found by QA: a deck's value that its line's check let through was refused
+// by a scenario field in SI ("balloon.cap_length_m: must be between 0 m and
+// 72.2305 m (got 121.92 m)"), with no line. The deck checks SIG, CLEN and PO
+// as the model does, and the checks of several fields name their lines.
+TEST_F(Cli, ADecksValuesAreRefusedAtTheirLinesInTheDecksUnits) {
+  const std::string deck = read_text(day_deck);
+  const auto with_value = [&](int line, const std::string& value, const std::string& name) {
+    std::istringstream in(deck);
+    std::ostringstream out;
+    std::string text;
+    for (int n = 1; std::getline(in, text); ++n) out << (n == line ? value + "   changed" : text) << '\n';
+    std::ofstream(path(name)) << out.str();
+    return "simulate '" + path(name) + "'";
+  };
+  expect_refused({
+      {with_value(2, "2.4", "sig.fly"), "sig.fly:2 SIG: balloon shape factor sigma must be between 0 and 1.25 (got 2.4)"},
+      {with_value(4, "400", "clen.fly"), "clen.fly:4 CLEN: cap length, ft must be at most 0.7 GL"},
+      {with_value(15, "200", "po.fly"), "po.fly:15 PO: launch-site pressure, mb must be between 300 and 1100 (got 200)"},
+      {with_value(6, "1000", "vtm.fly"), "vtm.fly:6 VTM (maximum volume, ft3) = 1000: balloon.max_volume_m3: holds"},
+      {with_value(6, "1000", "vtm2.fly"), "vtm2.fly:12 FL (fractional free lift) = "},
+  });
 }
 
 // Found by QA: CLI numbers were read by strtod, which takes hexadecimal

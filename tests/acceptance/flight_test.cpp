@@ -1112,6 +1112,55 @@ TEST(Controls, ADropOfMoreThanTheBallastIsRefusedAndWhatIsLeftIsSaid) {
   EXPECT_EQ(dropped_kg[2], 0.0);
 }
 
+// Found by QA: 100 kg at 0.5 kg/s from 1000 s and 100 kg more at 1100 s,
+// of 150 kg on board, ended at 1303.85 s, not at 1300 s: the rate was cut
+// at the payload inside the step that emptied the hopper. And two drops at
+// once pour at the faster rate, which the second's event now says.
+TEST(Controls, TheLastOfTheBallastRunsOutWhenItsRateSaysAndDropsUnderWayPourTogether) {
+  Scenario s = default_scenario();
+  ASSERT_EQ(s.load.ballast_mass_kg, 150.0);
+  Control drop;
+  drop.kind = Control::Kind::ballast;
+  drop.rate_kgps = 0.5;
+  drop.mass_kg = 100.0;
+  drop.at_time_s = 1000.0;
+  s.controls = {drop, drop};
+  s.controls[1].at_time_s = 1100.0;
+  SimulationOptions o;
+  o.stop_time_s = 2000.0;
+  o.sample_interval_s = 0.5;
+  const auto events_of = [&](const Scenario& flown, FlightEvent::Kind kind) {
+    const SimulationResult r = simulate(FlightModel(flown), o);
+    std::vector<FlightEvent> found;
+    for (const FlightEvent& e : r.events)
+      if (e.kind == kind) found.push_back(e);
+    return std::make_pair(found, r);
+  };
+  const auto [ends, r] = events_of(s, FlightEvent::Kind::ballast_end);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_NEAR(ends[0].time_s, 1300.0, 1e-6);  // 150 kg at 0.5 kg/s from 1000 s
+  EXPECT_NEAR(r.summary.ballast_used_kg, 150.0, 1e-9);
+  // At 1299.5 s, 0.25 kg is left: the rate held to the end.
+  const std::vector<double>& t = r.trajectory.column(Channel::time_s);
+  const auto row = std::find(t.begin(), t.end(), 1299.5) - t.begin();
+  ASSERT_LT(static_cast<std::size_t>(row), t.size());
+  EXPECT_NEAR(r.trajectory.column(Channel::ballast_kg)[static_cast<std::size_t>(row)], 0.25, 1e-6);
+  // 30 kg at 0.5 kg/s and 20 kg at 1 kg/s, both at 1000 s: 50 kg at 1 kg/s.
+  s.controls = {drop, drop};
+  s.controls[0].mass_kg = 30.0;
+  s.controls[1].mass_kg = 20.0;
+  s.controls[1].rate_kgps = 1.0;
+  s.controls[0].at_time_s = s.controls[1].at_time_s = 1000.0;
+  const auto [starts, together] = events_of(s, FlightEvent::Kind::ballast_start);
+  ASSERT_EQ(starts.size(), 2u);
+  EXPECT_EQ(starts[0].description, "drop 30 kg at 0.5 kg/s");
+  EXPECT_EQ(starts[1].description, "drop 20 kg at 1 kg/s (with the drop under way, 50 kg in all at 1 kg/s)");
+  const auto end = std::find_if(together.events.begin(), together.events.end(),
+                                [](const FlightEvent& e) { return e.kind == FlightEvent::Kind::ballast_end; });
+  ASSERT_NE(end, together.events.end());
+  EXPECT_NEAR(end->time_s, 1050.0, 1e-6);
+}
+
 // An altitude command at -1e9 m and a valve open for 1e300 s were accepted.
 TEST(Controls, AltitudesAndDurationsOutsideAFlightAreInputErrors) {
   Scenario s = default_scenario();
@@ -1157,6 +1206,11 @@ TEST(Controls, ALeakingBalloonComesDownAndTheFlightEndsOnLanding) {
   EXPECT_EQ(r.summary.termination, "landed");
   EXPECT_NEAR(r.summary.final_altitude_m, s.launch.elevation_m, 0.01);
   EXPECT_GT(r.summary.max_altitude_m, 10000.0);
+  // Its last row is the landing, and the gas it holds there is the summary's.
+  const Trajectory& t = r.trajectory;
+  EXPECT_EQ(t.column(Channel::time_s).back(), r.summary.final_time_s);
+  EXPECT_NEAR(t.column(Channel::altitude_m).back(), s.launch.elevation_m, 0.01);
+  EXPECT_EQ(t.column(Channel::vented_gas_kg).back(), r.summary.gas_vented_kg);
 }
 
 // QA (random controls): a 4,800 m3 balloon whose valve opens at 6 km for
@@ -1315,6 +1369,14 @@ TEST(Controls, StopAltitudeEndsTheFlightThere) {
   const SimulationResult r = simulate(FlightModel(s), {});
   EXPECT_EQ(r.summary.termination, "stop_altitude");
   EXPECT_NEAR(r.summary.final_altitude_m, 15000.0, 0.01);
+  // The trajectory ends where the flight does, as at the stop time (QA: its
+  // last row was the grid's before, 50 s and 190 m short of 20 km).
+  {
+    const Trajectory& t = r.trajectory;
+    ASSERT_GT(t.size(), 0u);
+    EXPECT_EQ(t.column(Channel::time_s).back(), r.summary.final_time_s);
+    EXPECT_EQ(t.column(Channel::altitude_m).back(), r.summary.final_altitude_m);
+  }
   // At or below the launch it would stop the flight at release: refused,
   // by its field (QA: 500 m for a launch at 1260 m ended at 0 s unsaid).
   s.integration.stop_altitude_m = s.launch.elevation_m - 100.0;

@@ -245,6 +245,46 @@ TEST(DeckIo, NonIncreasingLevelsAreRejected) {
   EXPECT_NE(std::string(high.what()).find("between -5 and 120 geopotential km (got 500)"), std::string::npos) << high.what();
 }
 
+// FROUDE reads all 30 levels and takes XIN as the layer VIRON's search
+// starts from (IN=INT(XIN); LL1=IN). QA: XIN 11 before 30 real levels flew
+// on 11, 1.2 km under the oracle at 3 h. DATAFORM's 0.000 0.000 padding past
+// a shorter XIN, which FROUDE cannot fly, is left out.
+TEST(DeckIo, AllThirtyLevelsAreReadWhateverXinUnlessThePastXinArePadding) {
+  std::vector<std::string> lines = lines_of(slurp(night_fly));
+  ASSERT_NE(lines[27].find("XIN"), std::string::npos);  // line 28
+  lines[27] = "11.   XIN";
+  const Scenario all = read_fly_text(joined(lines), "xin11.fly");
+  EXPECT_EQ(all.atmosphere.levels.size(), 30u);
+  ASSERT_EQ(all.import_notes.size(), 1u);
+  EXPECT_EQ(all.import_notes[0].rfind("xin11.fly:28 XIN = 11: the flight reads all 30 sounding levels, as FROUDE does", 0), 0u)
+      << all.import_notes[0];
+  // Levels 12 to 30 (lines 41 to 59) as DATAFORM pads them.
+  for (std::size_t i = 40; i < 59; ++i) lines[i] = "   0.000    0.000";
+  const Scenario padded = read_fly_text(joined(lines), "pad11.fly");
+  EXPECT_EQ(padded.atmosphere.levels.size(), 11u);
+  EXPECT_TRUE(padded.import_notes.empty());
+  // A real level among the padding is read, and refused with why.
+  lines[45] = "  15.00000  216.6500";
+  const InputError e = fly_error(joined(lines), "mixed.fly");
+  EXPECT_EQ(e.where(), "mixed.fly:41");
+  EXPECT_NE(std::string(e.what()).find("a level past XIN = 11: the deck's 30 levels are all read"), std::string::npos) << e.what();
+  // XIN 30: no note.
+  EXPECT_TRUE(read_fly_text(slurp(night_fly), "night.fly").import_notes.empty());
+}
+
+// A field's line is kept for the checks of several fields at once (the
+// free lift against VTM), which name it: "deck.fly:12 FL (...) = 0.3".
+TEST(DeckIo, EachFieldKeepsTheLineItWasReadFrom) {
+  const Scenario s = read_fly_text(slurp(night_fly), "night.fly");
+  EXPECT_EQ(s.field_origins.at("balloon.max_volume_m3"), "night.fly:6 VTM (maximum volume, ft3) = 5142000");
+  EXPECT_EQ(s.field_origins.at("load.free_lift_fraction").rfind("night.fly:12 FL (fractional free lift) = ", 0), 0u);
+  const InputError named = InputError("balloon.max_volume_m3", "holds too little").at_file("night.fly", s.field_origins);
+  EXPECT_EQ(std::string(named.what()),
+            "night.fly:6 VTM (maximum volume, ft3) = 5142000: balloon.max_volume_m3: holds too little");
+  EXPECT_EQ(std::string(InputError("controls[0].mass_kg", "x").at_file("night.fly", s.field_origins).what()),
+            "night.fly: controls[0].mass_kg: x");
+}
+
 TEST(DeckIo, ValuesMayCarryFortranExponentsAndComments) {
   // List-directed READ: "D" exponents, commas, and anything after the value is a comment.
   std::vector<std::string> lines = lines_of(slurp(night_fly));

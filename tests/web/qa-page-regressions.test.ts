@@ -204,7 +204,7 @@ describe('a flight above its atmosphere', () => {
     expect(above.top_temperature_K).toBe(216.65);
     expect(above.time_s).toBeLessThan(run.summary.time_to_float_s!);
     const said = describeAboveAtmosphere(run.summary, 'si')!;
-    expect(said).toMatch(/^The flight rose above its atmosphere's top level, 20063 m, after 1\.\d\d h, and up to 3\d{4} m: the air there is taken at the top level's 216\.7 K, as the seed's VIRON takes it\./);
+    expect(said).toMatch(/^The flight rose above its atmosphere's top level, 20063 m, after 1\.\d\d h, and up to 3\d{4} m: the air there is taken at the top level's 216\.7 K \(the seed's VIRON has no rule there: it reads past its table\)\./);
     expect(describeAboveAtmosphere(run.summary, 'imperial')).toMatch(/top level, 65824 ft, .* -69\.\d °F/);
     const standard = ascent.simulate(scenario) as SimulationSuccess;
     expect(standard.summary.above_atmosphere).toBeNull();

@@ -2,6 +2,7 @@
 // such as "balloon.max_volume_m3") or the file and line, and what is allowed.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,10 @@ class InputError : public std::runtime_error {
   const std::vector<InputError>& others() const { return others_; }
   void add_other(const InputError& other);
   // The same errors named at a file: "day.json: launch.elevation_m: ...".
-  InputError at_file(const std::string& name) const;
+  // A field read from a line of it (`origins`, by field path: a deck's
+  // "deck.fly:6 VTM (maximum volume, ft3) = 1000") is named at that line:
+  // "deck.fly:6 VTM (...) = 1000: balloon.max_volume_m3: ...".
+  InputError at_file(const std::string& name, const std::map<std::string, std::string>& origins = {}) const;
 
  private:
   std::string where_;

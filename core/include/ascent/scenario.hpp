@@ -177,6 +177,14 @@ struct Scenario {
   IntegrationSpec integration;
   std::optional<MeasuredFlight> measured;
   InversionSpec inversion;
+  // Where an importer read a field, by its path: a .FLY deck's
+  // "deck.fly:12 FL (fractional free lift) = 0.1" for load.free_lift_fraction.
+  // A refusal of the field then names that line too (InputError::at_file).
+  // Not part of the scenario document.
+  std::map<std::string, std::string> field_origins;
+  // What an importer said of the file beside its values (a deck's levels
+  // past XIN, which FROUDE does not read). Not part of the document.
+  std::vector<std::string> import_notes;
 };
 
 // Model presets. "seed_1985" is FROUDE's DATA statement; the calibrated

@@ -2,6 +2,7 @@
 // logs), with errors that name the file.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <string_view>
 
@@ -11,9 +12,16 @@ namespace ascent {
 // line; every reader skips it.
 inline constexpr std::string_view utf8_bom = "\xEF\xBB\xBF";
 
+// The longest file read_text_file takes: a 1 Hz flight log of a month is
+// some 300 MB.
+inline constexpr std::size_t max_text_file_bytes = std::size_t{1} << 30;
+
 // The whole file. InputError naming the path if it is a directory or cannot
-// be read, or if it is not UTF-8 or ASCII text (check_text).
+// be read, if it is not UTF-8 or ASCII text (check_text), or if it is longer
+// than max_text_file_bytes.
 std::string read_text_file(const std::string& path);
+// The same for a stream (standard input), its messages naming it `name`.
+std::string read_text_stream(std::istream& in, const std::string& name);
 
 // InputError naming the file (and the line, for a NUL byte) unless the text
 // can be UTF-8 or ASCII: a UTF-16 or UTF-32 byte-order mark, or a NUL byte

@@ -86,8 +86,8 @@ export function describeSun(summary: FlightSummary, units: UnitSystem, timeGiven
 }
 
 // The note under the summary for a flight that rose above its atmosphere's
-// top level, where the core holds the air at that level's temperature as
-// VIRON does (a scenario whose sounding ends below float; the page extends a
+// top level, where the core holds the air at that level's temperature, for
+// which VIRON has no rule (a scenario whose sounding ends below float; the page extends a
 // sounding it reads into the standard atmosphere). Null for one that did not.
 export function describeAboveAtmosphere(summary: FlightSummary, units: UnitSystem): string | null {
   const above = summary.above_atmosphere;
@@ -97,7 +97,7 @@ export function describeAboveAtmosphere(summary: FlightSummary, units: UnitSyste
   const z = (m: number) => `${alt.toDisplay(m).toFixed(0)} ${alt.symbol}`;
   return (
     `The flight rose above its atmosphere's top level, ${z(above.top_m)}, after ${flightTime(above.time_s)}, and up to ${z(summary.max_altitude_m)}: ` +
-    `the air there is taken at the top level's ${temp.toDisplay(above.top_temperature_K).toFixed(1)} ${temp.symbol}, as the seed's VIRON takes it. ` +
+    `the air there is taken at the top level's ${temp.toDisplay(above.top_temperature_K).toFixed(1)} ${temp.symbol} (the seed's VIRON has no rule there: it reads past its table). ` +
     'Give the sounding levels up to the flight\'s top, or load the sounding from its file, which the page extends into the standard atmosphere.'
   );
 }
