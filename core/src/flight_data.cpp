@@ -628,7 +628,26 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
       if (have_altitude) r.z = altitude_for_pressure_m(pressure, *options.atmosphere);
     }
     if (!have_altitude || r.z < min_measured_altitude_m || r.z > max_measured_altitude_m) {
-      warn(line_number, "no usable altitude (" + quoted(cell(altitude_source)) + ")");
+      // Its column, and what the column takes, as an optional reading's
+      // (QA: "no usable altitude ("abc")" beside "gas_temperature_K "hot" is
+      // not a number (allowed: from 100 to 400 K)").
+      const std::string given = cell(altitude_source);
+      const bool in_feet = alt_ft >= 0 || palt_ft >= 0;
+      const std::string allowed =
+          altitude_from_pressure
+              ? "above 0 and at most " +
+                    (p_pa >= 0 ? format_number(max_measured_pressure_Pa) + " Pa"
+                               : format_number(max_measured_pressure_Pa / units::Pa_per_mb) + " hPa")
+          : in_feet ? "from " + format_number(std::round(min_measured_altitude_m / units::m_per_ft)) + " to " +
+                          format_number(std::round(max_measured_altitude_m / units::m_per_ft)) + " ft, -1 to 100 km"
+                    : "from " + format_number(min_measured_altitude_m) + " to " + format_number(max_measured_altitude_m) + " m";
+      // A number too long for a double (5,000,000 digits) is out of range too.
+      char* end = nullptr;
+      const bool decimal = !given.empty() && given.find_first_not_of("0123456789+-.eE") == std::string::npos &&
+                           (std::strtod(given.c_str(), &end), end != nullptr && *end == '\0');
+      const std::string what = trim(given).empty() ? "is empty" : decimal ? "is out of range" : "is not a number";
+      warn(line_number, "no usable altitude: " + header[static_cast<std::size_t>(altitude_source)] + " " + quoted(given) +
+                            " " + what + " (allowed: " + allowed + ")");
       continue;
     }
     r.p = altitude_from_pressure ? pressure

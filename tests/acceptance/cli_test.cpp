@@ -719,7 +719,7 @@ TEST_F(Cli, MeasuredCellsLongCellsUtf16AndCrOnlyDecks) {
                                   << "\n120,1800\n180,2100\n240,2400\n300,2700\n360,3000\n";
   const Outcome long_cell = ascent("compare '" + day_deck + "' --measured '" + path("long.csv") + "'");
   EXPECT_LT(long_cell.err.size(), 2000u);
-  EXPECT_NE(long_cell.err.find("line 3: no usable altitude (\"" + std::string(40, '1') + "\"... (5000000 characters))"),
+  EXPECT_NE(long_cell.err.find("line 3: no usable altitude: altitude_m \"" + std::string(40, '1') + "\"... (5000000 characters)"),
             std::string::npos) << long_cell.err.substr(0, 2000);
   {
     std::ofstream wide(path("wide.csv"), std::ios::binary);

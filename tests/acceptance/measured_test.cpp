@@ -166,7 +166,23 @@ TEST(MeasuredCsv, RowsAndHeadersWhoseColumnsCannotBeToldApartAreReported) {
   const MeasuredReadReport hex = read_measured_csv("time_s,altitude_m\n" + rows + "240,0x16FF\n", "hex.csv", o);
   EXPECT_EQ(hex.flight.time_s.size(), 4u);
   ASSERT_EQ(hex.warnings.size(), 1u);
-  EXPECT_EQ(hex.warnings[0], "line 6: no usable altitude (\"0x16FF\")");
+  EXPECT_EQ(hex.warnings[0],
+            "line 6: no usable altitude: altitude_m \"0x16FF\" is not a number (allowed: from -1000 to 100000 m)");
+  // In feet, or as a pressure, what the column takes in its own unit (QA:
+  // "no usable altitude ("abc")" named neither the column nor the range).
+  const MeasuredReadReport feet =
+      read_measured_csv("time_s,altitude_ft\n0,4134\n60,5118\n120,6102\n180,7086\n240,abc\n", "feet.csv", o);
+  ASSERT_EQ(feet.warnings.size(), 1u);
+  EXPECT_EQ(feet.warnings[0], "line 6: no usable altitude: altitude_ft \"abc\" is not a number (allowed: from -3281 to "
+                              "328084 ft, -1 to 100 km)");
+  const Atmosphere standard = Atmosphere::us_standard_1962();
+  MeasuredReadOptions in_air = o;
+  in_air.atmosphere = &standard;
+  const MeasuredReadReport hpa =
+      read_measured_csv("time_s,pressure_hPa\n0,870\n60,840\n120,810\n180,780\n240,1e308\n", "hpa.csv", in_air);
+  ASSERT_EQ(hpa.warnings.size(), 1u);
+  EXPECT_EQ(hpa.warnings[0], "line 6: no usable altitude: pressure_hPa \"1e308\" is out of range (allowed: above 0 and "
+                             "at most 1100 hPa)");
   // A time beyond 30 days is a bad row (it was reported as integration.stop_time_s).
   const MeasuredReadReport far = read_measured_csv("time_s,altitude_m\n" + rows + "1e12,2760\n", "far.csv", o);
   EXPECT_EQ(far.flight.time_s.size(), 4u);
@@ -361,7 +377,8 @@ TEST(MeasuredCsv, ALongCellIsQuotedShortAndAUtf16FileIsRefusedAsNotUtf8) {
   const MeasuredReadReport r =
       read_measured_csv("time_s,altitude_m\n" + rows + "240," + std::string(5000000, '1') + "\n", "long.csv", o);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_EQ(r.warnings[0], "line 6: no usable altitude (\"" + std::string(40, '1') + "\"... (5000000 characters))");
+  EXPECT_EQ(r.warnings[0], "line 6: no usable altitude: altitude_m \"" + std::string(40, '1') +
+                             "\"... (5000000 characters) is out of range (allowed: from -1000 to 100000 m)");
   const InputError header = test::input_error(
       [&] { read_measured_csv(std::string(100000, 'x') + ",altitude_m\n" + rows, "header.csv", o); });
   EXPECT_LT(std::string(header.what()).size(), 300u) << std::string(header.what()).substr(0, 300);

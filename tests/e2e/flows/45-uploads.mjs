@@ -133,7 +133,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     // The comparison shown is still aprs-log.csv's: the refusal says so, and the metrics name it.
     for (const [file, expected] of [
       [empty, /^empty\.csv is empty$/],
-      [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude \("1254,5"\)\); decimals take a point \(1254\.5\), not a comma$/],
+      [comma, /^commadec\.csv: has no usable rows \(line 2: no usable altitude: altitude_m "1254,5" is not a number \(allowed: from -1000 to 100000 m\)\); decimals take a point \(1254\.5\), not a comma$/],
     ]) {
       await page.evaluate(() => document.querySelector('[data-testid="upload-log"]').replaceChildren());
       await page.getByTestId('measured-upload').setInputFiles(file);
