@@ -385,6 +385,21 @@ describe("the status while an upload's work is under way", () => {
     return { promise, done };
   }
 
+  // QA: a diagnosis queued behind another ran under "ready: … — diagnosis:
+  // 25 effects ranked", with Cancel beside it.
+  it('a side call that ends while another is running keeps "running…" and its note waits', () => {
+    const { run, element, cancel } = status();
+    run.busy('diagnose');
+    run.restore('diagnosis: 25 effects ranked');
+    expect(element.textContent).toBe('running… diagnose');
+    expect(cancel.hidden).toBe(false);
+    run.idle();
+    expect(element.textContent).toBe('ready: the run before');
+    expect(cancel.hidden).toBe(true);
+    run.restore('diagnosis: 25 effects ranked');
+    expect(element.textContent).toBe('ready: the run before — diagnosis: 25 effects ranked');
+  });
+
   it('stays "running…" while the engine is idle between the calls, until the run is ready', async () => {
     const { run, element, cancel } = status();
     const upload = work();

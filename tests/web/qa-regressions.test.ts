@@ -191,7 +191,7 @@ describe("the page's refusals of typed values", () => {
     expect(numberProblem(readNumber('abc'), { quantity: 'mass' }, 'si')).toBe('not a number: enter a finite number');
     // A field without a fixed range says in words what it takes (QA: "enter a finite number" for an empty gore length).
     const gore = allFields.find((f) => f.path === 'balloon.gore_length_m') as NumberField;
-    expect(numberProblem(readNumber(''), gore, 'si')).toBe('empty: enter a number: 0 (derived from the other balloon values) or more');
+    expect(numberProblem(readNumber(''), gore, 'si')).toBe('empty: enter a number: 0 (derived from the other balloon values), or 1 to 1000 m');
     for (const path of ['balloon.design_sigma', 'balloon.cap_length_m', 'balloon.balloon_mass_kg', 'integration.stop_altitude_m'])
       expect((allFields.find((f) => f.path === path) as NumberField).allowed, path).toBeTruthy();
     expect(numberProblem(readNumber('5'), payload, 'si')).toBeNull();

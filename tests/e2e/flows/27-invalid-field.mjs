@@ -2,15 +2,12 @@
 // the last run looking current: the plots fade, the status and the error
 // summary name the field and what it takes, a core message from before is
 // replaced, and Share link refuses to share a scenario that differs from the form.
-import LZString from 'lz-string';
-import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter, hashScenario } from './_support.mjs';
 
 export const name = 'invalid-field';
 
 const stale = (page) => page.evaluate(() => document.body.classList.contains('stale'));
 const opacity = (page) => page.evaluate(() => Number(getComputedStyle(document.querySelector('[data-testid="altitude-plot"]')).opacity));
-const hashScenario = async (page) =>
-  JSON.parse(LZString.decompressFromEncodedURIComponent((await page.evaluate(() => location.hash)).replace(/^#v1=/, ''))).scenario;
 
 export async function run({ browser, baseUrl, screenshotDir, assert }) {
   const { context, page, problems } = await openPage(browser, baseUrl);

@@ -1,4 +1,5 @@
 // Shared steps of the e2e flows (not a flow itself: the runner runs NN-*.mjs only).
+import LZString from 'lz-string';
 export const timeout_ms = 30000;
 
 // A fresh context and page that records page errors and console errors.
@@ -142,4 +143,9 @@ export async function uploadMeasured(page, file) {
   const count = await runCount(page);
   await page.getByTestId('measured-upload').setInputFiles(file);
   await waitRunAfter(page, count);
+}
+
+// The scenario the page's share link (its URL's #v1= hash) carries.
+export async function hashScenario(page) {
+  return JSON.parse(LZString.decompressFromEncodedURIComponent((await page.evaluate(() => location.hash)).replace(/^#v1=/, ''))).scenario;
 }

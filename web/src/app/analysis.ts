@@ -25,6 +25,9 @@ function alsoIn(q: Quantity, si: number | null | undefined, units: UnitSystem, d
   return ` (${u.toDisplay(si).toFixed(digits)} ${u.symbol})`;
 }
 
+const analysisButtons = ['diagnose', 'invert-drag'] as const;
+export type AnalysisButton = (typeof analysisButtons)[number];
+
 export interface AnalysisActions {
   diagnose(): void;
   invert(): void;
@@ -43,6 +46,12 @@ export class AnalysisPanel {
   private readonly inversionNote = byTestId('inversion-note');
   private readonly change = byTestId('rmse-change');
   private readonly cdCharts: Chart[];
+  private measured = false;
+  // The analyses running now: each one's button stays disabled until it ends
+  // (QA: a double click on Diagnose queued a second full diagnosis; the first
+  // one's end then said "ready: … — diagnosis: 25 effects ranked" and left its
+  // Add buttons live under the second one's progress).
+  private readonly running = new Set<AnalysisButton>();
 
   constructor(private readonly actions: AnalysisActions) {
     byTestId<HTMLButtonElement>('diagnose').addEventListener('click', () => actions.diagnose());
@@ -51,8 +60,20 @@ export class AnalysisPanel {
   }
 
   enable(measured: boolean): void {
-    for (const id of ['diagnose', 'invert-drag']) byTestId<HTMLButtonElement>(id).disabled = !measured;
+    this.measured = measured;
+    this.showButtons();
     byTestId('analysis').classList.toggle('no-measurement', !measured);
+  }
+
+  // An analysis starts or ends (done, refused, failed, cancelled or dropped after an edit).
+  setRunning(id: AnalysisButton, on: boolean): void {
+    if (on) this.running.add(id);
+    else this.running.delete(id);
+    this.showButtons();
+  }
+
+  private showButtons(): void {
+    for (const id of analysisButtons) byTestId<HTMLButtonElement>(id).disabled = !this.measured || this.running.has(id);
   }
 
   // record: the measurement compared with, named above the metrics (after a

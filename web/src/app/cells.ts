@@ -1,11 +1,11 @@
 // Inputs inside table rows (controls, drag terms): a labelled cell whose
 // input is named by its scenario path and commits a parsed SI value.
-import { fromDisplay, toDisplay, unit, type Quantity, type UnitSystem } from '../lib/units';
+import { toDisplay, unit, type Quantity, type UnitSystem } from '../lib/units';
 import { h, uniqueId } from './dom';
 import type { Field } from './fields';
-import { formatInput, readNumber } from './numbers';
+import { formatInput } from './numbers';
 import { describeValue } from './paths';
-import { numberProblem, validityEvent } from './validity';
+import { numberProblem, readInUnits, validityEvent } from './validity';
 
 export interface Registered {
   field: Field;
@@ -43,7 +43,7 @@ export function numberCell(
   });
   const error = h('span', { class: 'field-error', 'data-error-for': path, id: `${id}-error`, role: 'alert' });
   input.addEventListener('change', () => {
-    const read = readNumber(input.value);
+    const read = readInUnits(input.value, quantity, units);
     const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity, range }, units) ?? 'not a number');
     const wasRefused = error.dataset.source === 'page';
     if (problem !== null) {
@@ -57,7 +57,7 @@ export function numberCell(
     delete error.dataset.source;
     input.removeAttribute('aria-invalid');
     if (wasRefused) input.dispatchEvent(new CustomEvent(validityEvent, { bubbles: true }));
-    if (read.kind === 'number') commit(fromDisplay(quantity, read.value, units));
+    if (read.kind === 'number') commit(read.value);
   });
   register({ field: { kind: 'number', path, label, quantity, range }, input, error });
   return h(

@@ -13,7 +13,7 @@ import type { SimulationSuccess } from '../generated/ascent.mjs';
 import { DEFAULT_MAX_HASH_LENGTH, longestPart } from '../lib/share';
 import { describeLaunchChange, hasStationInfo, soundingAgeNote, soundingForLaunch, type Sounding } from '../lib/sounding';
 import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
-import { AnalysisPanel } from './analysis';
+import { AnalysisPanel, type AnalysisButton } from './analysis';
 import { button, byTestId, h, message } from './dom';
 import { eventRows, whenAndWhere } from './events';
 import { ScenarioForm, type FieldError, type PageError } from './form';
@@ -667,14 +667,17 @@ export class App {
   // Runs an analysis (a diagnosis, a drag inversion) for the current
   // revision and shows its outcome in its panel. One that ends after an edit
   // (cancelled, or finished for the scenario before) is dropped, and the
-  // panel says so. The result when it was shown, else null.
+  // panel says so. Its button (which) is disabled while it runs. The result
+  // when it was shown, else null.
   private async analyse<R>(
     what: string,
+    which: AnalysisButton,
     call: () => Promise<{ ok: true; result: R } | { ok: false; error: { message: string } }>,
     panel: { clear(text: string): void; discard(text: string): void; show(result: R, revision: number): void },
   ): Promise<R | null> {
     const revision = this.revision;
     this.analysing += 1;
+    this.analysis.setRunning(which, true);
     let outcome: { ok: true; result: R } | { ok: false; error: { message: string } } | { thrown: unknown };
     try {
       outcome = await call();
@@ -682,6 +685,7 @@ export class App {
       outcome = { thrown: error };
     } finally {
       this.analysing -= 1;
+      this.analysis.setRunning(which, false);
     }
     if (revision !== this.revision) {
       panel.discard(discarded(what));
@@ -709,7 +713,7 @@ export class App {
     const progress = (now: DiagnosisProgress) => {
       if (revision === this.revision) this.analysis.diagnosisProgress(now);
     };
-    const shown = await this.analyse('diagnosis', () => this.engine.callWithProgress('diagnose', progress, scenario, measured), {
+    const shown = await this.analyse('diagnosis', 'diagnose', () => this.engine.callWithProgress('diagnose', progress, scenario, measured), {
       clear: (text) => this.analysis.clearDiagnosis(text),
       discard: (text) => this.analysis.discardDiagnosis(text),
       show: (result, revision) => this.analysis.showDiagnosis(result, revision),
@@ -722,7 +726,7 @@ export class App {
     if (!measured) return;
     const scenario = this.scenario;
     this.analysis.clearInversion('Inverting the drag coefficient interval by interval…');
-    await this.analyse('drag inversion', () => this.engine.call('invertDrag', scenario, measured), {
+    await this.analyse('drag inversion', 'invert-drag', () => this.engine.call('invertDrag', scenario, measured), {
       clear: (text) => this.analysis.clearInversion(text),
       discard: (text) => this.analysis.discardInversion(text),
       show: (result, revision) => this.analysis.showInversion(result, revision),

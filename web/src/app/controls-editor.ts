@@ -37,6 +37,9 @@ export type Trigger = 'time' | 'altitude' | 'sun';
 // (max_sun_delay_s), and after every one (max_every_sun_delay_s).
 export const maxSunDelay_s = 86400;
 export const maxEverySunDelay_s = 43200;
+// The core's range of a control's altitude (simulation.cpp): the cell once
+// said only "enter a finite number".
+export const controlAltitudeRange_m = [-1000, 100000] as const;
 
 // The sun cell's choice: the first sunset or sunrise after release, or every one.
 export type SunChoice = 'sunset' | 'sunrise' | 'every sunset' | 'every sunrise';
@@ -169,7 +172,7 @@ export class ControlsEditor {
     if (!isRecord(control)) return h('tr', {}, malformedCell(p, 'a control', control, 6, r), this.removeButton(i));
     const trigger = triggerOf(control);
     const at: Record<Trigger, () => HTMLElement> = {
-      altitude: () => numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r),
+      altitude: () => numberCell(`${p}.at_altitude_m`, `Control ${i + 1} altitude`, 'altitude', control.at_altitude_m ?? 0, this.units, (v) => this.change(i, { ...control, at_altitude_m: v }), r, controlAltitudeRange_m),
       time: () => numberCell(`${p}.at_time_s`, `Control ${i + 1} time`, 'time', control.at_time_s ?? 0, this.units, (v) => this.change(i, { ...control, at_time_s: v }), r, [0, maxStopTime_s]),
       // The balloon's own sunset or sunrise: where the sun crosses the horizon seen from its altitude.
       // The first after release, or every one (each day's drop of a long flight).

@@ -15,8 +15,18 @@ export interface NumberField {
   // still checks every value. tests/web/app-logic.test.ts checks each against the core.
   range?: readonly [number, number];
   // What is allowed, in words, for a field without a fixed range (QA: an
-  // empty gore length said only "enter a finite number").
-  allowed?: string;
+  // empty gore length said only "enter a finite number"), as the core checks
+  // it: its amounts are SI, written in the units shown (QA: "0 ... or more"
+  // for a gore length whose 0.5 m the core then refused, "must be between 1 m
+  // and 1000 m"). tests/web/qa-page-fixes.test.ts checks each against the core.
+  allowed?: (words: AllowedWords) => string;
+}
+
+// How an allowed text writes its SI amounts in the units shown:
+// amount(100000) "100000 m", span(1, 1000) "1 to 1000 m".
+export interface AllowedWords {
+  amount(si: number): string;
+  span(lo: number, hi: number): string;
 }
 export interface TextField {
   kind: 'text';
@@ -91,12 +101,13 @@ export const fieldGroups: FieldGroup[] = [
     title: 'Balloon',
     fields: [
       n('balloon.max_volume_m3', 'Maximum volume', 'volume', { range: [10, 5e6] }),
-      n('balloon.gore_length_m', 'Gore length', 'length', { hint: '0 = derived', allowed: '0 (derived from the other balloon values) or more' }),
-      n('balloon.design_sigma', 'Design sigma', 'dimensionless', { hint: '0 = natural shape', allowed: '0 (the natural shape) or more' }),
+      // Ranges the core checks after it derives a 0 (envelope.cpp, resolve_balloon).
+      n('balloon.gore_length_m', 'Gore length', 'length', { hint: '0 = derived', allowed: (w) => `0 (derived from the other balloon values), or ${w.span(1, 1000)}` }),
+      n('balloon.design_sigma', 'Design sigma', 'dimensionless', { hint: '0 = natural shape', allowed: (w) => `0 (the natural shape) to ${w.amount(1.25)}` }),
       n('balloon.film_thickness_m', 'Film thickness', 'thickness', { range: [0, 1e-3] }),
-      n('balloon.cap_length_m', 'Cap length', 'length', { allowed: '0 (derived from the other balloon values) or more' }),
+      n('balloon.cap_length_m', 'Cap length', 'length', { allowed: () => '0 or more, up to 0.7 of the gore length' }),
       n('balloon.cap_thickness_m', 'Cap thickness', 'thickness', { range: [0, 1e-3] }),
-      n('balloon.balloon_mass_kg', 'Balloon mass', 'mass', { hint: '0 = derived', allowed: '0 (derived from the other balloon values) or more' }),
+      n('balloon.balloon_mass_kg', 'Balloon mass', 'mass', { hint: '0 = derived', allowed: (w) => `0 (derived from the other balloon values), or ${w.span(0.01, 20000)}` }),
       n('balloon.duct_area_m2', 'Duct area', 'area', { range: [0, 1000] }),
     ],
   },
@@ -134,7 +145,7 @@ export const fieldGroups: FieldGroup[] = [
     title: 'End of the run',
     fields: [
       n('integration.stop_time_s', 'Stop time', 'time', { hint: 'from release; at most 30 days (2592000 s)', range: [1, maxStopTime_s] }),
-      n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none', allowed: 'an altitude above the launch elevation, or nothing for none' }),
+      n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none', allowed: (w) => `an altitude above the launch elevation, up to ${w.amount(100000)}, or nothing for none` }),
     ],
   },
   {

@@ -2,14 +2,14 @@
 // field's path, value in display units), the controls table, the drag model
 // and the list of applied effects. Edits go out as (path, SI value); the
 // value undefined removes an optional field.
-import { fromDisplay, messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../lib/units';
+import { messageInDisplayUnits, toDisplay, unit, type UnitSystem } from '../lib/units';
 import type { CatalogEffect, ScenarioDocument } from '../engine/types';
 import { h, uniqueId } from './dom';
 import { fieldNotes } from './field-notes';
 import { correctionFactorPaths, fieldGroups, type Field, type NumberField } from './fields';
-import { formatInput, readNumber } from './numbers';
+import { formatInput } from './numbers';
 import { getPath } from './paths';
-import { numberProblem, validityEvent } from './validity';
+import { numberProblem, readInUnits, validityEvent } from './validity';
 import { ControlsEditor } from './controls-editor';
 import { DragEditor } from './drag-editor';
 import { EffectsList } from './effects-list';
@@ -463,10 +463,10 @@ export class ScenarioForm {
       if (text.trim() === '' && field.path !== 'launch.site') return undefined;
       return text.trim();
     }
-    const read = readNumber(text);
+    const read = readInUnits(text, field.quantity, this.units);
     if (read.kind === 'empty' && field.optional) return undefined;
     if (read.kind !== 'number') return new Refused(numberProblem(read, field, this.units) ?? 'not a number');
-    return fromDisplay(field.quantity, read.value, this.units);
+    return read.value;
   }
 }
 

@@ -157,9 +157,13 @@ export class RunStatus {
     this.element.dataset.runMs = run.ms.toFixed(1);
   }
 
-  // Back to the last outcome after a side call (diagnose, inversion); the note only on a ready one.
+  // Back to the last outcome after a side call (diagnose, inversion); the note
+  // only on a ready one. Not while another call or the page's work is under
+  // way: the status stays "running…" until it ends (QA: a diagnosis queued
+  // behind another ran under "ready: … — diagnosis: 25 effects ranked", with
+  // Cancel beside it).
   restore(note = ''): void {
-    if (!this.settled) return;
+    if (!this.settled || this.engineBusy || this.work > 0) return;
     if (this.settled.state === 'ready') this.set(note ? `${this.settled.text} — ${note}` : this.settled.text, 'ready');
     else this.set(this.settled.text, 'error');
   }

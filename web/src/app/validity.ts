@@ -1,27 +1,41 @@
 // The page's own refusals of typed values (pure apart from the event name):
 // "not a number", "empty", or "out of range" for a number beyond what a
 // number can hold (1e400, Infinity), each saying what the field takes.
-import { unit, type UnitSystem } from '../lib/units';
-import type { NumberField } from './fields';
-import { formatInput, type ReadNumber } from './numbers';
+import { fromDisplay, unit, type Quantity, type UnitSystem } from '../lib/units';
+import type { AllowedWords, NumberField } from './fields';
+import { formatInput, readNumber, type ReadNumber } from './numbers';
 
 // The event an input (the form's own or a table cell) sends when the page
 // starts or stops refusing its value.
 export const validityEvent = 'ascent-validity';
 
+// A typed number in the units shown, read as its SI value. One whose
+// conversion is not a finite number is out of range, as 1e400 is (QA: 1e308
+// hPa, 1e310 Pa, became Infinity, which the scenario's JSON writes as null:
+// the flight ran with the pressure from the atmosphere without a word, and
+// the share link carried launch.pressure_Pa: null).
+export function readInUnits(text: string, quantity: Quantity, units: UnitSystem): ReadNumber {
+  const read = readNumber(text);
+  if (read.kind !== 'number') return read;
+  const si = fromDisplay(quantity, read.value, units);
+  return Number.isFinite(si) ? { kind: 'number', value: si } : { kind: 'out_of_range', negative: read.value < 0 };
+}
+
 // Why a typed number is refused: "not a number", or "out of range" for one
-// beyond what a number can hold (1e400, Infinity), with the range the core
-// accepts when the field knows it.
+// beyond what a number can hold (1e400, Infinity; 1e308 hPa in Pa), with
+// what the core accepts when the field knows it.
 export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quantity' | 'range' | 'allowed'>, units: UnitSystem): string | null {
+  const u = unit(field.quantity, units);
+  const symbol = u.symbol ? ` ${u.symbol}` : '';
+  const shown = (si: number) => formatInput(u.toDisplay(si));
+  const words: AllowedWords = { amount: (si) => `${shown(si)}${symbol}`, span: (lo, hi) => `${shown(lo)} to ${shown(hi)}${symbol}` };
   const allowed = () => {
-    if (!field.range) return field.allowed ? `a number: ${field.allowed}` : 'a finite number';
-    const u = unit(field.quantity, units);
-    const [lo, hi] = field.range.map((v) => formatInput(u.toDisplay(v)));
-    return `a number between ${lo} and ${hi}${u.symbol ? ` ${u.symbol}` : ''}`;
+    if (!field.range) return field.allowed ? `a number: ${field.allowed(words)}` : 'a finite number';
+    const [lo, hi] = field.range.map(shown);
+    return `a number between ${lo} and ${hi}${symbol}`;
   };
   if (read.kind === 'not_a_number') return `not a number: enter ${allowed()}`;
   if (read.kind === 'empty') return `empty: enter ${allowed()}`;
   if (read.kind === 'out_of_range') return `out of range: ${read.negative ? 'below' : 'beyond'} the allowed range; enter ${allowed()}`;
   return null;
 }
-
