@@ -553,6 +553,9 @@ export type SimulateResult = SimulationSuccess | SimulationFailure;
 export interface ImportSuccess {
   ok: true;
   scenario: ScenarioDocument;
+  // What the reader said of the deck beside its values, each naming its
+  // line ("deck.fly:28 XIN = 11: the flight reads all 30 sounding levels, ...").
+  notes: string[];
 }
 
 export type ImportResult = ImportSuccess | Failure;

@@ -215,6 +215,7 @@ val import_deck(const val& fly_text, const val& files) {
     val out = val::object();
     out.set("ok", true);
     out.set("scenario", to_js(scenario_to_json(scenario)));
+    out.set("notes", to_js(json(scenario.import_notes)));
     return out;
   });
 }

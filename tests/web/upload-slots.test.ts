@@ -193,6 +193,19 @@ describe('a .FLY deck and the measurement loaded', () => {
     expect(seen.lines[0]).toMatch(/^findcd_c\.fly: deck imported with \d+ flight points as the measurement$/);
   });
 
+  // FROUDE reads all 30 levels whatever XIN says; the reader's note on it
+  // reaches the log, by the file's name.
+  it('with XIN below 30 before real levels, logs the reader\'s note', async () => {
+    const { seen, target } = page(await loaded());
+    const lines = readFileSync('tests/fixtures/oracle/night.fly', 'utf8').split(/\r?\n/);
+    lines[27] = '11.   XIN';
+    await applyUploads([{ name: 'xin11.fly', text: lines.join('\n') }], moduleEngine(), target);
+    expect(seen.lines[1]).toBe(
+      'xin11.fly:28 XIN = 11: the flight reads all 30 sounding levels, as FROUDE does, which takes XIN only as the layer its search starts from (levels past XIN that are DATAFORM\'s 0.000 0.000 padding are left out)',
+    );
+    expect(seen.lines).toHaveLength(2);
+  });
+
   it('with fewer than 5 flight points, keeps the record and says so', async () => {
     const before = await loaded();
     const { seen, target } = page(before);

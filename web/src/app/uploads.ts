@@ -231,6 +231,9 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       lines.push(
         `${item.name}: deck imported${few ? `, but not its flight points as the measurement: the record ${few}` : parsed.measured ? ` with ${parsed.measured.time_s.length} flight points as the measurement` : ''}${applied.length ? `, with ${applied.join(', ')} applied` : ''}${keeps ? `; ${deckKeepsMeasurementLine(keeps)}` : ''}`,
       );
+      // What the reader said of it (its XIN below 30 before real levels), by
+      // the uploaded file's name: the CLI printed it, the page once did not.
+      for (const note of result.notes) lines.push(note.replaceAll('deck.fly', item.name));
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
       if (!result.ok) {
