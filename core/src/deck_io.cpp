@@ -125,8 +125,9 @@ Scenario read_fly(std::istream& in, const std::string& name) {
                                      format_number(hi) + " (got " + format_number(x[i]) + ")");
   };
   // SIG as UPSON's fits take it, CLEN as the envelope takes it (at most
-  // 0.7 GL) and PO as a launch site's (30 to 120 kPa): a deck's value that
-  // passed here was refused later by its scenario field, in SI (QA).
+  // 0.7 GL) and PO from a launch site's lowest, 300 mb (the model takes the
+  // site's pressure from 30 kPa): a deck's value that passed here was
+  // refused later by its scenario field, in SI, with no line (QA).
   check(0, 0.0, 1.25);
   check(1, 3.0, 3000.0);
   check(2, 0.0, 2000.0);
