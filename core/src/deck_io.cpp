@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
@@ -19,10 +21,44 @@ namespace ascent {
 
 namespace {
 
-// Fortran list-directed input, one READ per record: the first n numbers of
-// the next non-blank line(s); anything after them on the line is a comment.
-// Lines may end in LF, CR LF or CR alone (an old Mac's); the text must be
-// UTF-8 or ASCII.
+// A real constant as Fortran list-directed input reads it (FROUDE's
+// READ(3,*), as gfortran does): a sign, digits with at most one point (at
+// least one digit), then optionally an exponent, a letter E, D or Q and a
+// sign, or the sign alone ("5.142+06" is 5.142E+06), and its digits. Finite
+// only: gfortran's "inf" and "nan" are refused, as is "1.5e" or "1.5+".
+bool parse_fortran_real(const std::string& text, double& out) {
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  const auto sign = [](char c) { return c == '+' || c == '-'; };
+  std::string c;  // the same in C's form, for parse_decimal
+  std::size_t i = 0;
+  if (i < text.size() && sign(text[i])) c += text[i++];
+  bool any_digit = false, point = false;
+  for (; i < text.size() && (digit(text[i]) || (text[i] == '.' && !point)); ++i) {
+    any_digit = any_digit || digit(text[i]);
+    point = point || text[i] == '.';
+    c += text[i];
+  }
+  if (!any_digit) return false;
+  if (i < text.size()) {
+    if (std::string_view("eEdDqQ").find(text[i]) != std::string_view::npos) ++i;
+    else if (!sign(text[i])) return false;
+    c += 'e';
+    if (i < text.size() && sign(text[i])) c += text[i++];
+    const std::size_t first = i;
+    while (i < text.size() && digit(text[i])) c += text[i++];
+    if (i == first || i != text.size()) return false;
+  }
+  return parse_decimal(c, out);
+}
+
+// Fortran list-directed input, as FROUDE's READ(3,*) of each record reads
+// it (gfortran's rules): a READ starts at the next record and takes its
+// items from it and the records after it (blank records are skipped), then
+// skips the rest of its last record (a comment). Values are separated by
+// blanks or a comma; r*c is r copies of c; a null value (r*, a comma after a
+// comma or first in the READ's first record) leaves its item unchanged, as
+// does a slash for every item left. Lines may end in LF, CR LF or CR alone
+// (an old Mac's); the text must be UTF-8 or ASCII.
 class RecordReader {
  public:
   RecordReader(std::istream& in, std::string name) : name_(std::move(name)) {
@@ -39,33 +75,100 @@ class RecordReader {
     return line;
   }
 
-  std::vector<double> values(std::size_t n, const std::string& what) {
+  // The n numbers of a READ whose items FROUDE (or FINDCD, `program`) sets
+  // nowhere before it: a null value, which would leave one undefined, is refused.
+  std::vector<double> values(std::size_t n, const std::string& what, const char* program = "FROUDE") {
     std::vector<double> out;
-    while (out.size() < n) {
-      std::string line;
-      if (!next_line(line)) throw InputError(name_ + ":" + std::to_string(line_), "file ends before " + what);
-      std::replace(line.begin(), line.end(), ',', ' ');
-      std::istringstream tokens(line);
-      std::string token;
-      while (out.size() < n && tokens >> token) {
-        std::string t = token;
-        std::replace(t.begin(), t.end(), 'D', 'E');
-        std::replace(t.begin(), t.end(), 'd', 'e');
-        double v = 0.0;
-        if (!parse_decimal(t, v))
-          throw InputError(name_ + ":" + std::to_string(line_),
-                           what + ": expected a decimal number, found " + quoted(token));
-        out.push_back(v);
-      }
+    const std::vector<Item> items = read(n, what);
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      if (!items[k].value)
+        throw InputError(at(items[k].line), what + (n > 1 ? ", value " + std::to_string(k + 1) : "") + ": a null value (" +
+                                                items[k].null_form + ") leaves it undefined in " + program +
+                                                "; give a number");
+      out.push_back(*items[k].value);
     }
     return out;
   }
 
   double value(const std::string& what) { return values(1, what)[0]; }
+  // A READ of one item FROUDE's DATA statement sets first (.GAF, .CMV): a null value keeps `data`.
+  double value_or(double data, const std::string& what) { return read(1, what)[0].value.value_or(data); }
   int line() const { return line_; }
   const std::string& name() const { return name_; }
 
  private:
+  // An item of a READ: its value, or none for a null value, with the form
+  // that gave the null ("'/'", "','", "'2*'") and its line.
+  struct Item {
+    std::optional<double> value;
+    std::string null_form;
+    int line = 0;
+  };
+
+  // One list-directed READ of n items (Fortran list-directed input, as FROUDE's READ(3,*)).
+  std::vector<Item> read(std::size_t n, const std::string& what) {
+    static constexpr const char* blanks = " \t\v\f";
+    static constexpr const char* separators = " \t\v\f,/";
+    std::vector<Item> out;
+    enum class After { start, value, comma } after = After::start;
+    for (bool first_record = true; out.size() < n; first_record = false) {
+      std::string line;
+      if (!next_line(line)) throw InputError(at(line_), "file ends before " + what);
+      for (std::size_t i = line.find_first_not_of(blanks); i != std::string::npos && out.size() < n;
+           i = line.find_first_not_of(blanks, i)) {
+        if (line[i] == '/') {
+          out.resize(n, Item{std::nullopt, "'/'", line_});
+          break;
+        }
+        if (line[i] == ',') {
+          // A comma after a value, or first in a later record, only separates.
+          if (after == After::comma || (after == After::start && first_record))
+            out.push_back(Item{std::nullopt, "','", line_});
+          after = After::comma;
+          ++i;
+          continue;
+        }
+        const std::size_t end = line.find_first_of(separators, i);
+        add(line.substr(i, end - i), what, n, out);  // to the line's end if end is npos
+        after = After::value;
+        i = end;
+      }
+    }
+    return out;
+  }
+
+  // A value of a READ, c, r*c (r copies of c) or r* (r null values), added
+  // to `out` up to n items (Fortran list-directed input, as FROUDE's READ(3,*)).
+  void add(const std::string& token, const std::string& what, std::size_t n, std::vector<Item>& out) {
+    const auto refuse = [&](const std::string& why) {
+      throw InputError(at(line_), what + ": expected a decimal number, found " + quoted(token) + why);
+    };
+    std::size_t copies = 1;
+    std::string constant = token;
+    if (const std::size_t star = token.find('*'); star != std::string::npos) {
+      const std::string r = token.substr(0, star);
+      if (r.empty() || r.find_first_not_of("0123456789") != std::string::npos) refuse("");
+      const std::size_t first = r.find_first_not_of('0');
+      const std::size_t repeat = first == std::string::npos ? 0
+                                 : r.size() - first > 9     ? 1000000000  // past gfortran's limit either way
+                                                            : std::stoul(r.substr(first));
+      if (repeat == 0) refuse(" (a repeat count r* must be at least 1)");
+      if (repeat > 200000000) refuse(" (a repeat count r* must be at most 200000000)");  // gfortran's MAX_REPEAT
+      copies = repeat;
+      constant = token.substr(star + 1);
+    }
+    std::optional<double> v;
+    if (!constant.empty()) {
+      double parsed = 0.0;
+      if (!parse_fortran_real(constant, parsed)) refuse("");
+      v = parsed;
+    }
+    out.resize(std::min(n, out.size() + copies), Item{v, v ? "" : "'" + shortened(token) + "'", line_});
+  }
+
+  // "name:line", where a message names the file.
+  std::string at(int line) const { return name_ + ":" + std::to_string(line); }
+
   // The next line, without the byte-order mark in front of the first.
   bool next_line(std::string& line) {
     if (!std::getline(in_, line)) return false;
@@ -84,6 +187,47 @@ void print(std::ostream& out, double v, const char* comment) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%-18.10E ", v);
   out << buffer << comment << '\n';
+}
+
+// A model's .GAF values, in the file's order and units: ALF BET GAM CV CF WOW AYV RYV TYV AYR EYR RYR TYR AYRG.
+std::array<double, 14> gaf_values(const ModelSpec& m) {
+  const double bet = m.gas.viscosity_exponent;
+  return {m.gas.viscosity_coefficient / units::Pa_s_per_lbm_ft_s / std::pow(1.8, bet),
+          bet,
+          m.gas.conductivity_factor_JpkgK / units::Jpkg_K_per_ft_R,
+          m.gas.cv_JpkgK / units::Jpkg_K_per_ft_R,
+          m.film.specific_heat_JpkgK / units::Jpkg_K_per_ft_R,
+          m.film.density_kgpm3 * units::m_per_mil * units::m2_per_ft2 / units::kg_per_lb,
+          m.film.solar_absorptivity,
+          m.film.solar_reflectivity,
+          m.film.solar_transmissivity,
+          m.film.ir_absorptivity,
+          m.film.ir_emissivity,
+          m.film.ir_reflectivity,
+          m.film.ir_transmissivity,
+          m.film.gas_solar_absorptivity};
+}
+
+// A model's .CMV values, in the file's order and units: CQ1..CQ11, GN1, GN2, GN3, CM, VL.
+std::array<double, 16> cmv_values(const ModelSpec& m) {
+  std::array<double, 16> x{};
+  std::copy(m.heat.correction.begin(), m.heat.correction.end(), x.begin());
+  x[11] = m.heat.gas_film_nusselt_factor;
+  x[12] = m.heat.film_air_free_nusselt_factor;
+  x[13] = m.heat.film_air_forced_nusselt_factor;
+  x[14] = m.added_mass_coefficient;
+  x[15] = m.heat.effective_zero_velocity_mps / units::m_per_ft;
+  return x;
+}
+
+// A .GAF's or .CMV's values after its title, one a line.
+template <std::size_t N>
+void write_values(std::ostream& out, const std::array<double, N>& values) {
+  char buffer[32];
+  for (double v : values) {
+    std::snprintf(buffer, sizeof buffer, "%.8E\n", v);
+    out << buffer;
+  }
 }
 
 }  // namespace
@@ -253,7 +397,7 @@ Scenario read_fly(std::istream& in, const std::string& name) {
     MeasuredFlight m;
     m.source = name;
     for (int i = 0; i < points; ++i) {
-      const std::vector<double> p = r.values(2, "flight point " + std::to_string(i + 1) + " (time s, altitude ft)");
+      const std::vector<double> p = r.values(2, "flight point " + std::to_string(i + 1) + " (time s, altitude ft)", "FINDCD");
       if (!m.time_s.empty() && !(p[0] >= m.time_s.back()))
         throw InputError(name + ":" + std::to_string(r.line()),
                          "flight point times must not decrease (got " + format_number(p[0]) + " s after " +
@@ -386,8 +530,10 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
                                           inwards(100.0 * per_kgpm3, 5000.0 * per_kgpm3)};
   const char* unit_of[6] = {"", "", " ft lbf/(lb R)", " ft lbf/(lb R)", " ft lbf/(lb R)",
                             " lb/(ft2 mil)"};
+  // A null value keeps FROUDE's DATA value, the seed_1985 preset's (a deck's model without a .GAF).
+  const std::array<double, 14> data = gaf_values(seed_1985_model());
   for (int i = 0; i < 14; ++i) {
-    x[i] = r.value(std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
+    x[i] = r.value_or(data[static_cast<std::size_t>(i)], std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
     const std::string at = name + ":" + std::to_string(r.line()) + " " + ids[i];
     if (i == 0 && !(x[i] > 0.0))
       throw InputError(at, "must be greater than 0 (got " + format_number(x[i]) + ")");
@@ -425,26 +571,7 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
 
 void write_gaf(std::ostream& out, const ModelSpec& m) {
   out << "GAF: ALF BET GAM CV CF WOW AYV RYV TYV AYR EYR RYR TYR AYRG\n";
-  const double bet = m.gas.viscosity_exponent;
-  const double values[14] = {m.gas.viscosity_coefficient / units::Pa_s_per_lbm_ft_s / std::pow(1.8, bet),
-                             bet,
-                             m.gas.conductivity_factor_JpkgK / units::Jpkg_K_per_ft_R,
-                             m.gas.cv_JpkgK / units::Jpkg_K_per_ft_R,
-                             m.film.specific_heat_JpkgK / units::Jpkg_K_per_ft_R,
-                             m.film.density_kgpm3 * units::m_per_mil * units::m2_per_ft2 / units::kg_per_lb,
-                             m.film.solar_absorptivity,
-                             m.film.solar_reflectivity,
-                             m.film.solar_transmissivity,
-                             m.film.ir_absorptivity,
-                             m.film.ir_emissivity,
-                             m.film.ir_reflectivity,
-                             m.film.ir_transmissivity,
-                             m.film.gas_solar_absorptivity};
-  char buffer[32];
-  for (double v : values) {
-    std::snprintf(buffer, sizeof buffer, "%.8E\n", v);
-    out << buffer;
-  }
+  write_values(out, gaf_values(m));
 }
 
 void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
@@ -453,8 +580,10 @@ void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
   static const char* ids[16] = {"CQ1", "CQ2", "CQ3", "CQ4",  "CQ5", "CQ6", "CQ7", "CQ8",
                                 "CQ9", "CQ10", "CQ11", "GN1", "GN2", "GN3", "CM", "VL"};
   double x[16];
+  // A null value keeps FROUDE's DATA value, the seed_1985 preset's (a deck's model without a .CMV).
+  const std::array<double, 16> data = cmv_values(seed_1985_model());
   for (int i = 0; i < 16; ++i) {
-    x[i] = r.value(std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
+    x[i] = r.value_or(data[static_cast<std::size_t>(i)], std::string("value ") + std::to_string(i + 1) + " " + ids[i]);
     // VL in ft/s, CM the scenario's model.added_mass_coefficient limit (dynamics.cpp).
     const double hi = i == 15 ? 30.0 : i == 14 ? 5.0 : 100.0;
     if (!(x[i] >= 0.0 && x[i] <= hi))
@@ -471,17 +600,7 @@ void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
 
 void write_cmv(std::ostream& out, const ModelSpec& m) {
   out << "CMV: CQ1..CQ11, GN1, GN2, GN3, CM, VL\n";
-  char buffer[32];
-  auto put = [&](double v) {
-    std::snprintf(buffer, sizeof buffer, "%.8E\n", v);
-    out << buffer;
-  };
-  for (double c : m.heat.correction) put(c);
-  put(m.heat.gas_film_nusselt_factor);
-  put(m.heat.film_air_free_nusselt_factor);
-  put(m.heat.film_air_forced_nusselt_factor);
-  put(m.added_mass_coefficient);
-  put(m.heat.effective_zero_velocity_mps / units::m_per_ft);
+  write_values(out, cmv_values(m));
 }
 
 DragModel read_rfv(std::istream& in, const std::string& name) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "ascent/dynamics.hpp"
 #include "ascent/error.hpp"
+#include "ascent/simulation.hpp"
 #include "ascent/text_file.hpp"
 #include "core/oracle_units.hpp"
 
@@ -335,6 +337,152 @@ void expect_same_scenario(const Scenario& a, const Scenario& b, double rel) {
       EXPECT_TRUE(near_rel(a.measured->altitude_m[i], b.measured->altitude_m[i], rel));
     }
   }
+}
+
+// FROUDE reads each record with a list-directed READ(3,*), which takes forms
+// the reader once refused: an exponent without its letter (5.142+06 is
+// 5.142E+06), a repeat count (1*0.3; 3*0 gives its first copy, the rest of the
+// record is skipped), a value ended by a comma or a slash, a READ carried on
+// over blank records, tabs. Each is read as gfortran reads it (checked with
+// gfortran 12 on a READ(3,*) X per record).
+TEST(DeckIo, FortranListDirectedFormsReadAsFroudeReadsThem) {
+  const std::string deck = slurp(night_fly);
+  const Scenario plain = read_fly_text(deck, "night.fly");
+  std::vector<std::string> lines = lines_of(deck);
+  lines[5] = "5.142+06   VTM   ft3 max volume";
+  lines[11] = "1*0.3   FL    - fractional free lift";
+  const Scenario forms = read_fly_text(joined(lines), "forms.fly");
+  EXPECT_EQ(forms.balloon.max_volume_m3, plain.balloon.max_volume_m3);
+  EXPECT_EQ(forms.load.free_lift_fraction, plain.load.free_lift_fraction);
+  expect_same_scenario(forms, plain, 0.0);
+  // And it flies the same flight.
+  SimulationOptions o;
+  o.sample_interval_s = 60.0;
+  o.stop_time_s = 10800.0;
+  o.diagnostics = false;
+  const SimulationResult a = simulate(FlightModel(plain), o);
+  const SimulationResult b = simulate(FlightModel(forms), o);
+  ASSERT_GE(a.trajectory.column(Channel::altitude_m).size(), 181u);  // a row a minute for 3 h, and its events
+  EXPECT_EQ(b.trajectory.column(Channel::altitude_m), a.trajectory.column(Channel::altitude_m));
+  EXPECT_EQ(b.trajectory.column(Channel::gas_temperature_K), a.trajectory.column(Channel::gas_temperature_K));
+  EXPECT_EQ(b.summary.float_altitude_m, a.summary.float_altitude_m);
+
+  lines = lines_of(deck);
+  lines[1] = "\n, 1.0886282121E-01";  // a blank record, then a comma: only a separator there
+  lines[12] = "3*0   DBB";            // the first of three copies
+  lines[13] = "\t+3.\tSPD";
+  lines[15] = ".5/   CD";             // the slash after the value ends the READ
+  lines[16] = "2.0-3, ERR";
+  lines[17] = "1.D0,";
+  lines[18] = "1.25q-1   DCD";        // gfortran's Q exponent
+  lines[21] = "0.41+4   ELL";
+  lines[29] = "1*1.24945,280.0286";   // sounding level 1
+  lines[30] = "2.00000\n\n 275.1500";  // level 2 over three records
+  lines[31] = "3.00000 268.6500 / km K";
+  expect_same_scenario(read_fly_text(joined(lines), "forms.fly"), plain, 0.0);
+
+  // .GAF and .CMV: FROUDE's DATA sets every value before its READ, so a null
+  // value keeps FROUDE's (the seed_1985 preset's), whatever the model was.
+  const ModelSpec seed = seed_1985_model();
+  std::vector<std::string> gaf = lines_of(slurp(fixture_path("oracle/default.gaf")));
+  gaf[1] = "/";      // ALF
+  gaf[2] = "7.0-1";  // BET
+  gaf[7] = ",";      // AYV
+  gaf[9] = "2*";     // TYV
+  ModelSpec m = calibrated_model();  // AYV 0.02 and TYV 0.866
+  std::istringstream gaf_in(joined(gaf));
+  read_gaf(gaf_in, "nulls.gaf", m);
+  EXPECT_EQ(m.gas.viscosity_exponent, 0.7);
+  EXPECT_REL(m.gas.viscosity_coefficient, seed.gas.viscosity_coefficient * std::pow(1.8, 0.7 - 0.682), 1e-12);
+  EXPECT_EQ(m.film.solar_absorptivity, seed.film.solar_absorptivity);
+  EXPECT_EQ(m.film.solar_transmissivity, seed.film.solar_transmissivity);
+  EXPECT_EQ(m.film.solar_reflectivity, 0.114);
+  std::vector<std::string> cmv = lines_of(slurp(fixture_path("oracle/carlson.cmv")));
+  cmv[12] = " , 2.5";  // GN1: null, then a value past the one item
+  cmv[15] = "1*";      // CM
+  cmv[16] = "1.0-2";   // VL
+  m = calibrated_model();
+  m.added_mass_coefficient = 0.3;
+  std::istringstream cmv_in(joined(cmv));
+  read_cmv(cmv_in, "nulls.cmv", m);
+  EXPECT_EQ(m.heat.gas_film_nusselt_factor, seed.heat.gas_film_nusselt_factor);
+  EXPECT_EQ(m.added_mass_coefficient, seed.added_mass_coefficient);
+  EXPECT_REL(m.heat.effective_zero_velocity_mps, 0.003048, 1e-15);
+
+  std::istringstream rfv("CONSTANT\n1*1\n1*0.8 A\n0,\n\t0/\n+0.\n");
+  const DragModel drag = read_rfv(rfv, "forms.rfv");
+  ASSERT_EQ(drag.terms.size(), 1u);
+  EXPECT_EQ(drag.coefficient(1e6, 0.1, 0.5), 0.8);
+}
+
+// A null value where FROUDE has none before the READ: no DATA sets the .FLY's
+// values (SIG .. XINN), its sounding (COMMON E), FINDCD's flight points (FLY)
+// or the .RFV's JSEG and terms (RFV), so the null would leave one undefined.
+// Forms gfortran refuses stay refused, and so do its inf and nan.
+TEST(DeckIo, FortranNullValuesAndFormsFroudeCannotUseAreRefusedAtTheirLine) {
+  const std::string deck = slurp(night_fly);
+  std::vector<std::string> lines = lines_of(deck);
+  lines[10] = "/   WT";
+  InputError e = fly_error(joined(lines), "deck.fly");
+  EXPECT_EQ(e.where(), "deck.fly:11");
+  EXPECT_EQ(std::string(e.what()),
+            "deck.fly:11: value 10 WT (ballast weight, lb): a null value ('/') leaves it undefined in FROUDE; give a number");
+  for (const auto& [text, form] : {std::pair<const char*, const char*>{",", "(',')"}, {" , 200", "(',')"},
+                                   {"1*", "('1*')"}, {"3* 200", "('3*')"}, {"1*/", "('1*')"}, {"\n\n /", "('/')"}}) {
+    lines = lines_of(deck);
+    lines[10] = text;
+    e = fly_error(joined(lines), "deck.fly");
+    EXPECT_EQ(e.where(), "deck.fly:" + std::to_string(11 + std::count(text, text + std::strlen(text), '\n'))) << text;
+    EXPECT_NE(std::string(e.what()).find(std::string("value 10 WT (ballast weight, lb): a null value ") + form),
+              std::string::npos) << e.what();
+  }
+  lines = lines_of(deck);
+  lines[34] = "   6.00000 /";  // sounding level 6
+  e = fly_error(joined(lines), "deck.fly");
+  EXPECT_EQ(e.where(), "deck.fly:35");
+  EXPECT_NE(std::string(e.what()).find("sounding level 6 (geopotential km, K), value 2: a null value ('/') leaves it "
+                                       "undefined in FROUDE; give a number"),
+            std::string::npos) << e.what();
+  lines = lines_of(deck);
+  lines[28] = "2   XINN";
+  lines.push_back("0 4100");
+  lines.push_back("90,,");
+  e = fly_error(joined(lines), "deck.fly");
+  EXPECT_EQ(e.where(), "deck.fly:61");
+  EXPECT_NE(std::string(e.what()).find("flight point 2 (time s, altitude ft), value 2: a null value (',') leaves it "
+                                       "undefined in FINDCD"),
+            std::string::npos) << e.what();
+  const auto rfv_error = [](const std::string& text) {
+    std::istringstream in(text);
+    return input_error([&] { read_rfv(in, "m.rfv"); });
+  };
+  e = rfv_error("T\n/\n");
+  EXPECT_EQ(e.where(), "m.rfv:2");
+  EXPECT_NE(std::string(e.what()).find("JSEG (number of terms): a null value ('/')"), std::string::npos) << e.what();
+  e = rfv_error("T\n1\n,0.8\n0\n0\n0\n");
+  EXPECT_EQ(e.where(), "m.rfv:3");
+  EXPECT_NE(std::string(e.what()).find("term 1 coefficient: a null value (',')"), std::string::npos) << e.what();
+
+  // gfortran refuses these, but ";5" (gfortran 12 takes a semicolon as a
+  // comma, a bug later releases fix); it reads inf and nan, which the core never takes.
+  for (const char* text : {"1.5e", "1.5+", "1.5e+", ".", "+", ".e5", "5.0abc", "1.0E+3+2", "1e", "*5", "+2*5", "2.0*5",
+                           "1*1*5", "1*5e", ";5", "0x10", "inf", "nan", "-Infinity", "1*inf", "1.5E+400", "1.5+400"}) {
+    lines = lines_of(deck);
+    lines[10] = std::string(text) + "   WT";
+    e = fly_error(joined(lines), "deck.fly");
+    EXPECT_EQ(e.where(), "deck.fly:11") << text;
+    EXPECT_NE(std::string(e.what()).find("value 10 WT (ballast weight, lb): expected a decimal number, found \"" +
+                                         std::string(text) + "\""),
+              std::string::npos) << e.what();
+  }
+  lines[10] = "0*200";
+  EXPECT_NE(std::string(fly_error(joined(lines), "deck.fly").what()).find("(a repeat count r* must be at least 1)"),
+            std::string::npos);
+  lines[10] = "200000001*200";
+  EXPECT_NE(std::string(fly_error(joined(lines), "deck.fly").what()).find("(a repeat count r* must be at most 200000000)"),
+            std::string::npos);
+  lines[10] = "200000000*200";
+  EXPECT_EQ(read_fly_text(joined(lines), "deck.fly").load.ballast_mass_kg, read_fly_text(deck, "night.fly").load.ballast_mass_kg);
 }
 
 TEST(DeckIo, WriteFlyThenReadFlyReproducesTheDeck) {
