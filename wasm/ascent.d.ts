@@ -504,6 +504,8 @@ export interface FlightSummary {
   max_ascent_rate_mps: number;
   min_ascent_rate_mps: number;
   max_altitude_m: number;
+  // When the highest altitude was reached (at a step's end), s after release.
+  max_altitude_time_s: number;
   gas_vented_kg: number;
   ballast_used_kg: number;
   initial_gas_mass_kg: number;

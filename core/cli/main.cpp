@@ -390,8 +390,14 @@ MeasuredFlight measured_flight(const Arguments& a, const Scenario& s, bool compa
       std::cerr << "ascent: " << shown << ": " << unlisted << " more rows or cells skipped or merged, not listed ("
                 << report.skipped_rows << " rows skipped, " << report.merged_rows << " merged, "
                 << report.skipped_cells << " cells skipped in all)\n";
-    for (const std::string& n : report.notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
-    if (record_notes) *record_notes = report.notes;
+    std::vector<std::string> notes = report.notes;
+    // QA: --altitude-unit ft on a log with altitude_m was passed over without a word.
+    if (!o.altitude_unit.empty() && !report.altitude_unit_used)
+      notes.push_back("--altitude-unit " + o.altitude_unit + " is not used: the altitudes come from " +
+                      (report.altitude_source == "pressure" ? std::string("the pressure")
+                                                            : report.altitude_source + ", which names its unit"));
+    for (const std::string& n : notes) std::cerr << "ascent: " << shown << ": note: " << n << '\n';
+    if (record_notes) *record_notes = notes;
     if (compared) require_compared_points(report.flight, "", shown);
     return report.flight;
   }
@@ -703,6 +709,17 @@ int effects_command(const Arguments& a) {
   }
   for (const auto& e : catalog) {
     std::printf("%s: %s\n", e["id"].get<std::string>().c_str(), e["title"].get<std::string>().c_str());
+    // Its physics, in lines of at most 80 characters, above its parameters.
+    std::istringstream words(e["physics"].get<std::string>());
+    std::string line;
+    for (std::string word; words >> word;) {
+      if (!line.empty() && line.size() + 1 + word.size() > 78) {
+        std::printf("  %s\n", line.c_str());
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    if (!line.empty()) std::printf("  %s\n", line.c_str());
     for (const auto& p : e["params"])
       std::printf("    %s [%s]: nominal %g, range %s to %s, %s\n", p["name"].get<std::string>().c_str(),
                   p["unit"].get<std::string>().c_str(), p["nominal"].get<double>(),

@@ -628,14 +628,18 @@ DragModel read_rfv(std::istream& in, const std::string& name) {
       return e;
     };
     t.reynolds_exponent = exponent("Reynolds");
+    const int reynolds_line = r.line();
     t.froude_exponent = exponent("Froude");
     // A term's drag goes as v^(2 + a + 2b): below v^1 (Stokes drag) it does
-    // not vanish with the speed (dynamics.cpp). Named at the Froude exponent.
+    // not vanish with the speed (dynamics.cpp). Named at both exponents' lines
+    // (QA: it named the Froude exponent's alone, for a Reynolds exponent of -1.01).
     const double speed_exponent = 2.0 + t.reynolds_exponent + 2.0 * t.froude_exponent;
     if (t.coefficient != 0.0 && !(speed_exponent >= 1.0))
-      throw InputError(at(), term + ": its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) "
-                                    "does: 2 + Reynolds exponent + 2*Froude exponent must be at least 1 (got " +
-                                 format_number(speed_exponent) + ")");
+      throw InputError(name + ":" + std::to_string(reynolds_line) + " and " + std::to_string(r.line()),
+                       term + ": its drag must grow at least as fast as the speed, as Stokes drag (CD ~ 1/RN) "
+                              "does: 2 + Reynolds exponent + 2*Froude exponent must be at least 1 (got 2 + " +
+                           format_number(t.reynolds_exponent) + " + 2*" + format_number(t.froude_exponent) + " = " +
+                           format_number(speed_exponent) + ")");
     t.fractional_volume_exponent = exponent("fractional volume");
     terms.push_back(t);
   }

@@ -457,6 +457,7 @@ MeasuredReadReport read_measured_csv(const std::string& text, const std::string&
                                " (the altitude column asked for); its columns are " + columns_found());
   if (bare >= 0 && (chosen || (alt_m < 0 && alt_ft < 0))) {
     const std::string& label = header[static_cast<std::size_t>(bare)];
+    report.altitude_unit_used = true;
     if (options.altitude_unit == "m") alt_m = bare, alt_ft = -1;
     else if (options.altitude_unit == "ft") alt_ft = bare, alt_m = -1;
     else if (options.altitude_unit.empty())

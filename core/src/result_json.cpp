@@ -51,6 +51,7 @@ ordered_json summary_to_json(const SimulationResult& r) {
           {"max_ascent_rate_mps", s.max_ascent_rate_mps},
           {"min_ascent_rate_mps", s.min_ascent_rate_mps},
           {"max_altitude_m", s.max_altitude_m},
+          {"max_altitude_time_s", s.max_altitude_time_s},
           {"gas_vented_kg", s.gas_vented_kg},
           {"ballast_used_kg", s.ballast_used_kg},
           {"initial_gas_mass_kg", s.initial_gas_mass_kg},

@@ -783,8 +783,62 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
                                  "), not a scenario or a .FLY deck: a scenario takes it as atmosphere.levels "
                                  "(geopotential_altitude_m and temperature_K of each level) with "
                                  "atmosphere.first_level_pressure_Pa; the page's sounding slot reads this file itself");
+    if (const std::string header = csv_header(text); !header.empty()) {
+      std::string lower = header;
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      const bool has_time = lower.find("time") != std::string::npos || lower.find("date") != std::string::npos;
+      const bool has_temperature = lower.find("temp") != std::string::npos;
+      const std::string what = "is a CSV table (" + quoted(header) + "), not a scenario or a .FLY deck: ";
+      // QA: a flight log given as FILE was told "CLEN: cap length, ft must be at most 0.7 GL".
+      if (has_time)
+        throw InputError(name, what + "a measured flight is given with --measured " + name +
+                                   " (FILE is the scenario or deck it is compared with), or in the page's measured slot");
+      if (has_temperature)
+        throw InputError(name, what + "a sounding is given to a scenario as atmosphere.levels "
+                                      "(geopotential_altitude_m and temperature_K of each level); the page's "
+                                      "sounding slot reads this file itself");
+      throw InputError(name, what + "FILE is a scenario JSON document (`ascent example default --to FILE` writes one) "
+                                    "or a .FLY deck");
+    }
     throw;
   }
+}
+
+// The header row of a CSV table: the first line that is not blank or a
+// comment ('#'), when it has two or more cells, none of them a number, and
+// the next such line has as many cells. A deck's title may hold commas, but
+// its next line holds one value. Empty when the text is no such table.
+std::string csv_header(const std::string& text) {
+  std::istringstream in(text.substr(0, 65536));
+  std::vector<std::string> lines;
+  for (std::string line; lines.size() < 2 && std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    lines.push_back(line);
+  }
+  if (lines.size() < 2) return "";
+  const char separator = lines[0].find(',') != std::string::npos   ? ','
+                         : lines[0].find('\t') != std::string::npos ? '\t'
+                         : lines[0].find(';') != std::string::npos  ? ';'
+                                                                    : '\0';
+  if (separator == '\0') return "";
+  const auto cells = [&](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, separator);) out.push_back(cell);
+    if (!line.empty() && line.back() == separator) out.emplace_back();
+    return out;
+  };
+  const std::vector<std::string> header = cells(lines[0]);
+  if (header.size() < 2 || cells(lines[1]).size() != header.size()) return "";
+  for (std::string cell : header) {
+    cell.erase(0, cell.find_first_not_of(" \t\""));
+    cell.erase(cell.find_last_not_of(" \t\"") + 1);
+    double v = 0.0;
+    if (cell.empty() || parse_decimal(cell, v)) return "";
+  }
+  return lines[0];
 }
 
 std::string sounding_format(const std::string& text) {

@@ -91,6 +91,11 @@ TEST_F(Cli, SimulateJsonSummaryHasTheContractFields) {
                           "gas_vented_kg", "ballast_used_kg"})
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_GT(s["float_altitude_m"].get<double>(), 30000.0);  // the oracle's day case floats near 33 km
+  // The highest altitude and when it was reached (QA: the README named a
+  // max_altitude_time_s that the JSON did not write).
+  EXPECT_GE(s["max_altitude_m"].get<double>(), s["float_altitude_m"].get<double>());
+  EXPECT_GT(s["max_altitude_time_s"].get<double>(), s["time_to_float_s"].get<double>() - 1e-9);
+  EXPECT_LE(s["max_altitude_time_s"].get<double>(), 10800.0);
   EXPECT_GT(s["max_ascent_rate_mps"].get<double>(), s["min_ascent_rate_mps"].get<double>());
   EXPECT_EQ(s["ballast_used_kg"].get<double>(), 0.0);  // the deck drops none
   EXPECT_EQ(s["controls_not_done"], json::array());
@@ -385,6 +390,10 @@ TEST_F(Cli, PrintedRangeEndsAreTakenAndSlipsAreNamed) {
   EXPECT_NE(listed.out.find("balloon_mass_change_kg [kg]: nominal 0, range -149.864 to 149.864,"), std::string::npos)
       << listed.out;
   EXPECT_NE(listed.out.find("phase_rad [rad]: nominal 0, range -6.28318 to 6.28318,"), std::string::npos) << listed.out;
+  // Each effect's physics is printed under its title, as the README says.
+  EXPECT_NE(listed.out.find("drag.scale: Drag coefficient off by a constant factor\n  The drag model's level is wrong:"),
+            std::string::npos)
+      << listed.out;
   const Outcome edge = ascent("synthesize '" + path("s.json") +
                               "' --effect balloon_mass:balloon_mass_change_kg=149.864 --until 600 --out '" + path("m.csv") + "'");
   EXPECT_EQ(edge.exit_code, 0) << edge.err;
@@ -554,8 +563,41 @@ TEST_F(Cli, RefusalsNameTheFlagOrTheFileTheUserGave) {
   expect_refused({{"simulate '" + path("oun.txt") + "'",
                    "ascent: " + path("oun.txt") + ": is a sounding (University of Wyoming), not a scenario or a .FLY "
                    "deck: a scenario takes it as atmosphere.levels"}});
+  // So is a flight log, or a sounding table, in CSV (QA: "mf.csv:4 CLEN: cap
+  // length, ft must be at most 0.7 GL"); a deck whose title holds commas is
+  // still a deck.
+  std::ofstream(path("log.csv")) << "# logger 3\ntime_s,altitude_m\n0,1260\n10,1300\n20,1350\n";
+  std::ofstream(path("table.csv")) << "height_ft;pressure_mb;temperature_F\n0;1013.25;59\n";
+  expect_refused({
+      {"simulate '" + path("log.csv") + "'",
+       "ascent: " + path("log.csv") + ": is a CSV table (\"time_s,altitude_m\"), not a scenario or a .FLY deck: a "
+       "measured flight is given with --measured " + path("log.csv")},
+      {"compare '" + path("table.csv") + "'",
+       "ascent: " + path("table.csv") + ": is a CSV table (\"height_ft;pressure_mb;temperature_F\"), not a scenario "
+       "or a .FLY deck: a sounding is given to a scenario as atmosphere.levels"},
+  });
+  std::string titled = read_text(day_deck);
+  titled.replace(0, titled.find('\n'), "SV-017B, HOLLOMAN, 08:00 LST");
+  std::ofstream(path("titled.fly")) << titled;
+  EXPECT_EQ(ascent("simulate '" + path("titled.fly") + "' --until 60").exit_code, 0);
   // The drag inversion needs only two: the short record is inverted.
   EXPECT_EQ(ascent("invert-drag '" + path("short.json") + "'").exit_code, 0);
+}
+
+// QA: --altitude-unit given for a log whose column names its unit was passed
+// over without a word; it is used for a column without one.
+TEST_F(Cli, AnAltitudeUnitThatIsNotUsedIsSaidSo) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  std::ofstream(path("m.csv")) << "time_s,altitude_m\n0,1260\n60,1560\n120,1860\n180,2160\n240,2460\n300,2760\n";
+  std::ofstream(path("bare.csv")) << "time_s,altitude\n0,4134\n60,5118\n120,6102\n180,7087\n240,8071\n300,9055\n";
+  const Outcome named = ascent("compare '" + path("s.json") + "' --measured '" + path("m.csv") + "' --altitude-unit ft");
+  EXPECT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_NE(named.err.find("note: --altitude-unit ft is not used: the altitudes come from altitude_m, which names its unit"),
+            std::string::npos)
+      << named.err;
+  const Outcome bare = ascent("compare '" + path("s.json") + "' --measured '" + path("bare.csv") + "' --altitude-unit ft");
+  EXPECT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_EQ(bare.err.find("is not used"), std::string::npos) << bare.err;
 }
 
 // Found by QA: `simulate self.fly --out self.fly` replaced the deck with its
@@ -684,7 +726,7 @@ TEST_F(Cli, EveryScenarioFieldAndRfvErrorNamesItsFile) {
        "ascent: " + path("huge.rfv") + ":3: term 1 coefficient must be between -1000000 and 1000000 (got 10000000)"},
       {"simulate '" + path("ballast.json") + "' --rfv '" + path("huge.rfv") + "'", "ascent: " + path("huge.rfv") + ":3: "},
       {"simulate '" + day_deck + "' --rfv '" + path("stokes.rfv") + "'",
-       "ascent: " + path("stokes.rfv") + ":5: term 1: its drag must grow at least as fast as the speed"},
+       "ascent: " + path("stokes.rfv") + ":4 and 5: term 1: its drag must grow at least as fast as the speed"},
       {"simulate '" + day_deck + "' --rfv '" + path("negsum.rfv") + "'",
        "ascent: " + path("negsum.rfv") + ": the drag terms sum to a negative drag coefficient"},
   });

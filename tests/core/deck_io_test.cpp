@@ -601,9 +601,12 @@ TEST(DeckIo, RfvValuesOutOfRangeAreNamedAtTheirLineInTheRfv) {
   EXPECT_NE(std::string(e.what()).find("term 1 coefficient must be between -1000000 and 1000000 (got 10000000)"),
             std::string::npos) << e.what();
   e = rfv_error("T\n2\n0.5\n0\n0\n0\n6\n0\n-1\n0\n");  // term 2: 6 Fr^-1, a constant force
-  EXPECT_EQ(e.where(), "m.rfv:9");
+  EXPECT_EQ(e.where(), "m.rfv:8 and 9");  // its Reynolds and Froude exponents, either of which may be wrong
   EXPECT_NE(std::string(e.what()).find("term 2: its drag must grow at least as fast as the speed"), std::string::npos)
       << e.what();
+  EXPECT_NE(std::string(e.what()).find("(got 2 + 0 + 2*-1 = 0)"), std::string::npos) << e.what();
+  e = rfv_error("T\n1\n6\n-1.01\n0\n0\n");  // QA: named at the Froude exponent's line alone
+  EXPECT_EQ(e.where(), "m.rfv:4 and 5");
   e = rfv_error("T\n1\n0.5\n9\n0\n0\n");
   EXPECT_EQ(e.where(), "m.rfv:4");
   EXPECT_NE(std::string(e.what()).find("term 1 Reynolds exponent must be between -5 and 5 (got 9)"), std::string::npos)

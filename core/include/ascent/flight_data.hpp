@@ -46,6 +46,7 @@ struct MeasuredReadReport {
   // UTC timestamps: what launch.time_utc should be to fly under its sun.
   std::optional<std::string> release_utc;
   std::string altitude_source;        // "altitude_m", "altitude_ft", "pressure" ...
+  bool altitude_unit_used = false;    // the altitudes were read in MeasuredReadOptions::altitude_unit
 };
 
 struct MeasuredReadOptions {

@@ -31,5 +31,8 @@ Scenario read_scenario_file(const std::string& path);
 // The sounding format a text looks like ("University of Wyoming", "IGRA2",
 // "RAOB", "SHARPpy"), or "": told to whoever gives one as a scenario.
 std::string sounding_format(const std::string& text);
+// The header row of a CSV table (a flight log, a sounding table), or "":
+// told to whoever gives one as a scenario.
+std::string csv_header(const std::string& text);
 
 }  // namespace ascent
