@@ -55,9 +55,10 @@ struct FlightSummary {
     double altitude_m;
   };
   std::vector<SunCrossing> sunsets_and_sunrises;
-  // The flight above its atmosphere's top level, where VIRON holds the air
-  // at that level's temperature (QA: a sounding that ended at 10.5 km held
-  // the air at 220.7 K up to float at 33 km, and nothing said so).
+  // The flight above its atmosphere's top level, where the core holds the
+  // air at that level's temperature; VIRON has no rule there (QA: a sounding
+  // that ended at 10.5 km held the air at 220.7 K up to float at 33 km, and
+  // nothing said so).
   struct AboveAtmosphere {
     double top_m;              // the top level, geometric altitude
     double top_temperature_K;  // the air's temperature above it
