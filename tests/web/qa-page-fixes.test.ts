@@ -5,7 +5,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAscent } from './load-ascent.js';
 import { controlAltitudeRange_m } from '../../web/src/app/controls-editor';
-import { allFields, type NumberField } from '../../web/src/app/fields';
+import { allFields, type AllowedWords, type NumberField } from '../../web/src/app/fields';
 import { getPath, setPath } from '../../web/src/app/paths';
 import { numberProblem, readInUnits } from '../../web/src/app/validity';
 import { QUANTITIES, unit } from '../../web/src/lib/units';
@@ -58,6 +58,14 @@ describe('the allowed values of a field without one fixed range', () => {
     expect(said('balloon.balloon_mass_kg')).toBe('not a number: enter a number: 0 (derived from the other balloon values), or 0.01 to 20000 kg');
     expect(said('integration.stop_altitude_m')).toBe('not a number: enter a number: an altitude above the launch elevation, up to 100000 m, or nothing for none');
     expect(said('integration.stop_altitude_m', 'imperial')).toBe('not a number: enter a number: an altitude above the launch elevation, up to 328083.99 ft, or nothing for none');
+  });
+  it('are said by a table cell from what it knows when the value is refused, or as any finite number when it knows nothing', () => {
+    let ballast = 150;
+    const mass = { quantity: 'mass' as const, allowed: (w: AllowedWords) => `above ${w.amount(0)} and at most the ballast on board, ${w.amount(ballast)}` };
+    expect(numberProblem({ kind: 'not_a_number' }, mass, 'si')).toBe('not a number: enter a number: above 0 kg and at most the ballast on board, 150 kg');
+    ballast = 120;
+    expect(numberProblem({ kind: 'empty' }, mass, 'si')).toBe('empty: enter a number: above 0 kg and at most the ballast on board, 120 kg');
+    expect(numberProblem({ kind: 'not_a_number' }, { quantity: 'dimensionless', allowed: () => undefined }, 'si')).toBe('not a number: enter a finite number');
   });
   it('are the values the core takes and refuses', () => {
     // A value inside is not refused on its field (another one may be: a 1 m

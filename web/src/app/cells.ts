@@ -2,7 +2,7 @@
 // input is named by its scenario path and commits a parsed SI value.
 import { toDisplay, unit, type Quantity, type UnitSystem } from '../lib/units';
 import { h, uniqueId } from './dom';
-import type { Field } from './fields';
+import type { AllowedWords, Field } from './fields';
 import { formatInput } from './numbers';
 import { describeValue } from './paths';
 import { numberProblem, readInUnits, validityEvent } from './validity';
@@ -29,6 +29,8 @@ export function numberCell(
   register: Register,
   // The core's allowed range in SI, for the page's message on a refused value.
   range?: readonly [number, number],
+  // What is allowed, in words, where no fixed range says it (read when a value is refused).
+  allowed?: (words: AllowedWords) => string | undefined,
 ): HTMLElement {
   const id = uniqueId('cell');
   const symbol = unit(quantity, units).symbol;
@@ -44,7 +46,7 @@ export function numberCell(
   const error = h('span', { class: 'field-error', 'data-error-for': path, id: `${id}-error`, role: 'alert' });
   input.addEventListener('change', () => {
     const read = readInUnits(input.value, quantity, units);
-    const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity, range }, units) ?? 'not a number');
+    const problem = read.kind === 'number' ? null : (numberProblem(read, { quantity, range, allowed }, units) ?? 'not a number');
     const wasRefused = error.dataset.source === 'page';
     if (problem !== null) {
       error.textContent = problem;

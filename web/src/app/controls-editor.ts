@@ -124,11 +124,15 @@ export class ControlsEditor {
 
   private list: Control[] = [];
   private units: UnitSystem = 'si';
+  // The load's ballast, for the mass cells' message (read when one is refused).
+  private ballast_kg = 0;
   // The row a Remove button took out, until the table is drawn without it.
   private removed: number | null = null;
 
   show(scenario: ScenarioDocument, units: UnitSystem): void {
     const list = controlsOf(scenario);
+    const load = scenario.load as { ballast_mass_kg?: unknown } | undefined;
+    this.ballast_kg = typeof load?.ballast_mass_kg === 'number' ? load.ballast_mass_kg : 0;
     const key = JSON.stringify([list, units]);
     this.list = list;
     if (key === this.rendered) return;
@@ -191,12 +195,14 @@ export class ControlsEditor {
     ];
     if (control.kind === 'ballast') {
       cells.push(
-        numberCell(`${p}.mass_kg`, `Control ${i + 1} mass`, 'mass', control.mass_kg ?? 0, this.units, (v) => this.change(i, { ...control, mass_kg: v }), r),
+        numberCell(`${p}.mass_kg`, `Control ${i + 1} mass`, 'mass', control.mass_kg ?? 0, this.units, (v) => this.change(i, { ...control, mass_kg: v }), r, undefined,
+          (w) => `above ${w.amount(0)} and at most the ballast on board, ${w.amount(this.ballast_kg)}`),
         numberCell(`${p}.rate_kgps`, `Control ${i + 1} rate`, 'mass_rate', control.rate_kgps ?? 0, this.units, (v) => this.change(i, { ...control, rate_kgps: v }), r, [0, 1000]),
       );
     } else {
       cells.push(
-        numberCell(`${p}.duration_s`, `Control ${i + 1} duration`, 'time', control.duration_s ?? 0, this.units, (v) => this.change(i, { ...control, duration_s: v }), r),
+        numberCell(`${p}.duration_s`, `Control ${i + 1} duration`, 'time', control.duration_s ?? 0, this.units, (v) => this.change(i, { ...control, duration_s: v }), r, undefined,
+          (w) => `above ${w.amount(0)} and at most ${w.amount(maxStopTime_s)}`),
         h('td', {}, '—'),
       );
     }

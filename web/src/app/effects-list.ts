@@ -4,6 +4,7 @@
 import type { AppliedEffect, CatalogEffect, ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
 import { afterRemoval, keepFocus, numberCell, type Register } from './cells';
+import { formatInput } from './numbers';
 import type { Edit } from './form';
 import { describeValue, getPath, isRecord } from './paths';
 
@@ -82,6 +83,15 @@ export class EffectsList {
     keepFocus(this.list, () => this.render(), removed === null ? undefined : afterRemoval('model.effects', removed));
   }
 
+  // A parameter's range in the catalog for the scenario shown, in its unit
+  // (QA: an unreadable value was told only "enter a finite number").
+  private allowedParam(id: unknown, name: string): string | undefined {
+    const p = this.catalog.find((e) => e.id === id)?.params.find((q) => q.name === name);
+    if (!p) return undefined;
+    const unit = p.unit ? ` ${p.unit}` : '';
+    return `from ${formatInput(p.lower)}${unit} to ${formatInput(p.upper)}${unit} (${p.meaning})`;
+  }
+
   private render(): void {
     if (!this.effects.length) {
       this.list.replaceChildren(h('li', { class: 'empty' }, 'none: add one from the catalog or the diagnosis'));
@@ -103,7 +113,7 @@ export class EffectsList {
         const id = String(effect.id);
         const title = this.catalog.find((e) => e.id === effect.id)?.title ?? id;
         const params = Object.entries(isRecord(effect.params) ? effect.params : {}).map(([name, value]) =>
-          h('tr', {}, h('th', { scope: 'row' }, name), numberCell(`model.effects[${i}].params.${name}`, `${effect.id} ${name}`, 'dimensionless', value, 'si', (v) => this.setParam(i, name, v), this.register)),
+          h('tr', {}, h('th', { scope: 'row' }, name), numberCell(`model.effects[${i}].params.${name}`, `${effect.id} ${name}`, 'dimensionless', value, 'si', (v) => this.setParam(i, name, v), this.register, undefined, () => this.allowedParam(effect.id, name))),
         );
         return h(
           'li',

@@ -19,7 +19,7 @@ export interface NumberField {
   // it: its amounts are SI, written in the units shown (QA: "0 ... or more"
   // for a gore length whose 0.5 m the core then refused, "must be between 1 m
   // and 1000 m"). tests/web/qa-page-fixes.test.ts checks each against the core.
-  allowed?: (words: AllowedWords) => string;
+  allowed?: (words: AllowedWords) => string | undefined;
 }
 
 // How an allowed text writes its SI amounts in the units shown:

@@ -30,7 +30,10 @@ export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quanti
   const shown = (si: number) => formatInput(u.toDisplay(si));
   const words: AllowedWords = { amount: (si) => `${shown(si)}${symbol}`, span: (lo, hi) => `${shown(lo)} to ${shown(hi)}${symbol}` };
   const allowed = () => {
-    if (!field.range) return field.allowed ? `a number: ${field.allowed(words)}` : 'a finite number';
+    if (!field.range) {
+      const text = field.allowed?.(words);
+      return text ? `a number: ${text}` : 'a finite number';
+    }
     const [lo, hi] = field.range.map(shown);
     return `a number between ${lo} and ${hi}${symbol}`;
   };
