@@ -806,12 +806,13 @@ Scenario read_scenario_text(const std::string& text, const std::string& name) {
 
 // The header row of a CSV table: the first line that is not blank or a
 // comment ('#'), when it has two or more cells, none of them a number, and
-// the next such line has as many cells. A deck's title may hold commas, but
-// its next line holds one value. Empty when the text is no such table.
+// the next two such lines (or the one there is) have as many cells. A deck's
+// title may hold commas, but the lines after it hold one value each.
+// Empty when the text is no such table.
 std::string csv_header(const std::string& text) {
   std::istringstream in(text.substr(0, 65536));
   std::vector<std::string> lines;
-  for (std::string line; lines.size() < 2 && std::getline(in, line);) {
+  for (std::string line; lines.size() < 3 && std::getline(in, line);) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::size_t first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
@@ -831,7 +832,9 @@ std::string csv_header(const std::string& text) {
     return out;
   };
   const std::vector<std::string> header = cells(lines[0]);
-  if (header.size() < 2 || cells(lines[1]).size() != header.size()) return "";
+  if (header.size() < 2) return "";
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    if (cells(lines[i]).size() != header.size()) return "";
   for (std::string cell : header) {
     cell.erase(0, cell.find_first_not_of(" \t\""));
     cell.erase(cell.find_last_not_of(" \t\"") + 1);

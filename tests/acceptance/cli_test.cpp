@@ -580,6 +580,12 @@ TEST_F(Cli, RefusalsNameTheFlagOrTheFileTheUserGave) {
   titled.replace(0, titled.find('\n'), "SV-017B, HOLLOMAN, 08:00 LST");
   std::ofstream(path("titled.fly")) << titled;
   EXPECT_EQ(ascent("simulate '" + path("titled.fly") + "' --until 60").exit_code, 0);
+  std::string broken = titled;
+  const std::size_t line4 = broken.find('\n', broken.find('\n', broken.find('\n') + 1) + 1) + 1;
+  broken.replace(line4, broken.find('\n', line4) - line4, "xyz");
+  std::ofstream(path("broken.fly")) << broken;
+  expect_refused({{"simulate '" + path("broken.fly") + "'",
+                   "ascent: " + path("broken.fly") + ":4: value 3 CLEN (cap length, ft): expected a decimal number"}});
   // The drag inversion needs only two: the short record is inverted.
   EXPECT_EQ(ascent("invert-drag '" + path("short.json") + "'").exit_code, 0);
 }
