@@ -8,7 +8,7 @@ import { flightTime, formatInput, formatWithError, parseNumber } from '../../web
 import { allFields } from '../../web/src/app/fields';
 import { maxEverySunDelay_s, newControl, rekind, retrigger, sunChoiceOf, triggerOf, withSunChoice, type Control } from '../../web/src/app/controls-editor';
 import { convertDrag, termsOf, type DragModel } from '../../web/src/app/drag-editor';
-import { climbRows, soundingChart, trajectoryCsv } from '../../web/src/app/charts';
+import { climbRows, soundingChart, soundingTemperature_K, trajectoryCsv } from '../../web/src/app/charts';
 import { splitMeasured } from '../../web/src/app/uploads';
 import type { ScenarioDocument } from '../../web/src/engine/types';
 import type { AscentModule, SimulationSuccess } from '../../web/src/generated/ascent.mjs';
@@ -247,6 +247,17 @@ describe('chart data', () => {
     expect(x.every((v, i) => i === 0 || v > x[i - 1])).toBe(true);
     expect(spec.tables[0].series.map((s) => s.label)).toEqual(['Standard 1962', 'Sounding']);
     expect(spec.xLabel).toMatch(/ft/);
+  });
+  it('gives the sounding a value at every grid height it spans, linear between its levels (QA: its hover read "–" between them)', () => {
+    const levels: [number, number][] = [[5000, 260], [1000, 290], [20000, 216.65]];
+    const spec = soundingChart(levels, 'si');
+    const x = Array.from(spec.tables[0].x);
+    const sounding = spec.tables[0].series[1].values;
+    x.forEach((z, i) => expect(sounding[i] === null, String(z)).toBe(z < 1000 || z > 20000));
+    expect(soundingTemperature_K([[1000, 290], [5000, 260]], 3000)).toBeCloseTo(275, 12);
+    expect(soundingTemperature_K([[1000, 290], [5000, 260]], 5000)).toBe(260);
+    expect(soundingTemperature_K([[1000, 290], [5000, 260]], 999)).toBeNull();
+    expect(soundingTemperature_K([[1000, 290]], 1000)).toBe(290);
   });
 });
 

@@ -348,13 +348,26 @@ export function trajectoryCsv(run: SimulationSuccess, units: UnitSystem = 'si'):
   return rows.join('\n') + '\n';
 }
 
+// The sounding's temperature at geopotential height z, linear between its
+// levels as VIRON takes it, or null outside them (levels sorted by height).
+export function soundingTemperature_K(levels: readonly [number, number][], z: number): number | null {
+  if (!levels.length || z < levels[0][0] || z > levels[levels.length - 1][0]) return null;
+  let i = 1;
+  while (i < levels.length - 1 && levels[i][0] < z) ++i;
+  const [z0, t0] = levels[Math.max(0, i - 1)];
+  const [z1, t1] = levels[i] ?? levels[0];
+  return z1 > z0 ? t0 + ((t1 - t0) * (z - z0)) / (z1 - z0) : t0;
+}
+
 // Temperature against geopotential height: the sounding (when there is one)
-// over the 1962 standard atmosphere.
+// over the 1962 standard atmosphere. The sounding has a value at every
+// height of the shared grid it spans (QA: its hover read "–" between its
+// levels, at 25 km of a sounding up to 30 km).
 export function soundingChart(levels: [number, number][], units: UnitSystem): ChartSpec {
   const top = Math.max(50000, ...levels.map((l) => l[0]));
   const grid = Array.from({ length: 101 }, (_, i) => (top * i) / 100);
   const H = [...new Set([...grid, ...levels.map((l) => l[0])])].sort((a, b) => a - b);
-  const byH = new Map(levels.map((l) => [l[0], l[1]]));
+  const sorted = [...levels].sort((a, b) => a[0] - b[0]);
   const alt = unit('altitude', units);
   const temp = unit('temperature', units);
   return {
@@ -365,7 +378,10 @@ export function soundingChart(levels: [number, number][], units: UnitSystem): Ch
         x: H.map((z) => alt.toDisplay(z)),
         series: [
           { label: 'Standard 1962', color: '#9aa3b5', dash: [6, 4], values: H.map((z) => temp.toDisplay(usStandard1962Temperature_K(z))) },
-          ...(levels.length ? [{ label: 'Sounding', color: '#c0392b', values: H.map((z) => (byH.has(z) ? temp.toDisplay(byH.get(z) ?? NaN) : null)) }] : []),
+          ...(levels.length ? [{ label: 'Sounding', color: '#c0392b', values: H.map((z) => {
+            const t = soundingTemperature_K(sorted, z);
+            return t === null ? null : temp.toDisplay(t);
+          }) }] : []),
         ],
       },
     ],
