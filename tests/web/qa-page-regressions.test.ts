@@ -12,7 +12,9 @@ import { altitudeChart, columnAt, modelEndNote, modelPastEnd, superheatChart, te
 import { defaultStopTime_s, groundPressureNote, percentBeyond, stopTimeNote } from '../../web/src/app/field-notes';
 import { messageInDisplayUnits } from '../../web/src/lib/units';
 import { geopotentialFromGeometric_m, levelsNote, parseSounding, soundingForLaunch, usStandard1962Pressure_Pa, type Sounding } from '../../web/src/lib/sounding';
-import { allFields } from '../../web/src/app/fields';
+import { allFields, type NumberField } from '../../web/src/app/fields';
+import { readNumber } from '../../web/src/app/numbers';
+import { numberProblem } from '../../web/src/app/validity';
 import { describeAboveAtmosphere, describeSummary, RunStatus } from '../../web/src/app/status';
 import { chooseRestored } from '../../web/src/app/persistence';
 import { decodeShare, encodeShare } from '../../web/src/lib/share';
@@ -114,6 +116,13 @@ describe('the end of the run', () => {
     expect(allFields.find((f) => f.path === 'integration.stop_altitude_m')).toMatchObject({ kind: 'number', quantity: 'altitude', optional: true });
     expect(stopTimeNote(scenario)).toEqual({ text: '= 8 h', warning: false });
     expect(stopTimeNote({ ...scenario, integration: { stop_time_s: 5 * 86400 } } as ScenarioDocument)?.text).toBe('= 120 h (5 days)');
+  });
+  it('takes the Stop time typed empty as the default, and says so where it refuses text (QA: empty was refused)', () => {
+    const stop = allFields.find((f) => f.path === 'integration.stop_time_s') as NumberField;
+    expect(stop.optional).toBe(true);
+    const allowed = 'enter a number between 1 and 2592000 s, or nothing for the default 3 h';
+    expect(numberProblem(readNumber('abc'), stop, 'si')).toBe(`not a number: ${allowed}`);
+    expect(numberProblem(readNumber('1e400'), stop, 'si')).toBe(`out of range: beyond the allowed range; ${allowed}`);
   });
   it("says the core's default stop time for a scenario without one (QA: an empty field, the flight cut at 3 h)", () => {
     const doc = structuredClone(scenario);

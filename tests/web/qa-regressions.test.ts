@@ -324,7 +324,11 @@ describe('the launch and a sounding', () => {
       ['launch.longitude_deg', -5.32],
       ['launch.site', "03808 Camborne (the sounding's station)"],
     ]);
-    expect(far.notes).toEqual([]);
+    // The elevation kept is said, with how far above the station's ground it
+    // lies (QA: Camborne's moved the launch and kept 1260 m without a word).
+    expect(far.notes).toEqual([
+      "launch.elevation_m kept at 1260 m, 1172 m above the sounding's first level (88 m): set it to the station's if the balloon is launched there",
+    ]);
     expect(greatCircle_km(34.47, -104.24, 35.04, -106.62)).toBeCloseTo(226, 0);
     const pressure = launchFromSounding({ ...table }, { ...launch, pressure_Pa: 87000 }, { first_level_pressure_Pa: 101325 });
     expect(pressure.changes.map((c) => [c.field, c.from, c.to])).toEqual([['launch.pressure_Pa', 87000, undefined]]);

@@ -129,6 +129,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       const { status, log } = await upload(page, camborne);
       assert.match(status, /^ready/, status);
       assert.equal(await value(page, 'launch.elevation_m'), '1260', 'Camborne reaches down to 88 m: the elevation stays');
+      // ... and the log says so, with how far above the station's ground it lies (QA: kept without a word).
+      assert.match(log, /launch\.elevation_m kept at 1260 m, 1172 m above the sounding's first level \(88 m\): set it to the station's if the balloon is launched there/, log);
       assert.match(log, /launch\.latitude_deg: 34\.47 ° → 50\.22 °/, log);
       assert.match(log, /launch\.longitude_deg: .* → -5\.32 °/, log);
       assert.match(log, /launch\.site: "Fort Sumner, NM \(CSBF\)" → /, log);

@@ -16,8 +16,8 @@ import { messageInDisplayUnits, type UnitSystem } from '../lib/units';
 import { AnalysisPanel, type AnalysisButton } from './analysis';
 import { button, byTestId, h, message } from './dom';
 import { eventRows, whenAndWhere } from './events';
-import { ScenarioForm, type FieldError, type PageError } from './form';
-import { clone, getPath, setPath } from './paths';
+import { ScenarioForm, type DroppedText, type FieldError, type PageError } from './form';
+import { clone, describeValue, getPath, setPath } from './paths';
 import { PlotsBoard } from './plots-board';
 import { Persistence, type PageState } from './persistence';
 import { SoundingPanel } from './sounding-panel';
@@ -231,7 +231,11 @@ export class App {
     try {
       const changed = await applyUploads(files, this.engine, {
         scenario: () => this.scenario,
-        replace: (scenario, measured) => this.replace(scenario, measured === undefined ? this.measured : measured),
+        replace: (scenario, measured, whole) => {
+          const dropped = this.dropTyped(scenario, whole === true);
+          this.replace(scenario, measured === undefined ? this.measured : measured);
+          return dropped.length ? `the upload replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the value uploaded` : null;
+        },
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(first ? [first, ...lines] : lines, isError),
         measured: () => this.measured,
@@ -367,12 +371,15 @@ export class App {
       lines.push(`the measurement (${state.measured.time_s.length} points) was restored from this browser's storage: it is too large for the link`);
     if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
     if (restored.measuredLeftOut) lines.push(h('li', { 'data-testid': 'measured-left-out' }, leftOutText(restored.measuredLeftOut)));
-    this.form.clearRefusals();
+    const split = splitMeasured(state.scenario);
+    const dropped = this.dropTyped(split.scenario, true);
     this.newRevision();
     const previous = this.measured;
-    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork));
-    else this.viewingLink = true;
-    const split = splitMeasured(state.scenario);
+    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork, dropped));
+    else {
+      this.viewingLink = true;
+      if (dropped.length) lines.push(h('li', { 'data-testid': 'typed-dropped' }, `The link replaced ${typedText(dropped)} with its value${dropped.length === 1 ? '' : 's'}.`));
+    }
     this.scenario = split.scenario;
     this.measured = state.measured ?? split.measured ?? null;
     this.units = state.units ?? this.units;
@@ -388,12 +395,27 @@ export class App {
   // A link opened over other work saved in this browser: that work becomes
   // the Undo step, and stays the saved work until the link's scenario is
   // changed (a link merely looked at once replaced it, with no way back).
-  private offerReplacedWork(work: PageState): HTMLElement {
+  // The text the page had refused in the fields the link sets is named
+  // (`dropped`): it goes, and Undo does not bring it back.
+  private offerReplacedWork(work: PageState, dropped: DroppedText[] = []): HTMLElement {
     this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null });
     this.viewingLink = true;
     const title = typeof work.scenario.title === 'string' && work.scenario.title ? ` ("${work.scenario.title}")` : '';
-    const item = h('li', { 'data-testid': 'link-replaced-work' }, `The link replaced your earlier work${title}; Undo brings it back. It stays saved in this browser until you change the link's scenario.`);
-    return item;
+    const what = dropped.length ? `your earlier work${title} and ${typedText(dropped)}; Undo brings back the work` : `your earlier work${title}; Undo brings it back`;
+    return h('li', { 'data-testid': 'link-replaced-work' }, `The link replaced ${what}. It stays saved in this browser until you change the link's scenario.`);
+  }
+
+  // Drops the text the page refused in the fields a new scenario sets, so
+  // that they show its values (QA: "abc" stayed in Payload under a link's
+  // 700 kg, and Share then shared a payload the form did not show). A
+  // `whole` scenario (a link, a scenario file, a deck) sets every field it
+  // holds a value for, and its tables; another change (a sounding, a model
+  // file), the fields whose value it changes. The texts dropped, for the log.
+  private dropTyped(next: ScenarioDocument, whole: boolean): DroppedText[] {
+    const before = this.scenario;
+    return this.form.clearRefusals((path, cell) =>
+      whole ? cell || getPath(next, path) !== undefined : JSON.stringify(getPath(next, path)) !== JSON.stringify(getPath(before, path)),
+    );
   }
 
   // The sounding becomes the atmosphere; the launch moves only as
@@ -401,6 +423,7 @@ export class App {
   private useSounding(sounding: Sounding, warnings: string[]): string[] {
     const current = (this.scenario.launch ?? {}) as Record<string, unknown>;
     const { atmosphere, launch, changes, notes } = soundingForLaunch(sounding, current);
+    const dropped = this.dropTyped({ ...this.scenario, atmosphere, launch: launch as ScenarioDocument['launch'] }, false);
     this.change((d) => {
       d.atmosphere = atmosphere;
       d.launch = launch as ScenarioDocument['launch'];
@@ -418,6 +441,7 @@ export class App {
               ? `the launch is unchanged: the sounding reaches down to its elevation${typeof current.elevation_m === 'number' ? ` (${current.elevation_m} m)` : ''}${sounding.latitude_deg === undefined || sounding.longitude_deg === undefined ? ', and it gives no station position to move the launch to' : ''}`
               : 'the launch is unchanged: a table without station information never moves it',
           ]),
+      ...(dropped.length ? [`the sounding replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the launch's new value${dropped.length === 1 ? '' : 's'}`] : []),
     ];
     this.report(lines, false);
     return lines;
@@ -631,9 +655,17 @@ export class App {
   }
 
   // The core's refusal of the last run, with the page's own refusals first.
+  // A message about text the page refuses now is left out: the core read
+  // the value before (QA: "gore_length_m: … (got 2000 m)" beside "x"); with
+  // none left, the core stopped at values no longer shown, and the other
+  // fields are checked once the refused text is fixed (the engine has no
+  // call that checks a scenario without flying it).
   private failureText(error: FieldError): string {
     const refused = this.form.pageErrors();
-    const said = this.form.inDisplayUnits(error) + (this.partialShown && this.run ? `; ${this.describe(this.run)}` : '');
+    const standing = this.form.standingCoreErrors();
+    if (refused.length && !standing.length)
+      return `${refusedText(refused)}; the other fields are checked once ${refused.length === 1 ? 'that text is' : 'those texts are'} fixed`;
+    const said = this.form.inDisplayUnits(standing[0] ?? error) + (this.partialShown && this.run ? `; ${this.describe(this.run)}` : '');
     return refused.length ? `${refusedText(refused)}; ${said}` : said;
   }
 
@@ -657,10 +689,10 @@ export class App {
     const refused = this.form.pageErrors();
     if (refused.length) {
       document.body.classList.add('stale');
-      // The status names the refusal alone now, and so does its rewording.
-      this.failure = null;
+      // The status names the refusal, then the core's messages still about
+      // the text shown (failureText), and so does its rewording.
       this.partialShown = false;
-      this.status.invalid(refusedText(refused));
+      this.status.invalid(this.failure ? this.failureText(this.failure) : refusedText(refused));
     } else void this.rerun();
   }
 
@@ -867,6 +899,11 @@ function freeLiftOf(scenario: ScenarioDocument): number | undefined {
 
 function timeGiven(scenario: ScenarioDocument): boolean {
   return typeof (scenario.launch as Record<string, unknown> | undefined)?.time_utc === 'string';
+}
+
+// 'the unreadable text typed in Payload ("abc")', for the log line that says what replaced it.
+function typedText(dropped: DroppedText[]): string {
+  return `the unreadable text${dropped.length === 1 ? '' : 's'} typed in ${dropped.map((d) => `${d.label} (${describeValue(d.text)})`).join(', ')}`;
 }
 
 // "load.payload_mass_kg (Payload): not a number: …; the results are for the last valid values"

@@ -2,6 +2,7 @@
 // and, for choices, the options. Pure data, unit-tested against the default
 // scenario.
 import type { Quantity } from '../lib/units';
+import { defaultStopTime_s } from './field-notes';
 
 export interface NumberField {
   kind: 'number';
@@ -20,6 +21,9 @@ export interface NumberField {
   // for a gore length whose 0.5 m the core then refused, "must be between 1 m
   // and 1000 m"). tests/web/qa-page-fixes.test.ts checks each against the core.
   allowed?: (words: AllowedWords) => string | undefined;
+  // What an optional field left empty means, for the page's message on a
+  // refused value ("nothing for the default 3 h").
+  empty?: string;
 }
 
 // How an allowed text writes its SI amounts in the units shown:
@@ -144,7 +148,14 @@ export const fieldGroups: FieldGroup[] = [
     id: 'integration',
     title: 'End of the run',
     fields: [
-      n('integration.stop_time_s', 'Stop time', 'time', { hint: 'from release; at most 30 days (2592000 s)', range: [1, maxStopTime_s] }),
+      // Empty is the core's default, as a file or a link without it is (QA:
+      // the field typed empty was refused while a file's empty one ran 3 h).
+      n('integration.stop_time_s', 'Stop time', 'time', {
+        optional: true,
+        hint: 'from release; at most 30 days (2592000 s)',
+        range: [1, maxStopTime_s],
+        empty: `the default ${defaultStopTime_s / 3600} h`,
+      }),
       n('integration.stop_altitude_m', 'Stop altitude', 'altitude', { optional: true, hint: 'empty = none', allowed: (w) => `an altitude above the launch elevation, up to ${w.amount(100000)}, or nothing for none` }),
     ],
   },

@@ -28,6 +28,12 @@ export interface PageError {
   message: string;
 }
 
+// Text the page refused, dropped when a new scenario set its field.
+export interface DroppedText {
+  label: string;
+  text: string;
+}
+
 export class ScenarioForm {
   private readonly inputs = new Map<string, { field: Field; input: HTMLInputElement | HTMLSelectElement }>();
   private readonly errorSlots = new Map<string, HTMLElement>();
@@ -41,8 +47,11 @@ export class ScenarioForm {
   // The cells a slot's message is about (a drag term's exponents), and the inputs marked for the core's messages.
   private readonly marks = new Map<string, string[]>();
   private marked: HTMLElement[] = [];
-  private coreLines: string[] = [];
+  private coreLines: { error: FieldError; line: string }[] = [];
   private coreErrors: FieldError[] = [];
+  // Fields whose refused text was dropped: the next show() puts the
+  // scenario's value in them, focused or not.
+  private readonly retaken = new Set<string>();
   private readonly controls: ControlsEditor;
   private readonly drag: DragEditor;
   private readonly effects: EffectsList;
@@ -68,8 +77,10 @@ export class ScenarioForm {
       if (entry.marks) this.marks.set(entry.field.path, entry.marks);
       else this.marks.delete(entry.field.path);
     };
+    // A core message about text the page now refuses goes, from under its
+    // field and from the summary; it comes back if that text goes.
     root.addEventListener(validityEvent, () => {
-      this.renderSummary();
+      this.showErrors(this.coreErrors);
       this.onValidity();
     });
     this.controls = new ControlsEditor(edit, slots);
@@ -108,8 +119,9 @@ export class ScenarioForm {
     this.units = units;
     for (const [path, { field, input }] of this.inputs) {
       // A focused input being typed in keeps its text; one that still shows
-      // the value it was committed with follows the scenario (an upload, a sounding).
-      if (document.activeElement === input) {
+      // the value it was committed with follows the scenario (an upload, a
+      // sounding), and so does one whose refused text was dropped.
+      if (document.activeElement === input && !this.retaken.has(path)) {
         if (!previous || !(input instanceof HTMLInputElement) || field.kind === 'flag') continue;
         const units = this.units;
         this.units = shownUnits;
@@ -126,6 +138,7 @@ export class ScenarioForm {
       if (field.kind === 'flag' && input instanceof HTMLInputElement) input.checked = value === true;
       else input.value = this.display(field, value);
     }
+    this.retaken.clear();
     for (const [path, slot] of this.unitSlots) {
       const field = this.inputs.get(path)?.field;
       if (field?.kind === 'number') slot.textContent = unitLabel(field, units);
@@ -191,15 +204,17 @@ export class ScenarioForm {
   }
 
   // Messages next to the fields they name (or their nearest named parent)
-  // and all of them in the summary.
+  // and all of them in the summary, but for those about text the page now
+  // refuses in their place (superseded).
   showErrors(errors: FieldError[]): void {
     this.clearErrors();
-    const lines: string[] = [];
+    const lines: { error: FieldError; line: string }[] = [];
+    const refused = this.refusedPaths();
     for (const error of errors) {
       const slot = this.slotFor(error.where);
       const text = this.inDisplayUnits(error);
       // A value the page refuses keeps its own message: the core's is about the value before.
-      if (slot && slot.dataset.source !== 'page') {
+      if (slot && slot.dataset.source !== 'page' && !superseded(error, refused)) {
         slot.textContent = text;
         slot.dataset.source = 'core';
         slot.closest('.field')?.classList.add('invalid');
@@ -211,11 +226,24 @@ export class ScenarioForm {
         }
         for (const path of this.marks.get(slot.dataset.errorFor ?? '') ?? []) this.mark(path);
       }
-      lines.push(error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text);
+      lines.push({ error, line: error.where ? `${error.where}: ${text.replace(`${error.where}: `, '')}` : text });
     }
     this.coreLines = lines;
     this.coreErrors = errors;
     this.renderSummary();
+  }
+
+  // The core's messages of the last run still about the text the form
+  // shows: one about a field whose text the page now refuses was about the
+  // value before (QA: the status quoted "must be between 1 m and 1000 m
+  // (got 2000 m)" beside a gore length of "x").
+  standingCoreErrors(): FieldError[] {
+    const refused = this.refusedPaths();
+    return this.coreErrors.filter((error) => !superseded(error, refused));
+  }
+
+  private refusedPaths(): string[] {
+    return this.pageErrors().map((e) => e.path);
   }
 
   // After a unit toggle: the page's refusals and the core's messages in the
@@ -275,17 +303,29 @@ export class ScenarioForm {
     return input instanceof HTMLInputElement && input.type === 'text' ? input : null;
   }
 
-  // Forgets the page's refusals (a reset or an undo replaces what was typed):
-  // the next show() puts the scenario's values back in those inputs.
-  clearRefusals(): void {
+  // Forgets the page's refusals (a reset or an undo replaces what was typed;
+  // a link or an upload, what was typed where `which` says it sets a value):
+  // the next show() puts the scenario's values in those fields, a focused
+  // one too (QA: "abc" stayed in the Payload box, with no message, under a
+  // link's 700 kg), and a table cell goes back to the value it was drawn
+  // with. The texts dropped, for the log.
+  clearRefusals(which: (path: string, cell: boolean) => boolean = () => true): DroppedText[] {
+    const dropped: DroppedText[] = [];
     for (const slot of this.root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
       const path = slot.dataset.errorFor ?? '';
+      const field = this.inputs.get(path);
+      if (!which(path, field === undefined)) continue;
+      const input = this.textInput(path);
+      if (input && slot.textContent) dropped.push({ label: this.labels.get(path) ?? path, text: input.value });
       slot.textContent = '';
       delete slot.dataset.source;
       slot.closest('.field')?.classList.remove('invalid');
-      this.inputs.get(path)?.input.removeAttribute('aria-invalid');
+      input?.removeAttribute('aria-invalid');
+      if (field) this.retaken.add(path);
+      else if (input) input.value = input.defaultValue;
     }
     this.renderSummary();
+    return dropped;
   }
 
   // The notes under fields, from the scenario; none beside a value the page
@@ -304,8 +344,10 @@ export class ScenarioForm {
   // The summary: the page's own refusals first, then the core's messages.
   private renderSummary(): void {
     this.showNotes();
-    const page = this.pageErrors().map((e) => `${e.path}: ${e.message} (${e.label}; the last run used the previous value)`);
-    const lines = [...page, ...this.coreLines.filter((line) => !page.some((p) => p.startsWith(line.split(':')[0] + ':')))];
+    const refused = this.pageErrors();
+    const page = refused.map((e) => `${e.path}: ${e.message} (${e.label}; the last run used the previous value)`);
+    const paths = refused.map((e) => e.path);
+    const lines = [...page, ...this.coreLines.filter((c) => !superseded(c.error, paths)).map((c) => c.line)];
     this.summary.textContent = lines.join('\n');
     this.summary.hidden = lines.length === 0;
   }
@@ -472,6 +514,13 @@ export class ScenarioForm {
 
 class Refused {
   constructor(readonly message: string) {}
+}
+
+// Whether a core message is about a field whose text the page now refuses,
+// or about a whole (a drag term, a control) one of whose cells it refuses.
+function superseded(error: FieldError, refused: string[]): boolean {
+  const where = error.where;
+  return where !== '' && refused.some((path) => path === where || path.startsWith(`${where}.`) || path.startsWith(`${where}[`));
 }
 
 function sameValue(current: unknown, next: unknown): boolean {

@@ -8,8 +8,10 @@ import { classifyUpload } from '../lib/upload';
 
 export interface UploadTarget {
   scenario(): ScenarioDocument;
-  // Replaces the scenario (and, when given, the measurement).
-  replace(scenario: ScenarioDocument, measured?: MeasuredFlight | null): void;
+  // Replaces the scenario (and, when given, the measurement); `whole`: with
+  // a scenario file's or a deck's, which replaces the work. A line for the
+  // upload log when it dropped text the page had refused in a field it sets.
+  replace(scenario: ScenarioDocument, measured?: MeasuredFlight | null, whole?: boolean): string | null;
   // Reads a sounding into the scenario; the lines for the upload log (what it changed), or an error.
   sounding(text: string, fileName: string): { ok: boolean; lines: string[] };
   report(lines: string[], isError: boolean): void;
@@ -172,6 +174,12 @@ export async function applyUploads(files: { name: string; text: string }[], engi
   let scenario = target.scenario();
   let measured: MeasuredFlight | null | undefined;
   let changed = false;
+  // A scenario file or a deck was taken: the scenario replaces the work.
+  let whole = false;
+  const replace = () => {
+    const dropped = target.replace(scenario, measured, whole);
+    if (dropped) lines.push(dropped);
+  };
   for (const item of items) {
     if (deck && item !== deck && (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf')) continue;
     if (item.kind === 'scenario_json') {
@@ -179,6 +187,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
         const parsed = splitMeasured(JSON.parse(item.text) as ScenarioDocument);
         scenario = parsed.scenario;
         changed = true;
+        whole = true;
         // The scenario is taken (its balloon, load and sounding are the
         // user's), but a measured block the comparison would refuse is
         // refused as a CSV as short is: it once replaced the record loaded
@@ -205,6 +214,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       const parsed = splitMeasured(namedDeck(result.scenario, item.name));
       scenario = parsed.scenario;
+      whole = true;
       // A deck's flight points are its measurement, as a scenario's measured
       // block is: they replace the one loaded. A deck without them (a
       // prediction deck, written before the flight) carries none, as a
@@ -245,8 +255,9 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       changed = true;
       lines.push(`${item.name}: ${item.kind.toUpperCase()} applied`);
     } else if (item.kind === 'sounding') {
-      if (changed) target.replace(scenario, measured);
+      if (changed) replace();
       changed = false;
+      whole = false;
       const read = target.sounding(item.text, item.name);
       scenario = target.scenario();
       if (!read.ok) failed = true;
@@ -294,7 +305,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       );
     }
   }
-  if (changed) target.replace(scenario, measured);
+  if (changed) replace();
   // The comparison on screen is still the previous record's: said, by name.
   const kept = refusedRecords.length && measured === undefined ? target.measured?.() : null;
   if (kept) lines.push(keptMeasurementLine(refusedRecords, kept));

@@ -24,18 +24,19 @@ export function readInUnits(text: string, quantity: Quantity, units: UnitSystem)
 // Why a typed number is refused: "not a number", or "out of range" for one
 // beyond what a number can hold (1e400, Infinity; 1e308 hPa in Pa), with
 // what the core accepts when the field knows it.
-export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quantity' | 'range' | 'allowed'>, units: UnitSystem): string | null {
+export function numberProblem(read: ReadNumber, field: Pick<NumberField, 'quantity' | 'range' | 'allowed' | 'empty'>, units: UnitSystem): string | null {
   const u = unit(field.quantity, units);
   const symbol = u.symbol ? ` ${u.symbol}` : '';
   const shown = (si: number) => formatInput(u.toDisplay(si));
   const words: AllowedWords = { amount: (si) => `${shown(si)}${symbol}`, span: (lo, hi) => `${shown(lo)} to ${shown(hi)}${symbol}` };
+  const orEmpty = field.empty ? `, or nothing for ${field.empty}` : '';
   const allowed = () => {
     if (!field.range) {
       const text = field.allowed?.(words);
-      return text ? `a number: ${text}` : 'a finite number';
+      return text ? `a number: ${text}${orEmpty}` : `a finite number${orEmpty}`;
     }
     const [lo, hi] = field.range.map(shown);
-    return `a number between ${lo} and ${hi}${symbol}`;
+    return `a number between ${lo} and ${hi}${symbol}${orEmpty}`;
   };
   if (read.kind === 'not_a_number') return `not a number: enter ${allowed()}`;
   if (read.kind === 'empty') return `empty: enter ${allowed()}`;

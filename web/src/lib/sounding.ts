@@ -303,7 +303,17 @@ export function launchFromSounding(
         set('longitude_deg', s.longitude_deg, "the sounding's station");
         // The old site's name would now be wrong: name the station, or its position.
         const station = s.station ?? `station at ${Number(s.latitude_deg.toFixed(4))}, ${Number(s.longitude_deg.toFixed(4))}`;
-        if (changes.length > before) set('site', `${station} (the sounding's station)`, 'the position is now the station\'s');
+        if (changes.length > before) {
+          set('site', `${station} (the sounding's station)`, 'the position is now the station\'s');
+          // The elevation stays where the sounding reaches down to it, but
+          // the launch is now the station's: said, with how far above the
+          // station's ground it lies (QA: Camborne's, first level 88 m,
+          // kept Fort Sumner's 1260 m without a word).
+          if (covered && elevation !== undefined && elevation - lowest > 0.5)
+            notes.push(
+              `launch.elevation_m kept at ${Number(elevation.toPrecision(8))} m, ${(elevation - lowest).toFixed(0)} m above the sounding's first level (${lowest.toFixed(0)} m): set it to the station's if the balloon is launched there`,
+            );
+        }
       }
     }
   }
