@@ -33,8 +33,8 @@ describe('a typed number whose conversion to SI overflows', () => {
       expect(readInUnits('-5e306', 'pressure', units)).toEqual({ kind: 'out_of_range', negative: true });
       expect(readInUnits('1013.25', 'pressure', units)).toEqual({ kind: 'number', value: 101325 });
     }
-    expect(numberProblem(readInUnits('1e308', 'pressure', 'si'), pressure, 'si')).toBe('out of range: beyond the allowed range; enter a number between 300 and 1100 hPa');
-    expect(numberProblem(readInUnits('1e308', 'pressure', 'imperial'), pressure, 'imperial')).toBe('out of range: beyond the allowed range; enter a number between 300 and 1100 mb');
+    expect(numberProblem(readInUnits('1e308', 'pressure', 'si'), pressure, 'si')).toBe('out of range: beyond the allowed range; enter a number between 300 and 1100 hPa, or nothing for the atmosphere\'s pressure at the launch');
+    expect(numberProblem(readInUnits('1e308', 'pressure', 'imperial'), pressure, 'imperial')).toBe('out of range: beyond the allowed range; enter a number between 300 and 1100 mb, or nothing for the atmosphere\'s pressure at the launch');
     expect(numberProblem(readInUnits('-5e306', 'pressure', 'si'), pressure, 'si')).toMatch(/^out of range: below the allowed range/);
   });
   it('never reaches the scenario as a value that is not finite, in any quantity or units', () => {

@@ -19,7 +19,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
       await pressure.fill(typed);
       await pressure.press('Enter');
       await page.waitForFunction(() => /^out of range/.test(document.querySelector('[data-error-for="launch.pressure_Pa"]')?.textContent ?? ''), undefined, { timeout: 5000 });
-      assert.equal(await error.textContent(), `out of range: beyond the allowed range; enter a number between 300 and 1100 ${symbol}`, typed);
+      assert.equal(await error.textContent(), `out of range: beyond the allowed range; enter a number between 300 and 1100 ${symbol}, or nothing for the atmosphere's pressure at the launch`, typed);
       assert.equal(await pressure.getAttribute('aria-invalid'), 'true', typed);
       const status = await statusText(page);
       assert.match(status, /^error: launch\.pressure_Pa \(Ground pressure\): out of range/, `${typed}: ${status}`);

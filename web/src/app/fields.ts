@@ -131,7 +131,7 @@ export const fieldGroups: FieldGroup[] = [
     fields: [
       { kind: 'text', path: 'launch.site', label: 'Site' },
       n('launch.elevation_m', 'Elevation', 'altitude', { range: [-500, 6000] }),
-      n('launch.pressure_Pa', 'Ground pressure', 'pressure', { optional: true, hint: 'empty = from the atmosphere', range: [30000, 110000] }),
+      n('launch.pressure_Pa', 'Ground pressure', 'pressure', { optional: true, hint: 'empty = from the atmosphere', range: [30000, 110000], empty: "the atmosphere's pressure at the launch" }),
       n('launch.latitude_deg', 'Latitude', 'angle', { range: [-90, 90] }),
       n('launch.longitude_deg', 'Longitude', 'angle', { range: [-360, 360] }),
       { kind: 'text', path: 'launch.time_utc', label: 'Release time (UTC)', hint: 'YYYY-MM-DDThh:mm:ssZ' },
