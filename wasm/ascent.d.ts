@@ -19,8 +19,9 @@ export interface AscentModule {
   // A .FLY deck's text and its optional companion files, as a scenario.
   importDeck(flyText: string, files?: DeckFiles): ImportResult;
   // The scenario with a seed file applied: .RFV sets the drag model, .CMV
-  // CQ1..CQ11, GN1..GN3, CM and VL, .GAF the gas and film constants.
-  applyModelFile(scenario: ScenarioDocument | string, kind: 'rfv' | 'cmv' | 'gaf', text: string, fileName?: string): ScenarioResult;
+  // CQ1..CQ11, GN1..GN3, CM and VL, .GAF the gas and film constants; the
+  // notes say which null values of a .GAF or .CMV kept FROUDE's DATA values.
+  applyModelFile(scenario: ScenarioDocument | string, kind: 'rfv' | 'cmv' | 'gaf', text: string, fileName?: string): ImportResult;
   // A measured-flight CSV read by the core (units in the header, bad rows
   // reported by line); the scenario gives the atmosphere for pressure altitudes.
   parseMeasured(csvText: string, scenario?: ScenarioDocument | string | null, options?: MeasuredOptions): Outcome<MeasuredParse>;
@@ -555,8 +556,9 @@ export type SimulateResult = SimulationSuccess | SimulationFailure;
 export interface ImportSuccess {
   ok: true;
   scenario: ScenarioDocument;
-  // What the reader said of the deck beside its values, each naming its
-  // line ("deck.fly:28 XIN = 11: the flight reads all 30 sounding levels, ...").
+  // What the reader said of the files beside their values, each naming its
+  // line ("deck.fly:28 XIN = 11: the flight reads all 30 sounding levels, ...",
+  // "deck.gaf:5: value 4 CV is a null value ('/'): FROUDE keeps its DATA value 0.32").
   notes: string[];
 }
 

@@ -201,8 +201,8 @@ val import_deck(const val& fly_text, const val& files) {
       read(in, "deck." + key);
     };
     // The same order as the CLI's --gaf, --cmv, --rfv, --agas.
-    with_file("gaf", [&](std::istream& in, const std::string& name) { read_gaf(in, name, scenario.model); });
-    with_file("cmv", [&](std::istream& in, const std::string& name) { read_cmv(in, name, scenario.model); });
+    with_file("gaf", [&](std::istream& in, const std::string& name) { read_gaf(in, name, scenario.model, &scenario.import_notes); });
+    with_file("cmv", [&](std::istream& in, const std::string& name) { read_cmv(in, name, scenario.model, &scenario.import_notes); });
     with_file("rfv", [&](std::istream& in, const std::string& name) { scenario.model.drag = read_rfv(in, name); });
     if (companions.contains("agas") && !companions["agas"].is_null()) {
       const json& agas = companions["agas"];
@@ -434,12 +434,15 @@ val apply_model_file(const val& scenario_value, const val& kind_value, const val
     const std::string kind = text_argument(kind_value, "kind");
     const std::string name = name_value.isString() ? name_value.as<std::string>() : "file." + kind;
     std::istringstream in(text_argument(text_value, name));
-    if (kind == "gaf") read_gaf(in, name, scenario.model);
-    else if (kind == "cmv") read_cmv(in, name, scenario.model);
+    std::vector<std::string> notes;  // the .GAF's or .CMV's null values, each kept at FROUDE's DATA value
+    if (kind == "gaf") read_gaf(in, name, scenario.model, &notes);
+    else if (kind == "cmv") read_cmv(in, name, scenario.model, &notes);
     else if (kind == "rfv") scenario.model.drag = read_rfv(in, name);
     else throw InputError("kind", "must be \"rfv\", \"cmv\" or \"gaf\" (got \"" + kind + "\")");
     const FlightModel check(scenario);
-    return success("scenario", scenario_to_json(scenario));
+    val out = success("scenario", scenario_to_json(scenario));
+    out.set("notes", to_js(json(notes)));
+    return out;
   });
 }
 

@@ -193,10 +193,10 @@ Scenario load(const Arguments& a) {
   if (a.positional.empty()) throw InputError("FILE", "is missing (a scenario .json or a .FLY deck)");
   const std::string& path = a.positional[0];
   Scenario s = path == "-" ? read_scenario_text(read_text_stream(std::cin, "stdin"), "stdin") : read_scenario_file(path);
-  for (const std::string& note : s.import_notes) std::cerr << "ascent: note: " << note << '\n';
   if (auto it = a.options.find("--gaf"); it != a.options.end()) apply_gaf_file(s, it->second);
   if (auto it = a.options.find("--cmv"); it != a.options.end()) apply_cmv_file(s, it->second);
   if (auto it = a.options.find("--rfv"); it != a.options.end()) apply_rfv_file(s, it->second);
+  for (const std::string& note : s.import_notes) std::cerr << "ascent: note: " << note << '\n';
   if (auto it = a.options.find("--agas"); it != a.options.end()) {
     if (it->second != "0" && it->second != "1") throw InputError("--agas", "must be 0 or 1 (got " + quoted(it->second) + ")");
     s.model.heat.gas_absorption = it->second == "1";

@@ -25,8 +25,9 @@ namespace {
 // READ(3,*), as gfortran does): a sign, digits with at most one point (at
 // least one digit), then optionally an exponent, a letter E, D or Q and a
 // sign, or the sign alone ("5.142+06" is 5.142E+06), and its digits. Finite
-// only: gfortran's "inf" and "nan" are refused, as is "1.5e" or "1.5+".
-bool parse_fortran_real(const std::string& text, double& out) {
+// only: gfortran's "inf" and "nan" are refused, as is "1.5e" or "1.5+";
+// `overflow` says a number's form was refused as beyond a double (1.0E+999).
+bool parse_fortran_real(const std::string& text, double& out, bool& overflow) {
   const auto digit = [](char c) { return c >= '0' && c <= '9'; };
   const auto sign = [](char c) { return c == '+' || c == '-'; };
   std::string c;  // the same in C's form, for parse_decimal
@@ -48,7 +49,9 @@ bool parse_fortran_real(const std::string& text, double& out) {
     while (i < text.size() && digit(text[i])) c += text[i++];
     if (i == first || i != text.size()) return false;
   }
-  return parse_decimal(c, out);
+  // The form is a number's: parse_decimal refuses it only beyond a double.
+  overflow = !parse_decimal(c, out);
+  return !overflow;
 }
 
 // Fortran list-directed input, as FROUDE's READ(3,*) of each record reads
@@ -78,21 +81,33 @@ class RecordReader {
   // The n numbers of a READ whose items FROUDE (or FINDCD, `program`) sets
   // nowhere before it: a null value, which would leave one undefined, is refused.
   std::vector<double> values(std::size_t n, const std::string& what, const char* program = "FROUDE") {
-    std::vector<double> out;
-    const std::vector<Item> items = read(n, what);
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      if (!items[k].value)
-        throw InputError(at(items[k].line), what + (n > 1 ? ", value " + std::to_string(k + 1) : "") + ": a null value (" +
-                                                items[k].null_form + ") leaves it undefined in " + program +
-                                                "; give a number");
-      out.push_back(*items[k].value);
-    }
-    return out;
+    return numbers(read(n, what), what, program);
   }
 
   double value(const std::string& what) { return values(1, what)[0]; }
+  // One INTEGER item, as FROUDE's READ(3,*) of one reads it: digits after a
+  // sign at most (QA: JSEG "3." or "3E0" flew here, where gfortran stops
+  // with "Bad integer").
+  double integer(const std::string& what) {
+    const std::vector<Item> items = read(1, what);
+    const double v = numbers(items, what, "FROUDE")[0];
+    const std::string& form = items[0].form;
+    const std::size_t digits = !form.empty() && (form[0] == '+' || form[0] == '-') ? 1 : 0;
+    if (form.size() == digits || form.find_first_not_of("0123456789", digits) != std::string::npos)
+      throw InputError(at(items[0].line), what + ": expected an integer, as FROUDE reads it, found " + quoted(form));
+    return v;
+  }
   // A READ of one item FROUDE's DATA statement sets first (.GAF, .CMV): a null value keeps `data`.
-  double value_or(double data, const std::string& what) { return read(1, what)[0].value.value_or(data); }
+  // The value kept is noted (`kept`), at its line: FROUDE says nothing of it.
+  double value_or(double data, const std::string& what) {
+    const Item item = read(1, what)[0];
+    if (item.value) return *item.value;
+    kept_.push_back(at(item.line) + ": " + what + " is a null value (" + item.null_form + "): FROUDE keeps its DATA value " +
+                    format_number(data));
+    return data;
+  }
+  // The notes of the null values value_or kept.
+  const std::vector<std::string>& kept() const { return kept_; }
   int line() const { return line_; }
   const std::string& name() const { return name_; }
 
@@ -103,7 +118,21 @@ class RecordReader {
     std::optional<double> value;
     std::string null_form;
     int line = 0;
+    std::string form;  // the constant as written, for an INTEGER's READ
   };
+
+  // The numbers of a READ's items; a null value is refused, naming its line.
+  std::vector<double> numbers(const std::vector<Item>& items, const std::string& what, const char* program) const {
+    std::vector<double> out;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      if (!items[k].value)
+        throw InputError(at(items[k].line), what + (items.size() > 1 ? ", value " + std::to_string(k + 1) : "") +
+                                                ": a null value (" + items[k].null_form + ") leaves it undefined in " +
+                                                program + "; give a number");
+      out.push_back(*items[k].value);
+    }
+    return out;
+  }
 
   // One list-directed READ of n items (Fortran list-directed input, as FROUDE's READ(3,*)).
   std::vector<Item> read(std::size_t n, const std::string& what) {
@@ -117,13 +146,13 @@ class RecordReader {
       for (std::size_t i = line.find_first_not_of(blanks); i != std::string::npos && out.size() < n;
            i = line.find_first_not_of(blanks, i)) {
         if (line[i] == '/') {
-          out.resize(n, Item{std::nullopt, "'/'", line_});
+          out.resize(n, Item{std::nullopt, "'/'", line_, ""});
           break;
         }
         if (line[i] == ',') {
           // A comma after a value, or first in a later record, only separates.
           if (after == After::comma || (after == After::start && first_record))
-            out.push_back(Item{std::nullopt, "','", line_});
+            out.push_back(Item{std::nullopt, "','", line_, ""});
           after = After::comma;
           ++i;
           continue;
@@ -160,10 +189,11 @@ class RecordReader {
     std::optional<double> v;
     if (!constant.empty()) {
       double parsed = 0.0;
-      if (!parse_fortran_real(constant, parsed)) refuse("");
+      bool overflow = false;
+      if (!parse_fortran_real(constant, parsed, overflow)) refuse(overflow ? " (beyond what a number can hold)" : "");
       v = parsed;
     }
-    out.resize(std::min(n, out.size() + copies), Item{v, v ? "" : "'" + shortened(token) + "'", line_});
+    out.resize(std::min(n, out.size() + copies), Item{v, v ? "" : "'" + shortened(token) + "'", line_, constant});
   }
 
   // "name:line", where a message names the file.
@@ -179,6 +209,7 @@ class RecordReader {
   std::istringstream in_;
   std::string name_;
   int line_ = 0;
+  std::vector<std::string> kept_;
 };
 
 std::istringstream open_or_throw(const std::string& path) { return std::istringstream(read_text_file(path)); }
@@ -505,7 +536,7 @@ void write_fly(std::ostream& out, const Scenario& s) {
   }
 }
 
-void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
+void read_gaf(std::istream& in, const std::string& name, ModelSpec& m, std::vector<std::string>* notes) {
   RecordReader r(in, name);
   r.title();
   const char* ids[14] = {"ALF", "BET", "GAM", "CV", "CF", "WOW", "AYV", "RYV", "TYV", "AYR", "EYR", "RYR", "TYR", "AYRG"};
@@ -545,12 +576,17 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
     // The film absorbs, reflects or lets through what falls on it, no more:
     // checked here, at TYV and TYR, so that the message names this file (the
     // model's own check, within the same 0.03, named the deck).
+    // The IR band's are AYR, RYR and TYR: EYR, between them, is the
+    // emissivity, which the model does not add in (QA: AYR 0.5 passed here
+    // and was refused by the model, naming the deck; EYR 0.5 was refused).
     if (i == 8 || i == 12) {
-      const double sum = x[i - 2] + x[i - 1] + x[i];
+      const int absorbed = i == 8 ? 6 : 9, reflected = i - 1, through = i;
+      const double sum = x[absorbed] + x[reflected] + x[through];
       if (!(sum <= 1.03))
-        throw InputError(at, std::string(ids[i - 2]) + " + " + ids[i - 1] + " + " + ids[i] + " must be at most 1, within 0.03 (got " +
-                             format_number(x[i - 2]) + " + " + format_number(x[i - 1]) + " + " + format_number(x[i]) +
-                             " = " + format_number(sum) + ")");
+        throw InputError(at, std::string(ids[absorbed]) + " + " + ids[reflected] + " + " + ids[through] +
+                                 " must be at most 1, within 0.03 (got " + format_number(x[absorbed]) + " + " +
+                                 format_number(x[reflected]) + " + " + format_number(x[through]) + " = " +
+                                 format_number(sum) + ")");
     }
   }
   m.gas.viscosity_exponent = x[1];
@@ -567,6 +603,7 @@ void read_gaf(std::istream& in, const std::string& name, ModelSpec& m) {
   m.film.ir_reflectivity = x[11];
   m.film.ir_transmissivity = x[12];
   m.film.gas_solar_absorptivity = x[13];
+  if (notes) notes->insert(notes->end(), r.kept().begin(), r.kept().end());
 }
 
 void write_gaf(std::ostream& out, const ModelSpec& m) {
@@ -574,7 +611,7 @@ void write_gaf(std::ostream& out, const ModelSpec& m) {
   write_values(out, gaf_values(m));
 }
 
-void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
+void read_cmv(std::istream& in, const std::string& name, ModelSpec& m, std::vector<std::string>* notes) {
   RecordReader r(in, name);
   r.title();
   static const char* ids[16] = {"CQ1", "CQ2", "CQ3", "CQ4",  "CQ5", "CQ6", "CQ7", "CQ8",
@@ -596,6 +633,7 @@ void read_cmv(std::istream& in, const std::string& name, ModelSpec& m) {
   m.heat.film_air_forced_nusselt_factor = x[13];
   m.added_mass_coefficient = x[14];
   m.heat.effective_zero_velocity_mps = x[15] * units::m_per_ft;
+  if (notes) notes->insert(notes->end(), r.kept().begin(), r.kept().end());
 }
 
 void write_cmv(std::ostream& out, const ModelSpec& m) {
@@ -606,7 +644,7 @@ void write_cmv(std::ostream& out, const ModelSpec& m) {
 DragModel read_rfv(std::istream& in, const std::string& name) {
   RecordReader r(in, name);
   const std::string title = r.title();
-  const double jseg = r.value("JSEG (number of terms)");
+  const double jseg = r.integer("JSEG (number of terms)");
   if (!(jseg >= 1.0 && jseg <= 20.0 && jseg == std::floor(jseg)))
     throw InputError(name + ":" + std::to_string(r.line()) + " JSEG",
                      "number of terms must be a whole number from 1 to 20 (got " + format_number(jseg) + ")");
@@ -664,12 +702,12 @@ void write_rfv(std::ostream& out, const DragModel& drag) {
 
 void apply_gaf_file(Scenario& s, const std::string& path) {
   std::istringstream in = open_or_throw(path);
-  read_gaf(in, path, s.model);
+  read_gaf(in, path, s.model, &s.import_notes);
 }
 
 void apply_cmv_file(Scenario& s, const std::string& path) {
   std::istringstream in = open_or_throw(path);
-  read_cmv(in, path, s.model);
+  read_cmv(in, path, s.model, &s.import_notes);
 }
 
 void apply_rfv_file(Scenario& s, const std::string& path) {

@@ -117,12 +117,29 @@ std::string prefix(const std::string& text) {
   return text.substr(0, end);
 }
 
+// Control characters written as \xNN, so that a quoted value shows what the
+// file holds (QA: "1.00000000E-02^Z" printed as a number that looked valid).
+std::string visible(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7F) {
+      out += c;
+      continue;
+    }
+    char code[8];
+    std::snprintf(code, sizeof code, "\\x%02X", byte);
+    out += code;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string quoted(const std::string& text) {
   const std::size_t n = characters(text);
-  if (n <= quoted_characters) return "\"" + text + "\"";
-  return "\"" + prefix(text) + "\"... (" + std::to_string(n) + " characters)";
+  if (n <= quoted_characters) return "\"" + visible(text) + "\"";
+  return "\"" + visible(prefix(text)) + "\"... (" + std::to_string(n) + " characters)";
 }
 
 std::string shortened(const std::string& text) {

@@ -391,7 +391,13 @@ TEST(DeckIo, FortranListDirectedFormsReadAsFroudeReadsThem) {
   gaf[9] = "2*";     // TYV
   ModelSpec m = calibrated_model();  // AYV 0.02 and TYV 0.866
   std::istringstream gaf_in(joined(gaf));
-  read_gaf(gaf_in, "nulls.gaf", m);
+  std::vector<std::string> notes;
+  read_gaf(gaf_in, "nulls.gaf", m, &notes);
+  // Each value kept is said, at its line (FROUDE says nothing of it).
+  ASSERT_EQ(notes.size(), 3u);
+  EXPECT_EQ(notes[0], "nulls.gaf:2: value 1 ALF is a null value ('/'): FROUDE keeps its DATA value 1.83e-07");
+  EXPECT_EQ(notes[1], "nulls.gaf:8: value 7 AYV is a null value (','): FROUDE keeps its DATA value 0.001");
+  EXPECT_EQ(notes[2], "nulls.gaf:10: value 9 TYV is a null value ('2*'): FROUDE keeps its DATA value 0.885");
   EXPECT_EQ(m.gas.viscosity_exponent, 0.7);
   EXPECT_REL(m.gas.viscosity_coefficient, seed.gas.viscosity_coefficient * std::pow(1.8, 0.7 - 0.682), 1e-12);
   EXPECT_EQ(m.film.solar_absorptivity, seed.film.solar_absorptivity);
@@ -404,7 +410,10 @@ TEST(DeckIo, FortranListDirectedFormsReadAsFroudeReadsThem) {
   m = calibrated_model();
   m.added_mass_coefficient = 0.3;
   std::istringstream cmv_in(joined(cmv));
-  read_cmv(cmv_in, "nulls.cmv", m);
+  notes.clear();
+  read_cmv(cmv_in, "nulls.cmv", m, &notes);
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_EQ(notes[1], "nulls.cmv:16: value 15 CM is a null value ('1*'): FROUDE keeps its DATA value 0.5");
   EXPECT_EQ(m.heat.gas_film_nusselt_factor, seed.heat.gas_film_nusselt_factor);
   EXPECT_EQ(m.added_mass_coefficient, seed.added_mass_coefficient);
   EXPECT_REL(m.heat.effective_zero_velocity_mps, 0.003048, 1e-15);
@@ -459,6 +468,25 @@ TEST(DeckIo, FortranNullValuesAndFormsFroudeCannotUseAreRefusedAtTheirLine) {
   e = rfv_error("T\n/\n");
   EXPECT_EQ(e.where(), "m.rfv:2");
   EXPECT_NE(std::string(e.what()).find("JSEG (number of terms): a null value ('/')"), std::string::npos) << e.what();
+  // A number's form beyond a double is said to be so (gfortran reads it as Inf).
+  e = rfv_error("T\n1\n1.0E+999\n0\n0\n0\n");
+  EXPECT_EQ(e.where(), "m.rfv:3");
+  EXPECT_NE(std::string(e.what()).find("found \"1.0E+999\" (beyond what a number can hold)"), std::string::npos) << e.what();
+  // JSEG is an INTEGER: gfortran stops at a real form of it ("Bad integer"),
+  // and so does the reader; a sign and a repeat count are an integer's.
+  for (const char* form : {"3.", "3.0", "3E0", "3D0", "1*1.", "+1.0E+00"}) {
+    e = rfv_error(std::string("T\n") + form + "\n0.8\n0\n0\n0\n");
+    EXPECT_EQ(e.where(), "m.rfv:2") << form;
+    const std::string constant = std::string(form).substr(std::string(form).find('*') + 1);
+    EXPECT_NE(std::string(e.what()).find("JSEG (number of terms): expected an integer, as FROUDE reads it, found \"" +
+                                         constant + "\""),
+              std::string::npos)
+        << e.what();
+  }
+  for (const char* form : {"1", "+1", "01", "1*1", "1,"}) {
+    std::istringstream in(std::string("T\n") + form + "\n0.8\n0\n0\n0\n");
+    EXPECT_EQ(read_rfv(in, "m.rfv").terms.size(), 1u) << form;
+  }
   e = rfv_error("T\n1\n,0.8\n0\n0\n0\n");
   EXPECT_EQ(e.where(), "m.rfv:3");
   EXPECT_NE(std::string(e.what()).find("term 1 coefficient: a null value (',')"), std::string::npos) << e.what();
@@ -716,6 +744,21 @@ TEST(DeckIo, GafRejectsOpticalValuesOutsideZeroToOne) {
   EXPECT_EQ(e.where(), "big.gaf:10 TYV");
   EXPECT_NE(std::string(e.what()).find("AYV + RYV + TYV must be at most 1, within 0.03 (got 0.001 + 0.9 + 0.885 = 1.786)"),
             std::string::npos) << e.what();
+  // The IR band adds AYR, RYR and TYR, as the model does; EYR, the
+  // emissivity between them, is not light the film takes (QA: AYR 0.5 passed
+  // here and the model refused it against the deck; EYR 0.5 was refused).
+  lines = lines_of(slurp(fixture_path("oracle/default.gaf")));
+  lines[10] = "0.5";  // line 11: value 10, AYR
+  std::istringstream ayr(joined(lines));
+  const InputError ir = input_error([&] { read_gaf(ayr, "ayr.gaf", m); });
+  EXPECT_EQ(ir.where(), "ayr.gaf:14 TYR");
+  EXPECT_NE(std::string(ir.what()).find("AYR + RYR + TYR must be at most 1, within 0.03 (got 0.5 + 0.127 + 0.842 = 1.469)"),
+            std::string::npos) << ir.what();
+  lines = lines_of(slurp(fixture_path("oracle/default.gaf")));
+  lines[11] = "0.5";  // line 12: value 11, EYR
+  std::istringstream eyr(joined(lines));
+  EXPECT_NO_THROW(read_gaf(eyr, "eyr.gaf", m));
+  EXPECT_EQ(m.film.ir_emissivity, 0.5);
 }
 
 // The gas and film constants the scenario limits are refused at their line,

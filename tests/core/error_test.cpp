@@ -47,6 +47,16 @@ TEST(Format, RangeEndsArePrintedInsideTheRange) {
   }
 }
 
+// A quoted value shows control characters as \xNN, so that it does not
+// read as the number it seems on a terminal (QA: "1.00000000E-02^Z"); a
+// long one is cut to 40 characters and says its length.
+TEST(Format, QuotedValuesShowTheirControlCharacters) {
+  EXPECT_EQ(quoted("1.00000000E-02\x1a"), "\"1.00000000E-02\\x1A\"");
+  EXPECT_EQ(quoted("a\tb\x7f"), "\"a\\x09b\\x7F\"");
+  EXPECT_EQ(quoted("5 \xc2\xb0" "C"), "\"5 \xc2\xb0" "C\"");  // UTF-8 is text
+  EXPECT_EQ(quoted(std::string(39, 'x') + "\ryz"), "\"" + std::string(39, 'x') + "\\x0D\"... (42 characters)");
+}
+
 TEST(Format, OrdinalsReadAsWords) {
   const std::vector<std::string> expected = {"1st", "2nd", "3rd", "4th", "10th", "11th", "12th", "13th", "21st", "22nd", "23rd", "101st", "111th", "112th"};
   const std::vector<int> n = {1, 2, 3, 4, 10, 11, 12, 13, 21, 22, 23, 101, 111, 112};

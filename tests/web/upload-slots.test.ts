@@ -206,6 +206,19 @@ describe('a .FLY deck and the measurement loaded', () => {
     expect(seen.lines).toHaveLength(2);
   });
 
+  it("with a .GAF whose null values keep FROUDE's DATA values, logs them by the files' names, alone or beside the deck", async () => {
+    const gaf = readFileSync('tests/fixtures/oracle/default.gaf', 'utf8').split(/\r?\n/);
+    gaf[4] = '/   CV';
+    const note = "site.gaf:5: value 4 CV is a null value ('/'): FROUDE keeps its DATA value 586.73";
+    let { seen, target } = page(await loaded());
+    await applyUploads([{ name: 'site.gaf', text: gaf.join('\n') }], moduleEngine(), target);
+    expect(seen.lines).toEqual(['site.gaf: GAF applied', note]);
+    ({ seen, target } = page(await loaded()));
+    const deck = readFileSync('tests/fixtures/oracle/night.fly', 'utf8');
+    await applyUploads([{ name: 'night.fly', text: deck }, { name: 'site.gaf', text: gaf.join('\n') }], moduleEngine(), target);
+    expect(seen.lines.at(-1)).toBe(note);
+  });
+
   it('with fewer than 5 flight points, keeps the record and says so', async () => {
     const before = await loaded();
     const { seen, target } = page(before);

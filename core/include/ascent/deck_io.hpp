@@ -19,16 +19,18 @@ Scenario read_fly_file(const std::string& path);
 void write_fly(std::ostream& out, const Scenario& scenario);
 
 // .GAF: title + ALF, BET, GAM, CV, CF, WOW, AYV, RYV, TYV, AYR, EYR, RYR, TYR, AYRG.
-void read_gaf(std::istream& in, const std::string& name, ModelSpec& model);
+// A null value keeps FROUDE's DATA value, and `notes` (when given) says so at its line.
+void read_gaf(std::istream& in, const std::string& name, ModelSpec& model, std::vector<std::string>* notes = nullptr);
 void write_gaf(std::ostream& out, const ModelSpec& model);
-// .CMV: title + CQ1..CQ11, GN1, GN2, GN3, CM, VL.
-void read_cmv(std::istream& in, const std::string& name, ModelSpec& model);
+// .CMV: title + CQ1..CQ11, GN1, GN2, GN3, CM, VL (nulls as for the .GAF).
+void read_cmv(std::istream& in, const std::string& name, ModelSpec& model, std::vector<std::string>* notes = nullptr);
 void write_cmv(std::ostream& out, const ModelSpec& model);
 // .RFV: title, JSEG (1..20), then per term the coefficient and the Re, Fr, VB exponents.
 DragModel read_rfv(std::istream& in, const std::string& name);
 void write_rfv(std::ostream& out, const DragModel& drag);
 
-// Applies the optional files of the CLI (--gaf, --cmv, --rfv) to a scenario.
+// Applies the optional files of the CLI (--gaf, --cmv, --rfv) to a scenario;
+// the .GAF's and .CMV's null values are noted in its import_notes.
 void apply_gaf_file(Scenario& scenario, const std::string& path);
 void apply_cmv_file(Scenario& scenario, const std::string& path);
 void apply_rfv_file(Scenario& scenario, const std::string& path);

@@ -243,7 +243,13 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       );
       // What the reader said of it (its XIN below 30 before real levels), by
       // the uploaded file's name: the CLI printed it, the page once did not.
-      for (const note of result.notes) lines.push(note.replaceAll('deck.fly', item.name));
+      // So are its companions' (a .GAF's null values, kept at FROUDE's DATA values).
+      const named = (note: string) =>
+        (['rfv', 'cmv', 'gaf'] as const).reduce((t, k) => {
+          const file = items.find((i) => i.kind === k);
+          return file ? t.replaceAll(`deck.${k}`, file.name) : t;
+        }, note.replaceAll('deck.fly', item.name));
+      for (const note of result.notes) lines.push(named(note));
     } else if (item.kind === 'rfv' || item.kind === 'cmv' || item.kind === 'gaf') {
       const result = await engine.call('applyModelFile', scenario, item.kind, item.text, item.name);
       if (!result.ok) {
@@ -253,7 +259,7 @@ export async function applyUploads(files: { name: string; text: string }[], engi
       }
       scenario = result.scenario;
       changed = true;
-      lines.push(`${item.name}: ${item.kind.toUpperCase()} applied`);
+      lines.push(`${item.name}: ${item.kind.toUpperCase()} applied`, ...result.notes);
     } else if (item.kind === 'sounding') {
       if (changed) replace();
       changed = false;

@@ -40,7 +40,7 @@ export interface EngineCalls {
   };
   applyModelFile: {
     args: [scenario: ScenarioDocument, kind: ModelFileKind, text: string, name?: string];
-    result: ScenarioResult;
+    result: ImportResult;
   };
   version: { args: []; result: string };
 }
