@@ -70,7 +70,9 @@ export default defineConfig({
     projects: [
       {
         extends: true,
-        test: { name: 'unit', root: '.', include: ['tests/web/**/*.test.{js,ts}'], environment: 'node' },
+        // A hang guard, not a speed target: the WASM diagnoses take 2 to 4 s,
+        // and more than vitest's 5 s default while a build shares the two cores.
+        test: { name: 'unit', root: '.', include: ['tests/web/**/*.test.{js,ts}'], environment: 'node', testTimeout: 30000 },
       },
     ],
   },

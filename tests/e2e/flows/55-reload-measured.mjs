@@ -26,7 +26,9 @@ async function uploadAndReload(page, file, unit, assert, what) {
   const count = await runCount(page);
   await page.getByTestId('measured-upload').setInputFiles(file);
   await waitRunAfter(page, count);
-  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+  // Hang guards, not speed targets: the comparison of 7,000 points after a
+  // cold reload took 10 to 15 s with other work on the two cores.
+  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 45000 });
   const before = await rmse(page);
   const log = (await page.getByTestId('upload-log').textContent()) ?? '';
   const points = Number(/(\d+) measured points/.exec(log)?.[1]);
@@ -43,7 +45,7 @@ async function uploadAndReload(page, file, unit, assert, what) {
   assert.ok(hash.length <= 16000, `${what}: the hash (${hash.length} characters) carries the scenario only`);
   await page.reload();
   await waitReady(page);
-  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+  await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 45000 });
   assert.equal(await rmse(page), before, `${what}: the same RMSE after the reload`);
   assert.equal(Number(await page.getByTestId('metric-points').textContent()) > 0, true);
   const restored = (await page.getByTestId('upload-log').textContent()) ?? '';
@@ -87,7 +89,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await payload.fill('800');
     await payload.press('Enter');
     await page.waitForFunction((n) => Number(document.querySelector('[data-testid="run-status"]')?.getAttribute('data-run-count') ?? '0') > n, count, { timeout: 30000 });
-    await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 15000 });
+    await page.getByTestId('metric-rmse-altitude').waitFor({ timeout: 45000 });
     assert.equal(await page.getByTestId('metric-points').textContent(), '60', 'the measurement survived the reload');
 
     if (existsSync(eoss)) await uploadAndReload(page, eoss, 'ft', assert, 'EOSS-340-23');
