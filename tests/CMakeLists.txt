@@ -29,4 +29,17 @@ ascent_add_test(scenario_json_test core/scenario_json_test.cpp)
 ascent_add_test(error_test core/error_test.cpp)
 ascent_add_test(flight_events_test core/flight_events_test.cpp)
 
+# The README's worked example of an effect ("Adding a physical effect"),
+# compiled from its code block as a reader would copy it.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/README.md")
+file(READ "${PROJECT_SOURCE_DIR}/README.md" ascent_readme)
+string(REGEX MATCH "```cpp\n(// core/src/effects/film_ice\\.cpp\n[^`]*)```" ascent_readme_example "${ascent_readme}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "README.md has no code block that starts '// core/src/effects/film_ice.cpp' "
+                      "(section 'Adding a physical effect'): tests/core/effect_example_test.cpp compiles it")
+endif()
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/readme_example/film_ice.cpp" CONTENT "${CMAKE_MATCH_1}" @ONLY)
+ascent_add_test(effect_example_test core/effect_example_test.cpp
+                "${CMAKE_CURRENT_BINARY_DIR}/readme_example/film_ice.cpp")
+
 add_subdirectory(acceptance)

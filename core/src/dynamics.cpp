@@ -326,7 +326,8 @@ void FlightModel::derivatives(double t, const StateVector& y, const FlightMode& 
                                              "): the terms must give CD >= 0 wherever the flight goes");
 
   // Eq. (1): D[v] = (BUOY - DRAG - WS)/[(WS + CM*BUOY)/G], with DRAG = .5*RO*CD*HC*v*ABS(v).
-  const double system_mass = y[kSuspendedMass] + wg + scenario_.balloon.balloon_mass_kg;
+  double system_mass = y[kSuspendedMass] + wg + scenario_.balloon.balloon_mass_kg;
+  for (const auto& p : perturbations_) system_mass += p->carried_mass_kg(ctx);
   const double displaced_mass = air.density_kgpm3 * volume;
   const double drag = 0.5 * air.density_kgpm3 * cd * bubble.cross_section_m2 * relative * std::abs(relative);
   dy[kVelocity] = mode.launched ? (g0 * (displaced_mass - system_mass) - drag) /

@@ -27,6 +27,9 @@ class Perturbation {
   virtual double vertical_air_velocity_mps(const PerturbationContext&) const { return 0.0; }
   // Multiplies the drag coefficient of the drag model.
   virtual double drag_coefficient_factor(const PerturbationContext&) const { return 1.0; }
+  // Mass carried that the scenario's loads do not list (water or ice on the
+  // film), kg (>= 0): it adds to the weight and the inertia of Eq. (1).
+  virtual double carried_mass_kg(const PerturbationContext&) const { return 0.0; }
   // Lifting gas lost through the film or seams, kg/s (>= 0).
   virtual double gas_loss_kgps(const PerturbationContext&) const { return 0.0; }
   // Heat added to the gas / the film, W.
