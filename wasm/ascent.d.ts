@@ -341,8 +341,10 @@ export interface CatalogEffect {
 // The scenario JSON document (format "ascent-scenario"). SI units, unit-suffixed
 // field names; the core validates it strictly and names the field at fault.
 export interface ScenarioDocument {
-  format: 'ascent-scenario';
-  version: number;
+  // Both checked when given, and taken as these when left out (the files
+  // Ascent writes carry them).
+  format?: 'ascent-scenario';
+  version?: number;
   title?: string;
   [section: string]: unknown;
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <emscripten/em_js.h>
+#include <emscripten/em_macros.h>
 #include <nlohmann/json.hpp>
 
 #include "ascent/compare.hpp"
@@ -76,12 +78,71 @@ bool is_plain_object(const val& v) {
   return v.typeOf().as<std::string>() == "object" && !v.isNull() && !v.isArray();
 }
 
-std::string stringify(const val& v) { return val::global("JSON").call<std::string>("stringify", v); }
+}  // namespace
+}  // namespace ascent::wasm
+
+// The JSON text of a JavaScript value, or what keeps it from having one, as
+// {ok, text} or {ok: false, where, message}. JSON.stringify writes NaN and
+// Infinity as null, which the core reads as "not given" (QA: a stop time of
+// -Infinity flew the default 3 h), and throws on a cycle, a BigInt, a getter
+// that throws or a nesting too deep for its stack: an exception that would
+// cross the API. `where` is the path of the value inside the argument.
+EM_JS(emscripten::EM_VAL, ascent_json_text, (emscripten::EM_VAL handle), {
+  const value = Emval.toValue(handle);
+  const paths = new WeakMap();
+  let problem = null;
+  let text;
+  try {
+    text = JSON.stringify(value, function(key, v) {
+      if (problem) return undefined;
+      const base = paths.get(this);
+      const path = base === undefined ? "" : Array.isArray(this) ? base + "[" + key + "]" : base ? base + "." + key : key;
+      if (typeof v === "number" && !Number.isFinite(v)) {
+        problem = {where : path, message : "must be a finite number (got " + String(v) + ")"};
+        return undefined;
+      }
+      if (typeof v === "bigint") {
+        problem = {where : path, message : "must be a number (got the BigInt " + String(v) + "n)"};
+        return undefined;
+      }
+      if (v !== null && typeof v === "object") paths.set(v, path);
+      return v;
+    });
+  } catch (e) {
+    const why = e instanceof RangeError ? "is nested too deeply to read"
+              : /circular|cyclic/i.test(String(e && e.message)) ? "refers to itself (a cycle), which a JSON document cannot hold"
+              : "could not be read: " + String(e && e.message || e);
+    problem = {where : "", message : why};
+  }
+  return Emval.toHandle(problem ? {ok : false, where : problem.where, message : problem.message} : {ok : true, text : text});
+});
+
+// Calls f(arg) and returns what it threw, if anything, as text ("" when it did not throw).
+EM_JS(emscripten::EM_VAL, ascent_call_catching, (emscripten::EM_VAL f, emscripten::EM_VAL arg), {
+  try {
+    Emval.toValue(f)(Emval.toValue(arg));
+    return Emval.toHandle(null);
+  } catch (e) {
+    return Emval.toHandle(String(e && e.message || e));
+  }
+});
+
+namespace ascent::wasm {
+namespace {
+
+// JSON text of a plain object given as the argument `where`; a value no JSON holds is refused at its path.
+std::string stringify(const val& v, const std::string& where) {
+  const val r = val::take_ownership(ascent_json_text(v.as_handle()));
+  if (r["ok"].as<bool>()) return r["text"].as<std::string>();
+  const std::string path = r["where"].as<std::string>();
+  throw InputError(path.empty() ? where : where == "document" ? path : where + "." + path,
+                   r["message"].as<std::string>());
+}
 
 // A JSON document given as text or as a plain object, as text.
 std::string document_text(const val& v, const std::string& where) {
   if (v.isString()) return v.as<std::string>();
-  if (is_plain_object(v)) return stringify(v);
+  if (is_plain_object(v)) return stringify(v, where);
   throw InputError(where, "must be a JSON document, as text or as a plain object");
 }
 
@@ -89,7 +150,7 @@ std::string document_text(const val& v, const std::string& where) {
 json object_argument(const val& v, const std::string& where) {
   if (v.isUndefined() || v.isNull()) return json::object();
   if (!is_plain_object(v)) throw InputError(where, "must be a plain object");
-  return json::parse(stringify(v));
+  return json::parse(stringify(v, where));
 }
 
 std::string text_argument(const val& v, const std::string& where) {
@@ -116,13 +177,16 @@ SimulationOptions simulation_options(const val& options, const Scenario& scenari
     const std::string where = "options." + key;
     if (key == "sample_interval_s") {
       o.sample_interval_s = positive_seconds(where, value);
+      o.interval_field = where;
     } else if (key == "until_s") {
       o.stop_time_s = positive_seconds(where, value);
+      o.stop_time_field = where;
     } else if (key == "diagnostics") {
       if (!value.is_boolean()) throw InputError(where, "must be true or false");
       o.diagnostics = value.get<bool>();
     } else if (key == "sample_times_s") {
       if (!value.is_array()) throw InputError(where, "must be an array of flight times in seconds");
+      o.sample_times_field = where;
       for (std::size_t i = 0; i < value.size(); ++i) {
         if (!value[i].is_number()) throw InputError(where + "[" + std::to_string(i) + "]", "must be a number");
         o.sample_times_s.push_back(value[i].get<double>());
@@ -230,7 +294,7 @@ MeasuredFlight measured_argument(const val& measured, const Scenario& scenario) 
     return *scenario.measured;
   }
   if (!is_plain_object(measured)) throw InputError("measured", "must be {time_s: [...], altitude_m: [...]}");
-  return measured_from_json(json::parse(stringify(measured)), "measured");
+  return measured_from_json(json::parse(stringify(measured, "measured")), "measured");
 }
 
 std::optional<double> noise_option(const json& options) {
@@ -338,7 +402,8 @@ val diagnose(const val& scenario_value, const val& measured_value, const val& op
         now.set("stage", p.stage);
         now.set("done", static_cast<double>(p.done));
         now.set("total", static_cast<double>(p.total));
-        progress(now);
+        const val threw = val::take_ownership(ascent_call_catching(progress.as_handle(), now.as_handle()));
+        if (!threw.isNull()) throw InputError("progress", "the progress function threw: " + threw.as<std::string>());
       };
     }
     const Diagnosis d = ascent::diagnose(scenario, measured, o);

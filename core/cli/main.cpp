@@ -263,7 +263,14 @@ void print_summary(const Scenario& s, const SimulationResult& r) {
   if (f.time_to_float_s)
     std::printf("  float: %.0f m after %.0f s (%.2f h)%s\n", *f.float_altitude_m, *f.time_to_float_s,
                 *f.time_to_float_s / 3600.0, f.envelope_full ? ", envelope full" : ", envelope never filled");
-  else
+  else if (f.termination == event_name(FlightEvent::Kind::landed) && f.final_time_s <= 1.0) {
+    // Down at release: say why, as the page does (QA: "float: not reached by 0 s").
+    const double free_lift = s.load.free_lift_fraction;
+    std::printf("  float: none, landed at release: it is too heavy to rise%s\n",
+                free_lift < 0.0    ? (": the free lift is negative (" + format_number(free_lift * 100.0) + " %)").c_str()
+                : free_lift == 0.0 ? ": the free lift is zero"
+                                   : " (its lift does not exceed its weight)");
+  } else
     std::printf("  float: not reached by %.0f s\n", f.final_time_s);
   std::printf("  ascent rate: %.2f to %.2f m/s\n", tidy(f.min_ascent_rate_mps), tidy(f.max_ascent_rate_mps));
   std::printf("  maximum altitude: %.0f m; at %.0f s: %.0f m\n", f.max_altitude_m, f.final_time_s, f.final_altitude_m);
@@ -336,7 +343,10 @@ int simulate_command(const Arguments& a) {
   FlightModel model(s);
   SimulationOptions o;
   o.sample_interval_s = s.integration.output_interval_s;
-  if (a.options.count("--until")) o.stop_time_s = until_option(a);
+  if (a.options.count("--until")) {
+    o.stop_time_s = until_option(a);
+    o.stop_time_field = "--until";
+  }
   in_scenario_file(scenario_name(a), s.field_origins, [&] { check_run(s, o); });  // the output grid over this stop time
   const auto out = a.options.find("--out");
   try {

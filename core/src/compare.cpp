@@ -26,6 +26,16 @@ double median_of(std::vector<double> v) {
 }
 
 SimulationResult simulate_at(const FlightModel& model, const std::vector<double>& times, bool diagnostics) {
+  // The model is flown to the record's end, with a row at each of its times
+  // (QA: a million points in WASM took 35 s and 1.1 GB, two million its 2 GB).
+  if (static_cast<double>(times.size()) > max_trajectory_rows)
+    throw InputError("measured", "has " + format_number(static_cast<double>(times.size())) + " points; at most " +
+                                     format_number(max_trajectory_rows) + " are compared: thin the record (one point every " +
+                                     format_number(std::ceil((times.back() - times.front()) / max_trajectory_rows)) +
+                                     " s would do)");
+  if (!times.empty() && times.back() > max_stop_time_s)
+    throw InputError("measured", "runs to " + format_number(times.back()) + " s after release; at most " +
+                                     format_number(max_stop_time_s) + " s (30 days) of flight are simulated: cut the record");
   SimulationOptions o;
   o.sample_times_s = times;
   o.diagnostics = diagnostics;

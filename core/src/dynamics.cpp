@@ -147,9 +147,11 @@ FlightModel::FlightModel(const Scenario& scenario)
   clock_.latitude_deg = l.latitude_deg;
   clock_.longitude_east_deg = l.longitude_deg;
   if (l.time_utc) {
-    const SunAngles sun = sun_angles_at(unix_seconds_from_iso8601(*l.time_utc, "launch.time_utc"));
+    const double release_unix_s = unix_seconds_from_iso8601(*l.time_utc, "launch.time_utc");
+    const SunAngles sun = sun_angles_at(release_unix_s);
     clock_.greenwich_hour_angle_deg = sun.greenwich_hour_angle_deg;
     clock_.declination_deg = sun.declination_deg;
+    clock_.release_unix_s = release_unix_s;
   } else {
     clock_.greenwich_hour_angle_deg = l.greenwich_hour_angle_deg;
     clock_.declination_deg = l.declination_deg;

@@ -9,6 +9,8 @@
 namespace ascent {
 
 namespace {
+constexpr double max_sigma = 1.25;  // UPSON's fits' range
+
 // UPSON's DATA UP(8,3), seed lines 1874-1880 with the oracle README's
 // readings 37-41 (UP(1,1)=1.235984785, UP(6,1)=+.196113802,
 // UP(6,2)=2.25926217923E-04, UP(4,3), UP(5,3) from the first copy).
@@ -51,22 +53,44 @@ NaturalShapeDesign design_natural_shape(double max_volume_m3, double film_thickn
   require_above("balloon.max_volume_m3", max_volume_m3, 0.0, "m3");
   require_above("balloon.film_thickness_m", film_thickness_m, 0.0, "m");
   require_above("load.payload_mass_kg + load.ballast_mass_kg", suspended_mass_kg, 0.0, "kg");
-  NaturalShapeDesign d{0.1, 0.0, 0.0, 0.0};
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    d.gore_length_m = std::cbrt(max_volume_m3 / natural_shape_volume_ratio(d.sigma));
-    d.envelope_area_m2 = natural_shape_area_ratio(d.sigma) * d.gore_length_m * d.gore_length_m;
+  // The balloon's mass for a load ratio sigma: film, caps and fittings of the natural shape that holds the volume.
+  const auto design_for = [&](double sigma) {
+    NaturalShapeDesign d{sigma, 0.0, 0.0, 0.0};
+    d.gore_length_m = std::cbrt(max_volume_m3 / natural_shape_volume_ratio(sigma));
+    d.envelope_area_m2 = natural_shape_area_ratio(sigma) * d.gore_length_m * d.gore_length_m;
     const double film_kg = d.envelope_area_m2 * film_density_kgpm3 * film_thickness_m;
     const double caps_kg =
-        cap_area_fraction(cap_length_fraction, d.sigma) * d.envelope_area_m2 * film_density_kgpm3 * cap_thickness_m;
+        cap_area_fraction(cap_length_fraction, sigma) * d.envelope_area_m2 * film_density_kgpm3 * cap_thickness_m;
     d.balloon_mass_kg = film_kg * (1.0 + fittings_fraction) + caps_kg;
+    return d;
+  };
+  NaturalShapeDesign d = design_for(0.1);
+  bool in_range = true;
+  for (int iteration = 0; iteration < 200; ++iteration) {
     const double next = flight_sigma(d.balloon_mass_kg, suspended_mass_kg);
+    // Beyond 1.25 UPSON's fits do not hold, and a few steps on they give no shape at all (QA: a 1 kg load said "sigma -nan").
+    if (!(next > 0.0 && next <= max_sigma)) {
+      in_range = false;
+      break;
+    }
     const bool converged = std::abs(next - d.sigma) < 1e-12;
-    d.sigma = next;
+    d = design_for(next);
     if (converged) break;
   }
-  if (!(d.sigma > 0.0 && d.sigma <= 1.25))
-    throw InputError("balloon", "no natural shape fits this volume and load (sigma " + format_number(d.sigma) +
-                                    "; UPSON's fits hold for 0 < sigma <= 1.25)");
+  if (!in_range || !(d.sigma > 0.0 && d.sigma <= max_sigma)) {
+    // The lightest load: the one whose sigma, for the balloon of sigma 1.25, is 1.25.
+    const NaturalShapeDesign at_limit = design_for(max_sigma);
+    double lo = 0.0, hi = 6.0;  // SIGMA(X) rises through 1.25 between X = 3 and 4
+    for (int i = 0; i < 60; ++i) (natural_shape_sigma(0.5 * (lo + hi)) < max_sigma ? lo : hi) = 0.5 * (lo + hi);
+    const double lightest_kg = at_limit.balloon_mass_kg / std::expm1(hi);
+    throw InputError("load.payload_mass_kg",
+                     "with the ballast, " + format_number(suspended_mass_kg) +
+                         " kg in all, is too light for a natural-shape balloon of " + format_number(max_volume_m3) +
+                         " m3, whose envelope weighs some " + format_number(std::round(at_limit.balloon_mass_kg)) +
+                         " kg at this film thickness: UPSON's fits hold for a load ratio sigma up to 1.25, which needs a "
+                         "load of at least " + format_number(std::ceil(lightest_kg)) +
+                         " kg (or give balloon.balloon_mass_kg)");
+  }
   return d;
 }
 

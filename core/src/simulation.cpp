@@ -110,14 +110,20 @@ struct FlightSystem {
 
 void check_run(const Scenario& scenario, const SimulationOptions& options) {
   const double stop_time = options.stop_time_s.value_or(scenario.integration.stop_time_s);
-  require_range("integration.stop_time_s", stop_time, 1.0, max_stop_time_s, "s");
+  require_range(options.stop_time_s ? options.stop_time_field : "integration.stop_time_s", stop_time, 1.0,
+                max_stop_time_s, "s");
   require_range("integration.relative_tolerance", scenario.integration.relative_tolerance, 1e-10, 1e-2);
   require_range("integration.ascent_tolerance_factor", scenario.integration.ascent_tolerance_factor, 1.0, 1000.0);
   const double interval = options.sample_times_s.empty() ? options.sample_interval_s : 1.0;
-  require_range("integration.output_interval_s", interval, 1e-3, 86400.0, "s");
+  require_range(options.interval_field, interval, 1e-3, 86400.0, "s");
   const double span_s = stop_time + (options.include_prelaunch ? scenario.launch.stabilization_s : 0.0);
+  // As many rows as times (QA: a million times in WASM took 560 MB, three million ran out of memory).
+  if (options.record && static_cast<double>(options.sample_times_s.size()) > max_trajectory_rows)
+    throw InputError(options.sample_times_field, format_number(static_cast<double>(options.sample_times_s.size())) +
+                                                     " times would give as many rows; at most " +
+                                                     format_number(max_trajectory_rows) + " are kept");
   if (options.record && options.sample_times_s.empty() && span_s / interval > max_trajectory_rows)
-    throw InputError("integration.output_interval_s",
+    throw InputError(options.interval_field,
                      format_number(interval) + " s would give " + format_number(std::floor(span_s / interval)) +
                          " rows over " + format_number(span_s) + " s of flight; at most " +
                          format_number(max_trajectory_rows) + " are kept (use at least " +
@@ -338,8 +344,10 @@ class FlightRun::Impl {
         emit_samples_through(t_end, false);
         continue;
       }
-      emit_samples_through(t_event, true);
       StateVector ye = integrator_.dense(t_event);
+      // The interpolant at the event, not only the step's end, is a sound state.
+      check_finite(t_event, ye);
+      emit_samples_through(t_event, true);
       track(t_event, ye);
       track_sun(t_event, ye);
       last_event_id_ = triggers[static_cast<std::size_t>(which)].id;
@@ -1049,6 +1057,14 @@ class FlightRun::Impl {
         y[kFilmTemperature] <= 0.0)
       throw ModelError("the flight state became unphysical at t = " + format_number(t) + " s, altitude " +
                        format_number(y[kAltitude]) + " m (check the inputs)");
+    // No balloon, nor a payload falling from one, comes near the speed of
+    // sound: a speed beyond it is a drag law the integrator ran away on
+    // (CD with Re^5 pinning the balloon: 1.07e8 m/s 0.17 s after release,
+    // then "landed" there, once a last bit of the sun had moved).
+    if (std::abs(y[kVelocity]) > 1000.0)
+      throw ModelError("the balloon's speed reached " + format_number(y[kVelocity]) + " m/s at t = " +
+                       format_number(t) + " s, altitude " + format_number(y[kAltitude]) +
+                       " m, far beyond any balloon's (check model.drag)");
   }
 
   void record_event(FlightEvent::Kind kind, double t, const StateVector& y, std::string description = {}) {

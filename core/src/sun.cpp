@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
@@ -14,23 +16,52 @@ using units::rad_per_deg;
 
 double seed_solar_constant_Wpm2() { return 96.0 * units::Wpm2_per_ftlbf_s_ft2; }
 
-// FROUDE: QA = SX + CX*COS(C(1)*(GH-XG+T/240.)), XG west-positive.
+// FROUDE: SX and CX, the sines and cosines of latitude and declination.
 void SolarClock::prepare() {
   const double lat = latitude_deg * rad_per_deg;
   const double dec = declination_deg * rad_per_deg;
   sin_product_ = std::sin(lat) * std::sin(dec);  // SX
   cos_product_ = std::cos(lat) * std::cos(dec);  // CX
   prepared_ = true;
+  segment_ = std::numeric_limits<double>::quiet_NaN();
 }
 
+namespace {
+constexpr double sun_node_interval_s = 6.0 * 3600.0;
+}
+
+SolarClock::Node SolarClock::node_at(double t) const {
+  const SunAngles sun = sun_angles_at(*release_unix_s + t);
+  const double lat = latitude_deg * rad_per_deg;
+  const double dec = sun.declination_deg * rad_per_deg;
+  return {std::sin(lat) * std::sin(dec), std::cos(lat) * std::cos(dec),
+          std::remainder(sun.greenwich_hour_angle_deg - greenwich_hour_angle_deg - t / 240.0, 360.0)};
+}
+
+// FROUDE: QA = SX + CX*COS(C(1)*(GH-XG+T/240.)), XG west-positive; from a
+// release time, SX, CX and the hour angle follow the calendar.
 double SolarClock::cos_zenith(double t) const {
   if (!prepared_) {
     SolarClock copy = *this;
     copy.prepare();
     return copy.cos_zenith(t);
   }
-  const double local_hour_angle = (greenwich_hour_angle_deg + longitude_east_deg + t / 240.0) * rad_per_deg;
-  return sin_product_ + cos_product_ * std::cos(local_hour_angle);
+  double sx = sin_product_, cx = cos_product_, drift_deg = 0.0;
+  if (release_unix_s) {
+    const double u = t / sun_node_interval_s;
+    const double k = std::floor(u);
+    if (!(k == segment_)) {
+      segment_ = k;
+      first_ = node_at(k * sun_node_interval_s);
+      last_ = node_at((k + 1.0) * sun_node_interval_s);
+    }
+    const double f = u - k;
+    sx = first_.sin_product + f * (last_.sin_product - first_.sin_product);
+    cx = first_.cos_product + f * (last_.cos_product - first_.cos_product);
+    drift_deg = first_.hour_angle_drift_deg + f * (last_.hour_angle_drift_deg - first_.hour_angle_drift_deg);
+  }
+  const double local_hour_angle = (greenwich_hour_angle_deg + longitude_east_deg + t / 240.0 + drift_deg) * rad_per_deg;
+  return sx + cx * std::cos(local_hour_angle);
 }
 
 namespace {
@@ -46,22 +77,43 @@ long days_from_civil(long y, unsigned m, unsigned d) {
 }  // namespace
 
 double unix_seconds_from_iso8601(const std::string& text, const std::string& field) {
-  int year = 0, month = 0, day = 0, hour = 0, minute = 0;
-  double second = 0.0;
-  char sep = 0;
-  int consumed = 0;
   const auto bad = [&]() {
     return InputError(field, "must be a UTC date-time like 2026-06-21T05:30:00Z (got " + quoted(text) + ")");
   };
-  if (std::sscanf(text.c_str(), "%4d-%2d-%2d%c%2d:%2d%n", &year, &month, &day, &sep, &hour, &minute, &consumed) <
-          6 ||
-      (sep != 'T' && sep != ' '))
-    throw bad();
-  std::size_t pos = static_cast<std::size_t>(consumed);
+  // Digits only, as ISO 8601 writes them (QA: "20:40:nan" was read as a NaN
+  // second by a %lf, and "T 2:40" and "0x1p4" passed too).
+  std::size_t pos = 0;
+  const auto digits = [&](std::size_t fewest, std::size_t most) {
+    int value = 0;
+    std::size_t n = 0;
+    while (n < most && pos < text.size() && text[pos] >= '0' && text[pos] <= '9') value = value * 10 + (text[pos++] - '0'), ++n;
+    if (n < fewest) throw bad();
+    return value;
+  };
+  const auto expect = [&](const char* any_of) {
+    if (pos >= text.size() || !std::strchr(any_of, text[pos])) throw bad();
+    ++pos;
+  };
+  const int year = digits(4, 4);
+  expect("-");
+  const int month = digits(1, 2);
+  expect("-");
+  const int day = digits(1, 2);
+  expect("T ");
+  const int hour = digits(1, 2);
+  expect(":");
+  const int minute = digits(2, 2);
+  double second = 0.0;
   if (pos < text.size() && text[pos] == ':') {
-    int more = 0;
-    if (std::sscanf(text.c_str() + pos + 1, "%lf%n", &second, &more) < 1) throw bad();
-    pos += 1 + static_cast<std::size_t>(more);
+    ++pos;
+    const std::size_t from = pos;
+    digits(1, 2);
+    if (pos < text.size() && text[pos] == '.') {
+      const std::size_t point = ++pos;
+      while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') ++pos;
+      if (pos == point) throw bad();
+    }
+    second = std::strtod(text.substr(from, pos - from).c_str(), nullptr);
   }
   const std::string zone = text.substr(pos);
   if (!(zone.empty() || zone == "Z" || zone == "z" || zone == "+00:00" || zone == "UTC")) throw bad();

@@ -606,6 +606,23 @@ TEST_F(Cli, AnAltitudeUnitThatIsNotUsedIsSaidSo) {
   EXPECT_EQ(bare.err.find("is not used"), std::string::npos) << bare.err;
 }
 
+// QA: a balloon too heavy to rise printed "float: not reached by 0 s" and
+// nothing about why; the page says it, and so does the text summary.
+TEST_F(Cli, ABalloonTooHeavyToRiseIsSaidSo) {
+  ASSERT_EQ(ascent("example default --to '" + path("s.json") + "'").exit_code, 0);
+  std::string doc = read_text(path("s.json"));
+  const std::string key = "\"free_lift_fraction\": ";
+  const auto at = doc.find(key);
+  ASSERT_NE(at, std::string::npos);
+  doc.replace(at + key.size(), doc.find_first_of(",\n", at + key.size()) - (at + key.size()), "-0.1");
+  std::ofstream(path("heavy.json")) << doc;
+  const Outcome heavy = ascent("simulate '" + path("heavy.json") + "'");
+  EXPECT_EQ(heavy.exit_code, 0) << heavy.err;
+  EXPECT_NE(heavy.out.find("  float: none, landed at release: it is too heavy to rise: the free lift is negative (-10 %)\n"),
+            std::string::npos)
+      << heavy.out;
+}
+
 // Found by QA: `simulate self.fly --out self.fly` replaced the deck with its
 // trajectory, and /dev/zero as FILE was read until the process was killed.
 TEST_F(Cli, AnOutputThatIsAnInputAndAFileWithoutEndAreRefused) {

@@ -884,8 +884,8 @@ TEST(Integration, ARestoredFlightKeepsTheSunAndTheStallOfItsSnapshot) {
     const Scenario* scenario;
     double snap_s, detour_s, stop_s;
   };
-  // The day's sunset at 17017 s; the night's stall near 5061 s, its sunrise at
-  // 9273 s and its fill at 15797 s.
+  // The day's sunset at 17001 s; the night's stall near 5061 s, its sunrise at
+  // 9277 s and its fill at 15803 s.
   for (const Case& c : {Case{&day, 15000.0, 18500.0, 20000.0}, Case{&night, 7000.0, 16500.0, 18000.0}}) {
     const FlightModel model(*c.scenario);
     SimulationOptions o;

@@ -1037,7 +1037,7 @@ TEST(Measured, TheDaylightSegmentsEndAtTheBalloonsSunset) {
   const FlightModel model(s);
   const Comparison c = compare_flight(model, test::synthesize(s, 5.0, 7, 1081, 21600.0));  // every 20 s
   ASSERT_EQ(c.simulation.summary.sunsets_and_sunrises.size(), 1u);
-  const double sunset_s = c.simulation.summary.sunsets_and_sunrises[0].time_s;  // 17017 s, at 23.5 km
+  const double sunset_s = c.simulation.summary.sunsets_and_sunrises[0].time_s;  // 17001 s, at 23.6 km
   const auto day = std::find_if(c.segments.begin(), c.segments.end(),
                                 [](const SegmentStats& g) { return g.kind == "daylight" && g.name == "day"; });
   const auto night = std::find_if(c.segments.begin(), c.segments.end(),
@@ -1290,7 +1290,7 @@ TEST(Measured, AfterTheModelLandsItIsOnTheGround) {
   const Comparison c = compare_flight(FlightModel(s), m);
   EXPECT_LT(c.metrics.rmse_altitude_m, 1e-6);
   EXPECT_LT(c.metrics.max_abs_altitude_error_m, 1e-6);
-  EXPECT_EQ(c.model_rate_mps.back(), 0.0);
+  EXPECT_NEAR(c.model_rate_mps.back(), 0.0, 1e-9);  // a regression over held values, to rounding
   const std::vector<double> e = altitude_errors(FlightModel(s), m);
   for (double err : e) EXPECT_LT(std::abs(err), 1e-6);
 }

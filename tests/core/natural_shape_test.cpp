@@ -87,5 +87,25 @@ TEST(NaturalShape, DesignRejectsNonPositiveInputsNamingTheField) {
             "balloon.film_thickness_m");
 }
 
+// QA: a 1 kg load under the default balloon said "balloon: no natural shape
+// fits this volume and load (sigma -nan ...)", the fixed point running away
+// beyond UPSON's range. It names the load and the lightest one that fits.
+TEST(NaturalShape, ALoadTooLightForAnyNaturalShapeNamesTheLightestThatFits) {
+  const double volume = 113267.0;
+  for (const double load_kg : {0.01, 1.0, 5.0}) {
+    const InputError e = input_error([&] { design_natural_shape(volume, 20.3e-6, 20.3e-6, 0.35, load_kg, 920.0, 0.1); });
+    EXPECT_EQ(e.where(), "load.payload_mass_kg");
+    EXPECT_EQ(e.message().find("nan"), std::string::npos) << e.message();
+    const auto at = e.message().find("at least ");
+    ASSERT_NE(at, std::string::npos) << e.message();
+    const double lightest_kg = std::stod(e.message().substr(at + 9));
+    EXPECT_GT(lightest_kg, load_kg) << e.message();
+    const NaturalShapeDesign d = design_natural_shape(volume, 20.3e-6, 20.3e-6, 0.35, lightest_kg, 920.0, 0.1);
+    EXPECT_LE(d.sigma, 1.25);
+    EXPECT_GT(d.sigma, 1.1);  // and it is close to the limit
+    EXPECT_GT(d.balloon_mass_kg, 10 * lightest_kg);
+  }
+}
+
 }  // namespace
 }  // namespace ascent

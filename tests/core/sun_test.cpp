@@ -5,7 +5,9 @@
 // cross-checks against rows of the oracle's reference output.
 #include "ascent/sun.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -119,6 +121,40 @@ TEST(Sun, LocalNoonAtLongitudeZeroIsNearNoonUtc) {
   EXPECT_NEAR(std::acos(best_qa) / deg, 45.0 - 23.436, 0.05);
 }
 
+// From a release time the sun follows the calendar over a flight of up to
+// 30 days (QA: with the declination frozen at release, a 5-day flight's
+// cos(zenith) was 0.023 off by its end, at the default site, and its
+// sunsets 35 to 338 s late); from the seed's angles it stays as the seed has it.
+TEST(Sun, FromAReleaseTimeTheSunFollowsTheCalendarOverTheFlight) {
+  for (const auto& [latitude, longitude, release] :
+       {std::tuple{34.47, -104.24, "2026-09-15T14:00:00Z"}, std::tuple{-77.85, 166.67, "2026-12-25T00:00:00Z"},
+        std::tuple{67.88, 21.1, "2026-06-21T10:00:00Z"}, std::tuple{-23.8, 133.9, "2028-02-28T23:30:00Z"}}) {
+    const double release_s = unix_seconds_from_iso8601(release, "t");
+    const SunAngles at_release = sun_angles_at(release_s);
+    SolarClock clock;
+    clock.greenwich_hour_angle_deg = at_release.greenwich_hour_angle_deg;
+    clock.declination_deg = at_release.declination_deg;
+    clock.latitude_deg = latitude;
+    clock.longitude_east_deg = longitude;
+    clock.release_unix_s = release_s;
+    clock.prepare();
+    SolarClock seed = clock;
+    seed.release_unix_s.reset();
+    double worst = 0.0, seed_worst = 0.0;
+    for (double t = -3600.0; t <= 30 * 86400.0; t += 997.0) {
+      const SunAngles sun = sun_angles_at(release_s + t);
+      const double exact = std::sin(latitude * deg) * std::sin(sun.declination_deg * deg) +
+                           std::cos(latitude * deg) * std::cos(sun.declination_deg * deg) *
+                               std::cos((sun.greenwich_hour_angle_deg + longitude) * deg);
+      worst = std::max(worst, std::abs(clock.cos_zenith(t) - exact));
+      seed_worst = std::max(seed_worst, std::abs(seed.cos_zenith(t) - exact));
+    }
+    EXPECT_LT(worst, 2e-6) << release;  // sun_angles_at itself is good to 0.01 degree, 2e-4
+    EXPECT_GT(seed_worst, 0.01) << release;  // what the seed's fixed declination leaves over 30 days
+    EXPECT_EQ(clock.cos_zenith(0.0), seed.cos_zenith(0.0)) << release;
+  }
+}
+
 TEST(Sun, Iso8601RoundTripsAndKnownInstants) {
   EXPECT_EQ(unix_seconds_from_iso8601("1970-01-01T00:00:00Z", "f"), 0.0);
   EXPECT_EQ(unix_seconds_from_iso8601("2000-01-01T12:00:00Z", "f"), 946728000.0);  // J2000.0
@@ -140,6 +176,14 @@ TEST(Sun, Iso8601RoundTripsAndKnownInstants) {
 }
 
 TEST(Sun, Iso8601ErrorsNameTheField) {
+  // Digits as ISO 8601 writes them (QA: "20:40:nan" flew, and failed as a model error).
+  for (const char* text : {"2026-09-15T20:40:nan", "2026-09-15T20:40:inf", "2026-09-15T20:40:0x1p4Z",
+                           "2026-09-15T20:40:1e1Z", "2026-09-15T 2:40Z", "2026-09-15T20:40:-1Z", "2026-09-15T20:40:.5Z",
+                           "2026-09-15T20:40:05.Z", "+2026-09-15T20:40Z", "2026-09-15T20:4Z"})
+    EXPECT_EQ(input_error([&] { unix_seconds_from_iso8601(text, "launch.time_utc"); }).where(), "launch.time_utc")
+        << text;
+  EXPECT_DOUBLE_EQ(unix_seconds_from_iso8601("2026-09-15T9:05:7.125Z", "f"),
+                   unix_seconds_from_iso8601("2026-09-15T09:05:07.125Z", "f"));
   for (const char* bad : {"", "yesterday", "2026-13-01T00:00Z", "2026-06-32T00:00Z", "2026-06-21T24:00Z",
                           "2026-06-21T08:60Z", "2026-06-21X08:24Z", "2026-06-21T08:24:00+02:00",
                           "2026-06-21T08:24:xxZ"}) {

@@ -42,7 +42,7 @@ describe('the flight events', () => {
     const sunset = run.summary.sunsets_and_sunrises[0]!;
     expect(rows[4]).toMatchObject({ time_s: sunset.time_s, altitude_m: sunset.altitude_m, text: 'Sunset at the balloon: its direct sunlight ends' });
     expect(rows[5]!.text).toBe("Ballast drop starts: drop 60 kg at 0.5 kg/s (1800 s after the balloon's sunset)");
-    expect(whenAndWhere(rows[5]!, 'si')[0]).toBe('5.23 h');
+    expect(whenAndWhere(rows[5]!, 'si')[0]).toBe('5.22 h');
     // In imperial units, the drop's amounts and the altitudes.
     const imperial = eventRows(run.summary, 'imperial');
     expect(imperial[5]!.text).toBe("Ballast drop starts: drop 132.277 lb at 1.10231 lb/s (1800 s after the balloon's sunset)");

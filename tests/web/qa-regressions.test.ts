@@ -68,7 +68,7 @@ describe('axis ranges for flat data', () => {
   });
   it('says when the sun sets or rises at the balloon, and that a night release time is UTC', () => {
     // The afternoon default: released at 13:48 local solar time, the sun
-    // setting for the balloon on its way down, 4.73 h after release.
+    // setting for the balloon on its way down, 4.72 h after release.
     const day = ascent.simulate(scenario) as SimulationSuccess;
     expect(describeSun(day.summary, 'si', true)).toMatch(
       /^Released by day, 13:48 local solar time, the sun 49\.6° up; sunset at the balloon after 4\.7\d h, at 2\d{4} m\. The balloon's night is shaded on the plots against time\.$/,

@@ -300,6 +300,72 @@ describe('bad input comes back as a failure result, never as an exception', () =
   });
 });
 
+describe('values no JSON document holds, and options past the limits (QA: a long session under Node)', () => {
+  const call = (name, ...args) => {
+    let result;
+    expect(() => {
+      result = ascent[name](...args);
+    }).not.toThrow();
+    return result;
+  };
+  const scenario = () => ascent.defaultScenario();
+
+  it('refuses NaN and Infinity at their field (JSON.stringify had made them "not given")', () => {
+    const s = scenario();
+    s.load.payload_mass_kg = NaN;
+    expect(call('simulate', s)).toMatchObject({ ok: false, error: { code: 'input', where: 'load.payload_mass_kg', message: expect.stringMatching(/finite number \(got NaN\)/) } });
+    const t = scenario();
+    t.integration.stop_time_s = -Infinity;
+    expect(call('simulate', t)).toMatchObject({ ok: false, error: { where: 'integration.stop_time_s' } });
+    const c = scenario();
+    c.controls = [{ kind: 'ballast', at_time_s: 100, mass_kg: 10, rate_kgps: NaN }];
+    expect(call('simulate', c)).toMatchObject({ ok: false, error: { where: 'controls[0].rate_kgps' } });
+    expect(call('simulate', scenario(), { until_s: NaN })).toMatchObject({ ok: false, error: { where: 'options.until_s' } });
+    expect(call('compare', scenario(), { time_s: [0, 60, 120, 180, 240, 300], altitude_m: [1260, 1500, 1750, 2000, Infinity, 2500] }))
+      .toMatchObject({ ok: false, error: { where: 'measured.altitude_m[4]' } });
+  });
+
+  it('refuses a cycle, a BigInt, a getter that throws and a nesting too deep, instead of throwing', () => {
+    const cyclic = scenario();
+    cyclic.balloon.self = cyclic;
+    expect(call('simulate', cyclic)).toMatchObject({ ok: false, error: { where: 'document', message: expect.stringMatching(/cycle/) } });
+    const big = scenario();
+    big.load.payload_mass_kg = 700n;
+    expect(call('simulate', big)).toMatchObject({ ok: false, error: { where: 'load.payload_mass_kg', message: expect.stringMatching(/BigInt/) } });
+    const getter = scenario();
+    Object.defineProperty(getter.launch, 'site', { enumerable: true, get() { throw new Error('no site'); } });
+    expect(call('simulate', getter)).toMatchObject({ ok: false, error: { where: 'document', message: expect.stringMatching(/no site/) } });
+    let deep = {};
+    const root = deep;
+    for (let i = 0; i < 100000; ++i) deep = deep.x = {};
+    expect(call('simulate', scenario(), root)).toMatchObject({ ok: false, error: { where: 'options' } });
+    // The module is as it was.
+    const again = call('simulate', scenario(), { diagnostics: false });
+    expect(again.ok).toBe(true);
+    expect(again.summary.float_altitude_m).toBe(ascent.simulate(scenario(), { diagnostics: false }).summary.float_altitude_m);
+  });
+
+  it('turns a progress function that throws into a failure result', () => {
+    const m = { time_s: [0, 60, 120, 180, 240, 300, 360], altitude_m: [1260, 1560, 1860, 2160, 2460, 2760, 3060] };
+    const d = call('diagnose', scenario(), m, { effects: ['drag.scale'], try_pairs: false }, () => {
+      throw new Error('stop');
+    });
+    expect(d).toMatchObject({ ok: false, error: { where: 'progress', message: expect.stringMatching(/threw: stop/) } });
+  });
+
+  it('names the option at fault, and holds sample times to the row limit', () => {
+    expect(call('simulate', scenario(), { until_s: 1e308 })).toMatchObject({ ok: false, error: { where: 'options.until_s' } });
+    expect(call('simulate', scenario(), { until_s: 2e6, sample_interval_s: 0.001 })).toMatchObject({ ok: false, error: { where: 'options.sample_interval_s' } });
+    const times = Array.from({ length: 500001 }, (_, i) => i * 0.01);
+    expect(call('simulate', scenario(), { sample_times_s: times, diagnostics: false })).toMatchObject({
+      ok: false,
+      error: { where: 'options.sample_times_s', message: expect.stringMatching(/at most 500000/) },
+    });
+    const record = { time_s: times, altitude_m: times.map((t) => 1260 + 5 * t) };
+    expect(call('compare', scenario(), record)).toMatchObject({ ok: false, error: { where: 'measured', message: expect.stringMatching(/at most 500000 are compared: thin the record/) } });
+  });
+});
+
 describe('deck import', () => {
   it('reads the night oracle deck into a scenario that runs', () => {
     const imported = ascent.importDeck(oracle('night.fly'));

@@ -75,6 +75,13 @@ struct SimulationOptions {
   bool include_prelaunch = true;      // rows before release (negative times)
   bool record = true;                 // false: no trajectory rows at all (fits, inversions)
   std::optional<double> stop_time_s;  // overrides the scenario's
+  // Where the caller took stop_time_s, sample_interval_s and sample_times_s
+  // from, for messages (an option, a measured record): the scenario's own
+  // fields unless set (QA: WASM's options.until_s was refused as
+  // integration.stop_time_s).
+  std::string stop_time_field = "integration.stop_time_s";
+  std::string interval_field = "integration.output_interval_s";
+  std::string sample_times_field = "sample_times_s";
 };
 
 struct SimulationResult {

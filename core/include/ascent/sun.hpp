@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 
 namespace ascent {
@@ -14,13 +16,21 @@ class Atmosphere;
 // The seed's solar constant GS = 96 ft*lbf/(s*ft^2), in W/m^2.
 double seed_solar_constant_Wpm2();
 
-// Sun position at launch, advanced at 360 degrees per day in flight (the
-// seed's GH - XG + T/240).
+// Sun position at flight time t. From the Greenwich hour angle and the
+// declination at release (the seed's input), the declination stays and the
+// hour angle advances at 360 degrees per day (the seed's GH - XG + T/240).
+// From a release time (UTC), the sun follows the calendar: the declination
+// and the equation of time change over the flight as sun_angles_at gives
+// them (a frozen declination put the sun 0.023 off in cos(zenith) by a
+// 5-day flight's end, its sunsets 5.6 min late), linear between nodes
+// 6 h apart (within 2e-6 of sun_angles_at, itself good to 0.01 degree).
 struct SolarClock {
   double greenwich_hour_angle_deg = 0.0;  // at flight time 0
-  double declination_deg = 0.0;
+  double declination_deg = 0.0;           // at flight time 0
   double latitude_deg = 0.0;
   double longitude_east_deg = 0.0;
+  // The release time, seconds since 1970 UTC, when the sun follows the calendar.
+  std::optional<double> release_unix_s;
 
   // QA: cosine of the solar zenith angle at flight time t.
   double cos_zenith(double flight_time_s) const;
@@ -29,8 +39,19 @@ struct SolarClock {
   void prepare();
 
  private:
+  // The calendar's sun at one node: SX and CX of its declination, and its
+  // hour angle less the release's advanced at 360 degrees per day.
+  struct Node {
+    double sin_product, cos_product, hour_angle_drift_deg;
+  };
+  Node node_at(double flight_time_s) const;
+
   double sin_product_ = 0.0, cos_product_ = 0.0;
   bool prepared_ = false;
+  // The nodes either side of the last time asked for (cos_zenith is called
+  // in a step's stages, far more often than the 6 h between nodes).
+  mutable double segment_ = std::numeric_limits<double>::quiet_NaN();
+  mutable Node first_{}, last_{};
 };
 
 // Parses "YYYY-MM-DDThh:mm[:ss[.fff]][Z]" (UTC); throws InputError naming field.

@@ -23,7 +23,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const delay = page.locator('input[name="controls[0].delay_s"]');
     assert.equal(await sun.inputValue(), 'sunset');
     assert.equal(await delay.inputValue(), '0');
-    // 60 kg at the sunset (4.73 h): the lighter balloon no longer lands by 8 h.
+    // 60 kg at the sunset (4.72 h): the lighter balloon no longer lands by 8 h.
     assert.match(await commitValue(page, page.locator('input[name="controls[0].mass_kg"]'), '60'), /^ready/);
     const atSunset = (await summary.textContent()) ?? '';
     assert.match(atSunset, /stopped at 8\.00 h \(the stop time\) at \d+ m, descending/, atSunset);
@@ -40,8 +40,8 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await events.locator('summary').click();
     const rowOf = (kind) => events.locator(`tr[data-kind="${kind}"]`);
     const cells = async (kind) => (await rowOf(kind).first().locator('td').allTextContents()).join(' | ');
-    assert.match(await cells('sunset'), /^4\.73 h \| 23526 m \| Sunset at the balloon: its direct sunlight ends$/, await cells('sunset'));
-    assert.match(await cells('ballast_start'), /^5\.23 h \| \d+ m \| Ballast drop starts: drop 60 kg at 0\.5 kg\/s \(1800 s after the balloon's sunset\)$/, await cells('ballast_start'));
+    assert.match(await cells('sunset'), /^4\.72 h \| 23554 m \| Sunset at the balloon: its direct sunlight ends$/, await cells('sunset'));
+    assert.match(await cells('ballast_start'), /^5\.22 h \| \d+ m \| Ballast drop starts: drop 60 kg at 0\.5 kg\/s \(1800 s after the balloon's sunset\)$/, await cells('ballast_start'));
     // The float's fills and slacks in one row between the first fill and the last slack.
     assert.match(await cells('oscillation'), /^2\.\d\d h to 2\.\d\d h \| \d+ to \d+ m \| Envelope slack and full in turn, \d+ times/, await cells('oscillation'));
     await page.getByTestId('unit-toggle').click();

@@ -30,13 +30,20 @@ export async function run({ browser, baseUrl, assert }) {
     await waitStatus(page, /^ready/);
 
     // Switching to the angles fills them from the release time just flown,
-    // so the flight stays the same (it once started at GHA 0, declination 0).
-    const flight = (text) => text.replace(/ \(\d+ ms\)$/, '');
+    // so the sun at release stays the same (it once started at GHA 0,
+    // declination 0): the same float. Later on, the angles' declination stays
+    // at release while the calendar's moves on: the landing 6.7 h on is
+    // seconds apart.
+    const flight = (text) => /^ready: (float \d+ m after [\d.]+ h), landed after ([\d.]+) h/.exec(text);
     const byTime = flight(await statusText(page));
+    assert.ok(byTime, await statusText(page));
     count = await runCount(page);
     const sun = page.locator('select[name="sun_position"]');
     await sun.selectOption('hour_angle');
-    assert.equal(flight(await waitRunAfter(page, count)), byTime);
+    const byAngles = flight(await waitRunAfter(page, count));
+    assert.ok(byAngles, await statusText(page));
+    assert.equal(byAngles[1], byTime[1]);
+    assert.ok(Math.abs(Number(byAngles[2]) - Number(byTime[2])) <= 0.01, `landed after ${byTime[2]} h and ${byAngles[2]} h`);
     const angles = await Promise.all(['greenwich_hour_angle_deg', 'declination_deg'].map(
       (name) => page.locator(`input[name="launch.${name}"]`).inputValue().then(Number)));
     assert.ok(angles[0] > 0 && angles[0] < 360 && angles[1] !== 0, `angles of the release time: ${angles}`);

@@ -7,7 +7,7 @@
 // The record (tests/fixtures/e2e/sunset-drop.csv) is the default flight with
 // 60 kg dropped 120 s after its sunset, 10 m of noise, a row a minute, 6 h:
 //   ascent example default --to d.json
-//   ascent synthesize d.json --effect ballast_drop:drop_mass_kg=60,drop_time_s=17137 \
+//   ascent synthesize d.json --effect ballast_drop:drop_mass_kg=60,drop_time_s=17121 \
 //     --noise 10 --interval 60 --until 21600 --seed 7 --out sunset-drop.csv
 import { fileURLToPath } from 'node:url';
 import { assertNoProblems, openPage, rmse, runCount, uploadMeasured, waitReady, waitRunAfter } from './_support.mjs';
@@ -29,7 +29,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     const top = page.getByTestId('effect-row').first();
     assert.equal(await top.getAttribute('data-effect-id'), 'ballast_drop');
     const why = (await top.locator('.effect-why').textContent()) ?? '';
-    assert.match(why, /s after the balloon's sunset in the nominal flight \(17017 s\): a drop at sunset, which a control at the sun describes: \{"kind":"ballast","at_sun":"sunset",/, why);
+    assert.match(why, /s after the balloon's sunset in the nominal flight \(17001 s\): a drop at sunset, which a control at the sun describes: \{"kind":"ballast","at_sun":"sunset",/, why);
     // Only the sunset's drop offers it.
     assert.equal(await page.getByTestId('add-sun-control').count(), 1);
     const asControl = top.getByTestId('add-sun-control');
