@@ -117,7 +117,7 @@ EM_JS(emscripten::EM_VAL, ascent_json_text, (emscripten::EM_VAL handle), {
   return Emval.toHandle(problem ? {ok : false, where : problem.where, message : problem.message} : {ok : true, text : text});
 });
 
-// Calls f(arg) and returns what it threw, if anything, as text ("" when it did not throw).
+// Calls f(arg) and returns what it threw, as text, or null when it did not throw.
 EM_JS(emscripten::EM_VAL, ascent_call_catching, (emscripten::EM_VAL f, emscripten::EM_VAL arg), {
   try {
     Emval.toValue(f)(Emval.toValue(arg));

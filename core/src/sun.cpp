@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <string_view>
 
 #include "ascent/atmosphere.hpp"
 #include "ascent/error.hpp"
@@ -83,15 +82,16 @@ double unix_seconds_from_iso8601(const std::string& text, const std::string& fie
   // Digits only, as ISO 8601 writes them (QA: "20:40:nan" was read as a NaN
   // second by a %lf, and "T 2:40" and "0x1p4" passed too).
   std::size_t pos = 0;
+  const auto is_digit = [&] { return pos < text.size() && text[pos] >= '0' && text[pos] <= '9'; };
   const auto digits = [&](std::size_t fewest, std::size_t most) {
     int value = 0;
     std::size_t n = 0;
-    while (n < most && pos < text.size() && text[pos] >= '0' && text[pos] <= '9') value = value * 10 + (text[pos++] - '0'), ++n;
+    for (; n < most && is_digit(); ++n, ++pos) value = value * 10 + (text[pos] - '0');
     if (n < fewest) throw bad();
     return value;
   };
-  const auto expect = [&](const char* any_of) {
-    if (pos >= text.size() || !std::strchr(any_of, text[pos])) throw bad();
+  const auto expect = [&](std::string_view any_of) {
+    if (pos >= text.size() || any_of.find(text[pos]) == std::string_view::npos) throw bad();
     ++pos;
   };
   const int year = digits(4, 4);
@@ -106,14 +106,12 @@ double unix_seconds_from_iso8601(const std::string& text, const std::string& fie
   double second = 0.0;
   if (pos < text.size() && text[pos] == ':') {
     ++pos;
-    const std::size_t from = pos;
-    digits(1, 2);
+    second = digits(1, 2);
     if (pos < text.size() && text[pos] == '.') {
-      const std::size_t point = ++pos;
-      while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') ++pos;
-      if (pos == point) throw bad();
+      ++pos;
+      if (!is_digit()) throw bad();
+      for (double place = 0.1; is_digit(); ++pos, place /= 10.0) second += place * (text[pos] - '0');
     }
-    second = std::strtod(text.substr(from, pos - from).c_str(), nullptr);
   }
   const std::string zone = text.substr(pos);
   if (!(zone.empty() || zone == "Z" || zone == "z" || zone == "+00:00" || zone == "UTC")) throw bad();
