@@ -55,6 +55,7 @@ TEST(EffectExample, TheReadmesFilmIceIsAnEffectWhoseNominalChangesNothing) {
 TEST(EffectExample, TheIcesWeightSlowsTheAscentAndItsSublimationCoolsTheFilm) {
   const auto effect = make_film_ice_effect();
   Scenario s = default_scenario();
+  s.launch.time_utc = "2026-09-15T13:10:00Z";  // a dawn launch, 06:18 local solar time
   s.integration.stop_time_s = 10800.0;
   const SimulationResult plain = fly(s, *effect, {0.0, 1800.0});
   const SimulationResult iced = fly(s, *effect, {40.0, 1800.0});

@@ -4,9 +4,9 @@
 // (coefficients, switches) or adds physics the seed lacks (Perturbation).
 //
 // To add an effect: write one file in core/src/effects/ that implements
-// Effect and defines `std::unique_ptr<Effect> make_<name>_effect()`, and add
-// one line to the list in core/src/effects/registry.cpp (README, "Adding a
-// physical effect").
+// Effect and defines `std::unique_ptr<Effect> make_<name>_effect()`, declare
+// it and add it to the list in core/src/effects/registry.cpp, and add the
+// file to core/CMakeLists.txt (README, "Adding a physical effect").
 #pragma once
 
 #include <map>

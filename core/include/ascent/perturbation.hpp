@@ -23,7 +23,9 @@ struct PerturbationContext {
 class Perturbation {
  public:
   virtual ~Perturbation() = default;
-  // Vertical wind, m/s upward; the drag and convection see v - w.
+  // Vertical wind, m/s upward; the drag and convection see v - w. It may
+  // read only the time, the altitude and the velocity: the convection switch
+  // asks for it without the rest, and Re and Fr depend on it.
   virtual double vertical_air_velocity_mps(const PerturbationContext&) const { return 0.0; }
   // Multiplies the drag coefficient of the drag model.
   virtual double drag_coefficient_factor(const PerturbationContext&) const { return 1.0; }
