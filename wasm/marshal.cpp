@@ -86,7 +86,8 @@ bool is_plain_object(const val& v) {
 // Infinity as null, which the core reads as "not given" (QA: a stop time of
 // -Infinity flew the default 3 h), and throws on a cycle, a BigInt, a getter
 // that throws or a nesting too deep for its stack: an exception that would
-// cross the API. `where` is the path of the value inside the argument.
+// cross the API; a lone UTF-16 surrogate in a string made the whole document
+// "not valid JSON". `where` is the path of the value inside the argument.
 EM_JS(emscripten::EM_VAL, ascent_json_text, (emscripten::EM_VAL handle), {
   const value = Emval.toValue(handle);
   const paths = new WeakMap();
@@ -104,6 +105,19 @@ EM_JS(emscripten::EM_VAL, ascent_json_text, (emscripten::EM_VAL handle), {
       if (typeof v === "bigint") {
         problem = {where : path, message : "must be a number (got the BigInt " + String(v) + "n)"};
         return undefined;
+      }
+      if (typeof v === "string") {
+        for (let i = 0; i < v.length; ++i) {
+          const c = v.charCodeAt(i);
+          if (c < 0xD800 || c > 0xDFFF) continue;
+          if (c <= 0xDBFF && i + 1 < v.length && v.charCodeAt(i + 1) >= 0xDC00 && v.charCodeAt(i + 1) <= 0xDFFF) {
+            ++i;
+            continue;
+          }
+          problem = {where : path, message : "holds half of a UTF-16 surrogate pair at character " + String(i + 1) +
+                                             ", which no UTF-8 text can hold"};
+          return undefined;
+        }
       }
       if (v !== null && typeof v === "object") paths.set(v, path);
       return v;

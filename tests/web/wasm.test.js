@@ -332,6 +332,12 @@ describe('values no JSON document holds, and options past the limits (QA: a long
     const big = scenario();
     big.load.payload_mass_kg = 700n;
     expect(call('simulate', big)).toMatchObject({ ok: false, error: { where: 'load.payload_mass_kg', message: expect.stringMatching(/BigInt/) } });
+    const surrogate = scenario();
+    surrogate.launch.site = 'Fort \uD800Sumner';
+    expect(call('simulate', surrogate)).toMatchObject({ ok: false, error: { where: 'launch.site', message: expect.stringMatching(/surrogate pair at character 6/) } });
+    const pair = scenario();
+    pair.title = 'Balloon \uD83C\uDF88';
+    expect(call('simulate', pair, { diagnostics: false }).ok).toBe(true);
     const getter = scenario();
     Object.defineProperty(getter.launch, 'site', { enumerable: true, get() { throw new Error('no site'); } });
     expect(call('simulate', getter)).toMatchObject({ ok: false, error: { where: 'document', message: expect.stringMatching(/no site/) } });
