@@ -25,7 +25,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     while ((await rows.count()) === 0) {
       const [status, progress, disabled] = await Promise.all([statusText(page), page.getByTestId('diagnosis-why').getAttribute('data-progress'), diagnose.isDisabled()]);
       if (progress) {
-        assert.match(status, /^running… diagnose/, `status during "${progress}"`);
+        assert.match(status, /^running… diagnose/, `status during "${progress}": "${status}"`);
         assert.ok(disabled, `Diagnose is disabled during "${progress}"`);
         seen.add(progress);
       }

@@ -88,6 +88,10 @@ export class EngineClient {
     const pending = this.pending.get(response.id);
     if (!pending) return;
     if ('progress' in response) {
+      // A call that reports progress is under way: busy from its first
+      // report, not only after busyDelay_ms (a first fit faster than that
+      // showed "single effects 1/25" under the status's "ready").
+      this.busyNow(pending.method);
       pending.onProgress?.(response.progress);
       return;
     }
@@ -101,6 +105,14 @@ export class EngineClient {
     for (const pending of this.pending.values()) pending.reject(error);
     this.pending.clear();
     this.watch();
+  }
+
+  private busyNow(method: Method): void {
+    if (this.busy) return;
+    if (this.busyTimer) clearTimeout(this.busyTimer);
+    this.busyTimer = null;
+    this.busy = true;
+    this.onBusy(true, method);
   }
 
   // Busy after busyDelay_ms with calls outstanding; idle at once when none.
