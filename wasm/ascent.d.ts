@@ -230,7 +230,8 @@ export interface DragInversion {
 
 export interface DiagnoseOptions {
   noise_m?: number;
-  // The model's own accuracy, added to the noise in quadrature (default 5 m).
+  // The model's own accuracy, added to the noise in quadrature (default: 2 m per
+  // hour of the record, at least 5 m).
   model_accuracy_m?: number;
   // Only these catalog ids (default: all).
   effects?: string[];

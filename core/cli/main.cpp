@@ -43,13 +43,14 @@ const char* usage = R"(usage:
   ascent invert-drag FILE [...] [--measured M.csv] [--json]
   ascent diagnose FILE [...] [--measured M.csv] [--noise METRES] [--model-accuracy METRES]
                        [--effects ID,ID] [--json] [--apply ID --out scenario.json]
-  ascent effects [FILE] [--json]
-  ascent synthesize FILE [--effect ID:NAME=VALUE[,NAME=VALUE]]... [--noise METRES]
+  ascent effects [FILE [...]] [--json]
+  ascent synthesize FILE [...] [--effect ID:NAME=VALUE[,NAME=VALUE]]... [--noise METRES]
                        [--interval SECONDS] [--until SECONDS] [--seed N] [--pad SECONDS] --out measured.csv
   ascent convert FILE.fly [--rfv F.rfv] [--cmv F.cmv] [--gaf F.gaf] [--agas 0|1] --to scenario.json
   ascent example [default] [--to scenario.json]
 
 FILE is a scenario JSON document or a .FLY deck; "-" reads standard input.
+[...] stands for --rfv, --cmv, --gaf and --agas, as simulate shows them.
 The measured flight comes from --measured (CSV), else from the scenario's
 "measured" block or the deck's flight points. For a log whose altitude
 column has no unit ("altitude", "GPS altitude"), give --altitude-unit m|ft
