@@ -4,7 +4,7 @@
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { loadAscent } from '../../web/load-ascent.js';
-import { assertNoProblems, openPage, rmse, runCount, waitReady, waitRunAfter } from './_support.mjs';
+import { assertNoProblems, openPage, rmse, runCount, waitReady, waitRunAfter, writeOtherDayLog } from './_support.mjs';
 
 export const name = 'uploads';
 const oracle = (f) => fileURLToPath(new URL(`../../fixtures/oracle/${f}`, import.meta.url));
@@ -62,12 +62,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     // A log from another day: the page offers to fly at its release time (the
     // sun of the scenario's day once went unremarked).
     const otherDay = `${screenshotDir}other-day.csv`;
-    const day = ['time_utc,altitude_m'];
-    for (let i = 0; i <= 60; ++i) {
-      const t = new Date(Date.UTC(2022, 7, 22, 14, 0, 0) + i * 30000).toISOString().replace('.000', '');
-      day.push(`${t},${i <= 10 ? 1560 : 1560 + 150 * (i - 10)}`);
-    }
-    writeFileSync(otherDay, `${day.join('\n')}\n`);
+    writeOtherDayLog(otherDay);
     count = await runCount(page);
     await page.getByTestId('measured-upload').setInputFiles(otherDay);
     await waitRunAfter(page, count);

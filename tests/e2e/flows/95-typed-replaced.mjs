@@ -4,10 +4,11 @@
 // Share link follow the scenario, and the log names the text dropped (QA: the
 // link's flight ran while Payload still showed "abc", with no message, and
 // Share shared the link's 700 kg; an upload's status said the results were
-// for the previous value). Undo still brings the earlier work back.
+// for the previous value). Undo brings the earlier work back, and the text
+// with it (it once dropped the text for good).
 import { fileURLToPath } from 'node:url';
 import { loadAscent } from '../../web/load-ascent.js';
-import { assertNoProblems, hashScenario, logText, openPage, runCount, statusText, waitCountedRun, waitReady, waitRunAfter, waitStatus } from './_support.mjs';
+import { assertNoProblems, hashScenario, logText, openPage, refuseText, runCount, statusText, waitCountedRun, waitReady, waitRunAfter } from './_support.mjs';
 
 export const name = 'typed-replaced';
 
@@ -19,11 +20,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await waitReady(page);
     const payload = page.locator('input[name="load.payload_mass_kg"]');
     const payloadError = page.locator('[data-error-for="load.payload_mass_kg"]');
-    const refuse = async (input, text) => {
-      await input.fill(text);
-      await input.press('Enter');
-      return waitStatus(page, /^error: .*not a number/);
-    };
+    const refuse = (input, text) => refuseText(page, input, text);
     const uploadScenario = async (name, mutate) => {
       const scenario = (await loadAscent()).defaultScenario();
       mutate(scenario);
@@ -53,19 +50,20 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(linked, /^ready/, linked);
     await assertShows('700', "the link's payload");
     const said = (await page.getByTestId('link-replaced-work').textContent()) ?? '';
-    assert.match(said, /^The link replaced your earlier work \(".*"\) and the unreadable text typed in Payload \("abc"\); Undo brings back the work\./, said);
+    assert.match(said, /^The link replaced your earlier work \(".*"\) and the unreadable text typed in Payload \("abc"\); Undo brings them back\./, said);
     assert.ok(!(await page.getByTestId('error-summary').isVisible()), 'no error summary');
     await page.getByTestId('share-link').click();
     assert.equal(await page.getByTestId('share-note').textContent(), 'Link copied.');
     assert.equal((await hashScenario(page)).load.payload_mass_kg, 700);
     await page.screenshot({ path: `${screenshotDir}typed-replaced-link.png` });
 
-    // Undo brings the earlier work back, as before.
+    // Undo brings the earlier work back, and "abc" in Payload, refused again.
     count = await runCount(page);
     await page.getByTestId('undo').click();
-    assert.match(await waitCountedRun(page, count), /^ready/);
-    await assertShows('800', 'the earlier work');
-    assert.match(await logText(page), /undone: your earlier work is back/);
+    assert.match(await waitCountedRun(page, count), /^error: load\.payload_mass_kg \(Payload\): not a number/);
+    assert.equal(await payload.inputValue(), 'abc');
+    assert.equal(await payload.getAttribute('aria-invalid'), 'true');
+    assert.match(await logText(page), /^undone: your earlier work is backundone: the unreadable text typed in Payload \("abc"\) is back in its field$/);
 
     // A scenario file uploaded over "abc" in Payload and "fast" in a control's
     // rate, whose table the file draws the same (the cell is not drawn again).
@@ -84,7 +82,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.equal(await rate.inputValue(), '0.5');
     assert.equal(await rate.getAttribute('aria-invalid'), null);
     assert.equal(await page.locator('[data-error-for="controls[0].rate_kgps"]').textContent(), '');
-    assert.match(await logText(page), /the upload replaced the unreadable texts typed in Payload \("abc"\), Control 1 rate \("fast"\): their fields show the value uploaded/);
+    assert.match(await logText(page), /the upload replaced the unreadable texts typed in Payload \("abc"\), Control 1 rate \("fast"\): their fields show the value uploaded; Undo brings them back/);
     await page.reload();
     assert.match(await waitReady(page), /^ready/);
     await assertShows('650', 'after a reload');
@@ -98,7 +96,7 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(await waitCountedRun(page, count), /^ready/, await statusText(page));
     assert.equal(await latitude.inputValue(), '40.5');
     assert.equal(await latitude.getAttribute('aria-invalid'), null);
-    assert.match(await logText(page), /the sounding replaced the unreadable text typed in Latitude \("abc"\): its field shows the launch's new value/);
+    assert.match(await logText(page), /the sounding replaced the unreadable text typed in Latitude \("abc"\): its field shows the launch's new value; Undo brings it back/);
 
     // A full load of the link in this tab shows the link's payload too.
     await refuse(payload, 'abc');

@@ -1,4 +1,5 @@
 // Shared steps of the e2e flows (not a flow itself: the runner runs NN-*.mjs only).
+import { writeFileSync } from 'node:fs';
 import LZString from 'lz-string';
 export const timeout_ms = 30000;
 
@@ -87,6 +88,26 @@ export async function commitValue(page, input, value) {
   await input.fill(value);
   await input.press('Enter');
   return fromError ? waitCountedRun(page, count) : waitRunAfter(page, count);
+}
+
+// Types text the page cannot read as a number into an input, commits it,
+// and returns the status once it names the refusal.
+export async function refuseText(page, input, text) {
+  await input.fill(text);
+  await input.press('Enter');
+  return waitStatus(page, /^error: .*not a number/);
+}
+
+// Writes a field log from another day than the default scenario's (2022-08-22,
+// on the pad from 14:00 and climbing from 14:05 UTC) at `path`: its upload
+// offers "Fly at its release time".
+export function writeOtherDayLog(path) {
+  const rows = ['time_utc,altitude_m'];
+  for (let i = 0; i <= 60; ++i) {
+    const t = new Date(Date.UTC(2022, 7, 22, 14, 0, 0) + i * 30000).toISOString().replace('.000', '');
+    rows.push(`${t},${i <= 10 ? 1560 : 1560 + 150 * (i - 10)}`);
+  }
+  writeFileSync(path, `${rows.join('\n')}\n`);
 }
 
 export async function rmse(page) {

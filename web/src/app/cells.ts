@@ -126,27 +126,41 @@ export function afterRemoval(prefix: string, removed: number): Rename {
   };
 }
 
+// Text the page refused in a cell drawn no more (by the cell's path), for the log.
+export interface LostText {
+  path: string;
+  text: string;
+}
+
 // Re-renders inside root and gives the focus back to the input of the same
 // name. A value the page refused keeps its text and is checked again, in the
 // units now shown (a unit toggle, an edit of another cell, a row added or
 // removed above it; it once went back to the old value without a word).
-export function keepFocus(root: HTMLElement, render: () => void, rename: Rename = (name) => name): void {
+// Returned: the refused texts whose cell is drawn no more, though its row
+// is (another drag model, a control's other trigger or action: they once
+// went without a word); a removed row's go with it.
+export function keepFocus(root: HTMLElement, render: () => void, rename: Rename = (name) => name): LostText[] {
   const active = document.activeElement;
   const name = active instanceof HTMLInputElement || active instanceof HTMLSelectElement ? active.name : '';
   const inside = active !== null && root.contains(active);
-  const refused = new Map<string, string>();
+  const refused = new Map<string, LostText>();
   for (const slot of root.querySelectorAll<HTMLElement>('.field-error[data-source="page"]')) {
     const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(slot.dataset.errorFor ?? '')}"]`);
     const target = input && slot.textContent ? rename(input.name) : null;
-    if (input && target) refused.set(target, input.value);
+    if (input && target) refused.set(target, { path: input.name, text: input.value });
   }
   render();
-  for (const [path, text] of refused) {
+  const lost: LostText[] = [];
+  for (const [path, was] of refused) {
     const input = root.querySelector<HTMLInputElement>(`input[name="${CSS.escape(path)}"]`);
-    if (!input) continue;
-    input.value = text;
+    if (!input) {
+      lost.push(was);
+      continue;
+    }
+    input.value = was.text;
     input.dispatchEvent(new Event('change'));
   }
   const focus = name ? rename(name) : null;
   if (inside && focus) root.querySelector<HTMLElement>(`[name="${CSS.escape(focus)}"]`)?.focus();
+  return lost;
 }

@@ -27,6 +27,9 @@ import { applyUploads, releaseDiffers, splitMeasured, unitChosen, type ReadLog }
 interface Snapshot {
   scenario: ScenarioDocument;
   measured: MeasuredFlight | null;
+  // The text the page refused in the form then, by path (form.typedTexts()):
+  // Undo puts it back (a reset or a link over "abc" in Payload once dropped it for good).
+  typed: Record<string, string>;
 }
 
 const undoDepth = 50;
@@ -39,6 +42,9 @@ export class App {
   // What the upload log says after an action Undo takes back (the snapshot
   // count just after it), and how the log then reads.
   private onUndo: { depth: number; restore: () => void } | null = null;
+  // How many times the log was written, for lines added after an action
+  // that may have written it itself (sayAfter).
+  private logWrites = 0;
   private run: SimulationSuccess | null = null;
   private comparison: Comparison | null = null;
   // The measurement the comparison is with (its file name is shown with the metrics).
@@ -192,8 +198,12 @@ export class App {
     byTestId('undo').addEventListener('click', () => this.popUndo());
     byTestId('reset').addEventListener('click', async () => {
       const scenario = await this.engine.call('defaultScenario');
-      this.form.clearRefusals();
-      this.replace(scenario, null);
+      const typed = this.form.typedTexts();
+      const dropped = this.form.clearRefusals();
+      const written = this.logWrites;
+      this.replace(scenario, null, false, typed);
+      if (dropped.length)
+        this.sayAfter(written, [h('li', { 'data-testid': 'typed-dropped' }, `Reset to the default scenario replaced ${typedText(dropped)}${undoBrings(dropped)}`)]);
     });
     const upload = byTestId<HTMLInputElement>('measured-upload');
     upload.addEventListener('change', async () => {
@@ -232,9 +242,10 @@ export class App {
       const changed = await applyUploads(files, this.engine, {
         scenario: () => this.scenario,
         replace: (scenario, measured, whole) => {
+          const typed = this.form.typedTexts();
           const dropped = this.dropTyped(scenario, whole === true);
-          this.replace(scenario, measured === undefined ? this.measured : measured);
-          return dropped.length ? `the upload replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the value uploaded` : null;
+          this.replace(scenario, measured === undefined ? this.measured : measured, false, typed);
+          return dropped.length ? `the upload replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the value uploaded${undoBrings(dropped)}` : null;
         },
         sounding: (text, name) => this.soundingPanel.read(text, name),
         report: (lines, isError) => this.report(first ? [first, ...lines] : lines, isError),
@@ -290,14 +301,21 @@ export class App {
         return;
       }
       const before = launchTimeText(this.scenario.launch as Record<string, unknown> | undefined);
+      const launch = { ...((this.scenario.launch as Record<string, unknown> | undefined) ?? {}) };
+      delete launch.greenwich_hour_angle_deg;
+      delete launch.declination_deg;
+      launch.time_utc = time;
+      // Text refused in the hour angle or the declination goes with them
+      // (it once stayed, refused, in fields the release time hides).
+      const typed = this.form.typedTexts();
+      const dropped = this.dropTyped({ ...this.scenario, launch: launch as ScenarioDocument['launch'] }, false);
       this.change((d) => {
-        const launch = { ...((d.launch as Record<string, unknown> | undefined) ?? {}) };
-        delete launch.greenwich_hour_angle_deg;
-        delete launch.declination_deg;
-        launch.time_utc = time;
-        d.launch = launch;
-      });
-      this.report([`launch.time_utc set to ${time}, ${name}'s release`], false);
+        d.launch = clone(launch) as ScenarioDocument['launch'];
+      }, false, typed);
+      this.report([
+        `launch.time_utc set to ${time}, ${name}'s release`,
+        ...(dropped.length ? [`the release time replaced ${typedText(dropped)}${undoBrings(dropped)}`] : []),
+      ], false);
       // Undo puts the time back, and the log and the offer with it.
       this.onUndo = {
         depth: this.undo.length,
@@ -347,8 +365,18 @@ export class App {
   // The log's lines; an element is a list item of its own (with its test id).
   private reportItems(lines: (string | HTMLElement)[], isError: boolean): void {
     this.onUndo = null;
+    this.logWrites += 1;
     this.uploadLog.replaceChildren(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
     this.uploadLog.classList.toggle('error', isError);
+  }
+
+  // Lines said after an action that may have written the log itself since
+  // `written` (a measurement removed or back, an undone offer or link): added
+  // under what it wrote, else they are the log (not under an earlier action's lines).
+  private sayAfter(written: number, lines: (string | HTMLElement)[]): void {
+    if (!lines.length) return;
+    if (this.logWrites === written) this.reportItems(lines, false);
+    else this.uploadLog.append(...lines.map((line) => (typeof line === 'string' ? h('li', {}, line) : line)));
   }
 
   // A link pasted into this tab while it shows the page: opened as at load,
@@ -372,10 +400,11 @@ export class App {
     if (restored.measuredMissing) lines.push(h('li', { 'data-testid': 'measured-not-restored' }, missingText(restored.measuredMissing)));
     if (restored.measuredLeftOut) lines.push(h('li', { 'data-testid': 'measured-left-out' }, leftOutText(restored.measuredLeftOut)));
     const split = splitMeasured(state.scenario);
+    const typed = this.form.typedTexts();
     const dropped = this.dropTyped(split.scenario, true);
     this.newRevision();
     const previous = this.measured;
-    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork, dropped));
+    if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork, dropped, typed));
     else {
       this.viewingLink = true;
       if (dropped.length) lines.push(h('li', { 'data-testid': 'typed-dropped' }, `The link replaced ${typedText(dropped)} with its value${dropped.length === 1 ? '' : 's'}.`));
@@ -396,12 +425,14 @@ export class App {
   // the Undo step, and stays the saved work until the link's scenario is
   // changed (a link merely looked at once replaced it, with no way back).
   // The text the page had refused in the fields the link sets is named
-  // (`dropped`): it goes, and Undo does not bring it back.
-  private offerReplacedWork(work: PageState, dropped: DroppedText[] = []): HTMLElement {
-    this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null });
+  // (`dropped`): it goes, and Undo brings it back with the work (`typed`,
+  // all the text refused in the form of that work; none for work saved in
+  // this browser and opened over at load).
+  private offerReplacedWork(work: PageState, dropped: DroppedText[] = [], typed: Record<string, string> = {}): HTMLElement {
+    this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null, typed });
     this.viewingLink = true;
     const title = typeof work.scenario.title === 'string' && work.scenario.title ? ` ("${work.scenario.title}")` : '';
-    const what = dropped.length ? `your earlier work${title} and ${typedText(dropped)}; Undo brings back the work` : `your earlier work${title}; Undo brings it back`;
+    const what = dropped.length ? `your earlier work${title} and ${typedText(dropped)}; Undo brings them back` : `your earlier work${title}; Undo brings it back`;
     return h('li', { 'data-testid': 'link-replaced-work' }, `The link replaced ${what}. It stays saved in this browser until you change the link's scenario.`);
   }
 
@@ -423,11 +454,12 @@ export class App {
   private useSounding(sounding: Sounding, warnings: string[]): string[] {
     const current = (this.scenario.launch ?? {}) as Record<string, unknown>;
     const { atmosphere, launch, changes, notes } = soundingForLaunch(sounding, current);
+    const typed = this.form.typedTexts();
     const dropped = this.dropTyped({ ...this.scenario, atmosphere, launch: launch as ScenarioDocument['launch'] }, false);
     this.change((d) => {
       d.atmosphere = atmosphere;
       d.launch = launch as ScenarioDocument['launch'];
-    });
+    }, false, typed);
     const name = sounding.file_name ? `${sounding.file_name}: ` : '';
     const age = soundingAgeNote(sounding.time_utc, launch.time_utc);
     const lines = [
@@ -441,21 +473,27 @@ export class App {
               ? `the launch is unchanged: the sounding reaches down to its elevation${typeof current.elevation_m === 'number' ? ` (${current.elevation_m} m)` : ''}${sounding.latitude_deg === undefined || sounding.longitude_deg === undefined ? ', and it gives no station position to move the launch to' : ''}`
               : 'the launch is unchanged: a table without station information never moves it',
           ]),
-      ...(dropped.length ? [`the sounding replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the launch's new value${dropped.length === 1 ? '' : 's'}`] : []),
+      ...(dropped.length ? [`the sounding replaced ${typedText(dropped)}: ${dropped.length === 1 ? 'its field shows' : 'their fields show'} the launch's new value${dropped.length === 1 ? '' : 's'}${undoBrings(dropped)}`] : []),
     ];
     this.report(lines, false);
     return lines;
   }
 
-  // One form edit: path = SI value (undefined removes the field).
+  // One form edit: path = SI value (undefined removes the field). Text
+  // refused in a table cell the edit takes away (another drag model, a
+  // control's other trigger or action) is named; Undo brings it back.
   private edit(path: string, value: unknown): void {
+    const written = this.logWrites;
     this.change((d) => setPath(d as Record<string, unknown>, path, value));
+    const lost = this.form.takeLost();
+    if (lost.length) this.sayAfter(written, [h('li', { 'data-testid': 'typed-dropped' }, `The change to ${path} replaced ${typedText(lost)}${undoBrings(lost)}`)]);
   }
 
-  private change(mutate: (draft: ScenarioDocument) => void, keepBefore = false): void {
+  // `typed`: the text the form refused before the change dropped some (see replace).
+  private change(mutate: (draft: ScenarioDocument) => void, keepBefore = false, typed?: Record<string, string>): void {
     const draft = clone(this.scenario);
     mutate(draft);
-    this.replace(draft, this.measured, keepBefore);
+    this.replace(draft, this.measured, keepBefore, typed);
   }
 
   // A new revision: analyses of the last one are cancelled (the engine runs
@@ -467,10 +505,13 @@ export class App {
     this.analysis.clearInversion();
   }
 
-  private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false): void {
+  // `typed`: the text the form refused before this change, for Undo; taken
+  // by whoever drops some of it first (a reset, a link, an upload, a
+  // sounding, a release time), else the text the form refuses now.
+  private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false, typed = this.form.typedTexts()): void {
     this.newRevision();
     this.viewingLink = false;
-    this.undo.push({ scenario: this.scenario, measured: this.measured });
+    this.undo.push({ scenario: this.scenario, measured: this.measured, typed });
     if (this.undo.length > undoDepth) {
       this.undo.shift();
       if (this.onUndo) this.onUndo.depth -= 1;
@@ -484,20 +525,34 @@ export class App {
     void this.rerun();
   }
 
+  // The scenario, the measurement and the text refused in the form before
+  // the last change. Text refused now that the step does not hold goes, and
+  // the log names it (there is no Redo to bring it back); the step's own
+  // comes back in its fields, refused again, and the log says so. The same
+  // text in the same field stays, unnamed.
   private popUndo(): void {
     const last = this.undo.pop();
     if (!last) return;
-    this.form.clearRefusals();
+    const now = this.form.typedTexts();
+    const replaced = this.form.clearRefusals().filter((d) => last.typed[d.path] !== d.text);
     this.newRevision();
     this.viewingLink = false;
     const previous = this.measured;
     this.scenario = last.scenario;
     this.measured = last.measured;
     this.before = null;
+    const written = this.logWrites;
     // What the action taken back said it would restore, else what became of the measurement.
     if (this.onUndo && this.undo.length < this.onUndo.depth) this.onUndo.restore();
     else this.measurementChanged(previous, true);
+    // The run draws the step's form at once (before its first await): the text goes back into it.
     void this.rerun();
+    const retyped = this.form.retype(last.typed);
+    const back = this.form.refusedTexts().filter((d) => retyped.includes(d.path) && now[d.path] !== d.text);
+    this.sayAfter(written, [
+      ...(replaced.length ? [h('li', { 'data-testid': 'typed-dropped' }, `Undo replaced ${typedText(replaced)}`)] : []),
+      ...(back.length ? [h('li', { 'data-testid': 'typed-back' }, `undone: ${typedText(back)} ${back.length === 1 ? 'is back in its field' : 'are back in their fields'}`)] : []),
+    ]);
   }
 
   // The form, the sounding and the title for the scenario; what went wrong
@@ -904,6 +959,11 @@ function timeGiven(scenario: ScenarioDocument): boolean {
 // 'the unreadable text typed in Payload ("abc")', for the log line that says what replaced it.
 function typedText(dropped: DroppedText[]): string {
   return `the unreadable text${dropped.length === 1 ? '' : 's'} typed in ${dropped.map((d) => `${d.label} (${describeValue(d.text)})`).join(', ')}`;
+}
+
+// '; Undo brings it back', after typedText, for a change Undo takes back with that text.
+function undoBrings(dropped: DroppedText[]): string {
+  return `; Undo brings ${dropped.length === 1 ? 'it' : 'them'} back`;
 }
 
 // "load.payload_mass_kg (Payload): not a number: …; the results are for the last valid values"

@@ -4,7 +4,7 @@
 import { unit, type Quantity, type UnitSystem } from '../lib/units';
 import type { ScenarioDocument } from '../engine/types';
 import { button, h } from './dom';
-import { afterRemoval, choiceCell, headerRow, keepFocus, malformedCell, numberCell, type Register } from './cells';
+import { afterRemoval, choiceCell, headerRow, keepFocus, malformedCell, numberCell, type LostText, type Register } from './cells';
 import type { Edit } from './form';
 import { maxStopTime_s } from './fields';
 import { isRecord } from './paths';
@@ -129,20 +129,21 @@ export class ControlsEditor {
   // The row a Remove button took out, until the table is drawn without it.
   private removed: number | null = null;
 
-  show(scenario: ScenarioDocument, units: UnitSystem): void {
+  // The refused texts whose cells it no longer draws (keepFocus).
+  show(scenario: ScenarioDocument, units: UnitSystem): LostText[] {
     const list = controlsOf(scenario);
     const load = scenario.load as { ballast_mass_kg?: unknown } | undefined;
     this.ballast_kg = typeof load?.ballast_mass_kg === 'number' ? load.ballast_mass_kg : 0;
     const key = JSON.stringify([list, units]);
     this.list = list;
-    if (key === this.rendered) return;
+    if (key === this.rendered) return [];
     this.rendered = key;
     this.units = units;
     const u = (q: Quantity) => unit(q, units).symbol;
     this.head.replaceChildren(headerRow('Action', 'Trigger', `At (${u('time')} | ${u('altitude')} | sun)`, `When | delay (${u('time')})`, `Mass (${u('mass')}) | time (${u('time')})`, `Rate (${u('mass_rate')})`, ''));
     const removed = this.removed;
     this.removed = null;
-    keepFocus(this.body, () => {
+    return keepFocus(this.body, () => {
       this.body.replaceChildren(...list.map((control, i) => this.row(control, i)));
       if (!list.length)
         this.body.append(h('tr', {}, h('td', { colspan: 7, class: 'empty' }, 'No controls: the flight runs on its free lift alone.')));

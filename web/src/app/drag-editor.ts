@@ -2,7 +2,7 @@
 // (a terms table) or the sphere curve.
 import type { ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { afterRemoval, headerRow, keepFocus, malformedCell, numberCell, rowErrorRow, type Register } from './cells';
+import { afterRemoval, headerRow, keepFocus, malformedCell, numberCell, rowErrorRow, type LostText, type Register } from './cells';
 import type { Edit } from './form';
 import { describeValue, getPath, isRecord } from './paths';
 
@@ -70,15 +70,16 @@ export class DragEditor {
     );
   }
 
-  show(scenario: ScenarioDocument): void {
+  // The refused texts whose cells it no longer draws (keepFocus).
+  show(scenario: ScenarioDocument): LostText[] {
     this.drag = dragOf(scenario);
     const key = JSON.stringify(this.drag);
-    if (key === this.rendered) return;
+    if (key === this.rendered) return [];
     this.rendered = key;
     this.select.value = this.drag.kind;
     const removed = this.removed;
     this.removed = null;
-    keepFocus(this.detail, () => this.detail.replaceChildren(...this.render()), removed === null ? undefined : afterRemoval('model.drag.terms', removed));
+    return keepFocus(this.detail, () => this.detail.replaceChildren(...this.render()), removed === null ? undefined : afterRemoval('model.drag.terms', removed));
   }
 
   private render(): HTMLElement[] {

@@ -3,7 +3,7 @@
 // one at its nominal values (no change until a parameter is edited).
 import type { AppliedEffect, CatalogEffect, ScenarioDocument } from '../engine/types';
 import { button, h, uniqueId } from './dom';
-import { afterRemoval, keepFocus, numberCell, type Register } from './cells';
+import { afterRemoval, keepFocus, numberCell, type LostText, type Register } from './cells';
 import { formatInput } from './numbers';
 import type { Edit } from './form';
 import { describeValue, getPath, isRecord } from './paths';
@@ -72,15 +72,16 @@ export class EffectsList {
     }
   }
 
-  show(scenario: ScenarioDocument): void {
+  // The refused texts whose cells it no longer draws (keepFocus).
+  show(scenario: ScenarioDocument): LostText[] {
     this.scenario = scenario;
     this.effects = effectsOf(scenario);
     const key = JSON.stringify(this.effects);
-    if (key === this.rendered) return;
+    if (key === this.rendered) return [];
     this.rendered = key;
     const removed = this.removed;
     this.removed = null;
-    keepFocus(this.list, () => this.render(), removed === null ? undefined : afterRemoval('model.effects', removed));
+    return keepFocus(this.list, () => this.render(), removed === null ? undefined : afterRemoval('model.effects', removed));
   }
 
   // A parameter's range in the catalog for the scenario shown, in its unit

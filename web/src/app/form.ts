@@ -28,8 +28,10 @@ export interface PageError {
   message: string;
 }
 
-// Text the page refused, dropped when a new scenario set its field.
+// Text the page refused in a field or table cell (by its path), dropped
+// when a new scenario set its field, or put back there by Undo.
 export interface DroppedText {
+  path: string;
   label: string;
   text: string;
 }
@@ -52,6 +54,8 @@ export class ScenarioForm {
   // Fields whose refused text was dropped: the next show() puts the
   // scenario's value in them, focused or not.
   private readonly retaken = new Set<string>();
+  // The refused texts the last show() drew no cell for (takeLost).
+  private lost: DroppedText[] = [];
   private readonly controls: ControlsEditor;
   private readonly drag: DragEditor;
   private readonly effects: EffectsList;
@@ -145,9 +149,11 @@ export class ScenarioForm {
     }
     this.showNotes();
     this.showSun(scenario);
-    this.controls.show(scenario, units);
-    this.drag.show(scenario);
-    this.effects.show(scenario);
+    this.lost = [...this.controls.show(scenario, units), ...this.drag.show(scenario), ...this.effects.show(scenario)].map((l) => ({
+      path: l.path,
+      label: this.labels.get(l.path) ?? l.path,
+      text: l.text,
+    }));
     // After the tables are drawn again in the new units: a cell's message
     // goes into its new slot (it was once written into the old one, thrown
     // away with the table, and lost).
@@ -270,15 +276,18 @@ export class ScenarioForm {
     return out;
   }
 
-  // The text of each field or table cell the page refuses now, by path:
-  // what a reload puts back.
-  typedTexts(): Record<string, string> {
-    const out: Record<string, string> = {};
-    for (const e of this.pageErrors()) {
+  // The text of each field or table cell the page refuses now, with its
+  // label, in form order.
+  refusedTexts(): DroppedText[] {
+    return this.pageErrors().flatMap((e) => {
       const input = this.textInput(e.path);
-      if (input) out[e.path] = input.value;
-    }
-    return out;
+      return input ? [{ path: e.path, label: e.label, text: input.value }] : [];
+    });
+  }
+
+  // The same by path: what a reload or an Undo puts back.
+  typedTexts(): Record<string, string> {
+    return Object.fromEntries(this.refusedTexts().map((d) => [d.path, d.text]));
   }
 
   // Puts text typed before a reload back in its fields and cells, where the
@@ -303,8 +312,17 @@ export class ScenarioForm {
     return input instanceof HTMLInputElement && input.type === 'text' ? input : null;
   }
 
+  // The text refused in table cells that the last show() no longer draws,
+  // though their rows are there (another drag model, a control's other
+  // trigger or action), for the log; once.
+  takeLost(): DroppedText[] {
+    const lost = this.lost;
+    this.lost = [];
+    return lost;
+  }
+
   // Forgets the page's refusals (a reset or an undo replaces what was typed;
-  // a link or an upload, what was typed where `which` says it sets a value):
+  // a link, an upload or a release time, what was typed where `which` says it sets a value):
   // the next show() puts the scenario's values in those fields, a focused
   // one too (QA: "abc" stayed in the Payload box, with no message, under a
   // link's 700 kg), and a table cell goes back to the value it was drawn
@@ -316,7 +334,7 @@ export class ScenarioForm {
       const field = this.inputs.get(path);
       if (!which(path, field === undefined)) continue;
       const input = this.textInput(path);
-      if (input && slot.textContent) dropped.push({ label: this.labels.get(path) ?? path, text: input.value });
+      if (input && slot.textContent) dropped.push({ path, label: this.labels.get(path) ?? path, text: input.value });
       slot.textContent = '';
       delete slot.dataset.source;
       slot.closest('.field')?.classList.remove('invalid');
