@@ -240,36 +240,33 @@ double Atmosphere::layer_lapse_K_per_m(int i, double h, bool& isothermal) const 
   return dT / (top.geopotential_altitude_m - base.geopotential_altitude_m);
 }
 
-double Atmosphere::log_pressure_in_layer(int i, double h) const {
-  const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
-  const double dh = h - base.geopotential_altitude_m;
-  bool isothermal = true;
-  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
+Atmosphere::LayerPoint Atmosphere::layer_point(int i, double h) const {
+  LayerPoint p{};
+  p.layer = static_cast<std::size_t>(i);
+  const SoundingLevel& base = levels_[p.layer];
+  p.above_base_m = h - base.geopotential_altitude_m;
+  p.isothermal = true;
+  p.lapse_K_per_m = layer_lapse_K_per_m(i, h, p.isothermal);
+  // VIRON: the temperature linear in geopotential altitude within the layer.
+  p.temperature_K = base.temperature_K + p.lapse_K_per_m * p.above_base_m;
+  return p;
+}
+
+double Atmosphere::log_pressure_at(const LayerPoint& p) const {
+  const double base_K = levels_[p.layer].temperature_K;
   // VIRON: P = PX*EXP(-CC*DX/E(JX,2)), an isothermal layer.
-  if (isothermal) return log_pressure_[static_cast<std::size_t>(i)] - hydrostatic_constant_K_per_m * dh / base.temperature_K;
+  if (p.isothermal) return log_pressure_[p.layer] - hydrostatic_constant_K_per_m * p.above_base_m / base_K;
   // VIRON: P = PX*(E(JX,2)/TK)**(CC/RR), a layer of constant lapse rate.
-  const double t = base.temperature_K + lapse * dh;
-  return log_pressure_[static_cast<std::size_t>(i)] + (hydrostatic_constant_K_per_m / lapse) * std::log(base.temperature_K / t);
+  return log_pressure_[p.layer] + (hydrostatic_constant_K_per_m / p.lapse_K_per_m) * std::log(base_K / p.temperature_K);
 }
 
 // VIRON's P(X) differentiated: d(ln P)/dX = -CC/T in either kind of layer.
-double Atmosphere::log_pressure_slope_in_layer(int i, double h) const {
-  const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
-  bool isothermal = true;
-  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
-  if (isothermal) return -hydrostatic_constant_K_per_m / base.temperature_K;
-  return -hydrostatic_constant_K_per_m / (base.temperature_K + lapse * (h - base.geopotential_altitude_m));
+double Atmosphere::log_pressure_slope_at(const LayerPoint& p) const {
+  if (p.isothermal) return -hydrostatic_constant_K_per_m / levels_[p.layer].temperature_K;
+  return -hydrostatic_constant_K_per_m / p.temperature_K;
 }
 
-double Atmosphere::temperature_at_geopotential(double h) const { return temperature_in_layer(layer_index(h), h); }
-
-// VIRON: the temperature linear in geopotential altitude within layer i.
-double Atmosphere::temperature_in_layer(int i, double h) const {
-  const SoundingLevel& base = levels_[static_cast<std::size_t>(i)];
-  bool isothermal = true;
-  const double lapse = layer_lapse_K_per_m(i, h, isothermal);
-  return base.temperature_K + lapse * (h - base.geopotential_altitude_m);
-}
+double Atmosphere::temperature_at_geopotential(double h) const { return layer_point(layer_index(h), h).temperature_K; }
 
 double Atmosphere::pressure_at_geopotential(double h) const {
   return std::exp(log_pressure_in_layer(layer_index(h), h));
@@ -280,13 +277,13 @@ double Atmosphere::pressure_Pa(double z) const { return pressure_at_geopotential
 AirState Atmosphere::at(double z) const {
   AirState a{};
   a.geopotential_altitude_m = geopotential_from_geometric(z);
-  const int i = layer_index(a.geopotential_altitude_m);
-  a.pressure_Pa = std::exp(log_pressure_in_layer(i, a.geopotential_altitude_m));
-  a.temperature_K = temperature_in_layer(i, a.geopotential_altitude_m);
+  const LayerPoint p = layer_point(layer_index(a.geopotential_altitude_m), a.geopotential_altitude_m);
+  a.pressure_Pa = std::exp(log_pressure_at(p));
+  a.temperature_K = p.temperature_K;
   a.density_kgpm3 = a.pressure_Pa / (air_gas_constant_JpkgK * a.temperature_K);
   // dP/dZ = P*d(ln P)/dX*dX/dZ with dX/dZ = (R/(R+Z))^2.
   const double r = earth_radius_m / (earth_radius_m + z);
-  a.pressure_gradient_Pa_per_m = a.pressure_Pa * log_pressure_slope_in_layer(i, a.geopotential_altitude_m) * r * r;
+  a.pressure_gradient_Pa_per_m = a.pressure_Pa * log_pressure_slope_at(p) * r * r;
   a.viscosity_Pa_s = air_viscosity_Pa_s(a.temperature_K);
   a.conductivity_WpmK = air_conductivity_WpmK(a.temperature_K);
   // VIRON: TI = TIR1, or TIRO + DTI*(X - E(1,1)) below the tropopause.

@@ -105,9 +105,19 @@ class Atmosphere {
   // dT/dX of layer i at X, and whether VIRON takes it as isothermal; below the
   // first level, the first layer's, bounded (below_first_K_per_m_).
   double layer_lapse_K_per_m(int i, double geopotential_m, bool& isothermal) const;
-  double log_pressure_in_layer(int i, double geopotential_m) const;
-  double log_pressure_slope_in_layer(int i, double geopotential_m) const;
-  double temperature_in_layer(int i, double geopotential_m) const;
+  // A geopotential altitude within layer i, with what the pressure, its slope
+  // and the temperature there share (found once for all three).
+  struct LayerPoint {
+    std::size_t layer;
+    double above_base_m;  // DX, from the layer's base level
+    double lapse_K_per_m;
+    bool isothermal;
+    double temperature_K;
+  };
+  LayerPoint layer_point(int i, double geopotential_m) const;
+  double log_pressure_at(const LayerPoint& p) const;
+  double log_pressure_slope_at(const LayerPoint& p) const;
+  double log_pressure_in_layer(int i, double geopotential_m) const { return log_pressure_at(layer_point(i, geopotential_m)); }
 
   std::vector<SoundingLevel> levels_;
   std::vector<double> log_pressure_;  // ln(Pa) at each level
