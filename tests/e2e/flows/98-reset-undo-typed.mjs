@@ -1,6 +1,6 @@
 // Text the page refused ("abc" in Payload, "fast" in a control's rate) is
-// never dropped without a word by Reset, Undo, another drag model or "Fly at
-// its release time" (QA: Reset and Undo emptied it silently, where a link
+// never dropped without a word by Reset, Undo, another drag model, "Fly at
+// its release time" or "Sun position from" (QA: Reset and Undo emptied it silently, where a link
 // named it; a table cell drawn no more took its text with it): the log
 // names each text replaced, by its field's label, and Undo brings back the
 // text the step it takes back held, refused again as it was. Text Undo
@@ -118,6 +118,23 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     assert.match(await waitCountedRun(page, 0), /^error: launch\.greenwich_hour_angle_deg/);
     await assertRefused(hourAngle, 'abc', 'the hour angle after a reload');
     assert.equal(await page.getByTestId('typed-restored').count(), 1);
+
+    // "Sun position from" the release time over "abc" in the hour angle it
+    // hides: named, the status no longer names a field out of view, and
+    // Undo brings the angles and the text back.
+    count = await runCount(page);
+    await page.locator('select[name="sun_position"]').selectOption('time');
+    const switched = await waitCountedRun(page, count);
+    assert.match(switched, /^ready/, switched);
+    assert.equal(await hourAngle.isVisible(), false, 'the hour angle is hidden');
+    assert.equal(await hourAngle.getAttribute('aria-invalid'), null);
+    assert.equal(
+      await page.getByTestId('typed-dropped').textContent(),
+      'The choice of "Sun position from" replaced the unreadable text typed in Greenwich hour angle ("abc"); Undo brings it back',
+    );
+    assert.match(await click('undo'), /^error: launch\.greenwich_hour_angle_deg \(Greenwich hour angle\): not a number/);
+    assert.equal(await hourAngle.isVisible(), true, 'the hour angle is shown again');
+    await assertRefused(hourAngle, 'abc', 'the hour angle after undoing the switch');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -484,9 +484,21 @@ export class App {
   // control's other trigger or action) is named; Undo brings it back.
   private edit(path: string, value: unknown): void {
     const written = this.logWrites;
-    this.change((d) => setPath(d as Record<string, unknown>, path, value));
-    const lost = this.form.takeLost();
-    if (lost.length) this.sayAfter(written, [h('li', { 'data-testid': 'typed-dropped' }, `The change to ${path} replaced ${typedText(lost)}${undoBrings(lost)}`)]);
+    const typed = this.form.typedTexts();
+    // The whole launch is set only by "Sun position from", which swaps the
+    // release time for the angles: text refused in the fields it hides
+    // goes, named (it once stayed refused there, hidden, named by the
+    // status and the link), and Undo brings it back.
+    let swapped: DroppedText[] = [];
+    if (path === 'launch') {
+      const next = clone(this.scenario);
+      setPath(next as Record<string, unknown>, path, value);
+      swapped = this.dropTyped(next, false);
+    }
+    this.change((d) => setPath(d as Record<string, unknown>, path, value), false, typed);
+    const lost = [...swapped, ...this.form.takeLost()];
+    const what = path === 'launch' ? 'The choice of "Sun position from"' : `The change to ${path}`;
+    if (lost.length) this.sayAfter(written, [h('li', { 'data-testid': 'typed-dropped' }, `${what} replaced ${typedText(lost)}${undoBrings(lost)}`)]);
   }
 
   // `typed`: the text the form refused before the change dropped some (see replace).
