@@ -104,6 +104,26 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     await page.goto(link);
     assert.match(await waitRunAfter(page, 0), /^ready/);
     await assertShows('700', 'the link loaded in the tab');
+
+    // The same link pasted again over "abc" in Payload, with imperial units
+    // shown (else its hash would be the page's own, which it ignores): it
+    // changes nothing else, but takes the text, and Undo brings it back (it
+    // once made no step for it).
+    await page.getByTestId('unit-toggle').click();
+    await refuse(payload, 'abc');
+    count = await runCount(page);
+    await page.evaluate((hash) => { window.location.hash = hash; }, new URL(link).hash);
+    assert.match(await waitCountedRun(page, count), /^ready/);
+    await assertShows('700', 'the same link again');
+    assert.equal(
+      await page.getByTestId('typed-dropped').textContent(),
+      'The link replaced the unreadable text typed in Payload ("abc") with its value; Undo brings it back.',
+    );
+    count = await runCount(page);
+    await page.getByTestId('undo').click();
+    assert.match(await waitCountedRun(page, count), /^error: load\.payload_mass_kg \(Payload\): not a number/);
+    assert.equal(await payload.inputValue(), 'abc');
+    assert.equal(await payload.getAttribute('aria-invalid'), 'true');
     assertNoProblems(assert, problems);
   } finally {
     await context.close();

@@ -407,7 +407,12 @@ export class App {
     if (restored.replacedWork) lines.push(this.offerReplacedWork(restored.replacedWork, dropped, typed));
     else {
       this.viewingLink = true;
-      if (dropped.length) lines.push(h('li', { 'data-testid': 'typed-dropped' }, `The link replaced ${typedText(dropped)} with its value${dropped.length === 1 ? '' : 's'}.`));
+      // A link that changes nothing else still takes the text: the step
+      // before it holds that text, for Undo (it once had none, the text gone).
+      if (dropped.length) {
+        this.pushUndo({ scenario: this.scenario, measured: this.measured, typed });
+        lines.push(h('li', { 'data-testid': 'typed-dropped' }, `The link replaced ${typedText(dropped)} with its value${dropped.length === 1 ? '' : 's'}${undoBrings(dropped)}.`));
+      }
     }
     this.scenario = split.scenario;
     this.measured = state.measured ?? split.measured ?? null;
@@ -429,7 +434,7 @@ export class App {
   // all the text refused in the form of that work; none for work saved in
   // this browser and opened over at load).
   private offerReplacedWork(work: PageState, dropped: DroppedText[] = [], typed: Record<string, string> = {}): HTMLElement {
-    this.undo.push({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null, typed });
+    this.pushUndo({ scenario: splitMeasured(work.scenario).scenario, measured: work.measured ?? null, typed });
     this.viewingLink = true;
     const title = typeof work.scenario.title === 'string' && work.scenario.title ? ` ("${work.scenario.title}")` : '';
     const what = dropped.length ? `your earlier work${title} and ${typedText(dropped)}; Undo brings them back` : `your earlier work${title}; Undo brings it back`;
@@ -517,17 +522,22 @@ export class App {
     this.analysis.clearInversion();
   }
 
+  // A step for Undo, the oldest dropped past undoDepth.
+  private pushUndo(snapshot: Snapshot): void {
+    this.undo.push(snapshot);
+    if (this.undo.length > undoDepth) {
+      this.undo.shift();
+      if (this.onUndo) this.onUndo.depth -= 1;
+    }
+  }
+
   // `typed`: the text the form refused before this change, for Undo; taken
   // by whoever drops some of it first (a reset, a link, an upload, a
   // sounding, a release time), else the text the form refuses now.
   private replace(scenario: ScenarioDocument, measured: MeasuredFlight | null, keepBefore = false, typed = this.form.typedTexts()): void {
     this.newRevision();
     this.viewingLink = false;
-    this.undo.push({ scenario: this.scenario, measured: this.measured, typed });
-    if (this.undo.length > undoDepth) {
-      this.undo.shift();
-      if (this.onUndo) this.onUndo.depth -= 1;
-    }
+    this.pushUndo({ scenario: this.scenario, measured: this.measured, typed });
     const split = splitMeasured(scenario);
     const previous = this.measured;
     this.scenario = split.scenario;
