@@ -4,7 +4,9 @@ import { readFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 
 const generated = new URL('../web/src/generated/', import.meta.url);
-const warmups = 10;
+// V8 tiers the module up over its first 15 to 25 calls (18 to 33 ms each,
+// against 3 once optimised); the first load is timed by bench/web_bench.mjs.
+const warmups = 30;
 const runs = Number(process.argv[2] ?? 100);
 
 const { default: createAscent } = await import(new URL('ascent.mjs', generated).href);
