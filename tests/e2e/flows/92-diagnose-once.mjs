@@ -23,7 +23,13 @@ export async function run({ browser, baseUrl, screenshotDir, assert }) {
     // Until the ranking: never "ready" while the worker fits, no rows under the progress.
     const seen = new Set();
     while ((await rows.count()) === 0) {
-      const [status, progress, disabled] = await Promise.all([statusText(page), page.getByTestId('diagnosis-why').getAttribute('data-progress'), diagnose.isDisabled()]);
+      // Read in one task: read one after the other, the status could be
+      // taken before the first report and the progress after it (clean-clone
+      // CI: "ready" under "single effects 1/25", the first fit within 200 ms).
+      const [status, progress, disabled] = await page.evaluate(() => {
+        const byTestId = (id) => document.querySelector(`[data-testid="${id}"]`);
+        return [byTestId('run-status')?.textContent ?? '', byTestId('diagnosis-why')?.getAttribute('data-progress') ?? null, Boolean(byTestId('diagnose')?.disabled)];
+      });
       if (progress) {
         assert.match(status, /^running… diagnose/, `status during "${progress}": "${status}"`);
         assert.ok(disabled, `Diagnose is disabled during "${progress}"`);
